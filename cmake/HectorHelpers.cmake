@@ -1,0 +1,75 @@
+# Helpers shared by every module: one library per folder, explicit dependencies.
+
+set(HECTOR_WARNINGS -Wall -Wextra -Wpedantic -Wshadow=local -Wnon-virtual-dtor
+    -Wno-unused-parameter)
+
+function(hector_target_defaults target)
+  target_compile_options(${target} PRIVATE ${HECTOR_WARNINGS})
+  if(HECTOR_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+  if(HECTOR_NATIVE)
+    target_compile_options(${target} PRIVATE -march=native)
+  endif()
+  target_compile_definitions(${target} PRIVATE
+      HECTOR_SOURCE_DIR="${HECTOR_SOURCE_DIR}"
+      HECTOR_QP_DATA_DIR="${HECTOR_QP_DATA_DIR}")
+endfunction()
+
+# hector_add_library(NAME SOURCES a.cc b.cc DEPS hector_common Eigen3::Eigen)
+# Creates target hector_NAME with the include root src/.
+function(hector_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  if(ARG_SOURCES)
+    add_library(hector_${name} STATIC ${ARG_SOURCES})
+    target_include_directories(hector_${name} PUBLIC ${HECTOR_SOURCE_DIR}/src)
+    target_link_libraries(hector_${name} PUBLIC ${ARG_DEPS})
+    hector_target_defaults(hector_${name})
+  else()
+    add_library(hector_${name} INTERFACE)
+    target_include_directories(hector_${name} INTERFACE ${HECTOR_SOURCE_DIR}/src)
+    target_link_libraries(hector_${name} INTERFACE ${ARG_DEPS})
+  endif()
+endfunction()
+
+# hector_add_test(NAME SOURCES x_test.cc DEPS hector_qp LABELS unit [NO_MAIN])
+# One GoogleTest binary registered with ctest through gtest_discover_tests.
+function(hector_add_test name)
+  cmake_parse_arguments(ARG "NO_MAIN" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  if(ARG_NO_MAIN)
+    target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock)
+  else()
+    target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock GTest::gtest_main)
+  endif()
+  target_include_directories(${name} PRIVATE ${HECTOR_SOURCE_DIR}/tests ${HECTOR_SOURCE_DIR}/src)
+  hector_target_defaults(${name})
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
+  endif()
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 600)
+  endif()
+  include(GoogleTest)
+  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+                       DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# hector_add_bench(NAME SOURCES x_bench.cc DEPS ...)
+function(hector_add_bench name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} benchmark::benchmark)
+  target_include_directories(${name} PRIVATE ${HECTOR_SOURCE_DIR}/src ${HECTOR_SOURCE_DIR}/bench)
+  hector_target_defaults(${name})
+endfunction()
+
+# Adds every immediate subfolder of the current folder that has a CMakeLists.txt,
+# so a module can be added without editing a shared list.
+macro(hector_add_existing_subdirs)
+  foreach(sub ${ARGN})
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+      add_subdirectory(${sub})
+    endif()
+  endforeach()
+endmacro()

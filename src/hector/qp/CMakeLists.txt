@@ -1,0 +1,8 @@
+# QP solvers: add new solver sources to this list (STYLE.md section 10).
+set(HECTOR_QP_SOURCES qp_types.cc)
+foreach(f dense_solver.cc riccati_solver.cc ocp_qp.cc qp_dump.cc qps_reader.cc registry.cc)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
+    list(APPEND HECTOR_QP_SOURCES ${f})
+  endif()
+endforeach()
+hector_add_library(qp SOURCES ${HECTOR_QP_SOURCES} DEPS hector_common Eigen3::Eigen)

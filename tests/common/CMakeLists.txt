@@ -1,0 +1,1 @@
+hector_add_test(common_test SOURCES rotation_test.cc DEPS hector_common hector_test_support)
