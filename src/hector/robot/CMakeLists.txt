@@ -1,0 +1,1 @@
+hector_add_library(robot DEPS hector_common)
