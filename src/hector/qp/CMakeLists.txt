@@ -1,6 +1,6 @@
 # QP solvers: add new solver sources to this list (STYLE.md section 10).
-set(HECTOR_QP_SOURCES qp_types.cc)
-foreach(f dense_solver.cc riccati_solver.cc ocp_qp.cc qp_dump.cc qps_reader.cc registry.cc)
+set(HECTOR_QP_SOURCES qp_types.cc ocp_qp.cc)
+foreach(f dense_solver.cc riccati_solver.cc qp_dump.cc qps_reader.cc registry.cc)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
     list(APPEND HECTOR_QP_SOURCES ${f})
   endif()
