@@ -5,3 +5,7 @@ hector_target_defaults(hector_test_support)
 
 hector_add_existing_subdirs(common model qp robot io mpc gait control estimation sim hw
                             scenario app)
+
+# STYLE.md section 1: the controller modules never include MuJoCo.
+add_test(NAME layout_check COMMAND ${HECTOR_SOURCE_DIR}/tools/check_layout.sh)
+set_tests_properties(layout_check PROPERTIES LABELS unit)
