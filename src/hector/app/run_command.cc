@@ -1,0 +1,61 @@
+#include "hector/app/run_command.h"
+
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hector/app/exit_code.h"
+#include "hector/common/error.h"
+#include "hector/scenario/runner.h"
+
+namespace hector::app {
+namespace {
+
+struct RunArgs {
+  std::string scenario;
+  std::vector<std::string> overrides;
+  std::string out_dir;
+  std::string config_dir;
+  bool quiet = false;
+};
+
+void Run(const RunArgs& args) {
+  scenario::LoadOptions load;
+  load.overrides = args.overrides;
+  load.config_dir = args.config_dir;
+  const scenario::RunConfig config = scenario::LoadRunConfig(args.scenario, load);
+  scenario::RunOptions options;
+  options.out_dir = args.out_dir;
+  options.quiet = args.quiet;
+  const scenario::RunResult r = scenario::RunScenario(config, options);
+  std::printf("scenario %s: %s\n", config.scenario.name.c_str(),
+              r.passed ? "PASS" : (r.error ? "ERROR" : (r.interrupted ? "INTERRUPTED" : "FAIL")));
+  if (r.error) std::printf("  error: %s\n", r.error_message.c_str());
+  for (const scenario::CriterionResult& c : r.verdict.criteria) {
+    std::printf("  %-22s %12.6g  (limit %.6g)  %s\n", c.name.c_str(), c.value, c.threshold,
+                c.passed ? "ok" : "FAILED");
+  }
+  std::printf("  simulated %.2f s in %.2f s wall (%.1fx real time)\n", r.metrics.duration,
+              r.wall_time_s, r.realtime_factor);
+  std::printf("  log:     %s\n  metrics: %s\n", r.log_path.c_str(), r.metrics_path.c_str());
+  SetExitCode(r.exit_code());
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App* app) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = app->add_subcommand("run", "Run one scenario headless; writes log.csv, "
+                                             "metrics.json and config.yaml");
+  cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
+  cmd->add_option("--set", args->overrides,
+                  "Override any key, e.g. --set duration_s=5 --set sim.seed=3 (repeatable)");
+  cmd->add_option("--out", args->out_dir, "Output folder (default out/<scenario name>)");
+  cmd->add_option("--config-dir", args->config_dir,
+                  "Folder with the default config YAML files (default: the repo's config/)");
+  cmd->add_flag("--quiet", args->quiet, "No progress output");
+  cmd->callback([args] { Run(*args); });
+}
+
+}  // namespace hector::app

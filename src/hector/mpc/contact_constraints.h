@@ -1,0 +1,67 @@
+// Contact constraints of one stance foot (SPEC section 5, P eqs. 12-15 corrected), written in
+// the foot frame F: F_f = R_WF^T F_W, M_f = R_WF^T M_W.
+//   friction pyramid (inscribed)  |F_f,x|, |F_f,y| <= mu' F_f,z,  mu' = mu / sqrt(2)
+//   normal force                  F_min <= F_f,z <= F_max
+//   line foot                     M_f,x = 0 (by construction in the 5-input form)
+//                                 -l_t F_f,z <= M_f,y <= l_h F_f,z (no toe or heel lift)
+//   toe/heel lateral friction (SPEC section 5 rows, each <= 0):
+//     [0, -l_t, -mu' l_t] F_f + [0, -mu',  1] M_f     heel, f_heel,y >= -mu' f_heel,z
+//     [0,  l_t, -mu' l_t] F_f + [0, -mu', -1] M_f     heel, f_heel,y <=  mu' f_heel,z
+//     [0, -l_h, -mu' l_h] F_f + [0,  mu', -1] M_f     toe,  f_toe,y  >= -mu' f_toe,z
+//     [0,  l_h, -mu' l_h] F_f + [0,  mu',  1] M_f     toe,  f_toe,y  <=  mu' f_toe,z
+// They are exactly "toe (x = +l_t) and heel (x = -l_h) point forces inside their pyramids":
+//   f_toe,z = (l_h F_z - M_y) / L, f_heel,z = (l_t F_z + M_y) / L,
+//   f_toe,y = (l_h F_y + M_z) / L, f_heel,y = (l_t F_y - M_z) / L, L = l_t + l_h.
+#pragma once
+
+#include "hector/common/types.h"
+#include "hector/mpc/srbd_dynamics.h"
+
+namespace hector::mpc {
+
+/// Friction and foot geometry numbers of the constraints.
+struct ContactLimits {
+  double mu = 0.6;            // friction coefficient (mu' = mu / sqrt 2 is applied here)
+  double f_min = 1.0;         // N
+  double f_max = 250.0;       // N
+  double toe_length = 0.09;   // l_t [m]
+  double heel_length = 0.05;  // l_h [m]
+  double mu_inscribed() const;  // mu' = mu / sqrt(2)
+};
+
+/// Rows per stance foot in the 5-input form: 4 friction, 2 lift, 4 lateral, and (only when
+/// the normal-force bound is not a simple bound on F_z, i.e. the foot is not flat) 1 normal.
+inline constexpr int kFootRowsFlat = 10;
+inline constexpr int kFootRowsSloped = 11;
+using FootRows = Eigen::Matrix<double, kFootRowsSloped, kFootInputs>;
+using FootRowBounds = Eigen::Matrix<double, kFootRowsSloped, 1>;
+
+/// True if the foot's sole normal is the world z axis (then F_f,z = F_W,z and the normal
+/// force bound is a simple bound on the variable F_z).
+bool FootIsFlat(const Mat3& R_WF);
+
+/// Rows C (first `rows` rows used) and bounds lo <= C z <= hi on the 5 inputs
+/// z = [F_W (3); M_y; M_z] of a stance foot with orientation R_WF. rows = kFootRowsFlat
+/// (normal bound left to the variable bounds) or kFootRowsSloped. Infinite bounds are +-inf_value.
+void FootConstraintRows(const Mat3& R_WF, const ContactLimits& limits, int rows, double inf_value,
+                        FootRows* C, FootRowBounds* lo, FootRowBounds* hi);
+
+/// Rows of the paper's 12-input form for one foot on w = [F_W (3); M_W (3)]:
+/// the 11 rows above with M_f = R_WF^T M_W, plus M_f,x = 0 as an equality (12 rows).
+inline constexpr int kPaperFootRows = 12;
+using PaperFootRows = Eigen::Matrix<double, kPaperFootRows, 6>;
+using PaperFootBounds = Eigen::Matrix<double, kPaperFootRows, 1>;
+void PaperFootConstraintRows(const Mat3& R_WF, const ContactLimits& limits, double inf_value,
+                             PaperFootRows* C, PaperFootBounds* lo, PaperFootBounds* hi);
+
+/// Largest violation of the stance-foot constraints by a foot-frame wrench (F_f, M_f), N or N m
+/// (0 when all hold; includes |M_f,x|).
+double FootConstraintViolation(const Vec3& F_f, const Vec3& M_f, const ContactLimits& limits);
+
+/// Point forces (foot frame) at the toe (x = +l_t) and heel (x = -l_h) equivalent to a line-foot
+/// wrench with M_f,x = 0: the normal and lateral parts as in SPEC section 5, F_x split in
+/// proportion to the normal forces (equally when F_z = 0).
+void SplitToeHeel(const Vec3& F_f, const Vec3& M_f, double toe_length, double heel_length,
+                  Vec3* f_toe, Vec3* f_heel);
+
+}  // namespace hector::mpc

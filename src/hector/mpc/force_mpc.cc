@@ -1,0 +1,221 @@
+#include "hector/mpc/force_mpc.h"
+
+#include <chrono>
+#include <string>
+
+#include "hector/common/error.h"
+#include "hector/mpc/sparse_qp.h"
+#include "hector/qp/qp_dump.h"
+
+namespace hector::mpc {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+}  // namespace
+
+const char* MpcStatusName(MpcStatus status) {
+  switch (status) {
+    case MpcStatus::kSolved: return "solved";
+    case MpcStatus::kFailedHoldPlan: return "failed_hold_plan";
+    case MpcStatus::kFailedNoPlan: return "failed_no_plan";
+    case MpcStatus::kNotSetUp: return "not_set_up";
+  }
+  return "unknown";
+}
+
+void ForceMpc::Setup(const MpcConfig& config, const SrbdParams& model_params) {
+  ValidateMpcConfig(config);
+  config_ = config;
+  warnings_ = ResolveSrbdParams(model_params, config, &params_);
+  use_riccati_ = config.solver == "riccati";
+  qp_options_ = qp::QpOptions{};
+  qp_options_.primal_tolerance = config.qp_tolerance;
+  qp_options_.dual_tolerance = config.qp_tolerance;
+  qp_options_.complementarity_tolerance = config.qp_tolerance;
+  qp_options_.max_iterations = config.qp_max_iterations;
+  qp_options_.warm_start = config.warm_start;
+  const int h = config.horizon;
+  horizon_.Allocate(h);
+  condenser_.Allocate(h);
+  dense_slots_.clear();
+  sparse_slots_.clear();
+  dense_slots_.reserve(config.dense_shape_cache);
+  sparse_slots_.reserve(config.sparse_shape_cache);
+  ocp_dims_.N = h;
+  ocp_dims_.nx.assign(h + 1, 0);
+  ocp_dims_.nu.assign(h + 1, 0);
+  ocp_dims_.ng.assign(h + 1, 0);
+  inputs_ = Eigen::VectorXd::Zero(kNumLegs * kFootInputs * h);
+  plan_ = MpcPlan{};
+  plan_.horizon = h;
+  plan_.states = Eigen::MatrixXd::Zero(kStateSize, h + 1);
+  plan_.wrenches_W = Eigen::MatrixXd::Zero(kPaperInputs, h);
+  failures_ = 0;
+  consecutive_failures_ = 0;
+  shape_allocations_ = 0;
+  use_counter_ = 0;
+  status_ = MpcStatus::kNotSetUp;
+  setup_ = true;
+}
+
+ForceMpc::DenseSlot* ForceMpc::FindDenseSlot() {
+  const qp::QpDims dims{horizon_.num_inputs, horizon_.num_rows};
+  DenseSlot* oldest = nullptr;
+  for (DenseSlot& s : dense_slots_) {
+    if (s.dims == dims) return &s;
+    if (oldest == nullptr || s.last_used < oldest->last_used) oldest = &s;
+  }
+  // a new shape: allocate it once (evicting the least recently used one when full)
+  DenseSlot* slot = oldest;
+  if (static_cast<int>(dense_slots_.size()) < config_.dense_shape_cache) {
+    dense_slots_.emplace_back();
+    slot = &dense_slots_.back();
+    slot->solver = std::make_unique<qp::DenseSolver>();
+  }
+  slot->dims = dims;
+  slot->problem = qp::QpProblem(dims);
+  slot->solution = qp::QpSolution(dims);
+  slot->solver->Setup(dims, qp_options_);
+  slot->has_solution = false;
+  ++shape_allocations_;
+  return slot;
+}
+
+ForceMpc::SparseSlot* ForceMpc::FindSparseSlot() {
+  SparseSlot* oldest = nullptr;
+  for (SparseSlot& s : sparse_slots_) {
+    if (s.dims == ocp_dims_) return &s;
+    if (oldest == nullptr || s.last_used < oldest->last_used) oldest = &s;
+  }
+  SparseSlot* slot = oldest;
+  if (static_cast<int>(sparse_slots_.size()) < config_.sparse_shape_cache) {
+    sparse_slots_.emplace_back();
+    slot = &sparse_slots_.back();
+    slot->solver = std::make_unique<qp::RiccatiSolver>();
+  }
+  slot->dims = ocp_dims_;
+  slot->problem = std::make_unique<qp::OcpQp>(ocp_dims_);
+  slot->solution = std::make_unique<qp::OcpSolution>(ocp_dims_);
+  slot->solver->SetupOcp(ocp_dims_, qp_options_);
+  slot->has_solution = false;
+  ++shape_allocations_;
+  return slot;
+}
+
+qp::QpStatus ForceMpc::SolveDense(double* condense_s, double* solve_s) {
+  const Clock::time_point t0 = Clock::now();
+  DenseSlot* slot = FindDenseSlot();
+  slot->last_used = ++use_counter_;
+  condenser_.BuildConstraints(horizon_, &slot->problem);
+  condenser_.BuildCost(horizon_, &slot->problem);
+  const Clock::time_point t1 = Clock::now();
+  const bool warm = config_.warm_start && slot->has_solution;
+  const qp::QpStatus status = slot->solver->Solve(slot->problem, warm, &slot->solution);
+  const Clock::time_point t2 = Clock::now();
+  *condense_s = Seconds(t0, t1);
+  *solve_s = Seconds(t1, t2);
+  qp_iterations_ = slot->solution.info.iterations;
+  if (status == qp::QpStatus::kSolved) {
+    slot->has_solution = true;
+    inputs_.head(horizon_.num_inputs) = slot->solution.x;
+    plan_.objective = slot->solution.info.objective;
+  }
+  return status;
+}
+
+qp::QpStatus ForceMpc::SolveSparse(double* condense_s, double* solve_s) {
+  const Clock::time_point t0 = Clock::now();
+  FillOcpDims(horizon_, &ocp_dims_);
+  SparseSlot* slot = FindSparseSlot();
+  slot->last_used = ++use_counter_;
+  BuildOcpQp(horizon_, slot->problem.get());
+  const Clock::time_point t1 = Clock::now();
+  slot->solver->options().warm_start = config_.warm_start && slot->has_solution;
+  const qp::QpStatus status = slot->solver->SolveOcp(*slot->problem, slot->solution.get());
+  const Clock::time_point t2 = Clock::now();
+  *condense_s = Seconds(t0, t1);
+  *solve_s = Seconds(t1, t2);
+  qp_iterations_ = slot->solution->info.iterations;
+  if (status == qp::QpStatus::kSolved) {
+    slot->has_solution = true;
+    for (int k = 0; k < horizon_.horizon; ++k)
+      inputs_.segment(horizon_.input_offset[k], slot->solution->u[k].size()) =
+          slot->solution->u[k];
+    plan_.objective = HorizonCost(horizon_, inputs_);
+  }
+  return status;
+}
+
+void ForceMpc::AcceptSolution() {
+  const int h = horizon_.horizon;
+  WrenchVector w;
+  for (int k = 0; k < h; ++k) {
+    StepWrench(horizon_, inputs_, k, &w);
+    plan_.wrenches_W.col(k) = w;
+  }
+  RolloutHorizon(horizon_, inputs_, &plan_.states);
+  plan_.wrench_W = plan_.wrenches_W.col(0);
+  plan_.valid = true;
+}
+
+void ForceMpc::HoldPreviousPlan() {
+  // shift the previous plan one step; the last step repeats
+  const int h = plan_.horizon;
+  for (int k = 0; k + 1 < h; ++k) plan_.wrenches_W.col(k) = plan_.wrenches_W.col(k + 1);
+  for (int k = 0; k < h; ++k) plan_.states.col(k) = plan_.states.col(k + 1);
+  plan_.wrench_W = plan_.wrenches_W.col(0);
+}
+
+MpcStatus ForceMpc::Update(const MpcInput& input) {
+  if (!setup_) return status_ = MpcStatus::kNotSetUp;
+  const Clock::time_point t0 = Clock::now();
+  BuildHorizon(params_, config_, input, &horizon_);
+  const Clock::time_point t1 = Clock::now();
+  double condense_s = 0.0, solve_s = 0.0;
+  if (horizon_.num_inputs == 0) {
+    // no stance foot over the whole horizon: nothing to optimize
+    inputs_.setZero();
+    qp_status_ = qp::QpStatus::kSolved;
+    qp_iterations_ = 0;
+    plan_.objective = HorizonCost(horizon_, inputs_);
+  } else {
+    qp_status_ = use_riccati_ ? SolveSparse(&condense_s, &solve_s)
+                              : SolveDense(&condense_s, &solve_s);
+  }
+  if (qp_status_ == qp::QpStatus::kSolved) {
+    AcceptSolution();
+    consecutive_failures_ = 0;
+    status_ = MpcStatus::kSolved;
+  } else {
+    ++failures_;
+    ++consecutive_failures_;
+    if (plan_.valid) {
+      HoldPreviousPlan();
+      status_ = MpcStatus::kFailedHoldPlan;
+    } else {
+      plan_.wrench_W.setZero();
+      status_ = MpcStatus::kFailedNoPlan;
+    }
+  }
+  const Clock::time_point t2 = Clock::now();
+  timings_.build_s = Seconds(t0, t1);
+  timings_.condense_s = condense_s;
+  timings_.solve_s = solve_s;
+  timings_.total_s = Seconds(t0, t2);
+  return status_;
+}
+
+std::filesystem::path ForceMpc::DumpQp(const std::filesystem::path& folder, std::int64_t tick) {
+  HECTOR_DEMAND(setup_);
+  qp::QpProblem qp(qp::QpDims{horizon_.num_inputs, horizon_.num_rows});
+  condenser_.BuildConstraints(horizon_, &qp);
+  condenser_.BuildCost(horizon_, &qp);
+  const std::filesystem::path path = folder / ("qp_" + std::to_string(tick) + ".txt");
+  qp::WriteDumpFile(qp, path);
+  return path;
+}
+
+}  // namespace hector::mpc

@@ -1,0 +1,66 @@
+// The linearized MPC problem over the horizon, before it is written as a QP (SPEC sections
+// 4-6): per-step SRBD data, reference, weights, limits and the layout of the QP variables.
+// Both QP forms (condensed, stage-wise) are built from one MpcHorizon.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "hector/gait/contact_schedule.h"
+#include "hector/mpc/contact_constraints.h"
+#include "hector/mpc/mpc_config.h"
+#include "hector/mpc/reference.h"
+#include "hector/mpc/srbd_dynamics.h"
+
+namespace hector::mpc {
+
+/// Everything one MPC tick needs (SPEC section 2). All pointers must stay valid for the call.
+struct MpcInput {
+  StateVector x0 = StateVector::Unit(kOne);  // measured state, x0[kOne] = 1
+  MpcCommand command;
+  StanceSetpoint setpoint;
+  const gait::HorizonSchedule* schedule = nullptr;  // sigma_1, sigma_2, sigma_o per step
+  const FootPlan* feet = nullptr;                   // p_WF, R_WF per leg and step
+  double payload_mass = 0.0;                        // m_o [kg], used where sigma_o = 1
+  Vec3 r_payload_W = Vec3::Zero();                  // p_payload - p_c now, in W [m]
+  const Eigen::MatrixXd* x_ref = nullptr;           // optional 13 x (h+1) reference override
+};
+
+/// Linearized problem over the horizon. Allocate(h_max) once; Build...() reuses memory.
+struct MpcHorizon {
+  int horizon = 0;                      // h
+  double dt = 0.0;                      // s
+  std::vector<SrbdStep> steps;          // h_max, step k maps x[k] -> x[k+1]
+  Eigen::MatrixXd x_ref;                // 13 x (h_max + 1), column k = x_ref[k]
+  StateVector x0 = StateVector::Unit(kOne);
+  StateVector q = StateVector::Zero();  // Q diagonal
+  std::array<FootInputVector, kNumLegs> r{};  // R diagonal per leg over [F_W; M_y; M_z]
+  ContactLimits limits;
+  int rows_per_foot = kFootRowsFlat;    // 10 (flat feet, F_z by bounds) or 11
+  std::vector<int> input_offset;        // h_max + 1: first QP variable of step k (5-input form)
+  std::vector<int> row_offset;          // h_max + 1: first constraint row of step k
+  int num_inputs = 0;                   // n of the condensed QP
+  int num_rows = 0;                     // m of the condensed QP
+
+  /// Sizes every buffer for horizons up to h_max.
+  void Allocate(int h_max);
+  /// Recomputes input_offset/row_offset/num_inputs/num_rows from steps[k].num_stance.
+  void UpdateLayout();
+};
+
+/// Fills hz from the input (no heap): reference (BuildReference unless x_ref is given),
+/// linearization points (current roll and pitch; yaw and CoM along the reference, shifted to
+/// start at x0), per-step SRBD data, weights and limits. hz must be allocated for h.
+void BuildHorizon(const SrbdParams& params, const MpcConfig& config, const MpcInput& input,
+                  MpcHorizon* hz);
+
+/// Predicted states X (13 x (h+1), column 0 = x0) of inputs U (5-input layout, n).
+void RolloutHorizon(const MpcHorizon& hz, const Eigen::VectorXd& U, Eigen::MatrixXd* X);
+
+/// World wrench [F1; F2; M1; M2] of step k from U (swing feet zero).
+void StepWrench(const MpcHorizon& hz, const Eigen::VectorXd& U, int k, WrenchVector* w);
+
+/// Cost sum_k ||x[k+1] - x_ref[k+1]||^2_Q + ||u[k]||^2_R of U, by rollout.
+double HorizonCost(const MpcHorizon& hz, const Eigen::VectorXd& U);
+
+}  // namespace hector::mpc

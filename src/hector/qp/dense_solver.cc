@@ -1,0 +1,539 @@
+#include "hector/qp/dense_solver.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace hector::qp {
+
+namespace {
+
+using Eigen::Map;
+using Eigen::VectorXd;
+
+bool IsFinite(double b) { return std::abs(b) < kInf; }
+
+}  // namespace
+
+void DenseSolver::Setup(const QpDims& dims, const QpOptions& options) {
+  n_ = dims.n;
+  m_ = dims.m;
+  options_ = options;
+  const int n = n_, m = m_, nc = n + m;
+  L_ = Eigen::MatrixXd::Zero(n, n);
+  N_ = Eigen::MatrixXd::Zero(n, n + 1);
+  C_ = Eigen::MatrixXd::Zero(n + 1, n + 1);
+  for (VectorXd* v : {&v_, &u_, &x_, &gk_, &xk_, &dx_, &wn_, &wn2_, &hx_, &res_, &warm_x_}) {
+    *v = VectorXd::Zero(n);
+  }
+  for (VectorXd* v : {&lam_, &lam_star_, &beta_, &dep_, &wq_}) *v = VectorXd::Zero(n + 1);
+  ax_ = VectorXd::Zero(m);
+  aty_ = VectorXd::Zero(n);
+  row_norm_ = VectorXd::Zero(m);
+  act_.assign(n + 1, 0);
+  side_.assign(n + 1, 0);
+  eq_.assign(n + 1, 0);
+  state_.assign(nc, 0);
+  warm_act_.assign(n + 1, 0);
+  warm_side_.assign(n + 1, 0);
+  q_ = 0;
+  warm_count_ = 0;
+  has_warm_x_ = false;
+  eps_ = 0.0;
+  setup_ = true;
+}
+
+// Left-looking Cholesky H + shift I = L L' (lower triangle of H read). False if a pivot is not
+// above min_pivot (also when it is NaN).
+bool DenseSolver::Factorize(const Eigen::MatrixXd& H, double shift, double min_pivot) {
+  const int n = n_;
+  for (int j = 0; j < n; ++j) {
+    for (int k = 0; k < j; ++k) wn_(k) = L_(j, k);
+    const double d = H(j, j) + shift - wn_.head(j).squaredNorm();
+    if (!(d > min_pivot)) return false;
+    const double ljj = std::sqrt(d);
+    L_(j, j) = ljj;
+    const int r = n - j - 1;
+    if (r > 0) {
+      auto col = L_.col(j).segment(j + 1, r);
+      col = H.col(j).segment(j + 1, r);
+      if (j > 0) col.noalias() -= L_.block(j + 1, 0, r, j) * wn_.head(j);
+      col *= 1.0 / ljj;
+    }
+  }
+  return true;
+}
+
+void DenseSolver::ForwardSolve(int start, double* y) const {
+  const int r = n_ - start;
+  if (r <= 0) return;
+  Map<VectorXd> seg(y + start, r);
+  L_.bottomRightCorner(r, r).triangularView<Eigen::Lower>().solveInPlace(seg);
+}
+
+void DenseSolver::BackwardSolve(double* y) const {
+  Map<VectorXd> vec(y, n_);
+  L_.transpose().triangularView<Eigen::Upper>().solveInPlace(vec);
+}
+
+double DenseSolver::Lower(const QpProblem& p, int c) const {
+  return c < n_ ? p.lb(c) : p.lbA(c - n_);
+}
+double DenseSolver::Upper(const QpProblem& p, int c) const {
+  return c < n_ ? p.ub(c) : p.ubA(c - n_);
+}
+
+double DenseSolver::Beta(const QpProblem& p, int k) const {
+  const int c = act_[k];
+  const double bnd = side_[k] > 0 ? Upper(p, c) : Lower(p, c);
+  return side_[k] * bnd + N_.col(k).dot(v_);
+}
+
+bool DenseSolver::Add(const QpProblem& p, int c, int sigma, bool equality) {
+  const int q = q_;
+  double* col = N_.col(q).data();
+  if (c < n_) {
+    N_.col(q).setZero();
+    col[c] = 1.0;
+    ForwardSolve(c, col);
+  } else {
+    N_.col(q) = p.A.row(c - n_).transpose();
+    ForwardSolve(0, col);
+  }
+  if (sigma < 0) N_.col(q) = -N_.col(q);
+  const double nn = N_.col(q).squaredNorm();
+  auto w = wq_.head(q);
+  if (q > 0) {
+    w.noalias() = N_.leftCols(q).transpose() * N_.col(q);
+    C_.topLeftCorner(q, q).triangularView<Eigen::Lower>().solveInPlace(w);
+  }
+  const double d2 = nn - w.squaredNorm();
+  if (q < n_ && nn > 0.0 && d2 > settings_.dependency_tol * nn) {
+    for (int k = 0; k < q; ++k) C_(q, k) = w(k);
+    C_(q, q) = std::sqrt(d2);
+    act_[q] = c;
+    side_[q] = static_cast<signed char>(sigma);
+    eq_[q] = equality ? 1 : 0;
+    state_[c] = static_cast<signed char>(sigma);
+    lam_(q) = 0.0;
+    q_ = q + 1;
+    beta_(q) = Beta(p, q);
+    return true;
+  }
+  // Dependent: N p = n_new with p = (N'N)^-1 N' n_new = C'^-1 w.
+  auto dep = dep_.head(q);
+  dep = w;
+  if (q > 0) C_.topLeftCorner(q, q).triangularView<Eigen::Lower>().transpose().solveInPlace(dep);
+  return false;
+}
+
+void DenseSolver::Remove(int k) {
+  const int q = q_;
+  state_[act_[k]] = 0;
+  for (int j = k; j < q - 1; ++j) {
+    act_[j] = act_[j + 1];
+    side_[j] = side_[j + 1];
+    eq_[j] = eq_[j + 1];
+    lam_(j) = lam_(j + 1);
+    beta_(j) = beta_(j + 1);
+    N_.col(j) = N_.col(j + 1);
+  }
+  // Delete row and column k of C, then restore C C' = N'N on the trailing block by a rank-one
+  // update with the old column below the diagonal (Givens rotations).
+  for (int j = 0; j < k; ++j) {
+    for (int i = k; i < q - 1; ++i) C_(i, j) = C_(i + 1, j);
+  }
+  const int t = q - 1 - k;
+  for (int i = 0; i < t; ++i) wq_(i) = C_(k + 1 + i, k);
+  for (int j = k + 1; j < q; ++j) {
+    for (int i = j; i < q; ++i) C_(i - 1, j - 1) = C_(i, j);
+  }
+  for (int i = 0; i < t; ++i) {
+    const int ii = k + i;
+    const double cii = C_(ii, ii);
+    const double wi = wq_(i);
+    const double r = std::hypot(cii, wi);
+    const double cs = cii / r, sn = wi / r;
+    C_(ii, ii) = r;
+    for (int l = i + 1; l < t; ++l) {
+      const double a = C_(k + l, ii), b = wq_(l);
+      C_(k + l, ii) = cs * a + sn * b;
+      wq_(l) = -sn * a + cs * b;
+    }
+  }
+  q_ = q - 1;
+}
+
+void DenseSolver::ComputePrimal(const QpProblem& p) {
+  const int q = q_;
+  if (q > 0) {
+    u_.noalias() = N_.leftCols(q) * lam_.head(q);
+    x_ = -u_ - v_;
+  } else {
+    x_ = -v_;
+  }
+  BackwardSolve(x_.data());
+  if (m_ > 0) ax_.noalias() = p.A * x_;
+}
+
+// Iterative refinement of the working-set equations: the active rows' residuals, measured in
+// x, are pushed back through the Gram factor. Returns true if lambda changed.
+bool DenseSolver::Refine(const QpProblem& p) {
+  const int q = q_;
+  if (q == 0) return false;
+  auto e = wq_.head(q);
+  double emax = 0.0;
+  for (int k = 0; k < q; ++k) {
+    const int c = act_[k];
+    const double val = c < n_ ? x_(c) : ax_(c - n_);
+    const double bnd = side_[k] > 0 ? Upper(p, c) : Lower(p, c);
+    e(k) = side_[k] * (val - bnd);
+    emax = std::max(emax, std::abs(e(k)));
+  }
+  if (!(emax > 1e-3 * ptol_)) return false;
+  auto Cq = C_.topLeftCorner(q, q);
+  Cq.triangularView<Eigen::Lower>().solveInPlace(e);
+  Cq.triangularView<Eigen::Lower>().transpose().solveInPlace(e);
+  if (!std::isfinite(e.sum())) return false;
+  lam_.head(q) += e;
+  return true;
+}
+
+DenseSolver::Inner DenseSolver::RunActiveSet(const QpProblem& p, int max_iter) {
+  int refined = 0;
+  bool skip_dual = false;  // after a refinement, check the refined lambda directly
+  for (;;) {
+    if (iterations_ >= max_iter) return Inner::kMaxIter;
+    const int q = q_;
+    if (!skip_dual) {
+    // Dual step: minimizer of the dual on W, then a line search that keeps lambda >= 0.
+    auto ls = lam_star_.head(q);
+    if (q > 0) {
+      ls = -beta_.head(q);
+      auto Cq = C_.topLeftCorner(q, q);
+      Cq.triangularView<Eigen::Lower>().solveInPlace(ls);
+      Cq.triangularView<Eigen::Lower>().transpose().solveInPlace(ls);
+      if (!std::isfinite(ls.sum())) return Inner::kNumerical;
+    }
+    double lam_scale = 1.0;
+    for (int k = 0; k < q; ++k) lam_scale = std::max(lam_scale, std::abs(ls(k)));
+    const double neg_tol = 1e-13 * lam_scale;
+    int block = -1;
+    double alpha = 1.0;
+    for (int k = 0; k < q; ++k) {
+      if (eq_[k] || ls(k) >= -neg_tol) continue;
+      const double denom = lam_(k) - ls(k);
+      const double a = denom > 0.0 ? std::max(0.0, lam_(k)) / denom : 0.0;
+      if (a < alpha || block < 0) {
+        alpha = a;
+        block = k;
+      }
+    }
+    if (block >= 0) {
+      ++iterations_;
+      lam_.head(q) += alpha * (ls - lam_.head(q));
+      Remove(block);
+      continue;
+    }
+    lam_.head(q) = ls;
+    }
+    skip_dual = false;
+
+    // Primal: x for this lambda, then the most violated constraint (scaled by its norm).
+    ComputePrimal(p);
+    int best = -1, best_side = 0;
+    double best_v = 0.0;
+    const double tol = ptol_;
+    for (int i = 0; i < n_; ++i) {
+      if (state_[i] != 0) continue;
+      const double xi = x_(i);
+      const double lo = p.lb(i), hi = p.ub(i);
+      if (lo > -kInf && lo - xi > tol && lo - xi > best_v) {
+        best_v = lo - xi; best = i; best_side = -1;
+      }
+      if (hi < kInf && xi - hi > tol && xi - hi > best_v) {
+        best_v = xi - hi; best = i; best_side = 1;
+      }
+    }
+    for (int j = 0; j < m_; ++j) {
+      const int c = n_ + j;
+      if (state_[c] != 0) continue;
+      const double aj = ax_(j);
+      const double lo = p.lbA(j), hi = p.ubA(j);
+      const double s = row_norm_(j);
+      if (lo > -kInf && lo - aj > tol && (lo - aj) * s > best_v) {
+        best_v = (lo - aj) * s; best = c; best_side = -1;
+      }
+      if (hi < kInf && aj - hi > tol && (aj - hi) * s > best_v) {
+        best_v = (aj - hi) * s; best = c; best_side = 1;
+      }
+    }
+    if (best < 0) {
+      if (refined >= 3 || !Refine(p)) return Inner::kOptimal;
+      ++refined;
+      skip_dual = true;
+      continue;
+    }
+    ++iterations_;
+    const bool equality = Lower(p, best) == Upper(p, best);
+    if (Add(p, best, best_side, equality)) continue;
+
+    // Dependent violated row: move lambda along the dual ray (-p, +1) until an inequality in W
+    // reaches zero; without one the dual is unbounded, i.e. the QP is infeasible.
+    double pmax = 0.0;
+    for (int k = 0; k < q; ++k) pmax = std::max(pmax, std::abs(dep_(k)));
+    const double ptol = 1e-12 * std::max(1.0, pmax);
+    int blk = -1;
+    double tstep = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < q; ++k) {
+      if (eq_[k] || dep_(k) <= ptol) continue;
+      const double r = std::max(0.0, lam_(k)) / dep_(k);
+      if (r < tstep) {
+        tstep = r;
+        blk = k;
+      }
+    }
+    if (blk < 0) {
+      if (refined >= 3 || !Refine(p)) return Inner::kInfeasible;
+      ++refined;
+      skip_dual = true;
+      continue;
+    }
+    lam_.head(q) -= tstep * dep_.head(q);
+    lam_(blk) = 0.0;
+    Remove(blk);
+    if (Add(p, best, best_side, equality)) lam_(q_ - 1) = tstep;
+  }
+}
+
+bool DenseSolver::UnboundedDirection(const QpProblem& p, const VectorXd& d) {
+  const double dn = d.lpNorm<Eigen::Infinity>();
+  if (!(dn > 0.0) || !std::isfinite(dn)) return false;
+  wn_ = d / dn;
+  double hscale = 1.0;
+  for (int i = 0; i < n_; ++i) hscale = std::max(hscale, std::abs(p.H(i, i)));
+  wn2_.noalias() = p.H * wn_;
+  if (wn2_.lpNorm<Eigen::Infinity>() > 1e-7 * hscale) return false;
+  const double gnorm = std::max(1.0, p.g.lpNorm<Eigen::Infinity>());
+  if (!(p.g.dot(wn_) < -1e-7 * gnorm)) return false;
+  for (int i = 0; i < n_; ++i) {
+    if (wn_(i) > 1e-9 && p.ub(i) < kInf) return false;
+    if (wn_(i) < -1e-9 && p.lb(i) > -kInf) return false;
+  }
+  for (int j = 0; j < m_; ++j) {
+    const double ad = p.A.row(j).dot(wn_);
+    const double s = 1e-9 / std::max(row_norm_(j), 1e-300);
+    if (ad > s && p.ubA(j) < kInf) return false;
+    if (ad < -s && p.lbA(j) > -kInf) return false;
+  }
+  return true;
+}
+
+void DenseSolver::FillSolution(const QpProblem& p, QpSolution* s) const {
+  s->y_bound.setZero();
+  s->y_constraint.setZero();
+  if (!x_.allFinite()) {
+    s->x.setZero();
+    return;
+  }
+  s->x = x_;
+  for (int k = 0; k < q_; ++k) {
+    const double l = eq_[k] ? lam_(k) : std::max(0.0, lam_(k));
+    const double y = side_[k] * l;
+    if (!std::isfinite(y)) continue;
+    const int c = act_[k];
+    if (c < n_) s->y_bound(c) = y;
+    else s->y_constraint(c - n_) = y;
+  }
+}
+
+// Same measures as ComputeKkt() in qp_types.cc, on preallocated vectors.
+KktResiduals DenseSolver::Residuals(const QpProblem& p, const QpSolution& s) {
+  const int n = n_, m = m_;
+  hx_.noalias() = p.H * s.x;
+  if (m > 0) {
+    ax_.noalias() = p.A * s.x;
+    aty_.noalias() = p.A.transpose() * s.y_constraint;
+  } else {
+    aty_.setZero();
+  }
+  res_ = hx_ + p.g + s.y_bound + aty_;
+  double viol = 0.0, compl_ = 0.0, sign_err = 0.0, bound_scale = 1.0;
+  auto acc = [&](double v, double lo, double hi, double y) {
+    if (IsFinite(lo)) {
+      viol = std::max(viol, lo - v);
+      bound_scale = std::max(bound_scale, std::abs(lo));
+    }
+    if (IsFinite(hi)) {
+      viol = std::max(viol, v - hi);
+      bound_scale = std::max(bound_scale, std::abs(hi));
+    }
+    if (y < 0) {
+      if (!IsFinite(lo)) sign_err = std::max(sign_err, -y);
+      else compl_ = std::max(compl_, -y * std::abs(v - lo));
+    } else if (y > 0) {
+      if (!IsFinite(hi)) sign_err = std::max(sign_err, y);
+      else compl_ = std::max(compl_, y * std::abs(hi - v));
+    }
+  };
+  for (int i = 0; i < n; ++i) acc(s.x(i), p.lb(i), p.ub(i), s.y_bound(i));
+  for (int j = 0; j < m; ++j) acc(ax_(j), p.lbA(j), p.ubA(j), s.y_constraint(j));
+  const double ax_scale = m > 0 ? ax_.lpNorm<Eigen::Infinity>() : 0.0;
+  const double x_scale = n > 0 ? s.x.lpNorm<Eigen::Infinity>() : 0.0;
+  const double primal_scale = std::max({bound_scale, ax_scale, x_scale});
+  double dual_scale = 1.0;
+  if (n > 0) {
+    dual_scale = std::max({1.0, hx_.lpNorm<Eigen::Infinity>(), p.g.lpNorm<Eigen::Infinity>(),
+                           aty_.lpNorm<Eigen::Infinity>(), s.y_bound.lpNorm<Eigen::Infinity>()});
+  }
+  KktResiduals k;
+  k.primal = viol / primal_scale;
+  k.dual = std::max(n > 0 ? res_.lpNorm<Eigen::Infinity>() : 0.0, sign_err) / dual_scale;
+  k.complementarity = compl_ / (primal_scale * dual_scale);
+  return k;
+}
+
+QpStatus DenseSolver::Solve(const QpProblem& p, bool warm_start, QpSolution* solution) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SolveInfo& info = solution->info;
+  info = SolveInfo{};
+  auto finish = [&](QpStatus st) {
+    info.status = st;
+    info.iterations = iterations_;
+    info.solve_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return st;
+  };
+  iterations_ = 0;
+  if (!setup_ || p.dims() != QpDims{n_, m_} || solution->x.size() != n_ ||
+      solution->y_bound.size() != n_ || solution->y_constraint.size() != m_) {
+    return finish(QpStatus::kNotSetUp);
+  }
+  const int n = n_, m = m_;
+  // Reset the working set.
+  for (int k = 0; k < q_; ++k) state_[act_[k]] = 0;
+  q_ = 0;
+  eps_ = 0.0;
+  auto fail = [&](QpStatus st) {
+    solution->x.setZero();
+    solution->y_bound.setZero();
+    solution->y_constraint.setZero();
+    info.objective = p.objective_constant;
+    return finish(st);
+  };
+  if (!p.H.allFinite() || !p.g.allFinite() || !p.A.allFinite() || p.lb.hasNaN() ||
+      p.ub.hasNaN() || p.lbA.hasNaN() || p.ubA.hasNaN()) {
+    return fail(QpStatus::kNumericalError);
+  }
+
+  // Scales and trivially inconsistent bounds.
+  double bscale = 1.0;
+  for (int c = 0; c < n + m; ++c) {
+    const double lo = Lower(p, c), hi = Upper(p, c);
+    if (lo > -kInf) bscale = std::max(bscale, std::abs(lo));
+    if (hi < kInf) bscale = std::max(bscale, std::abs(hi));
+  }
+  ptol_ = 0.5 * options_.primal_tolerance * bscale;
+  for (int c = 0; c < n + m; ++c) {
+    const double lo = Lower(p, c), hi = Upper(p, c);
+    if (lo > -kInf && hi < kInf && lo - hi > ptol_) return fail(QpStatus::kPrimalInfeasible);
+  }
+  for (int j = 0; j < m; ++j) {
+    const double r = p.A.row(j).norm();
+    row_norm_(j) = r > 0.0 ? 1.0 / r : 1.0;  // stored inverted: scales violations
+  }
+  double hscale = 1.0;
+  for (int i = 0; i < n; ++i) hscale = std::max(hscale, std::abs(p.H(i, i)));
+
+  if (!Factorize(p.H, 0.0, settings_.pd_threshold * hscale)) {
+    eps_ = settings_.prox_eps * hscale;
+    if (!Factorize(p.H, eps_, 0.5 * eps_)) {
+      eps_ = 0.0;
+      return fail(QpStatus::kNonConvex);
+    }
+  }
+  const int max_iter =
+      options_.max_iterations > 0 ? options_.max_iterations : std::max(1000, 10 * (n + m));
+
+  // Proximal center (only used for semidefinite H).
+  const bool warm = warm_start && options_.warm_start;
+  if (eps_ > 0.0 && warm && has_warm_x_) xk_ = warm_x_;
+  else xk_.setZero();
+  gk_ = p.g;
+  if (eps_ > 0.0) gk_ -= eps_ * xk_;
+  v_ = gk_;
+  ForwardSolve(0, v_.data());
+
+  if (warm && warm_count_ > 0) {
+    for (int k = 0; k < warm_count_; ++k) {
+      const int c = warm_act_[k];
+      const int s = warm_side_[k];
+      const double lo = Lower(p, c), hi = Upper(p, c);
+      if ((s > 0 && !(hi < kInf)) || (s < 0 && !(lo > -kInf))) continue;
+      Add(p, c, s, lo == hi);  // dependent rows are skipped
+    }
+  }
+
+  const double gscale = std::max(1.0, p.g.lpNorm<Eigen::Infinity>());
+  Inner result = Inner::kOptimal;
+  bool unbounded = false, prox_limit = false;
+  for (int outer = 0;; ++outer) {
+    result = RunActiveSet(p, max_iter);
+    if (result != Inner::kOptimal || eps_ == 0.0) break;
+    dx_ = x_ - xk_;
+    const double step = dx_.lpNorm<Eigen::Infinity>();
+    if (eps_ * step <= 0.1 * options_.dual_tolerance * gscale) break;
+    // The honest criterion: the residuals of the original problem (O(n^2 + m n)).
+    FillSolution(p, solution);
+    const KktResiduals kr = Residuals(p, *solution);
+    if (kr.primal <= 0.5 * options_.primal_tolerance && kr.dual <= 0.5 * options_.dual_tolerance &&
+        kr.complementarity <= 0.5 * options_.complementarity_tolerance) {
+      break;
+    }
+    if (outer >= 2 && UnboundedDirection(p, dx_)) {
+      unbounded = true;
+      break;
+    }
+    if (outer + 1 >= settings_.max_prox_iterations) {
+      prox_limit = true;
+      break;
+    }
+    xk_ = x_;
+    gk_ = p.g - eps_ * xk_;
+    v_ = gk_;
+    ForwardSolve(0, v_.data());
+    for (int k = 0; k < q_; ++k) beta_(k) = Beta(p, k);
+  }
+
+  FillSolution(p, solution);
+  const KktResiduals r = Residuals(p, *solution);  // leaves H x in hx_
+  info.objective = 0.5 * solution->x.dot(hx_) + p.g.dot(solution->x) + p.objective_constant;
+  info.primal_residual = r.primal;
+  info.dual_residual = r.dual;
+  info.complementarity = r.complementarity;
+
+  QpStatus st = QpStatus::kNumericalError;
+  if (unbounded) st = QpStatus::kDualInfeasible;
+  else if (prox_limit) st = QpStatus::kMaxIterations;
+  else if (result == Inner::kInfeasible) st = QpStatus::kPrimalInfeasible;
+  else if (result == Inner::kMaxIter) st = QpStatus::kMaxIterations;
+  else if (result == Inner::kOptimal && x_.allFinite() &&
+           r.primal <= options_.primal_tolerance && r.dual <= options_.dual_tolerance &&
+           r.complementarity <= options_.complementarity_tolerance) {
+    st = QpStatus::kSolved;
+  }
+  if (st == QpStatus::kSolved) {
+    warm_count_ = q_;
+    for (int k = 0; k < q_; ++k) {
+      warm_act_[k] = act_[k];
+      warm_side_[k] = side_[k];
+    }
+    warm_x_ = x_;
+    has_warm_x_ = true;
+  }
+  return finish(st);
+}
+
+}  // namespace hector::qp

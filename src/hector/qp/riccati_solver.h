@@ -1,0 +1,142 @@
+// Structure-exploiting primal-dual interior-point solver for the stage-wise OCP QP (SPEC
+// section 6, HPIPM-style; Frison & Diehl 2020 is the reference the method follows, the code is
+// our own).
+//
+// Method: Mehrotra predictor-corrector interior point on the OCP form of ocp_qp.h. Every
+// inequality side with a finite bound gets a slack s >= 0 and a multiplier lam >= 0:
+//   v - lb - s_l = 0,  ub - v - s_u = 0,  v = x, u (boxes) or C x + D u (general rows).
+// Equality rows (lb == ub) are kept as two tight sides (both slacks go to zero together);
+// infinite sides are masked out. Each Newton system is the KKT system of an equality-
+// constrained LQ problem whose stage Hessians are [R S; S' Q] + G' Sigma G (+ a tiny proximal
+// term), solved by a square-root backward Riccati recursion: one Cholesky factorization of the
+// (nu + nx) block R + B'PB ... per stage, whose trailing factor is the Cholesky factor of the
+// next cost-to-go P_k. Cost per iteration is linear in N. Predictor and corrector reuse the
+// factorization (two cheap vector sweeps).
+//
+// Multiplier conventions of OcpSolution (same as QpSolution):
+//   y > 0 at an upper bound, y < 0 at a lower bound, and the Lagrangian is
+//   f + sum_k pi_k' (A_k x_k + B_k u_k + b_k - x_{k+1}) + sum y' (constraint rows),
+//   so stationarity in x_k reads Q x + S' u + q + A_k' pi_k - pi_{k-1} + y_x + C' y_g = 0.
+// In the equivalent sparse dense QP (dynamics as equality rows A x_k + B u_k - x_{k+1} = -b_k),
+// pi_k is exactly that row's multiplier in the QpSolution convention.
+//
+// Statuses: kSolved only when the scaled residuals (ComputeKkt scaling applied to the sparse
+// QP) meet QpOptions; kNonConvex when a stage Hessian [R S; S' Q] has negative curvature
+// (checked by a regularized Cholesky before iterating); kPrimalInfeasible / kDualInfeasible from
+// Farkas-type certificates built from diverging dual / primal directions (heuristic, checked
+// when iterations stall or steps blow up); kMaxIterations otherwise. Output never holds NaN.
+//
+// Warm start: interior points warm-start poorly. With warm_start the previous primal iterate
+// (z, pi) is reused as the starting point and slacks/multipliers are re-centred around it
+// (s = max(distance to bound, s0), lam = mu0 / s); it rarely saves more than an iteration or
+// two and is accepted only when the dims match the previous solve.
+//
+// Memory: SetupOcp()/Setup() allocate every buffer; SolveOcp()/Solve() never touch the heap for
+// OCP stage sizes (for very large dense single-stage problems Eigen's GEMM may need blocking
+// buffers above its stack limit).
+#pragma once
+
+#include <Eigen/Core>
+#include <string_view>
+#include <vector>
+
+#include "hector/qp/ocp_qp.h"
+#include "hector/qp/qp_types.h"
+
+namespace hector::qp {
+
+/// Riccati-based interior-point QP solver; name() is "riccati".
+class RiccatiSolver : public Solver {
+ public:
+  RiccatiSolver() = default;
+
+  std::string_view name() const override { return "riccati"; }
+
+  /// Dense QP as a single stage (N = 0, nx = 0, nu = n, ng = m). Allocates everything.
+  void Setup(const QpDims& dims, const QpOptions& options) override;
+  /// Solves the dense QP p through the OCP path (O(n^3) per iteration).
+  QpStatus Solve(const QpProblem& p, bool warm_start, QpSolution* solution) override;
+  /// Forgets the previous iterate (warm-start information).
+  void Reset() override { have_previous_ = false; }
+
+  /// Allocates the workspace for OCPs of size dims with options (tolerances, iterations).
+  void SetupOcp(const OcpDims& dims, const QpOptions& options);
+  /// Solves qp (dims must equal SetupOcp's), fills solution (constructed with the same dims).
+  /// Uses options.warm_start to decide whether the previous iterate seeds this solve.
+  QpStatus SolveOcp(const OcpQp& qp, OcpSolution* solution);
+
+  /// Options given at setup (they may be changed between solves).
+  QpOptions& options() { return options_; }
+  const OcpDims& ocp_dims() const { return dims_; }
+
+ private:
+  // per-stage sizes and offsets into the global vectors
+  struct Stage {
+    int nx = 0, nu = 0, ng = 0, nx1 = 0, nv = 0, nc = 0;
+    int oz = 0;   // offset of z_k = [u_k; x_k] in z
+    int oc = 0;   // offset of the rows [u box; x box; general] in the row vectors
+    int op = 0;   // offset of pi_k (nx1) in pi
+    int ox = 0;   // offset of p_k (nx) in the cost-to-go gradient
+    bool c_nonzero = true;  // C_k has a nonzero entry (else the x part of G'SG is skipped)
+    Eigen::MatrixXd M;      // nv x nv: Riccati matrix, factorized in place (lower)
+    Eigen::MatrixXd T;      // nv x nx1: [B A]' L_{k+1}
+    Eigen::MatrixXd W;      // ng x nv: sqrt(Sigma_g) G, scratch
+  };
+
+  bool CheckConvexity(const OcpQp& qp);
+  void InitIterate(const OcpQp& qp, bool warm);
+  void ComputeResiduals(const OcpQp& qp);
+  bool Factorize(const OcpQp& qp);
+  void SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl, const Eigen::VectorXd& rcu);
+  double MaxStep(double tau) const;
+  bool CheckDualInfeasible(const OcpQp& qp);
+  bool CheckPrimalInfeasible(const OcpQp& qp);
+  void WriteSolution(QpStatus status, int iterations, OcpSolution* sol);
+  // in-place lower Cholesky of the leading n x n block of m with pivot regularization;
+  // returns the number of regularized pivots
+  int Cholesky(Eigen::Ref<Eigen::MatrixXd> m, Eigen::Ref<Eigen::VectorXd> diag_scratch);
+
+  QpOptions options_;
+  OcpDims dims_;
+  bool is_setup_ = false;
+  bool have_previous_ = false;
+  std::vector<Stage> st_;
+  int nz_ = 0, nc_ = 0, npi_ = 0, nxs_ = 0;
+
+  // iterate
+  Eigen::VectorXd z_, pi_, lam_l_, lam_u_, s_l_, s_u_;
+  // bounds (cleaned) and side masks (1 finite, 0 infinite)
+  Eigen::VectorXd lb_, ub_, mask_l_, mask_u_;
+  // residuals and derived quantities
+  Eigen::VectorXd v_;        // row values
+  Eigen::VectorXd gt_;       // H z + g + G' y (no dynamics term), per stage
+  Eigen::VectorXd hz_;       // H z
+  Eigen::VectorXd aty_;      // G_general' y_g + dynamics' pi (dense-equivalent A'y)
+  Eigen::VectorXd rd_;       // dynamics residual A x + B u + b - x+
+  Eigen::VectorXd rl_, ru_;  // v - lb - s_l, ub - v - s_u (0 where masked)
+  Eigen::VectorXd sigma_, rho_;
+  // Newton step
+  Eigen::VectorXd dz_, pi_new_, dv_, ds_l_, ds_u_, dlam_l_, dlam_u_;
+  Eigen::VectorXd ds_l_aff_, ds_u_aff_, dlam_l_aff_, dlam_u_aff_, dz_aff_;
+  Eigen::VectorXd rcl_, rcu_;
+  Eigen::VectorXd pvec_, lu_, hvec_, wvec_, tvec_;  // Riccati vectors
+  Eigen::VectorXd diag_;     // scratch for Cholesky
+  Eigen::MatrixXd hcheck_;   // scratch for the convexity check (max nv square)
+  Eigen::VectorXd y_;        // lam_u - lam_l
+  double mu_ = 0.0;
+  int n_sides_ = 0;
+  double bscale_ = 1.0;      // max(1, |finite bounds|, |b|)
+  double dscale_ = 1.0;      // dual residual scale of the current iterate
+  double hz_norm_ = 0.0, g_norm_ = 0.0;
+  double objective_lin_ = 0.0;
+  double reg_ = 0.0;         // proximal regularization on the Riccati diagonal
+  // scaled KKT measures of the current iterate
+  double res_primal_ = 0.0, res_dual_ = 0.0, res_compl_ = 0.0;
+
+  // dense single-stage adapter
+  OcpQp dense_qp_;
+  OcpSolution dense_sol_;
+  QpDims qp_dims_;
+};
+
+}  // namespace hector::qp

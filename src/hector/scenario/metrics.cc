@@ -1,0 +1,228 @@
+#include "hector/scenario/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "hector/common/rotation.h"
+
+namespace hector::scenario {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double Horizontal(const Vec3& a, const Vec3& b) { return (a - b).head<2>().norm(); }
+
+}  // namespace
+
+MetricsRecorder::MetricsRecorder(const ScenarioConfig& scenario, int max_ticks,
+                                 const FallCheck& fall)
+    : scenario_(scenario), fall_(fall), samples_(std::max(max_ticks, 1)) {}
+
+bool MetricsRecorder::Record(const MetricsSample& in, const robot::GroundTruth& truth) {
+  if (num_samples_ >= static_cast<int>(samples_.size())) return !fell_;
+  MetricsSample& s = samples_[num_samples_];
+  s = in;
+  // unwrap yaw so heading errors and turns over several revolutions are measured right
+  if (num_samples_ == 0) {
+    prev_yaw_ = in.yaw;
+    yaw_offset_ = 0.0;
+  } else {
+    const double d = WrapAngle(in.yaw - prev_yaw_);
+    yaw_offset_ += d - (in.yaw - prev_yaw_);
+    prev_yaw_ = in.yaw;
+  }
+  s.yaw = in.yaw + yaw_offset_;
+  ++num_samples_;
+
+  if (!fell_) {
+    const double height = truth.p_WB.z() - truth.terrain_height_below;
+    const char* reason = nullptr;
+    if (height < fall_.min_trunk_height) reason = "trunk_height";
+    else if (std::abs(in.roll) > fall_.max_tilt || std::abs(in.pitch) > fall_.max_tilt)
+      reason = "tilt";
+    else if (truth.body_touches_ground) reason = "body_contact";
+    if (reason != nullptr) {
+      fell_ = true;
+      fall_time_ = in.t;
+      fall_reason_ = reason;  // short literal: fits the small-string buffer, no heap
+    }
+  }
+  return !fell_;
+}
+
+ScenarioMetrics MetricsRecorder::Finish() const {
+  ScenarioMetrics m;
+  m.fell = fell_;
+  m.fall_time = fall_time_;
+  m.fall_reason = fall_reason_;
+  const int n = num_samples_;
+  if (n == 0) return m;
+  const MetricsSample& first = samples_[0];
+  m.duration = samples_[n - 1].t;
+  m.final_height = samples_[n - 1].p_WB.z();
+
+  // drift, torque and saturation statistics, furthest x
+  int saturated_ticks = 0;
+  m.max_x = first.p_WB.x();
+  for (int i = 0; i < n; ++i) {
+    const MetricsSample& s = samples_[i];
+    m.max_com_drift = std::max(m.max_com_drift, Horizontal(s.p_WC, first.p_WC));
+    m.max_torque_fraction = std::max(m.max_torque_fraction, s.max_torque_fraction);
+    if (s.saturated) ++saturated_ticks;
+    m.max_x = std::max(m.max_x, s.p_WB.x());
+  }
+  m.saturation_fraction = static_cast<double>(saturated_ticks) / n;
+
+  // stance-foot slip: displacement from where each contact phase started
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    Vec3 anchor = Vec3::Zero();
+    bool in_contact = false;
+    for (int i = 0; i < n; ++i) {
+      const MetricsSample& s = samples_[i];
+      if (!s.contact[leg]) {
+        in_contact = false;
+        continue;
+      }
+      if (!in_contact) {
+        // a new contact phase: anchor after the touchdown settles (first sample of contact)
+        anchor = s.p_WF[leg];
+        in_contact = true;
+      }
+      m.max_foot_slip = std::max(m.max_foot_slip, Horizontal(s.p_WF[leg], anchor));
+    }
+  }
+
+  // push recovery: CoM error at (push end + recovery_time) against the CoM just before it
+  const double recovery_time = scenario_.pass.recovery_time.value_or(2.0);
+  auto index_at = [&](double t) {
+    int lo = 0, hi = n - 1;
+    while (lo < hi) {
+      const int mid = (lo + hi) / 2;
+      if (samples_[mid].t < t) lo = mid + 1;
+      else hi = mid;
+    }
+    return lo;
+  };
+  m.max_recovery_error = scenario_.disturbances.empty() ? kNaN : 0.0;
+  for (const DisturbanceConfig& d : scenario_.disturbances) {
+    const int i0 = std::max(0, index_at(d.t) - 1);
+    const double t_check = d.t + d.duration + recovery_time;
+    if (t_check > m.duration + 1e-9) {
+      m.max_recovery_error = std::numeric_limits<double>::infinity();  // run too short
+      continue;
+    }
+    const int i1 = index_at(t_check);
+    m.max_recovery_error =
+        std::max(m.max_recovery_error, Horizontal(samples_[i1].p_WC, samples_[i0].p_WC));
+  }
+
+  // walking: speed along the initial heading, lateral drift from the commanded path, heading
+  const double t0 = scenario_.pass.speed_window[0];
+  const double t1 = std::min(scenario_.pass.speed_window[1], m.duration);
+  const double psi0 = first.yaw;
+  const Vec2 fwd(std::cos(psi0), std::sin(psi0));
+  const Vec2 left(-fwd.y(), fwd.x());
+  // integrate the commanded path (in the commanded yaw frame) alongside
+  Vec2 p_cmd = first.p_WC.head<2>();
+  double yaw_cmd = psi0;
+  double cmd_speed_sum = 0.0;
+  int cmd_speed_count = 0;
+  for (int i = 1; i < n; ++i) {
+    const MetricsSample& s = samples_[i];
+    const double dt = s.t - samples_[i - 1].t;
+    const MetricsSample& prev = samples_[i - 1];
+    const Vec2 v_cmd = RotZ(yaw_cmd).topLeftCorner<2, 2>() * Vec2(prev.cmd_vx, prev.cmd_vy);
+    p_cmd += v_cmd * dt;
+    yaw_cmd += prev.cmd_yaw_rate * dt;
+    if (s.t >= t0 && s.t <= t1) {
+      cmd_speed_sum += s.cmd_vx;
+      ++cmd_speed_count;
+      // lateral: distance from the commanded path, perpendicular to the commanded heading
+      const Vec2 err = s.p_WC.head<2>() - p_cmd;
+      const Vec2 left_cmd(-std::sin(yaw_cmd), std::cos(yaw_cmd));
+      m.max_lateral_drift = std::max(m.max_lateral_drift, std::abs(err.dot(left_cmd)));
+      m.max_heading_error = std::max(m.max_heading_error, std::abs(WrapAngle(s.yaw - yaw_cmd)));
+    }
+  }
+  (void)left;
+  if (t1 > t0) {
+    const MetricsSample& a = samples_[index_at(t0)];
+    const MetricsSample& b = samples_[index_at(t1)];
+    const double dt = b.t - a.t;
+    m.mean_speed = dt > 0 ? (b.p_WC - a.p_WC).head<2>().dot(fwd) / dt : kNaN;
+    m.mean_commanded_speed = cmd_speed_count > 0 ? cmd_speed_sum / cmd_speed_count : kNaN;
+  } else {
+    m.mean_speed = kNaN;
+    m.mean_commanded_speed = kNaN;
+  }
+
+  // yaw-rate tracking per hold: a hold is a maximal run of ticks with the same nonzero
+  // commanded yaw rate; its first yaw_rate_settle_s are excluded
+  const double settle = scenario_.pass.yaw_rate_settle_s;
+  int i = 0;
+  while (i < n) {
+    const double cmd = samples_[i].cmd_yaw_rate;
+    int j = i;
+    while (j < n && samples_[j].cmd_yaw_rate == cmd) ++j;
+    if (cmd != 0.0) {
+      const double t_start = samples_[i].t + settle;
+      double sum = 0.0;
+      int count = 0;
+      for (int k = i; k < j; ++k) {
+        if (samples_[k].t < t_start) continue;
+        const double e = samples_[k].yaw_rate_W - cmd;
+        sum += e * e;
+        ++count;
+      }
+      if (count > 0) m.yaw_rate_rmse_per_hold.push_back(std::sqrt(sum / count));
+    }
+    i = j;
+  }
+  m.max_yaw_rate_rmse = 0.0;
+  for (double r : m.yaw_rate_rmse_per_hold) m.max_yaw_rate_rmse = std::max(m.max_yaw_rate_rmse, r);
+  if (m.yaw_rate_rmse_per_hold.empty()) m.max_yaw_rate_rmse = kNaN;
+  return m;
+}
+
+Verdict Judge(const ScenarioMetrics& m, const PassCriteria& pass) {
+  Verdict v;
+  auto check_max = [&](const char* name, double value, const std::optional<double>& limit) {
+    if (!limit) return;
+    CriterionResult r{name, value, *limit, std::isfinite(value) && value <= *limit};
+    v.passed = v.passed && r.passed;
+    v.criteria.push_back(r);
+  };
+  if (pass.must_not_fall) {
+    CriterionResult r{"no_fall", m.fell ? 1.0 : 0.0, 0.0, !m.fell};
+    v.passed = v.passed && r.passed;
+    v.criteria.push_back(r);
+  }
+  check_max("max_com_drift", m.max_com_drift, pass.max_com_drift);
+  check_max("max_recovery_error", m.max_recovery_error, pass.max_recovery_error);
+  check_max("max_foot_slip", m.max_foot_slip, pass.max_foot_slip);
+  if (pass.speed_tolerance) {
+    const double target = pass.target_speed.value_or(m.mean_commanded_speed);
+    check_max("speed_error", std::abs(m.mean_speed - target), pass.speed_tolerance);
+  }
+  check_max("max_lateral_drift", m.max_lateral_drift, pass.max_lateral_drift);
+  check_max("max_heading_error", m.max_heading_error, pass.max_heading_error);
+  check_max("yaw_rate_rmse", m.max_yaw_rate_rmse, pass.yaw_rate_rmse);
+  check_max("torque_fraction", m.max_torque_fraction, pass.torque_fraction);
+  check_max("saturation_fraction", m.saturation_fraction, pass.saturation_fraction);
+  if (pass.reach_x) {
+    CriterionResult r{"reach_x", m.max_x, *pass.reach_x, m.max_x >= *pass.reach_x};
+    v.passed = v.passed && r.passed;
+    v.criteria.push_back(r);
+  }
+  if (pass.min_duration) {
+    const double balanced = m.fell ? m.fall_time : m.duration;
+    CriterionResult r{"min_duration", balanced, *pass.min_duration,
+                      balanced + 1e-9 >= *pass.min_duration};
+    v.passed = v.passed && r.passed;
+    v.criteria.push_back(r);
+  }
+  return v;
+}
+
+}  // namespace hector::scenario

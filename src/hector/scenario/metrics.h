@@ -1,0 +1,103 @@
+// Scenario metrics and pass checks (SPEC section 10). Everything here is judged on the plant's
+// ground truth, never on the controller's estimate.
+//
+// The recorder stores one sample per control tick into buffers sized at construction
+// (allocation-free Record()); Finish() computes the metrics and Judge() compares them with the
+// scenario's pass criteria.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "hector/common/types.h"
+#include "hector/robot/robot_interface.h"
+#include "hector/scenario/scenario_config.h"
+
+namespace hector::scenario {
+
+/// Scenario fall definition (SPEC section 10), on ground truth.
+struct FallCheck {
+  double min_trunk_height = 0.35;  // m, trunk origin above the terrain below it
+  double max_tilt = 0.6;           // rad, |roll| or |pitch|
+};
+
+/// One tick of what the checker needs.
+struct MetricsSample {
+  double t = 0.0;
+  Vec3 p_WC = Vec3::Zero();      // m, whole-robot CoM
+  Vec3 p_WB = Vec3::Zero();      // m, trunk origin
+  double roll = 0.0, pitch = 0.0, yaw = 0.0;  // rad, trunk Z-Y-X Euler angles (yaw unwrapped)
+  double yaw_rate_W = 0.0;       // rad/s, trunk angular velocity about W z
+  std::array<Vec3, kNumLegs> p_WF{Vec3::Zero(), Vec3::Zero()};
+  std::array<bool, kNumLegs> contact{false, false};
+  double max_torque_fraction = 0.0;  // max_j |commanded tau_j| / peak_j this tick
+  bool saturated = false;            // any joint saturated this tick
+  double cmd_vx = 0.0, cmd_vy = 0.0, cmd_yaw_rate = 0.0;
+};
+
+/// Metrics of a run (SI units). Values not applicable to the scenario are NaN (JSON null).
+struct ScenarioMetrics {
+  double duration = 0.0;            // s simulated
+  bool fell = false;
+  double fall_time = -1.0;          // s, first tick of a fall, -1 if none
+  std::string fall_reason;          // "trunk_height", "tilt", "body_contact"
+  double max_com_drift = 0.0;       // m, horizontal CoM distance from its start
+  double max_recovery_error = 0.0;  // m, over pushes: CoM error at push end + recovery_time
+  double max_foot_slip = 0.0;       // m, horizontal stance-foot displacement while in contact
+  double mean_speed = 0.0;          // m/s, forward (initial heading) over the speed window
+  double mean_commanded_speed = 0.0;
+  double max_lateral_drift = 0.0;   // m, |lateral CoM offset| from the commanded path
+  double max_heading_error = 0.0;   // rad, |yaw - integrated commanded yaw| in the window
+  double max_yaw_rate_rmse = 0.0;   // rad/s, worst hold of a nonzero yaw-rate command
+  std::vector<double> yaw_rate_rmse_per_hold;
+  double max_torque_fraction = 0.0; // commanded |tau| / peak, before saturation
+  double saturation_fraction = 0.0; // fraction of ticks with any joint saturated
+  double max_x = 0.0;               // m, furthest trunk x
+  double final_height = 0.0;        // m, trunk origin z at the end
+};
+
+/// One line of the verdict.
+struct CriterionResult {
+  std::string name;
+  double value = 0.0;
+  double threshold = 0.0;
+  bool passed = true;
+};
+
+struct Verdict {
+  bool passed = true;
+  std::vector<CriterionResult> criteria;
+};
+
+class MetricsRecorder {
+ public:
+  /// max_ticks: capacity (duration / control period + 1); peak torque per joint [N m].
+  MetricsRecorder(const ScenarioConfig& scenario, int max_ticks, const FallCheck& fall = {});
+
+  /// Adds one tick; returns true while the robot has not fallen. No heap allocation.
+  bool Record(const MetricsSample& sample, const robot::GroundTruth& truth);
+
+  bool fell() const { return fell_; }
+  int num_samples() const { return num_samples_; }
+  const MetricsSample& sample(int i) const { return samples_[i]; }
+
+  /// Computes the metrics over the recorded ticks.
+  ScenarioMetrics Finish() const;
+
+ private:
+  ScenarioConfig scenario_;
+  FallCheck fall_;
+  std::vector<MetricsSample> samples_;
+  int num_samples_ = 0;
+  bool fell_ = false;
+  double fall_time_ = -1.0;
+  std::string fall_reason_;
+  double prev_yaw_ = 0.0;
+  double yaw_offset_ = 0.0;
+};
+
+/// Compares metrics with the pass criteria; each set criterion gives one CriterionResult.
+Verdict Judge(const ScenarioMetrics& metrics, const PassCriteria& pass);
+
+}  // namespace hector::scenario

@@ -1,0 +1,315 @@
+#include "hector/scenario/runner.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+
+#include "hector/common/error.h"
+#include "hector/common/rotation.h"
+#include "hector/control/fixtures/stand_pd.h"
+#include "hector/io/config_io.h"
+#include "hector/io/csv_log.h"
+#include "hector/io/json_writer.h"
+#include "hector/model/robot_model.h"
+#include "hector/scenario/command_script.h"
+#include "hector/sim/model_loader.h"
+#include "hector/sim/mujoco_plant.h"
+#include "hector/sim/terrain.h"
+
+namespace hector::scenario {
+namespace fs = std::filesystem;
+namespace {
+
+// Set by SIGINT/SIGTERM while a run is active. A signal handler can reach nothing else, so
+// this is the one piece of file-scope mutable state here.
+std::atomic<bool> g_stop_requested{false};
+
+void OnSignal(int) { g_stop_requested.store(true); }
+
+// Installs the handlers for the lifetime of a run and restores the previous ones.
+class SignalScope {
+ public:
+  SignalScope() {
+    g_stop_requested.store(false);
+    struct sigaction sa {};
+    sa.sa_handler = OnSignal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~SignalScope() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
+std::vector<sim::Disturbance> ToPlantDisturbances(const std::vector<DisturbanceConfig>& in) {
+  std::vector<sim::Disturbance> out;
+  for (const DisturbanceConfig& d : in) {
+    sim::Disturbance p;
+    p.start = d.t;
+    p.duration = d.duration;
+    p.body = d.body;
+    p.force_W = d.force;
+    p.torque_W = d.torque;
+    out.push_back(p);
+  }
+  return out;
+}
+
+std::string DefaultConfigDir() { return (fs::path(HECTOR_SOURCE_DIR) / "config").string(); }
+
+template <typename T>
+void LoadDefaults(const fs::path& dir, const char* file, T* section) {
+  const fs::path path = dir / file;
+  if (!fs::exists(path)) return;
+  io::ReadOptions options;
+  options.check_required = false;
+  io::LoadYamlFile(path.string(), section, options);
+}
+
+// Log columns, declared once; indices kept for the loop.
+struct LogColumns {
+  int t, com, com_v, trunk, rpy, w_B, foot[kNumLegs], contact[kNumLegs], grf[kNumLegs], cmd;
+  int q, qd, tau_cmd, tau;
+};
+
+LogColumns DeclareColumns(io::CsvLog* log, int num_joints) {
+  LogColumns c{};
+  c.t = log->AddColumn("t_s");
+  c.com = log->AddColumns({"com_x_m", "com_y_m", "com_z_m"});
+  c.com_v = log->AddColumns({"com_vx_mps", "com_vy_mps", "com_vz_mps"});
+  c.trunk = log->AddColumns({"trunk_x_m", "trunk_y_m", "trunk_z_m"});
+  c.rpy = log->AddColumns({"roll_rad", "pitch_rad", "yaw_rad"});
+  c.w_B = log->AddColumns({"wx_B_radps", "wy_B_radps", "wz_B_radps"});
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const std::string s = leg == kLeft ? "left" : "right";
+    c.foot[leg] = log->AddColumns({s + "_foot_x_m", s + "_foot_y_m", s + "_foot_z_m"});
+    c.contact[leg] = log->AddColumn(s + "_contact");
+    c.grf[leg] = log->AddColumns({s + "_grf_x_N", s + "_grf_y_N", s + "_grf_z_N"});
+  }
+  c.cmd = log->AddColumns({"cmd_vx_mps", "cmd_vy_mps", "cmd_yaw_rate_radps"});
+  std::vector<std::string> names;
+  for (int j = 0; j < num_joints; ++j) names.push_back(std::string("q_") + sim::kJointNames[j] + "_rad");
+  c.q = log->AddColumns(names);
+  names.clear();
+  for (int j = 0; j < num_joints; ++j) names.push_back(std::string("qd_") + sim::kJointNames[j] + "_radps");
+  c.qd = log->AddColumns(names);
+  names.clear();
+  for (int j = 0; j < num_joints; ++j) names.push_back(std::string("tau_cmd_") + sim::kJointNames[j] + "_Nm");
+  c.tau_cmd = log->AddColumns(names);
+  names.clear();
+  for (int j = 0; j < num_joints; ++j) names.push_back(std::string("tau_") + sim::kJointNames[j] + "_Nm");
+  c.tau = log->AddColumns(names);
+  return c;
+}
+
+void Put3(std::span<double> row, int at, const Vec3& v) {
+  row[at] = v.x();
+  row[at + 1] = v.y();
+  row[at + 2] = v.z();
+}
+
+void WriteMetricsJson(const RunConfig& config, const RunResult& r, const std::string& path) {
+  io::JsonWriter json;
+  json.BeginObject();
+  json.Key("scenario").Value(config.scenario.name);
+  json.Key("description").Value(config.scenario.description);
+  json.Key("robot").Value(config.scenario.robot);
+  json.Key("passed").Value(r.passed);
+  json.Key("interrupted").Value(r.interrupted);
+  json.Key("error").Value(r.error);
+  if (r.error) json.Key("error_message").Value(r.error_message);
+  const ScenarioMetrics& m = r.metrics;
+  json.Key("metrics").BeginObject();
+  json.Key("duration_s").Value(m.duration);
+  json.Key("fell").Value(m.fell);
+  json.Key("fall_time_s").Value(m.fall_time);
+  json.Key("fall_reason").Value(m.fall_reason);
+  json.Key("max_com_drift_m").Value(m.max_com_drift);
+  json.Key("max_recovery_error_m").Value(m.max_recovery_error);
+  json.Key("max_foot_slip_m").Value(m.max_foot_slip);
+  json.Key("mean_speed_mps").Value(m.mean_speed);
+  json.Key("mean_commanded_speed_mps").Value(m.mean_commanded_speed);
+  json.Key("max_lateral_drift_m").Value(m.max_lateral_drift);
+  json.Key("max_heading_error_rad").Value(m.max_heading_error);
+  json.Key("max_yaw_rate_rmse_radps").Value(m.max_yaw_rate_rmse);
+  json.Key("yaw_rate_rmse_per_hold_radps").Value(std::span<const double>(m.yaw_rate_rmse_per_hold));
+  json.Key("max_torque_fraction").Value(m.max_torque_fraction);
+  json.Key("saturation_fraction").Value(m.saturation_fraction);
+  json.Key("max_trunk_x_m").Value(m.max_x);
+  json.Key("final_trunk_height_m").Value(m.final_height);
+  json.EndObject();
+  json.Key("criteria").BeginArray();
+  for (const CriterionResult& c : r.verdict.criteria) {
+    json.BeginObject();
+    json.Key("name").Value(c.name);
+    json.Key("value").Value(c.value);
+    json.Key("threshold").Value(c.threshold);
+    json.Key("passed").Value(c.passed);
+    json.EndObject();
+  }
+  json.EndArray();
+  json.Key("wall_time_s").Value(r.wall_time_s);
+  json.Key("realtime_factor").Value(r.realtime_factor);
+  json.Key("log").Value(r.log_path);
+  json.EndObject();
+  json.WriteFile(path);
+}
+
+}  // namespace
+
+RunConfig LoadRunConfig(const std::string& scenario_path, const LoadOptions& options) {
+  RunConfig config;
+  const fs::path dir = options.config_dir.empty() ? DefaultConfigDir() : options.config_dir;
+  LoadDefaults(dir, "sim.yaml", &config.sim);
+  LoadDefaults(dir, "fixture.yaml", &config.fixture);
+  io::LoadYamlFile(scenario_path, &config);
+  io::ApplyOverrides(options.overrides, &config);
+  ValidateCommandScript(config.scenario.control.commands, scenario_path);
+  return config;
+}
+
+RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
+  const ScenarioConfig& sc = config.scenario;
+  RunResult result;
+  const fs::path out = options.out_dir.empty() ? fs::path("out") / sc.name : fs::path(options.out_dir);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw ConfigError(out.string(), 0, "--out", "cannot create folder: " + ec.message());
+  result.log_path = (out / "log.csv").string();
+  result.metrics_path = (out / "metrics.json").string();
+  io::SaveYamlFile((out / "config.yaml").string(), config);
+
+  // plant: robot form + terrain scene; the scenario seed drives noise when it is set
+  sim::SimConfig sim_config = config.sim;
+  if (sc.seed != 0) sim_config.seed = sc.seed;
+  const std::string robot_file =
+      sc.model_file.empty() ? "hector_" + sc.robot + ".xml" : sc.model_file;
+  sim::MujocoPlant plant(sim::BuildScene(sc.terrain, robot_file), sim_config);
+  const model::RobotModel robot = sim::BuildRobotModel(*plant.model(), robot_file);
+  plant.SetDisturbances(ToPlantDisturbances(sc.disturbances));
+
+  // initial state: keyframe, then the offset and heading
+  plant.Reset(sc.initial.keyframe);
+  if (sc.initial.position.norm() > 0.0 || sc.initial.yaw != 0.0) {
+    const robot::GroundTruth& t0 = plant.ground_truth();
+    const Quat q_yaw(Eigen::AngleAxisd(sc.initial.yaw, Vec3::UnitZ()));
+    const Quat q0(t0.quat_WB(0), t0.quat_WB(1), t0.quat_WB(2), t0.quat_WB(3));
+    const Quat q = q_yaw * q0;
+    plant.Reset(plant.true_q(), t0.p_WB + sc.initial.position, Vec4(q.w(), q.x(), q.y(), q.z()));
+  }
+  const int nj = plant.num_joints();
+  JointVector peak_torque = JointVector::Ones();
+  for (int j = 0; j < nj; ++j) peak_torque(j) = model::JointLimitsOf(robot, j).tau_max;
+
+  control::StandPdFixture fixture(robot.q_nominal, nj, config.fixture);
+
+  const double dt = plant.control_period();
+  const auto ticks = static_cast<std::int64_t>(std::llround(sc.duration_s / dt));
+  MetricsRecorder recorder(sc, static_cast<int>(ticks) + 1);
+  io::CsvLog log;
+  const LogColumns col = DeclareColumns(&log, nj);
+  log.Open(result.log_path, 4096);
+
+  robot::Sensors sensors;
+  robot::JointCommand command;
+  const auto wall_start = std::chrono::steady_clock::now();
+  SignalScope signals;
+  std::int64_t fall_tick = -1;
+  try {
+    for (std::int64_t tick = 0; tick < ticks; ++tick) {
+      if (g_stop_requested.load()) {
+        result.interrupted = true;
+        break;
+      }
+      plant.ReadSensors(&sensors);
+      const Command cmd = CommandAt(sc.control.commands, sensors.time);
+      fixture.Compute(sensors, &command);
+      plant.WriteCommand(command);
+      if (!plant.Advance()) throw std::runtime_error("the plant stopped (simulation error)");
+
+      // judge the state reached at the end of this tick, on ground truth
+      const robot::GroundTruth& truth = plant.ground_truth();
+      const sim::TorqueRecord& torques = plant.torque_record();
+      const Mat3 R_WB = RotationFromQuat(truth.quat_WB(0), truth.quat_WB(1), truth.quat_WB(2),
+                                         truth.quat_WB(3));
+      const Vec3 rpy = EulerZyxFromRotation(R_WB);
+      MetricsSample s;
+      s.t = plant.time();
+      s.p_WC = truth.p_WC;
+      s.p_WB = truth.p_WB;
+      s.roll = rpy.x();
+      s.pitch = rpy.y();
+      s.yaw = rpy.z();
+      s.yaw_rate_W = (R_WB * truth.w_B).z();
+      s.p_WF = truth.p_WF;
+      s.contact = truth.foot_contact;
+      for (int j = 0; j < nj; ++j) {
+        s.max_torque_fraction =
+            std::max(s.max_torque_fraction, torques.commanded_max_abs(j) / peak_torque(j));
+      }
+      s.saturated = torques.num_saturated() > 0;
+      s.cmd_vx = cmd.vx;
+      s.cmd_vy = cmd.vy;
+      s.cmd_yaw_rate = cmd.yaw_rate;
+      recorder.Record(s, truth);
+
+      if (tick % sc.log_decimation == 0) {
+        std::span<double> row = log.AppendRow();
+        row[col.t] = s.t;
+        Put3(row, col.com, truth.p_WC);
+        Put3(row, col.com_v, truth.v_WC);
+        Put3(row, col.trunk, truth.p_WB);
+        Put3(row, col.rpy, rpy);
+        Put3(row, col.w_B, truth.w_B);
+        for (int leg = 0; leg < kNumLegs; ++leg) {
+          Put3(row, col.foot[leg], truth.p_WF[leg]);
+          row[col.contact[leg]] = truth.foot_contact[leg] ? 1.0 : 0.0;
+          Put3(row, col.grf[leg], truth.contact_force_W[leg]);
+        }
+        row[col.cmd] = cmd.vx;
+        row[col.cmd + 1] = cmd.vy;
+        row[col.cmd + 2] = cmd.yaw_rate;
+        const JointVector q = plant.true_q();
+        const JointVector qd = plant.true_qd();
+        for (int j = 0; j < nj; ++j) {
+          row[col.q + j] = q(j);
+          row[col.qd + j] = qd(j);
+          row[col.tau_cmd + j] = torques.commanded(j);
+          row[col.tau + j] = torques.applied(j);
+        }
+      }
+      // keep file I/O out of the ticks: flush between them when half full
+      if (log.buffered_rows() * 2 > log.capacity_rows()) log.Flush();
+
+      // after a fall, record half a second more (to see it in the log), then stop
+      if (recorder.fell() && fall_tick < 0) fall_tick = tick;
+      if (fall_tick >= 0 && tick - fall_tick > static_cast<std::int64_t>(0.5 / dt)) break;
+    }
+  } catch (const std::exception& e) {
+    result.error = true;
+    result.error_message = e.what();
+  }
+  log.Flush();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  result.wall_time_s = wall;
+  result.realtime_factor = wall > 0 ? plant.time() / wall : 0.0;
+  result.metrics = recorder.Finish();
+  result.verdict = Judge(result.metrics, sc.pass);
+  result.passed = result.verdict.passed && !result.error && !result.interrupted;
+  WriteMetricsJson(config, result, result.metrics_path);
+  log.Close();
+  return result;
+}
+
+}  // namespace hector::scenario

@@ -1,0 +1,49 @@
+// Runs one scenario headless: builds the plant and the controller, loops at the control rate,
+// logs a CSV row every log_decimation ticks, judges the run on ground truth and writes
+// metrics.json (SPEC section 10). The log is flushed on every exit path: pass, fail, error,
+// and SIGINT/SIGTERM.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "hector/scenario/metrics.h"
+#include "hector/scenario/run_config.h"
+
+namespace hector::scenario {
+
+/// Where the defaults live and what to override.
+struct LoadOptions {
+  std::string config_dir;               // folder of robot/sim/... .yaml; empty: repo config/
+  std::vector<std::string> overrides;   // "key=value" (--set)
+};
+
+/// Loads defaults from config_dir, the scenario file on top, then the overrides.
+/// Throws ConfigError (file, line, key, reason) on bad input.
+RunConfig LoadRunConfig(const std::string& scenario_path, const LoadOptions& options);
+
+struct RunOptions {
+  std::string out_dir;      // created if missing; log.csv, metrics.json, config.yaml
+  bool quiet = false;       // no progress lines on stdout
+};
+
+struct RunResult {
+  bool passed = false;
+  bool interrupted = false;
+  bool error = false;         // the run stopped on a runtime error (message in error_message)
+  std::string error_message;
+  ScenarioMetrics metrics;
+  Verdict verdict;
+  double wall_time_s = 0.0;
+  double realtime_factor = 0.0;  // simulated seconds per wall second
+  std::string log_path;
+  std::string metrics_path;
+  /// 0 pass, 1 fail / error / interrupted.
+  int exit_code() const { return passed ? 0 : 1; }
+};
+
+/// Runs the scenario. Setup errors (bad model, bad names) throw ConfigError before anything
+/// runs; errors during the run are caught, the log is flushed, and the result says so.
+RunResult RunScenario(const RunConfig& config, const RunOptions& options);
+
+}  // namespace hector::scenario

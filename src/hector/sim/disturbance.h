@@ -1,0 +1,53 @@
+// External pushes on the robot (SPEC section 10, push scenario): a timed wrench on a body,
+// applied through mjData::xfrc_applied, i.e. at the body's centre of mass, expressed in W.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <string>
+#include <vector>
+
+#include "hector/common/types.h"
+#include "hector/common/visit.h"
+
+namespace hector::sim {
+
+/// One push: active for start <= t < start + duration.
+struct Disturbance {
+  double start = 0.0;               // s, simulated time
+  double duration = 0.1;            // s
+  std::string body = "trunk";       // MJCF body name; the wrench acts at its CoM
+  Vec3 force_W = Vec3::Zero();      // N, in W
+  Vec3 torque_W = Vec3::Zero();     // N m, in W
+
+  template <typename Archive>
+  void Visit(Archive* a) {
+    a->Visit("start", &start, "start time [s]", Range{0, 1e6});
+    a->Visit("duration", &duration, "duration [s]", Range{0, 1e6});
+    a->Visit("body", &body, "body the wrench acts on (at its CoM)");
+    a->Visit("force_W", &force_W, "force in world [N]", Range{-1e4, 1e4});
+    a->Visit("torque_W", &torque_W, "torque in world [N m]", Range{-1e4, 1e4});
+  }
+};
+
+/// Applies a list of disturbances. Setup resolves body names (ConfigError when unknown) and
+/// allocates; Apply does not allocate.
+class DisturbanceSet {
+ public:
+  void Setup(const mjModel* m, const std::vector<Disturbance>& disturbances);
+  /// Writes the wrench active at time `t` [s] into xfrc_applied of every body that has a
+  /// disturbance (those rows are overwritten; other bodies are left alone).
+  void Apply(const mjModel* m, mjData* d, double t) const;
+  /// Zeroes the rows this set writes.
+  void Clear(mjData* d) const;
+  /// Total force [N] in W active at time t on body `body_id` (for tests and logs).
+  Vec3 ForceAt(int body_id, double t) const;
+  const std::vector<Disturbance>& disturbances() const { return disturbances_; }
+
+ private:
+  std::vector<Disturbance> disturbances_;
+  std::vector<int> body_ids_;       // per disturbance
+  std::vector<int> touched_bodies_; // unique body ids
+};
+
+}  // namespace hector::sim

@@ -1,0 +1,304 @@
+#include "hector/sim/terrain.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <numbers>
+#include <random>
+#include <sstream>
+
+#include "hector/common/error.h"
+
+namespace hector::sim {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kTerrainWidth = 2.0;      // m, y extent of ramps and plateaus
+constexpr double kRampThickness = 0.1;     // m
+
+std::string Num(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+std::string Vec(double a, double b, double c) { return Num(a) + " " + Num(b) + " " + Num(c); }
+
+std::string QuatY(double angle) {
+  return Num(std::cos(0.5 * angle)) + " 0 " + Num(std::sin(0.5 * angle)) + " 0";
+}
+
+std::string QuatZ(double angle) {
+  return Num(std::cos(0.5 * angle)) + " 0 0 " + Num(std::sin(0.5 * angle));
+}
+
+std::string Friction(const TerrainConfig& t) { return Num(t.friction) + " 0.005 0.0001"; }
+
+// a static box on the world body
+void Box(std::ostringstream* xml, const std::string& name, const std::string& pos,
+         const std::string& quat, const std::string& half_size, const TerrainConfig& t) {
+  *xml << "    <geom name=\"" << name << "\" type=\"box\" pos=\"" << pos << "\" quat=\"" << quat
+       << "\" size=\"" << half_size << "\" friction=\"" << Friction(t)
+       << "\" condim=\"3\" contype=\"1\" conaffinity=\"1\" material=\"terrain_material\"/>\n";
+}
+
+void SlopeXml(const TerrainConfig& t, std::ostringstream* xml) {
+  const double th = t.slope_deg * kDegToRad;
+  const double run = t.slope_length * std::cos(th);
+  const double h = t.slope_length * std::sin(th);
+  const double x0 = t.slope_start_x;
+  const double half_t = 0.5 * kRampThickness;
+  const std::string half = Vec(0.5 * t.slope_length, 0.5 * kTerrainWidth, half_t);
+  // up ramp: top surface from (x0, 0) to (x0 + run, h), normal (-sin, 0, cos)
+  Box(xml, "terrain_ramp_up",
+      Vec(x0 + 0.5 * run + half_t * std::sin(th), 0, 0.5 * h - half_t * std::cos(th)),
+      QuatY(-th), half, t);
+  // plateau from the floor to h
+  const double x1 = x0 + run;
+  if (t.plateau_length > 0.0) {
+    Box(xml, "terrain_plateau", Vec(x1 + 0.5 * t.plateau_length, 0, 0.5 * h), "1 0 0 0",
+        Vec(0.5 * t.plateau_length, 0.5 * kTerrainWidth, 0.5 * h), t);
+  }
+  // down ramp: top surface from (x2, h) to (x2 + run, 0), normal (sin, 0, cos)
+  const double x2 = x1 + t.plateau_length;
+  Box(xml, "terrain_ramp_down",
+      Vec(x2 + 0.5 * run - half_t * std::sin(th), 0, 0.5 * h - half_t * std::cos(th)),
+      QuatY(th), half, t);
+}
+
+void SlatsXml(const TerrainConfig& t, std::ostringstream* xml) {
+  for (std::size_t i = 0; i < t.slat_heights.size(); ++i) {
+    const double h = t.slat_heights[i];
+    const double x = t.slats_start_x + static_cast<double>(i) * t.slat_spacing;
+    Box(xml, "terrain_slat_" + std::to_string(i), Vec(x + 0.5 * t.slat_depth, 0, 0.5 * h),
+        "1 0 0 0", Vec(0.5 * t.slat_depth, 0.5 * t.slat_width, 0.5 * h), t);
+  }
+}
+
+void RandomSlatsXml(const TerrainConfig& t, std::ostringstream* xml) {
+  std::mt19937_64 rng(static_cast<std::uint64_t>(t.random_seed) * 0x9E3779B97F4A7C15ULL + 7);
+  std::uniform_real_distribution<double> ux(t.random_x_min, t.random_x_max);
+  std::uniform_real_distribution<double> uy(-t.random_y_half_width, t.random_y_half_width);
+  std::uniform_real_distribution<double> uyaw(-std::numbers::pi, std::numbers::pi);
+  const double len = t.random_slat_size[0];
+  const double wid = t.random_slat_size[1];
+  const double thick = t.random_slat_size[2];
+  struct Placed {
+    double x, y, ex, ey;
+  };
+  std::vector<Placed> placed;
+  for (int i = 0; i < t.random_slat_count; ++i) {
+    const double x = ux(rng);
+    const double y = uy(rng);
+    const double yaw = uyaw(rng);
+    const double c = std::abs(std::cos(yaw));
+    const double s = std::abs(std::sin(yaw));
+    const Placed p{x, y, 0.5 * (c * len + s * wid), 0.5 * (s * len + c * wid)};
+    // a slat whose footprint overlaps earlier ones is laid on top of them (a loose pile)
+    int layer = 0;
+    for (const Placed& q : placed) {
+      if (std::abs(p.x - q.x) < p.ex + q.ex && std::abs(p.y - q.y) < p.ey + q.ey) ++layer;
+    }
+    placed.push_back(p);
+    const double z = 0.5 * thick + layer * (thick + 0.002) + 0.001;
+    *xml << "    <body name=\"terrain_slat_" << i << "\" pos=\"" << Vec(x, y, z) << "\" quat=\""
+         << QuatZ(yaw) << "\">\n      <freejoint/>\n      <geom type=\"box\" size=\""
+         << Vec(0.5 * len, 0.5 * wid, 0.5 * thick) << "\" mass=\"" << Num(t.random_slat_mass)
+         << "\" friction=\"" << Friction(t)
+         << "\" condim=\"3\" contype=\"1\" conaffinity=\"1\" material=\"terrain_material\"/>\n    </body>\n";
+  }
+}
+
+double SeesawSign(const TerrainConfig& t) { return t.seesaw_side == "left" ? 1.0 : -1.0; }
+
+void SeesawXml(const TerrainConfig& t, std::ostringstream* xml) {
+  const double y = SeesawSign(t) * t.seesaw_foot_y;
+  const Vec3& size = t.seesaw_plate_size;
+  const std::string half = Vec(0.5 * size[0], 0.5 * size[1], 0.5 * size[2]);
+  // plate: mocap body whose frame is the pivot at the centre of its top surface
+  *xml << "    <body name=\"terrain_seesaw\" mocap=\"true\" pos=\"" << Vec(0, y, size[2])
+       << "\">\n      <geom name=\"terrain_seesaw_plate\" type=\"box\" pos=\""
+       << Vec(0, 0, -0.5 * size[2]) << "\" size=\"" << half << "\" friction=\"" << Friction(t)
+       << "\" condim=\"3\" contype=\"1\" conaffinity=\"1\" material=\"terrain_material\"/>\n    </body>\n";
+  // a fixed pad of the same height under the other foot
+  Box(xml, "terrain_pad", Vec(0, -y, 0.5 * size[2]), "1 0 0 0", half, t);
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path, 0, "", "cannot read file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct VfsDeleter {
+  void operator()(mjVFS* vfs) const {
+    mj_deleteVFS(vfs);
+    delete vfs;
+  }
+};
+
+void PutFile(mjVFS* vfs, const std::string& name, const std::string& contents,
+             const std::string& where) {
+  if (mj_findFileVFS(vfs, name.c_str()) >= 0) mj_deleteFileVFS(vfs, name.c_str());
+  if (mj_makeEmptyFileVFS(vfs, name.c_str(), static_cast<int>(contents.size())) != 0) {
+    throw ConfigError(where, 0, "", "cannot add " + name + " to the MuJoCo VFS");
+  }
+  const int idx = mj_findFileVFS(vfs, name.c_str());
+  std::copy(contents.begin(), contents.end(), static_cast<char*>(vfs->filedata[idx]));
+}
+
+}  // namespace
+
+std::string StripKeyframes(const std::string& xml) {
+  std::string out = xml;
+  for (;;) {
+    const std::size_t begin = out.find("<keyframe");
+    if (begin == std::string::npos) break;
+    const std::size_t open_close = out.find('>', begin);
+    if (open_close == std::string::npos) break;
+    std::size_t end = std::string::npos;
+    if (out[open_close - 1] == '/') {
+      end = open_close + 1;  // <keyframe/>
+    } else {
+      const std::size_t end_tag = out.find("</keyframe>", open_close);
+      if (end_tag == std::string::npos) break;
+      end = end_tag + std::string("</keyframe>").size();
+    }
+    out.erase(begin, end - begin);
+  }
+  return out;
+}
+
+std::string TerrainSceneXml(const TerrainConfig& terrain, const std::string& robot_file,
+                            bool add_floor) {
+  std::ostringstream xml;
+  xml << "<mujoco model=\"hector_terrain_" << terrain.type << "\">\n";
+  xml << "  <include file=\"" << robot_file << "\"/>\n";
+  xml << "  <asset>\n    <material name=\"terrain_material\" rgba=\"0.55 0.45 0.32 1\"/>\n"
+      << "  </asset>\n";
+  xml << "  <worldbody>\n";
+  if (add_floor) {
+    xml << "    <geom name=\"floor\" type=\"plane\" size=\"50 50 0.05\" rgba=\"0.3 0.4 0.5 1\""
+        << " friction=\"" << Friction(terrain) << "\" condim=\"3\" contype=\"1\" conaffinity=\"1\"/>\n";
+  }
+  if (terrain.type == "slope") {
+    SlopeXml(terrain, &xml);
+  } else if (terrain.type == "slats") {
+    SlatsXml(terrain, &xml);
+  } else if (terrain.type == "random_slats") {
+    RandomSlatsXml(terrain, &xml);
+  } else if (terrain.type == "seesaw") {
+    SeesawXml(terrain, &xml);
+  } else if (terrain.type != "flat") {
+    throw ConfigError("terrain", 0, "terrain.type", "unknown terrain type '" + terrain.type + "'");
+  }
+  xml << "  </worldbody>\n</mujoco>\n";
+  return xml.str();
+}
+
+ModelPtr LoadModelWithFiles(const std::string& xml, const std::string& name,
+                            const std::string& dir,
+                            const std::vector<std::pair<std::string, std::string>>& overrides) {
+  InstallMujocoErrorHandlers();
+  // mjVFS is about 2 MB: keep it off the stack
+  std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
+  mj_defaultVFS(vfs.get());
+  if (!dir.empty()) {
+    if (!std::filesystem::is_directory(dir)) {
+      throw ConfigError(dir, 0, "", "models folder does not exist");
+    }
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+      if (!entry.is_regular_file()) continue;
+      const std::string rel = std::filesystem::relative(entry.path(), dir).string();
+      mj_addFileVFS(vfs.get(), dir.c_str(), rel.c_str());
+    }
+  }
+  for (const auto& [file, contents] : overrides) PutFile(vfs.get(), file, contents, name);
+  const std::string main_name = "hector_generated_scene.xml";
+  PutFile(vfs.get(), main_name, xml, name);
+  char error[1024] = "";
+  mjModel* m = nullptr;
+  try {
+    m = mj_loadXML(main_name.c_str(), vfs.get(), error, sizeof(error));
+  } catch (const MujocoError& e) {
+    throw ConfigError(name, 0, "", e.what());
+  }
+  if (m == nullptr) throw ConfigError(name, 0, "", std::string("MJCF error: ") + error);
+  return ModelPtr(m);
+}
+
+Scene BuildScene(const TerrainConfig& terrain, const std::string& robot_file,
+                 const std::string& models_dir) {
+  const std::string dir =
+      models_dir.empty() ? std::filesystem::path(ModelPath(robot_file)).parent_path().string()
+                         : models_dir;
+  const std::string robot_path = (std::filesystem::path(dir) / robot_file).string();
+  // the robot alone: its keyframes, and whether it brings its own floor
+  const ModelPtr robot = LoadModelFile(robot_path);
+  const bool has_floor = mj_name2id(robot.get(), mjOBJ_GEOM, "floor") >= 0;
+
+  // keyframes are stripped from every MJCF file of the folder and re-added, sized for the scene
+  std::vector<std::pair<std::string, std::string>> overrides;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+    if (!entry.is_regular_file() || entry.path().extension() != ".xml") continue;
+    const std::string text = ReadFile(entry.path().string());
+    if (text.find("<keyframe") == std::string::npos) continue;
+    overrides.emplace_back(std::filesystem::relative(entry.path(), dir).string(),
+                           StripKeyframes(text));
+  }
+  Scene scene;
+  scene.model = LoadModelWithFiles(TerrainSceneXml(terrain, robot_file, !has_floor),
+                                   "terrain scene (" + terrain.type + ", " + robot_file + ")",
+                                   dir, overrides);
+  mjModel* m = scene.model.get();
+
+  // the robot comes first in the scene, so its qpos is the scene's prefix: check it
+  for (int j = 0; j < robot->njnt; ++j) {
+    const char* a = mj_id2name(robot.get(), mjOBJ_JOINT, j);
+    const char* b = mj_id2name(m, mjOBJ_JOINT, j);
+    const bool same_name = (a == nullptr && b == nullptr) ||
+                           (a != nullptr && b != nullptr && std::string(a) == b);
+    if (!same_name || robot->jnt_qposadr[j] != m->jnt_qposadr[j]) {
+      throw InvariantError("terrain scene: robot joints are not the scene's first joints");
+    }
+  }
+  for (int k = 0; k < robot->nkey; ++k) {
+    Keyframe key;
+    key.name = mj_id2name(robot.get(), mjOBJ_KEY, k) ? mj_id2name(robot.get(), mjOBJ_KEY, k) : "";
+    key.qpos.assign(m->qpos0, m->qpos0 + m->nq);
+    std::copy(robot->key_qpos + k * robot->nq, robot->key_qpos + (k + 1) * robot->nq,
+              key.qpos.begin());
+    scene.keyframes.push_back(std::move(key));
+  }
+
+  // contact friction is the larger of the two geoms': make robot-terrain contacts use
+  // terrain.friction by lowering robot geoms above it
+  const int floor = mj_name2id(m, mjOBJ_GEOM, "floor");
+  if (floor >= 0) m->geom_friction[3 * floor] = terrain.friction;
+  const int trunk = mj_name2id(m, mjOBJ_BODY, "trunk");
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int b = m->geom_bodyid[g];
+    if (trunk >= 0 && b != 0 && m->body_rootid[b] == m->body_rootid[trunk]) {
+      m->geom_friction[3 * g] = std::min(m->geom_friction[3 * g], terrain.friction);
+    }
+  }
+
+  if (terrain.type == "seesaw") {
+    SeesawMotion motion;
+    motion.pivot_W = Vec3(0, SeesawSign(terrain) * terrain.seesaw_foot_y,
+                          terrain.seesaw_plate_size[2]);
+    motion.axis_W = terrain.seesaw_axis == "pitch" ? Vec3::UnitY() : Vec3::UnitX();
+    motion.amplitude = terrain.seesaw_amplitude_deg * kDegToRad;
+    motion.frequency_hz = terrain.seesaw_frequency_hz;
+    scene.seesaw = motion;
+    scene.start_height_offset = terrain.seesaw_plate_size[2];
+  }
+  return scene;
+}
+
+}  // namespace hector::sim

@@ -1,0 +1,607 @@
+// Tests of the Riccati interior-point solver (SPEC section 6): random OCPs against their
+// equivalent sparse dense QP (dynamics as equality rows), KKT checks <= 1e-8 scaled, statuses
+// (infeasible, unbounded, non-convex, iteration limit), no heap use in a solve, and an
+// SRBD-like HECTOR OCP (SPEC sections 4-5) timed with a scratch loop (printed, never asserted).
+#include "hector/qp/riccati_solver.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "common/alloc_counter.h"
+#include "hector/qp/ocp_qp.h"
+#include "hector/qp/qp_types.h"
+
+namespace hector::qp {
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// helpers: random OCPs and the equivalent dense QP
+
+struct RandomOcpSpec {
+  int N = 8;
+  int nx = 4;
+  int nu = 2;
+  int ng = 2;
+  bool free_x0 = false;          // nx[0] = nx with box bounds (else nx[0] = 0, x0 folded in b_0)
+  bool input_at_N = false;       // nu[N] = nu
+  bool time_varying = true;
+  bool semidefinite = false;     // rank-deficient Q, zero R on some inputs
+  int num_equalities = 0;        // general rows per stage that are equalities
+  double active_fraction = 0.3;  // fraction of sides put at the reference trajectory
+  unsigned seed = 1;
+};
+
+Eigen::MatrixXd RandomMatrix(int r, int c, std::mt19937& rng, double scale = 1.0) {
+  std::normal_distribution<double> n(0.0, scale);
+  Eigen::MatrixXd m(r, c);
+  for (int j = 0; j < c; ++j)
+    for (int i = 0; i < r; ++i) m(i, j) = n(rng);
+  return m;
+}
+
+// Stable random system: A with spectral radius about 0.95.
+Eigen::MatrixXd StableA(int n, std::mt19937& rng) {
+  Eigen::MatrixXd a = RandomMatrix(n, n, rng);
+  const double rho = a.eigenvalues().cwiseAbs().maxCoeff();
+  return a * (0.95 / std::max(rho, 1e-9));
+}
+
+// Builds a feasible OCP: a random reference trajectory satisfies all constraints, some sides
+// sit exactly at it (likely active), the rest have margin or are infinite.
+OcpQp RandomOcp(const RandomOcpSpec& sp) {
+  std::mt19937 rng(sp.seed);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  OcpDims d;
+  d.N = sp.N;
+  for (int k = 0; k <= sp.N; ++k) {
+    d.nx.push_back(k == 0 && !sp.free_x0 ? 0 : sp.nx);
+    d.nu.push_back(k < sp.N || sp.input_at_N ? sp.nu : 0);
+    d.ng.push_back(sp.ng);
+  }
+  OcpQp qp(d);
+  const Eigen::MatrixXd a_fixed = StableA(sp.nx, rng);
+  const Eigen::MatrixXd b_fixed = RandomMatrix(sp.nx, sp.nu, rng);
+  // reference trajectory
+  std::vector<Eigen::VectorXd> xr(sp.N + 1), ur(sp.N + 1);
+  for (int k = 0; k <= sp.N; ++k) {
+    ur[k] = RandomMatrix(d.nu[k], 1, rng, 0.5);
+    xr[k] = RandomMatrix(d.nx[k], 1, rng, 0.5);
+  }
+  auto bounds = [&](double v, double* lo, double* hi, bool allow_eq) {
+    const double r = uni(rng);
+    if (allow_eq) {
+      *lo = *hi = v;
+      return;
+    }
+    *lo = r < sp.active_fraction ? v : (uni(rng) < 0.3 ? -kInf : v - 0.1 - uni(rng));
+    const double r2 = uni(rng);
+    *hi = r2 < sp.active_fraction ? v : (uni(rng) < 0.3 ? kInf : v + 0.1 + uni(rng));
+    if (*lo == v && *hi == v) *hi = v + 0.5;
+  };
+  for (int k = 0; k <= sp.N; ++k) {
+    OcpStage& s = qp.stages[k];
+    const int nx = d.nx[k], nu = d.nu[k], ng = d.ng[k], nv = nx + nu;
+    if (k < sp.N) {
+      const int nx1 = d.nx[k + 1];
+      s.A = sp.time_varying ? StableA(nx1, rng).leftCols(nx).eval() : a_fixed.leftCols(nx).eval();
+      if (nx == 0) s.A.resize(nx1, 0);
+      s.B = sp.time_varying ? RandomMatrix(nx1, nu, rng) : b_fixed;
+      // b makes the reference trajectory dynamically consistent
+      Eigen::VectorXd pred = s.B * ur[k];
+      if (nx > 0) pred += s.A * xr[k];
+      s.b = xr[k + 1] - pred;
+    }
+    // stage Hessian [R S; S' Q] = L L' (u first)
+    const int rank = sp.semidefinite ? std::max(1, nv / 2) : nv + 2;
+    const Eigen::MatrixXd L = RandomMatrix(nv, rank, rng);
+    Eigen::MatrixXd H = L * L.transpose();
+    if (!sp.semidefinite) H += 0.1 * Eigen::MatrixXd::Identity(nv, nv);
+    s.R = H.topLeftCorner(nu, nu);
+    s.S = H.bottomLeftCorner(nx, nu).transpose();
+    s.Q = H.bottomRightCorner(nx, nx);
+    s.r = RandomMatrix(nu, 1, rng);
+    s.q = RandomMatrix(nx, 1, rng);
+    for (int i = 0; i < nu; ++i) bounds(ur[k](i), &s.lbu(i), &s.ubu(i), false);
+    for (int i = 0; i < nx; ++i) {
+      if (uni(rng) < 0.5) bounds(xr[k](i), &s.lbx(i), &s.ubx(i), false);
+    }
+    s.C = RandomMatrix(ng, nx, rng);
+    s.D = RandomMatrix(ng, nu, rng);
+    const Eigen::VectorXd gv = s.C * xr[k] + s.D * ur[k];
+    for (int j = 0; j < ng; ++j) bounds(gv(j), &s.lg(j), &s.ug(j), j < sp.num_equalities);
+  }
+  return qp;
+}
+
+// Sparse dense equivalent: z = [u_0; x_0; u_1; x_1; ...]; rows: per stage its general rows,
+// then the dynamics rows A x_k + B u_k - x_{k+1} = -b_k.
+struct DenseOcp {
+  QpProblem p;
+  std::vector<int> oz, og, od;  // offsets of z_k, of stage k's general rows, dynamics rows
+};
+
+DenseOcp ToDense(const OcpQp& qp) {
+  const OcpDims& d = qp.dims;
+  DenseOcp out;
+  int n = 0, m = 0;
+  for (int k = 0; k <= d.N; ++k) {
+    out.oz.push_back(n);
+    n += d.nu[k] + d.nx[k];
+  }
+  for (int k = 0; k <= d.N; ++k) {
+    out.og.push_back(m);
+    m += d.ng[k];
+    out.od.push_back(m);
+    if (k < d.N) m += d.nx[k + 1];
+  }
+  out.p = QpProblem(QpDims{n, m});
+  QpProblem& p = out.p;
+  for (int k = 0; k <= d.N; ++k) {
+    const OcpStage& s = qp.stages[k];
+    const int nu = d.nu[k], nx = d.nx[k], o = out.oz[k];
+    p.H.block(o, o, nu, nu) = s.R;
+    p.H.block(o, o + nu, nu, nx) = s.S;
+    p.H.block(o + nu, o, nx, nu) = s.S.transpose();
+    p.H.block(o + nu, o + nu, nx, nx) = s.Q;
+    p.g.segment(o, nu) = s.r;
+    p.g.segment(o + nu, nx) = s.q;
+    p.lb.segment(o, nu) = s.lbu;
+    p.ub.segment(o, nu) = s.ubu;
+    p.lb.segment(o + nu, nx) = s.lbx;
+    p.ub.segment(o + nu, nx) = s.ubx;
+    p.A.block(out.og[k], o, d.ng[k], nu) = s.D;
+    p.A.block(out.og[k], o + nu, d.ng[k], nx) = s.C;
+    p.lbA.segment(out.og[k], d.ng[k]) = s.lg;
+    p.ubA.segment(out.og[k], d.ng[k]) = s.ug;
+    if (k < d.N) {
+      const int nx1 = d.nx[k + 1], r = out.od[k], o1 = out.oz[k + 1] + d.nu[k + 1];
+      p.A.block(r, o, nx1, nu) = s.B;
+      p.A.block(r, o + nu, nx1, nx) = s.A;
+      p.A.block(r, o1, nx1, nx1) = -Eigen::MatrixXd::Identity(nx1, nx1);
+      p.lbA.segment(r, nx1) = -s.b;
+      p.ubA.segment(r, nx1) = -s.b;
+    }
+  }
+  return out;
+}
+
+QpSolution ToDenseSolution(const DenseOcp& dq, const OcpQp& qp, const OcpSolution& s) {
+  const OcpDims& d = qp.dims;
+  QpSolution out(dq.p.dims());
+  for (int k = 0; k <= d.N; ++k) {
+    const int o = dq.oz[k], nu = d.nu[k], nx = d.nx[k];
+    out.x.segment(o, nu) = s.u[k];
+    out.x.segment(o + nu, nx) = s.x[k];
+    out.y_bound.segment(o, nu) = s.y_u[k];
+    out.y_bound.segment(o + nu, nx) = s.y_x[k];
+    out.y_constraint.segment(dq.og[k], d.ng[k]) = s.y_g[k];
+    if (k < d.N) out.y_constraint.segment(dq.od[k], d.nx[k + 1]) = s.pi[k];
+  }
+  return out;
+}
+
+void ExpectKkt(const QpProblem& p, const QpSolution& s, double tol, const char* what) {
+  const KktResiduals k = ComputeKkt(p, s);
+  EXPECT_LE(k.primal, tol) << what;
+  EXPECT_LE(k.dual, tol) << what;
+  EXPECT_LE(k.complementarity, tol) << what;
+}
+
+struct OcpRun {
+  QpStatus status;
+  OcpSolution sol;
+};
+
+OcpRun SolveOcpOnce(const OcpQp& qp, const QpOptions& opt = QpOptions{}) {
+  RiccatiSolver solver;
+  solver.SetupOcp(qp.dims, opt);
+  OcpRun run{QpStatus::kNotSetUp, OcpSolution(qp.dims)};
+  run.status = solver.SolveOcp(qp, &run.sol);
+  return run;
+}
+
+// Solution of an OCP by the same solver on the dense single-stage form (an independent code
+// path through the Riccati recursion: one stage, no dynamics, equality rows).
+QpSolution SolveDense(const QpProblem& p, QpStatus* status) {
+  RiccatiSolver solver;
+  solver.Setup(p.dims(), QpOptions{});
+  QpSolution s(p.dims());
+  *status = solver.Solve(p, false, &s);
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------
+// correctness on random OCPs
+
+class RandomOcpTest : public ::testing::TestWithParam<int> {};
+
+void CheckAgainstDense(const RandomOcpSpec& spec) {
+  const OcpQp qp = RandomOcp(spec);
+  const OcpRun run = SolveOcpOnce(qp);
+  ASSERT_EQ(run.status, QpStatus::kSolved) << "seed " << spec.seed;
+  const DenseOcp dq = ToDense(qp);
+  const QpSolution s = ToDenseSolution(dq, qp, run.sol);
+  ExpectKkt(dq.p, s, 1e-8, "OCP solution on the sparse dense form");
+  EXPECT_NEAR(Objective(dq.p, s.x), run.sol.info.objective,
+              1e-9 * std::max(1.0, std::abs(run.sol.info.objective)));
+  QpStatus dense_status;
+  const QpSolution ref = SolveDense(dq.p, &dense_status);
+  ASSERT_EQ(dense_status, QpStatus::kSolved);
+  ExpectKkt(dq.p, ref, 1e-8, "dense reference");
+  const double f = Objective(dq.p, s.x), fref = Objective(dq.p, ref.x);
+  EXPECT_NEAR(f, fref, 1e-7 * std::max(1.0, std::abs(fref)));
+  if (!spec.semidefinite) {
+    EXPECT_LE((s.x - ref.x).lpNorm<Eigen::Infinity>(), 1e-5 * std::max(1.0, ref.x.norm()));
+  }
+}
+
+TEST_P(RandomOcpTest, MatchesDenseTimeVarying) {
+  RandomOcpSpec spec;
+  spec.seed = GetParam();
+  spec.N = 6 + GetParam() % 5;
+  spec.nx = 3 + GetParam() % 3;
+  spec.nu = 1 + GetParam() % 3;
+  spec.ng = GetParam() % 4;
+  CheckAgainstDense(spec);
+}
+
+TEST_P(RandomOcpTest, MatchesDenseLtiFreeInitialStateAndTerminalInput) {
+  RandomOcpSpec spec;
+  spec.seed = 100 + GetParam();
+  spec.time_varying = false;
+  spec.free_x0 = true;
+  spec.input_at_N = true;
+  spec.ng = 3;
+  CheckAgainstDense(spec);
+}
+
+TEST_P(RandomOcpTest, MatchesDenseSemidefiniteWithEqualities) {
+  RandomOcpSpec spec;
+  spec.seed = 200 + GetParam();
+  spec.semidefinite = true;
+  spec.ng = 3;
+  spec.num_equalities = 1;
+  CheckAgainstDense(spec);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, RandomOcpTest, ::testing::Range(1, 9));
+
+TEST(RiccatiSolver, UnconstrainedLqrIsOneNewtonStep) {
+  RandomOcpSpec spec;
+  spec.ng = 0;
+  spec.active_fraction = 0.0;
+  OcpQp qp = RandomOcp(spec);
+  for (auto& s : qp.stages) {
+    s.lbu.setConstant(-kInf);
+    s.ubu.setConstant(kInf);
+    s.lbx.setConstant(-kInf);
+    s.ubx.setConstant(kInf);
+  }
+  const OcpRun run = SolveOcpOnce(qp);
+  ASSERT_EQ(run.status, QpStatus::kSolved);
+  EXPECT_LE(run.sol.info.iterations, 2);
+  const DenseOcp dq = ToDense(qp);
+  ExpectKkt(dq.p, ToDenseSolution(dq, qp, run.sol), 1e-10, "LQR");
+}
+
+// ---------------------------------------------------------------------------------------------
+// statuses
+
+TEST(RiccatiSolver, PrimalInfeasibleStateBox) {
+  // x1 = u0 + 0 with |u0| <= 1, but x1 >= 5
+  OcpDims d{1, {0, 1}, {1, 0}, {0, 0}};
+  OcpQp qp(d);
+  qp.stages[0].B.setConstant(1.0);
+  qp.stages[0].R.setConstant(1.0);
+  qp.stages[0].lbu.setConstant(-1.0);
+  qp.stages[0].ubu.setConstant(1.0);
+  qp.stages[1].Q.setConstant(1.0);
+  qp.stages[1].lbx.setConstant(5.0);
+  const OcpRun run = SolveOcpOnce(qp);
+  EXPECT_EQ(run.status, QpStatus::kPrimalInfeasible);
+  EXPECT_TRUE(run.sol.u[0].allFinite());
+}
+
+TEST(RiccatiSolver, PrimalInfeasibleGeneralRows) {
+  // u1 + u2 >= 2 and u1 + u2 <= 1 in two rows
+  OcpDims d{0, {0}, {2}, {2}};
+  OcpQp qp(d);
+  qp.stages[0].R = Eigen::Matrix2d::Identity();
+  qp.stages[0].D.setConstant(1.0);
+  qp.stages[0].lg << 2.0, -kInf;
+  qp.stages[0].ug << kInf, 1.0;
+  EXPECT_EQ(SolveOcpOnce(qp).status, QpStatus::kPrimalInfeasible);
+}
+
+TEST(RiccatiSolver, DualInfeasibleLinearCost) {
+  // R = 0 on u1, r1 = 1, u1 free below through the dynamics too
+  OcpDims d{2, {0, 1, 1}, {2, 2, 0}, {0, 0, 0}};
+  OcpQp qp(d);
+  for (int k = 0; k < 2; ++k) {
+    qp.stages[k].B << 1.0, 0.0;
+    qp.stages[k].R(1, 1) = 1.0;
+    qp.stages[k].r << 1.0, 0.0;
+  }
+  qp.stages[1].A.setConstant(0.5);
+  qp.stages[2].Q.setConstant(0.0);
+  const OcpRun run = SolveOcpOnce(qp);
+  EXPECT_EQ(run.status, QpStatus::kDualInfeasible);
+  EXPECT_TRUE(run.sol.u[0].allFinite());
+}
+
+TEST(RiccatiSolver, NonConvexStageHessian) {
+  OcpDims d{1, {0, 2}, {2, 0}, {0, 0}};
+  OcpQp qp(d);
+  qp.stages[0].B = Eigen::Matrix2d::Identity();
+  qp.stages[0].R = Eigen::Matrix2d::Identity();
+  qp.stages[0].lbu.setConstant(-1.0);
+  qp.stages[0].ubu.setConstant(1.0);
+  qp.stages[1].Q << 1.0, 0.0, 0.0, -0.5;
+  const OcpRun run = SolveOcpOnce(qp);
+  EXPECT_EQ(run.status, QpStatus::kNonConvex);
+  EXPECT_TRUE(run.sol.x[1].allFinite());
+}
+
+TEST(RiccatiSolver, IterationLimit) {
+  RandomOcpSpec spec;
+  spec.ng = 3;
+  const OcpQp qp = RandomOcp(spec);
+  QpOptions opt;
+  opt.max_iterations = 2;
+  const OcpRun run = SolveOcpOnce(qp, opt);
+  EXPECT_EQ(run.status, QpStatus::kMaxIterations);
+  EXPECT_EQ(run.sol.info.iterations, 2);
+}
+
+TEST(RiccatiSolver, NotSetUpAndDimensionMismatch) {
+  RiccatiSolver solver;
+  OcpDims d{0, {0}, {1}, {0}};
+  OcpQp qp(d);
+  OcpSolution sol(d);
+  EXPECT_EQ(solver.SolveOcp(qp, &sol), QpStatus::kNotSetUp);
+  QpProblem p(QpDims{2, 1});
+  QpSolution s(QpDims{2, 1});
+  solver.Setup(QpDims{3, 1}, QpOptions{});
+  EXPECT_EQ(solver.Solve(p, false, &s), QpStatus::kNotSetUp);
+  EXPECT_EQ(solver.name(), "riccati");
+}
+
+TEST(RiccatiSolver, DenseInterfaceSmallQp) {
+  // min 1/2 |x|^2 - [1 1]x, x1 + x2 <= 1, x >= 0: x = (0.5, 0.5)
+  QpProblem p(QpDims{2, 1});
+  p.H.setIdentity();
+  p.g << -1.0, -1.0;
+  p.A << 1.0, 1.0;
+  p.ubA << 1.0;
+  p.lb.setZero();
+  p.objective_constant = 3.0;
+  RiccatiSolver solver;
+  solver.Setup(p.dims(), QpOptions{});
+  QpSolution s(p.dims());
+  ASSERT_EQ(solver.Solve(p, false, &s), QpStatus::kSolved);
+  EXPECT_NEAR(s.x(0), 0.5, 1e-8);
+  EXPECT_NEAR(s.x(1), 0.5, 1e-8);
+  EXPECT_NEAR(s.y_constraint(0), 0.5, 1e-8);
+  EXPECT_NEAR(s.info.objective, Objective(p, s.x), 1e-12);
+  ExpectKkt(p, s, 1e-9, "small dense QP");
+  // warm start on the same problem
+  ASSERT_EQ(solver.Solve(p, true, &s), QpStatus::kSolved);
+  ExpectKkt(p, s, 1e-9, "small dense QP, warm");
+}
+
+// ---------------------------------------------------------------------------------------------
+// SRBD-like HECTOR OCP (SPEC sections 4-6): 12 states [p; Theta; v; omega], constant state
+// folded into b_k, inputs [F1; My1; Mz1; F2; My2; Mz2] (world forces, foot-frame moments with
+// flat, yaw-aligned feet), friction pyramid and toe/heel moment rows, Fz bounds.
+
+struct SrbdSpec {
+  int N = 10;
+  double dt = 0.04;
+  bool walking = false;  // alternate single-stance phases (5 inputs) every 5 steps
+  bool pushed = false;   // large initial velocity error: many active constraints
+};
+
+OcpQp SrbdOcp(const SrbdSpec& sp) {
+  const double m = 16.0, g = 9.81, mu = 0.6 / std::sqrt(2.0), lt = 0.1, lh = 0.05;
+  const double fmin = 2.0, fmax = 250.0;
+  const Eigen::Vector3d inertia(0.541, 0.520, 0.069);
+  const Eigen::Vector3d feet[2] = {{0.02, 0.1, -0.55}, {-0.02, -0.1, -0.55}};
+  // contact schedule: stance[k][foot]
+  std::vector<std::array<bool, 2>> stance(sp.N);
+  for (int k = 0; k < sp.N; ++k) {
+    const int phase = (k / 5) % 2;
+    stance[k] = sp.walking ? std::array<bool, 2>{phase == 0, phase == 1}
+                           : std::array<bool, 2>{true, true};
+  }
+  OcpDims d;
+  d.N = sp.N;
+  for (int k = 0; k <= sp.N; ++k) {
+    int feet_in = 0;
+    if (k < sp.N) feet_in = int(stance[k][0]) + int(stance[k][1]);
+    d.nx.push_back(k == 0 ? 0 : 12);
+    d.nu.push_back(5 * feet_in);
+    d.ng.push_back(6 * feet_in);
+  }
+  OcpQp qp(d);
+  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(12);
+  x0(2) = 0.55;
+  if (sp.pushed) {
+    x0.segment<3>(6) << 1.5, -1.2, 0.4;   // velocity
+    x0.segment<3>(9) << 1.5, 2.0, -1.0;   // angular velocity
+    x0.segment<3>(3) << 0.15, -0.1, 0.2;  // attitude error
+  }
+  Eigen::VectorXd xref = Eigen::VectorXd::Zero(12);
+  xref(2) = 0.55;
+  const Eigen::VectorXd qw =
+      (Eigen::VectorXd(12) << 500, 500, 500, 150, 150, 150, 1, 1, 3, 1, 1, 1).finished();
+  // continuous dynamics (small angles: Theta_dot = omega)
+  Eigen::MatrixXd Ac = Eigen::MatrixXd::Zero(12, 12);
+  Ac.block<3, 3>(0, 6).setIdentity();
+  Ac.block<3, 3>(3, 9).setIdentity();
+  Eigen::VectorXd cc = Eigen::VectorXd::Zero(12);
+  cc(8) = -g;
+  const Eigen::MatrixXd A = Eigen::MatrixXd::Identity(12, 12) + sp.dt * Ac;
+  for (int k = 0; k <= sp.N; ++k) {
+    OcpStage& s = qp.stages[k];
+    if (k > 0) {
+      s.Q = 2.0 * qw.asDiagonal();
+      s.q = -2.0 * qw.cwiseProduct(xref);
+    }
+    if (k == sp.N) break;
+    const int nu = d.nu[k];
+    Eigen::MatrixXd Bc = Eigen::MatrixXd::Zero(12, nu);
+    int col = 0, row = 0;
+    for (int f = 0; f < 2; ++f) {
+      if (!stance[k][f]) continue;
+      const Eigen::Vector3d& r = feet[f];
+      Eigen::Matrix3d rx;
+      rx << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+      Bc.block<3, 3>(6, col) = Eigen::Matrix3d::Identity() / m;
+      Bc.block<3, 3>(9, col) = inertia.cwiseInverse().asDiagonal() * rx;
+      Bc(10, col + 3) = 1.0 / inertia.y();  // My
+      Bc(11, col + 4) = 1.0 / inertia.z();  // Mz
+      // Fz bounds, friction pyramid, -l_t Fz <= My <= l_h Fz
+      s.lbu(col + 2) = fmin;
+      s.ubu(col + 2) = fmax;
+      const int fx = col, fy = col + 1, fz = col + 2, my = col + 3;
+      auto add_row = [&](std::initializer_list<std::pair<int, double>> coeffs) {
+        for (const auto& [c, v] : coeffs) s.D(row, c) = v;
+        s.ug(row) = 0.0;
+        ++row;
+      };
+      add_row({{fx, 1.0}, {fz, -mu}});
+      add_row({{fx, -1.0}, {fz, -mu}});
+      add_row({{fy, 1.0}, {fz, -mu}});
+      add_row({{fy, -1.0}, {fz, -mu}});
+      add_row({{my, -1.0}, {fz, -lt}});
+      add_row({{my, 1.0}, {fz, -lh}});
+      for (int i = 0; i < 5; ++i) s.R(col + i, col + i) = 2e-3 * (i < 3 ? 1.0 : 5.0);
+      col += 5;
+    }
+    const Eigen::MatrixXd B = sp.dt * Bc;
+    s.B = B;
+    if (k == 0) {
+      s.b = A * x0 + sp.dt * cc;
+    } else {
+      s.A = A;
+      s.b = sp.dt * cc;
+    }
+  }
+  return qp;
+}
+
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+int CountActive(const OcpQp& qp, const OcpSolution& s) {
+  int active = 0;
+  for (int k = 0; k <= qp.dims.N; ++k) {
+    for (int i = 0; i < s.y_u[k].size(); ++i) active += std::abs(s.y_u[k](i)) > 1e-6;
+    for (int i = 0; i < s.y_g[k].size(); ++i) active += std::abs(s.y_g[k](i)) > 1e-6;
+  }
+  return active;
+}
+
+void TimeSrbd(const SrbdSpec& sp, const char* label) {
+  const OcpQp qp = SrbdOcp(sp);
+  RiccatiSolver solver;
+  solver.SetupOcp(qp.dims, QpOptions{});
+  OcpSolution sol(qp.dims);
+  ASSERT_EQ(solver.SolveOcp(qp, &sol), QpStatus::kSolved) << label;
+  const DenseOcp dq = ToDense(qp);
+  ExpectKkt(dq.p, ToDenseSolution(dq, qp, sol), 1e-8, label);
+  // every enforced constraint holds on the solution (SPEC 5)
+  for (int k = 0; k < qp.dims.N; ++k) {
+    const OcpStage& s = qp.stages[k];
+    const Eigen::VectorXd gv = s.D * sol.u[k];
+    EXPECT_LE((gv - s.ug).maxCoeff(), 1e-6) << label << " stage " << k;
+    for (int i = 0; i < qp.dims.nu[k]; ++i) {
+      EXPECT_GE(sol.u[k](i), s.lbu(i) - 1e-6);
+      EXPECT_LE(sol.u[k](i), s.ubu(i) + 1e-6);
+    }
+  }
+  // scratch timing loop (reported, not asserted: STYLE 9)
+  constexpr int kReps = 300;
+  std::vector<double> times(kReps), cpu(kReps);
+  int iterations = 0;
+  for (int r = 0; r < kReps; ++r) {
+    const double c0 = ThreadCpuSeconds();
+    const auto t0 = std::chrono::steady_clock::now();
+    solver.SolveOcp(qp, &sol);
+    times[r] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cpu[r] = ThreadCpuSeconds() - c0;
+    iterations = sol.info.iterations;
+  }
+  std::sort(times.begin(), times.end());
+  std::sort(cpu.begin(), cpu.end());
+  const double median = times[kReps / 2] * 1e3, p99 = times[kReps * 99 / 100] * 1e3;
+  // thread CPU time is reported too: the shared machine is often loaded
+  std::printf("[ riccati  ] %-20s N=%2d iters=%2d active=%3d wall median=%.3f p99=%.3f ms, "
+              "cpu median=%.3f p99=%.3f ms\n",
+              label, qp.dims.N, iterations, CountActive(qp, sol), median, p99,
+              cpu[kReps / 2] * 1e3, cpu[kReps * 99 / 100] * 1e3);
+  ::testing::Test::RecordProperty(std::string(label) + "_median_ms", std::to_string(median));
+}
+
+TEST(RiccatiSolverSrbd, StandingH10) { TimeSrbd({10, 0.04, false, false}, "standing h10"); }
+TEST(RiccatiSolverSrbd, PushedH10) { TimeSrbd({10, 0.04, false, true}, "pushed h10"); }
+TEST(RiccatiSolverSrbd, WalkingH10) { TimeSrbd({10, 0.04, true, false}, "walking h10"); }
+TEST(RiccatiSolverSrbd, StandingH50) { TimeSrbd({50, 0.03, false, false}, "standing h50"); }
+TEST(RiccatiSolverSrbd, PushedH50) { TimeSrbd({50, 0.03, false, true}, "pushed h50"); }
+TEST(RiccatiSolverSrbd, WalkingPushedH50) { TimeSrbd({50, 0.03, true, true}, "walking pushed h50"); }
+
+// ---------------------------------------------------------------------------------------------
+// real-time memory rule (STYLE 5)
+
+TEST(RiccatiSolver, SolveDoesNotAllocate) {
+  SrbdSpec sp{50, 0.03, true, true};
+  OcpQp qp = SrbdOcp(sp);
+  RiccatiSolver solver;
+  solver.SetupOcp(qp.dims, QpOptions{});
+  OcpSolution sol(qp.dims);
+  solver.SolveOcp(qp, &sol);
+  std::int64_t count = 0;
+  {
+    test::AllocCounter counter;
+    for (int r = 0; r < 5; ++r) {
+      qp.stages[0].b(7) += 0.1;  // data changes every tick
+      solver.options().warm_start = (r % 2) == 1;
+      solver.SolveOcp(qp, &sol);
+    }
+    count = counter.count();
+  }
+  EXPECT_EQ(count, 0);
+  EXPECT_EQ(sol.info.status, QpStatus::kSolved);
+
+  // dense single-stage path as well
+  RandomOcpSpec spec;
+  spec.ng = 3;
+  const DenseOcp dq = ToDense(RandomOcp(spec));
+  RiccatiSolver dense;
+  dense.Setup(dq.p.dims(), QpOptions{});
+  QpSolution s(dq.p.dims());
+  dense.Solve(dq.p, false, &s);
+  {
+    test::AllocCounter counter;
+    for (int r = 0; r < 3; ++r) dense.Solve(dq.p, r == 1, &s);
+    count = counter.count();
+  }
+  EXPECT_EQ(count, 0);
+  EXPECT_EQ(s.info.status, QpStatus::kSolved);
+}
+
+}  // namespace
+}  // namespace hector::qp
