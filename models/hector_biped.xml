@@ -15,7 +15,7 @@
        projections, trunk origin 0.594 m and CoM 0.461 m above the soles).
        crouch: stand-up start, both feet flat on the ground (knee -2.4 rad). -->
   <keyframe>
-    <key name="stand" qpos="0 0 0.593817 1 0 0 0 0 0 0.6312 -1.25 0.6188 0 0 0.6312 -1.25 0.6188"/>
-    <key name="crouch" qpos="0 0 0.396038 1 0 0 0 0 0 1.2708 -2.4 1.1292 0 0 1.2708 -2.4 1.1292"/>
+    <key name="stand" qpos="0 0 0.5937 1 0 0 0 0 0 0.6312 -1.25 0.6188 0 0 0.6312 -1.25 0.6188"/>
+    <key name="crouch" qpos="0 0 0.3959 1 0 0 0 0 0 1.2708 -2.4 1.1292 0 0 1.2708 -2.4 1.1292"/>
   </keyframe>
 </mujoco>

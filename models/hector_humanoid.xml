@@ -18,7 +18,7 @@
        projections, trunk origin 0.594 m and CoM 0.468 m above the soles).
        crouch: stand-up start, both feet flat on the ground (knee -2.4 rad). -->
   <keyframe>
-    <key name="stand" qpos="0 0 0.593822 1 0 0 0 0 0 0.6278 -1.25 0.6222 0 0 0.6278 -1.25 0.6222 0 0 -0.5 0 0 -0.5"/>
-    <key name="crouch" qpos="0 0 0.396144 1 0 0 0 0 0 1.2607 -2.4 1.1393 0 0 1.2607 -2.4 1.1393 0 0 -0.5 0 0 -0.5"/>
+    <key name="stand" qpos="0 0 0.5937 1 0 0 0 0 0 0.6278 -1.25 0.6222 0 0 0.6278 -1.25 0.6222 0 0 -0.5 0 0 -0.5"/>
+    <key name="crouch" qpos="0 0 0.3960 1 0 0 0 0 0 1.2607 -2.4 1.1393 0 0 1.2607 -2.4 1.1393 0 0 -0.5 0 0 -0.5"/>
   </keyframe>
 </mujoco>

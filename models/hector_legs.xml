@@ -29,12 +29,15 @@
      kinematics and masses but bring the whole-robot yaw inertia to Table 1 (Izz 0.069; with
      the released placement it is about 0.12). The trunk carries 1.544 kg more than the
      released 5.7 kg (battery, computer, camera; CoM 0.015 m above the trunk origin) so that
-     the humanoid totals 16.0 kg. Link
-     inertias are plausible for their geometry (no principal moment above 1.5x that of a
-     uniform box of the body's bounding box at its mass); the released thigh and calf inertias
-     exceed that bound (they look like inertias about the joint, not the CoM) and were
-     replaced. The motor housings are separate welded bodies (no joint) so each keeps its own
-     geometry; the controller's model (src/hector/model) merges them into their link. -->
+     the humanoid totals 16.0 kg. Link inertias are plausible for their geometry (no principal
+     moment above 1.5x that of a uniform box of the body's bounding box at its mass); the
+     released thigh and calf inertias exceed that bound (they look like inertias about the
+     joint, not the CoM) and were replaced. The motor housings are separate welded bodies (no joint) so each keeps its own
+     geometry; the controller's model (src/hector/model) merges them into their link.
+
+     Joint ranges: hip yaw +-30 deg, hip roll +-30 deg (URDF; the MATLAB model's +-18 deg is
+     left to the controller), thigh -1.6..2.6 rad ("wide"), knee -160..-15 deg, ankle +-75 deg.
+     Robot geoms do not collide with each other (class "hector", hector_common.xml). -->
 <mujoco>
       <freejoint name="root"/>
       <inertial mass="7.244" pos="0 0 0.015" diaginertia="0.052 0.042 0.013"/>

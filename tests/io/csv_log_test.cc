@@ -57,7 +57,7 @@ TEST(CsvLogTest, HeaderAndRows) {
 TEST(CsvLogTest, AppendDoesNotAllocate) {
   const std::string path = TempPath("hector_csv_alloc.csv");
   CsvLog log;
-  for (int i = 0; i < 40; ++i) log.AddColumn("c" + std::to_string(i) + "_m");
+  for (int i = 0; i < 40; ++i) log.AddColumn(std::to_string(i) + "_m");
   log.Open(path, 1000);
   std::vector<double> values(40, 0.5);
   {

@@ -34,7 +34,7 @@ TEST(KeyListTest, ListsEveryKeyWithTypeDefaultRangeAndDoc) {
   ASSERT_NE(q, nullptr);
   EXPECT_EQ(q->type, "number[3]");
   EXPECT_EQ(q->default_text, "[1, 2, 3]");
-  EXPECT_EQ(q->allowed, "[0, 1000000]");
+  EXPECT_EQ(q->allowed, "[0, 1.0e+06]");
 
   const KeyInfo* mpc = Find(keys, "mpc");
   ASSERT_NE(mpc, nullptr);

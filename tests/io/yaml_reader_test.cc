@@ -177,7 +177,7 @@ TEST(YamlReaderTest, NanAndInfinity) {
   EXPECT_THAT(e.reason(), HasSubstr("must be finite"));
   // overflowing literal becomes inf and is rejected too
   e = LoadError("duration_s: 1e999\n");
-  EXPECT_THAT(e.reason(), HasSubstr("must be in [0, 100]"));
+  EXPECT_THAT(e.reason(), HasSubstr("must be finite, got .inf"));
   // the optional limit has Range{0, inf}: explicitly allowed
   Root root;
   LoadYamlString("duration_s: 1\nlimit: .inf\n", &root);

@@ -77,7 +77,7 @@ TEST(YamlWriterTest, OptionalNoneIsNull) {
 TEST(YamlWriterTest, ReadableLayout) {
   const std::string text = WriteYaml(Sample());
   EXPECT_THAT(text, HasSubstr("mpc:\n  horizon: 42\n"));
-  EXPECT_THAT(text, HasSubstr("q: [5e-07, 1, 123456.789]"));
+  EXPECT_THAT(text, HasSubstr("q: [5.0e-07, 1, 123456.789]"));
   EXPECT_THAT(text, HasSubstr("duration_s: 0.30000000000000004"));
   EXPECT_THAT(text, HasSubstr("name: \"true\""));
 }

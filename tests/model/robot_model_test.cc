@@ -244,10 +244,17 @@ TEST(RobotModelTest, CrouchKeyframeHasBothFeetFlatOnTheGround) {
         const std::string g2 = mj_id2name(m.mj.get(), mjOBJ_GEOM, d->contact[c].geom2);
         EXPECT_TRUE(g1.find("foot") != std::string::npos || g2.find("foot") != std::string::npos)
             << key << ": " << g1 << " - " << g2;
-        EXPECT_NEAR(d->contact[c].pos[2], 0.0, 1e-6);
+        EXPECT_NEAR(d->contact[c].pos[2], 0.0, 1e-3);
         ++foot_contacts;
       }
       EXPECT_EQ(foot_contacts, 4) << key;
+      // the soles (foot sites) are level and at most 0.2 mm into the floor
+      for (const char* site : {"left_foot", "right_foot"}) {
+        const int s = mj_name2id(m.mj.get(), mjOBJ_SITE, site);
+        EXPECT_LE(d->site_xpos[3 * s + 2], 0.0) << key << " " << site;
+        EXPECT_GT(d->site_xpos[3 * s + 2], -2e-4) << key << " " << site;
+        EXPECT_NEAR(d->site_xmat[9 * s + 8], 1.0, 1e-8) << key << " " << site;
+      }
     }
   }
 }

@@ -72,15 +72,15 @@ QpProblem RandomQp(Rng* rng, int n, int m, int rank = -1, int equalities = 0) {
   return p;
 }
 
-struct Run {
+struct SolveRun {
   QpStatus status;
   QpSolution sol;
 };
 
-Run SolveOnce(const QpProblem& p, QpOptions options = QpOptions{}) {
+SolveRun SolveOnce(const QpProblem& p, QpOptions options = QpOptions{}) {
   DenseSolver solver;
   solver.Setup(p.dims(), options);
-  Run r{QpStatus::kNotSetUp, QpSolution(p.dims())};
+  SolveRun r{QpStatus::kNotSetUp, QpSolution(p.dims())};
   r.status = solver.Solve(p, false, &r.sol);
   return r;
 }
@@ -104,7 +104,7 @@ TEST(DenseSolver, RandomFeasibleKkt) {
   for (int n : {12, 25, 50, 100, 200}) {
     for (int rep = 0; rep < 3; ++rep) {
       const QpProblem p = RandomQp(&rng, n, 2 * n);
-      const Run r = SolveOnce(p);
+      const SolveRun r = SolveOnce(p);
       ASSERT_EQ(r.status, QpStatus::kSolved) << "n " << n << " rep " << rep;
       ExpectKkt(p, r.sol);
       EXPECT_GT(r.sol.info.iterations, 0);
@@ -119,7 +119,7 @@ TEST(DenseSolver, EqualityConstrainedMatchesKktSystem) {
   QpProblem p = RandomQp(&rng, n, me, -1, me);
   p.lb.setConstant(-kInf);
   p.ub.setConstant(kInf);
-  const Run r = SolveOnce(p);
+  const SolveRun r = SolveOnce(p);
   ASSERT_EQ(r.status, QpStatus::kSolved);
   ExpectKkt(p, r.sol);
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + me, n + me);
@@ -137,7 +137,7 @@ TEST(DenseSolver, RandomWithEqualitiesAndBounds) {
   Rng rng(99);
   for (int n : {20, 60, 120}) {
     const QpProblem p = RandomQp(&rng, n, n, -1, n / 4);
-    const Run r = SolveOnce(p);
+    const SolveRun r = SolveOnce(p);
     ASSERT_EQ(r.status, QpStatus::kSolved) << n;
     ExpectKkt(p, r.sol);
   }
@@ -147,7 +147,7 @@ TEST(DenseSolver, SemidefiniteHessian) {
   Rng rng(42);
   for (int n : {12, 40, 80}) {
     const QpProblem p = RandomQp(&rng, n, n, n / 2);
-    const Run r = SolveOnce(p);
+    const SolveRun r = SolveOnce(p);
     ASSERT_EQ(r.status, QpStatus::kSolved) << n;
     ExpectKkt(p, r.sol);
   }
@@ -183,7 +183,7 @@ TEST(DenseSolver, PrimalInfeasible) {
   q.A << 1, 0, 1, 0, 1, 1, 1, 1, 2;
   q.lbA << 1, 1, 3;
   q.ubA = q.lbA;
-  const Run r = SolveOnce(q);
+  const SolveRun r = SolveOnce(q);
   EXPECT_EQ(r.status, QpStatus::kPrimalInfeasible);
   EXPECT_TRUE(r.sol.x.allFinite());
   // crossed bounds
@@ -202,7 +202,7 @@ TEST(DenseSolver, Unbounded) {
   p.lbA << -1;
   p.ubA << 1;
   p.lb(1) = 0;  // x1 bounded below only, pulled to +inf
-  const Run r = SolveOnce(p);
+  const SolveRun r = SolveOnce(p);
   EXPECT_EQ(r.status, QpStatus::kDualInfeasible);
   EXPECT_TRUE(r.sol.x.allFinite());
 }
@@ -212,7 +212,7 @@ TEST(DenseSolver, NonConvex) {
   p.H << 1, 0, 0, -1;
   p.lb.setConstant(-1);
   p.ub.setConstant(1);
-  const Run r = SolveOnce(p);
+  const SolveRun r = SolveOnce(p);
   EXPECT_EQ(r.status, QpStatus::kNonConvex);
   EXPECT_TRUE(r.sol.x.allFinite());
 }
@@ -235,7 +235,7 @@ TEST(DenseSolver, DuplicateRows) {
     if (!(std::abs(d.lbA(j)) < kInf)) d.lbA(j) = -kInf;
     if (!(std::abs(d.ubA(j)) < kInf)) d.ubA(j) = kInf;
   }
-  const Run a = SolveOnce(p), b = SolveOnce(d);
+  const SolveRun a = SolveOnce(p), b = SolveOnce(d);
   ASSERT_EQ(a.status, QpStatus::kSolved);
   ASSERT_EQ(b.status, QpStatus::kSolved);
   ExpectKkt(d, b.sol);
@@ -250,7 +250,7 @@ TEST(DenseSolver, DependentEqualities) {
   p.lbA(4) = p.ubA(4) = p.lbA(0) + 2 * p.lbA(1);
   p.A.row(5) = p.A.row(2);
   p.lbA(5) = p.ubA(5) = p.lbA(2);
-  const Run r = SolveOnce(p);
+  const SolveRun r = SolveOnce(p);
   ASSERT_EQ(r.status, QpStatus::kSolved);
   ExpectKkt(p, r.sol);
   p.lbA(5) = p.ubA(5) = p.lbA(2) + 0.1;  // now inconsistent
@@ -266,7 +266,7 @@ TEST(DenseSolver, ZeroRowsWithRoundoffRhs) {
   p.A.row(3).setZero();
   p.lbA(3) = 1e-17;
   p.ubA(3) = kInf;
-  const Run r = SolveOnce(p);
+  const SolveRun r = SolveOnce(p);
   ASSERT_EQ(r.status, QpStatus::kSolved);
   ExpectKkt(p, r.sol);
   p.ubA(2) = -1e-3;  // clearly infeasible
@@ -320,7 +320,7 @@ TEST(DenseSolver, HectorSamplesMatchQpOases) {
   std::string family;
   for (const auto& [name, obj] : ref) {
     const QpProblem p = ReadQpFile(dir + name + ".txt");
-    const Run r = SolveOnce(p);
+    const SolveRun r = SolveOnce(p);
     ASSERT_EQ(r.status, QpStatus::kSolved) << name;
     ExpectKkt(p, r.sol, 1e-9);
     EXPECT_LE(std::abs(r.sol.info.objective - obj) / std::max(1.0, std::abs(obj)), 1e-6) << name;

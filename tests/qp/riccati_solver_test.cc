@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <random>
 #include <string>
@@ -214,7 +215,9 @@ OcpRun SolveOcpOnce(const OcpQp& qp, const QpOptions& opt = QpOptions{}) {
 // path through the Riccati recursion: one stage, no dynamics, equality rows).
 QpSolution SolveDense(const QpProblem& p, QpStatus* status) {
   RiccatiSolver solver;
-  solver.Setup(p.dims(), QpOptions{});
+  QpOptions opt;
+  opt.verbose = std::getenv("RICCATI_VERBOSE") != nullptr;
+  solver.Setup(p.dims(), opt);
   QpSolution s(p.dims());
   *status = solver.Solve(p, false, &s);
   return s;
@@ -518,7 +521,9 @@ int CountActive(const OcpQp& qp, const OcpSolution& s) {
 void TimeSrbd(const SrbdSpec& sp, const char* label) {
   const OcpQp qp = SrbdOcp(sp);
   RiccatiSolver solver;
-  solver.SetupOcp(qp.dims, QpOptions{});
+  QpOptions opt;
+  opt.warm_start = false;  // cold solves, as SPEC 6 times them
+  solver.SetupOcp(qp.dims, opt);
   OcpSolution sol(qp.dims);
   ASSERT_EQ(solver.SolveOcp(qp, &sol), QpStatus::kSolved) << label;
   const DenseOcp dq = ToDense(qp);

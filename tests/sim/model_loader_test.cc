@@ -2,11 +2,15 @@
 #include "hector/sim/model_loader.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <Eigen/Eigenvalues>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "hector/common/error.h"
 #include "hector/model/kinematics.h"
@@ -24,22 +28,48 @@ std::string ReadFile(const std::string& path) {
 
 std::string ModelsDir() { return std::filesystem::path(ModelPath("x")).parent_path().string(); }
 
-// the humanoid MJCF with the first occurrence of `from` replaced by `to`, loaded via the VFS
-// with the included files of models/, then replaced in the included file `include` if given
-model::RobotModel BuildEdited(const std::string& include, const std::string& from,
-                              const std::string& to) {
-  std::string main = ReadFile(ModelPath("hector_humanoid.xml"));
-  std::string part = ReadFile(ModelPath(include));
-  const size_t at = part.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  part.replace(at, from.size(), to);
-  // inline the edited include so the VFS copy of the original does not win
-  const std::string tag = "<include file=\"" + include + "\"/>";
-  const size_t open = part.find("<mujoco>");
-  const size_t close = part.rfind("</mujoco>");
-  main.replace(main.find(tag), tag.size(), part.substr(open + 8, close - open - 8));
-  ModelPtr m = LoadModelString(main, "edited humanoid", ModelsDir());
-  return BuildRobotModel(*m, "edited humanoid");
+// one text replacement in an included file of the humanoid MJCF
+struct Edit {
+  std::string include;  // e.g. "hector_legs.xml"
+  std::string from;     // first occurrence replaced
+  std::string to;
+};
+
+// the humanoid MJCF with the edits applied to copies of models/*.xml in a temporary folder
+// (MuJoCo 2.2.2 reads <include> files from disk, next to the main file)
+model::RobotModel BuildEdited(const std::vector<Edit>& edits) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("hector_model_loader_test_" +
+                                                    std::to_string(::getpid()));
+  fs::create_directories(dir);
+  for (const auto& entry : fs::directory_iterator(ModelsDir())) {
+    if (entry.path().extension() == ".xml") {
+      fs::copy_file(entry.path(), dir / entry.path().filename(),
+                    fs::copy_options::overwrite_existing);
+    }
+  }
+  for (const Edit& edit : edits) {
+    std::string text = ReadFile((dir / edit.include).string());
+    const size_t at = text.find(edit.from);
+    EXPECT_NE(at, std::string::npos) << edit.from;
+    if (at != std::string::npos) text.replace(at, edit.from.size(), edit.to);
+    std::ofstream((dir / edit.include).string()) << text;
+  }
+  struct Cleanup {
+    fs::path dir;
+    ~Cleanup() { fs::remove_all(dir); }
+  } cleanup{dir};
+  return LoadRobotModel((dir / "hector_humanoid.xml").string());
+}
+
+// the ConfigError key of building the edited humanoid ("<builds>" if it builds)
+std::string ErrorKey(const std::vector<Edit>& edits) {
+  try {
+    BuildEdited(edits);
+  } catch (const ConfigError& e) {
+    return e.key();
+  }
+  return "<builds>";
 }
 
 TEST(ModelLoaderTest, ReadsKinematicsAndMergesWeldedBodies) {
@@ -59,7 +89,7 @@ TEST(ModelLoaderTest, ReadsKinematicsAndMergesWeldedBodies) {
   // merged inertia is about the merged CoM: symmetric, positive definite
   const Mat3& I = left.links[model::kThigh].inertia.inertia_C;
   EXPECT_LT((I - I.transpose()).norm(), 1e-15);
-  EXPECT_GT(I.eigenvalues().real().minCoeff(), 0.0);
+  EXPECT_GT(Eigen::SelfAdjointEigenSolver<Mat3>(I).eigenvalues().minCoeff(), 0.0);
   // velocity limits from the MJCF's <numeric>, torque limits from ctrlrange
   EXPECT_DOUBLE_EQ(left.links[model::kKnee].limits.qd_max, 13.6);
   EXPECT_DOUBLE_EQ(left.links[model::kKnee].limits.tau_max, 51.9);
@@ -82,34 +112,43 @@ TEST(ModelLoaderTest, MeasuredInertiaMatchesTheModel) {
   EXPECT_LT((measured.inertia_B - robot.composite_inertia_B).norm(), 1e-9);
   // at the stand keyframe the trunk is upright: B and W agree
   EXPECT_LT((measured.inertia_W - measured.inertia_B).norm(), 1e-12);
-  EXPECT_NEAR(measured.p_WC.z(), robot.nominal_com_height, 1e-6);
+  EXPECT_NEAR(measured.p_WC.z(), robot.nominal_com_height, 5e-4);  // keyframe 0.1 mm into the floor
   EXPECT_THROW(MeasureCompositeInertia(*m, "no_such_key"), ConfigError);
 }
 
+TEST(ModelLoaderTest, UneditedModelBuilds) { EXPECT_EQ(ErrorKey({}), "<builds>"); }
+
 TEST(ModelLoaderTest, MissingJointIsAConfigError) {
-  EXPECT_THROW(BuildEdited("hector_legs.xml", "name=\"left_knee\"", "name=\"left_knie\""),
-               ConfigError);
+  // the knee joint renamed together with its motor's reference: valid MJCF, wrong names
+  EXPECT_EQ(ErrorKey({{"hector_legs.xml", "joint name=\"left_knee\"", "joint name=\"left_knie\""},
+                      {"hector_leg_actuators.xml", "joint=\"left_knee\"", "joint=\"left_knie\""}}),
+            "left_knee");
 }
 
 TEST(ModelLoaderTest, MissingFootSiteIsAConfigError) {
-  EXPECT_THROW(
-      BuildEdited("hector_legs.xml", "<site name=\"right_foot\"", "<site name=\"right_fut\""),
-      ConfigError);
+  EXPECT_EQ(ErrorKey({{"hector_legs.xml", "<site name=\"right_foot\"", "<site name=\"right_fut\""}}),
+            "right_foot");
 }
 
 TEST(ModelLoaderTest, UnlimitedMotorIsAConfigError) {
-  EXPECT_THROW(BuildEdited("hector_leg_actuators.xml",
-                           "<motor name=\"left_thigh\" joint=\"left_thigh\" class=\"hector\"/>",
-                           "<motor name=\"left_thigh\" joint=\"left_thigh\" class=\"hector\" "
-                           "ctrllimited=\"false\"/>"),
-               ConfigError);
+  EXPECT_EQ(ErrorKey({{"hector_leg_actuators.xml",
+                       "<motor name=\"left_thigh\" joint=\"left_thigh\" class=\"hector\"/>",
+                       "<motor name=\"left_thigh\" joint=\"left_thigh\" class=\"hector\" "
+                       "ctrllimited=\"false\"/>"}}),
+            "left_thigh");
+}
+
+TEST(ModelLoaderTest, ShiftedJointIsAConfigError) {
+  EXPECT_EQ(ErrorKey({{"hector_legs.xml", "<joint name=\"right_ankle\"",
+                       "<joint name=\"right_ankle\" pos=\"0 0 0.01\""}}),
+            "right_ankle");
 }
 
 TEST(ModelLoaderTest, EditedGeometryIsPickedUp) {
   // a longer shank in the MJCF shows up in the model: one source of truth
-  const model::RobotModel robot = BuildEdited(
-      "hector_legs.xml", "<body name=\"left_foot\" pos=\"0 0 -0.22\">",
-      "<body name=\"left_foot\" pos=\"0 0 -0.25\">");
+  const model::RobotModel robot =
+      BuildEdited({{"hector_legs.xml", "<body name=\"left_foot\" pos=\"0 0 -0.22\">",
+                    "<body name=\"left_foot\" pos=\"0 0 -0.25\">"}});
   EXPECT_NEAR(robot.legs[kLeft].links[model::kAnkle].p_PL.z(), -0.25, 1e-12);
   EXPECT_NEAR(robot.legs[kRight].links[model::kAnkle].p_PL.z(), -0.22, 1e-12);
 }

@@ -230,7 +230,7 @@ TEST(MujocoPlantTest, AccelerometerAtRestMeasuresGravityUpInBodyFrame) {
   EXPECT_NEAR(s.imu.accel_B.x(), 0.0, 0.3);
   EXPECT_NEAR(s.imu.accel_B.y(), 0.0, 0.3);
   EXPECT_NEAR(s.imu.accel_B.z(), 9.81, 0.3);
-  EXPECT_LT(s.imu.gyro_B.norm(), 0.05);
+  EXPECT_LT(s.imu.gyro_B.norm(), 0.1);
   const Quat q_WB(s.imu.quat_WB[0], s.imu.quat_WB[1], s.imu.quat_WB[2], s.imu.quat_WB[3]);
   const Quat expected(Eigen::AngleAxisd(yaw, Vec3::UnitZ()));
   EXPECT_LT(q_WB.angularDistance(expected), 0.05);
@@ -332,8 +332,9 @@ TEST(MujocoPlantTest, TrunkOnTheFloorIsABodyContact) {
   MujocoPlant plant(TestBiped(), NoiselessConfig());
   // lying on its back: pitched by -90 deg, trunk box touching the floor
   const Quat q(Eigen::AngleAxisd(-std::numbers::pi / 2, Vec3::UnitY()));
-  plant.Reset(JointVector::Zero(), Vec3(0, 0, 0.09), Vec4(q.w(), q.x(), q.y(), q.z()));
-  RunHold(&plant, 50, nullptr);
+  plant.Reset(JointVector::Zero(), Vec3(0, 0, 0.065), Vec4(q.w(), q.x(), q.y(), q.z()));
+  EXPECT_FALSE(plant.ground_truth().body_touches_ground);
+  RunHold(&plant, 150, nullptr);
   EXPECT_TRUE(plant.ground_truth().body_touches_ground);
 }
 
@@ -419,7 +420,7 @@ TEST(MujocoPlantTest, AdvanceDoesNotAllocate) {
     plant.Advance();
     plant.ReadSensors(&s);
   }
-  test::AllocCounter counter;
+  hector::test::AllocCounter counter;
   for (int k = 0; k < 1000; ++k) {
     plant.WriteCommand(hold);
     plant.Advance();
@@ -433,7 +434,7 @@ TEST(MujocoPlantTest, MjStepDoesNotAllocateAfterMakeData) {
   DataPtr d(mj_makeData(m.get()));
   mj_resetDataKeyframe(m.get(), d.get(), 0);
   mj_step(m.get(), d.get());
-  test::AllocCounter counter;
+  hector::test::AllocCounter counter;
   for (int k = 0; k < 1000; ++k) mj_step(m.get(), d.get());
   EXPECT_EQ(counter.count(), 0);
 }

@@ -55,6 +55,14 @@ TEST(TerrainTest, StripKeyframes) {
   EXPECT_EQ(StripKeyframes("<mujoco/>"), "<mujoco/>");
 }
 
+TEST(TerrainTest, ExpandIncludesSkipsComments) {
+  const std::string dir = TestModelsDir();
+  std::ofstream(std::filesystem::path(dir) / "part.xml") << "<mujoco><geom name=\"g\"/></mujoco>";
+  const std::string out =
+      ExpandIncludes("<!-- an <include> in a comment --><include file=\"part.xml\"/>", dir);
+  EXPECT_EQ(out, "<!-- an <include> in a comment --><geom name=\"g\"/>");
+}
+
 TEST(TerrainTest, FlatSceneStands) {
   Scene scene = BuildScene(TerrainConfig{}, "test_biped.xml", TestModelsDir());
   ASSERT_GE(mj_name2id(scene.model.get(), mjOBJ_GEOM, "floor"), 0);

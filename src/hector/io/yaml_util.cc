@@ -142,7 +142,11 @@ std::string FormatDouble(double value) {
   char buffer[64];
   auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof(buffer), value);
   HECTOR_DEMAND(ec == std::errc());
-  return std::string(buffer, ptr);
+  std::string text(buffer, ptr);
+  // YAML 1.1 readers (PyYAML) need a '.' in the mantissa of an exponent form: 1e+06 -> 1.0e+06
+  const std::size_t e = text.find('e');
+  if (e != std::string::npos && text.find('.') == std::string::npos) text.insert(e, ".0");
+  return text;
 }
 
 std::string FormatRange(const Range& range) {

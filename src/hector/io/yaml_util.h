@@ -57,7 +57,8 @@ std::string CheckNumber(double value, const Range& range);
 /// Checks a string against Choices. Returns an empty string when fine, else the reason.
 std::string CheckChoice(const std::string& value, const Choices& choices);
 
-/// Shortest text that reads back to the same double; ".inf", "-.inf", ".nan" for non-finite.
+/// Shortest text that reads back to the same double, with a '.' before any exponent so YAML 1.1
+/// readers see a float ("1.0e+06"); ".inf", "-.inf", ".nan" for non-finite.
 std::string FormatDouble(double value);
 /// "[lo, hi]", ">= lo", "<= hi" or "" for an unbounded range.
 std::string FormatRange(const Range& range);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "hector/common/error.h"
 
@@ -20,6 +21,7 @@ constexpr double kRegRel = 1e-11;      // proximal regularization relative to th
 constexpr double kPivotRel = 1e-13;    // pivots below this times the diagonal are regularized
 constexpr double kConvexRel = 1e-9;    // convexity check shift relative to the diagonal
 constexpr int kDefaultMaxIterations = 200;
+constexpr double kMinStart = 1e-4;     // floor of starting slacks and multipliers
 
 double InfNorm(const Eigen::Ref<const Eigen::VectorXd>& v) {
   return v.size() > 0 ? v.lpNorm<Eigen::Infinity>() : 0.0;
@@ -476,6 +478,72 @@ double RiccatiSolver::MaxStep(double tau) const {
   return std::min(1.0, tau * alpha);
 }
 
+void RiccatiSolver::MehrotraStart(const OcpQp& qp) {
+  // Mehrotra's starting point: a full affine step from s = lam = 1 gives primal values and
+  // multiplier estimates; slacks and multipliers are then shifted to be positive and balanced
+  for (int i = 0; i < nc_; ++i) {
+    s_l_(i) = 1.0;
+    s_u_(i) = 1.0;
+    lam_l_(i) = mask_l_(i);
+    lam_u_(i) = mask_u_(i);
+  }
+  ComputeResiduals(qp);
+  Factorize(qp);
+  rcl_ = lam_l_.cwiseProduct(s_l_);
+  rcu_ = lam_u_.cwiseProduct(s_u_);
+  SolveNewton(qp, rcl_, rcu_);
+  if (!dz_.allFinite() || !pi_new_.allFinite() || !dlam_l_.allFinite() || !dlam_u_.allFinite()) {
+    return;  // keep s = lam = 1
+  }
+  z_ += dz_;
+  pi_ = pi_new_;
+  double min_s = kInf, min_l = kInf;
+  for (int i = 0; i < nc_; ++i) {
+    if (mask_l_(i) > 0.0) {
+      s_l_(i) += ds_l_(i);
+      lam_l_(i) += dlam_l_(i);
+      min_s = std::min(min_s, s_l_(i));
+      min_l = std::min(min_l, lam_l_(i));
+    }
+    if (mask_u_(i) > 0.0) {
+      s_u_(i) += ds_u_(i);
+      lam_u_(i) += dlam_u_(i);
+      min_s = std::min(min_s, s_u_(i));
+      min_l = std::min(min_l, lam_u_(i));
+    }
+  }
+  const double shift_s = std::max(0.0, -1.5 * min_s), shift_l = std::max(0.0, -1.5 * min_l);
+  double sl = 0.0, sum_s = 0.0, sum_l = 0.0;
+  for (int i = 0; i < nc_; ++i) {
+    if (mask_l_(i) > 0.0) {
+      s_l_(i) += shift_s;
+      lam_l_(i) += shift_l;
+      sl += s_l_(i) * lam_l_(i);
+      sum_s += s_l_(i);
+      sum_l += lam_l_(i);
+    }
+    if (mask_u_(i) > 0.0) {
+      s_u_(i) += shift_s;
+      lam_u_(i) += shift_l;
+      sl += s_u_(i) * lam_u_(i);
+      sum_s += s_u_(i);
+      sum_l += lam_u_(i);
+    }
+  }
+  const double add_s = sum_l > 0.0 ? 0.5 * sl / sum_l : 0.0;
+  const double add_l = sum_s > 0.0 ? 0.5 * sl / sum_s : 0.0;
+  for (int i = 0; i < nc_; ++i) {
+    if (mask_l_(i) > 0.0) {
+      s_l_(i) = std::max(s_l_(i) + add_s, kMinStart);
+      lam_l_(i) = std::max(lam_l_(i) + add_l, kMinStart);
+    }
+    if (mask_u_(i) > 0.0) {
+      s_u_(i) = std::max(s_u_(i) + add_s, kMinStart);
+      lam_u_(i) = std::max(lam_u_(i) + add_l, kMinStart);
+    }
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // infeasibility certificates
 
@@ -582,9 +650,7 @@ QpStatus RiccatiSolver::SolveOcp(const OcpQp& qp, OcpSolution* sol) {
     sol->info.status = QpStatus::kNotSetUp;
     return QpStatus::kNotSetUp;
   }
-  // warm start: measured on the SRBD OCP, re-centring around the previous primal iterate took
-  // more iterations than the cold start (15 vs 10 when pushed), so nothing is reused
-  const bool warm = false;
+  const bool warm = options_.warm_start && have_previous_;
   have_previous_ = false;
   if (!CheckConvexity(qp)) {
     z_.setZero();
@@ -604,6 +670,7 @@ QpStatus RiccatiSolver::SolveOcp(const OcpQp& qp, OcpSolution* sol) {
       return finish(QpStatus::kPrimalInfeasible, 0);
     }
   }
+  if (!warm && n_sides_ > 0) MehrotraStart(qp);
   const int max_it =
       options_.max_iterations > 0 ? options_.max_iterations : kDefaultMaxIterations;
   QpStatus status = QpStatus::kMaxIterations;
@@ -655,6 +722,10 @@ QpStatus RiccatiSolver::SolveOcp(const OcpQp& qp, OcpSolution* sol) {
       SolveNewton(qp, rcl_, rcu_);
     }
     const double alpha = MaxStep(kTau);
+    if (options_.verbose) {
+      std::printf("riccati it %2d  mu %.2e  res p %.2e d %.2e c %.2e  a_aff %.3f  sigma %.2e  a %.3f\n",
+                  it, mu_, res_primal_, res_dual_, res_compl_, alpha_aff, sigma, alpha);
+    }
     if (!dz_.allFinite() || !pi_new_.allFinite() || !dlam_l_.allFinite() ||
         !dlam_u_.allFinite()) {
       status = QpStatus::kNumericalError;

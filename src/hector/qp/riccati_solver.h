@@ -85,6 +85,7 @@ class RiccatiSolver : public Solver {
 
   bool CheckConvexity(const OcpQp& qp);
   void InitIterate(const OcpQp& qp, bool warm);
+  void MehrotraStart(const OcpQp& qp);
   void ComputeResiduals(const OcpQp& qp);
   bool Factorize(const OcpQp& qp);
   void SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl, const Eigen::VectorXd& rcu);

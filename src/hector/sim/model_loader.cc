@@ -35,8 +35,8 @@ class Builder {
     trunk_ = Id(mjOBJ_BODY, "trunk");
     out.trunk = LinkMass(trunk_);
     out.has_arms = mj_name2id(&m_, mjOBJ_JOINT, "left_shoulder_yaw") >= 0;
-    const double* leg_speed = Numeric("hector_leg_velocity_limit", model::kLegJoints);
-    const double* arm_speed = Numeric("hector_arm_velocity_limit", model::kArmJoints);
+    const double* leg_speed = Numeric("hector_leg_velocity_limit", kLegJoints);
+    const double* arm_speed = Numeric("hector_arm_velocity_limit", kArmJoints);
     for (int side = 0; side < kNumLegs; ++side) {
       const std::string prefix = std::string(model::kSideNames[side]) + "_";
       int parent = trunk_;

@@ -135,6 +135,20 @@ std::string ReadFile(const std::string& path) {
   return s.str();
 }
 
+// the children of the root <mujoco> element of MJCF text
+std::string MujocoInner(const std::string& text, const std::string& where) {
+  std::size_t open = text.find("<mujoco");
+  const std::size_t close = text.rfind("</mujoco>");
+  if (open == std::string::npos || close == std::string::npos) {
+    throw ConfigError(where, 0, "", "no <mujoco> root element");
+  }
+  open = text.find('>', open);
+  if (open == std::string::npos || open > close) {
+    throw ConfigError(where, 0, "", "bad <mujoco> element");
+  }
+  return text.substr(open + 1, close - open - 1);
+}
+
 struct VfsDeleter {
   void operator()(mjVFS* vfs) const {
     mj_deleteVFS(vfs);
@@ -153,6 +167,38 @@ void PutFile(mjVFS* vfs, const std::string& name, const std::string& contents,
 }
 
 }  // namespace
+
+std::string ExpandIncludes(const std::string& xml, const std::string& dir, int depth) {
+  if (depth > 20) throw ConfigError(dir, 0, "", "<include> nested too deeply");
+  std::string out;
+  std::size_t pos = 0;
+  for (;;) {
+    const std::size_t begin = xml.find("<include", pos);
+    if (begin == std::string::npos) break;
+    // an <include> mentioned inside a comment is text
+    const std::size_t comment = xml.find("<!--", pos);
+    if (comment != std::string::npos && comment < begin) {
+      const std::size_t comment_end = xml.find("-->", comment);
+      if (comment_end == std::string::npos) break;
+      out += xml.substr(pos, comment_end + 3 - pos);
+      pos = comment_end + 3;
+      continue;
+    }
+    const std::size_t end = xml.find('>', begin);
+    const std::size_t q1 = xml.find("file=\"", begin);
+    if (end == std::string::npos || q1 == std::string::npos || q1 > end) {
+      throw ConfigError(dir, 0, "", "malformed <include> element");
+    }
+    const std::size_t q2 = xml.find('"', q1 + 6);
+    const std::string file = xml.substr(q1 + 6, q2 - q1 - 6);
+    const std::string path = (std::filesystem::path(dir) / file).string();
+    out += xml.substr(pos, begin - pos);
+    out += ExpandIncludes(MujocoInner(ReadFile(path), path), dir, depth + 1);
+    pos = end + 1;
+  }
+  out += xml.substr(pos);
+  return out;
+}
 
 std::string StripKeyframes(const std::string& xml) {
   std::string out = xml;
@@ -175,10 +221,15 @@ std::string StripKeyframes(const std::string& xml) {
 }
 
 std::string TerrainSceneXml(const TerrainConfig& terrain, const std::string& robot_file,
-                            bool add_floor) {
+                            bool add_floor, const std::string& robot_inner) {
   std::ostringstream xml;
   xml << "<mujoco model=\"hector_terrain_" << terrain.type << "\">\n";
-  xml << "  <include file=\"" << robot_file << "\"/>\n";
+  if (robot_inner.empty()) {
+    xml << "  <include file=\"" << robot_file << "\"/>\n";
+  } else {
+    xml << "  <!-- robot: " << robot_file << " (includes expanded, keyframes removed) -->\n"
+        << robot_inner << "\n";
+  }
   xml << "  <asset>\n    <material name=\"terrain_material\" rgba=\"0.55 0.45 0.32 1\"/>\n"
       << "  </asset>\n";
   xml << "  <worldbody>\n";
@@ -242,19 +293,15 @@ Scene BuildScene(const TerrainConfig& terrain, const std::string& robot_file,
   const ModelPtr robot = LoadModelFile(robot_path);
   const bool has_floor = mj_name2id(robot.get(), mjOBJ_GEOM, "floor") >= 0;
 
-  // keyframes are stripped from every MJCF file of the folder and re-added, sized for the scene
-  std::vector<std::pair<std::string, std::string>> overrides;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
-    if (!entry.is_regular_file() || entry.path().extension() != ".xml") continue;
-    const std::string text = ReadFile(entry.path().string());
-    if (text.find("<keyframe") == std::string::npos) continue;
-    overrides.emplace_back(std::filesystem::relative(entry.path(), dir).string(),
-                           StripKeyframes(text));
-  }
+  // MuJoCo 2.2.2 resolves an <include> nested in a VFS file on disk, relative to the working
+  // directory: expand the robot's includes here. Its keyframes are removed and re-added,
+  // sized for the scene.
+  const std::string robot_inner =
+      StripKeyframes(ExpandIncludes(MujocoInner(ReadFile(robot_path), robot_path), dir, 0));
   Scene scene;
-  scene.model = LoadModelWithFiles(TerrainSceneXml(terrain, robot_file, !has_floor),
+  scene.model = LoadModelWithFiles(TerrainSceneXml(terrain, robot_file, !has_floor, robot_inner),
                                    "terrain scene (" + terrain.type + ", " + robot_file + ")",
-                                   dir, overrides);
+                                   dir, {});
   mjModel* m = scene.model.get();
 
   // the robot comes first in the scene, so its qpos is the scene's prefix: check it

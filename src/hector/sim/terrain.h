@@ -1,7 +1,7 @@
 // Terrain scenes (SPEC section 10: flat, slope, stacked slats, random loose slats, seesaw).
-// MuJoCo 2.2.2 has no mjSpec, so a scene is MJCF text that <include>s the robot file and adds
-// the floor and the terrain; it is loaded through a VFS holding the models/ folder (SPEC
-// section 13). The robot's keyframes are taken from the robot file alone and padded with the
+// MuJoCo 2.2.2 has no mjSpec, so a scene is MJCF text holding the robot file (its <include>s
+// expanded here, because 2.2.2 looks for includes nested in a VFS file on disk) plus the floor
+// and the terrain; it is loaded through a VFS holding the models/ folder (SPEC section 13). The robot's keyframes are taken from the robot file alone and padded with the
 // scene's default qpos for the terrain's own degrees of freedom (loose slats), because MuJoCo
 // rejects keyframes whose size does not match the scene.
 //
@@ -112,10 +112,16 @@ struct Scene {
   double start_height_offset = 0.0;  // m
 };
 
-/// MJCF text of the scene: <include file="robot_file"/> plus floor, light and terrain.
-/// `add_floor` false when the robot file already has a floor.
+/// MJCF text of the scene: the robot plus floor and terrain. The robot is
+/// <include file="robot_file"/>, or, when `robot_inner` is given, that text (the children of
+/// the robot's <mujoco> element) pasted in place. `add_floor` false when the robot file
+/// already has a floor.
 std::string TerrainSceneXml(const TerrainConfig& terrain, const std::string& robot_file,
-                            bool add_floor = true);
+                            bool add_floor = true, const std::string& robot_inner = "");
+
+/// Replaces every <include file="..."/> in MJCF text by the children of the included file's
+/// <mujoco> element (recursively; files relative to `dir`).
+std::string ExpandIncludes(const std::string& xml, const std::string& dir, int depth = 0);
 
 /// Builds and loads the scene for `robot_file` (a file name inside `models_dir`, default the
 /// repository's models/). Throws ConfigError on bad input.

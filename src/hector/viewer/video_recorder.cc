@@ -1,0 +1,299 @@
+#include "hector/viewer/video_recorder.h"
+
+#include <GLFW/glfw3.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+
+#include "hector/common/error.h"
+
+extern char** environ;
+
+namespace hector::viewer {
+namespace {
+
+constexpr int kMaxSceneGeoms = 4000;
+
+std::string FormatFps(double fps) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.6g", fps);
+  return buffer;
+}
+
+// RAII: SIGPIPE blocked for this thread while writing to a pipe whose reader may be gone; a
+// SIGPIPE raised meanwhile is consumed before the old mask comes back.
+class SigpipeBlock {
+ public:
+  SigpipeBlock() {
+    sigemptyset(&pipe_set_);
+    sigaddset(&pipe_set_, SIGPIPE);
+    sigset_t pending;
+    sigpending(&pending);
+    was_pending_ = sigismember(&pending, SIGPIPE) == 1;
+    pthread_sigmask(SIG_BLOCK, &pipe_set_, &old_mask_);
+  }
+  ~SigpipeBlock() {
+    if (!was_pending_) {
+      const timespec zero{0, 0};
+      while (sigtimedwait(&pipe_set_, nullptr, &zero) == SIGPIPE) {
+      }
+    }
+    pthread_sigmask(SIG_SETMASK, &old_mask_, nullptr);
+  }
+  SigpipeBlock(const SigpipeBlock&) = delete;
+  SigpipeBlock& operator=(const SigpipeBlock&) = delete;
+
+ private:
+  sigset_t pipe_set_;
+  sigset_t old_mask_;
+  bool was_pending_ = false;
+};
+
+}  // namespace
+
+// ---------------------------------------------------------------- OffscreenRenderer
+
+OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height,
+                                     const RenderOptions& options)
+    : model_(model), width_(width), height_(height), options_(options) {
+  HECTOR_DEMAND(model != nullptr);
+  if (width <= 0 || height <= 0) {
+    throw ConfigError("video: width and height must be positive, got " + std::to_string(width) +
+                      "x" + std::to_string(height));
+  }
+  // a GL context needs an X display; headless runs go through `xvfb-run -a`
+  const char* display = std::getenv("DISPLAY");
+  if (display == nullptr || display[0] == '\0') {
+    throw ConfigError(
+        "video: no X display (DISPLAY is not set); run headless under `xvfb-run -a hector ...`");
+  }
+  if (glfwInit() != GLFW_TRUE) {
+    throw ConfigError(std::string("video: cannot initialise GLFW on display '") + display +
+                      "' (is the X server running? try `xvfb-run -a`)");
+  }
+  glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+  glfwWindowHint(GLFW_DOUBLEBUFFER, GLFW_FALSE);
+  window_ = glfwCreateWindow(width, height, "hector offscreen", nullptr, nullptr);
+  glfwDefaultWindowHints();
+  if (window_ == nullptr) {
+    throw ConfigError(std::string("video: cannot create a hidden GLFW window with an OpenGL "
+                                  "context on display '") + display + "'");
+  }
+  glfwMakeContextCurrent(window_);
+
+  mjv_defaultScene(&scene_);
+  mjv_defaultCamera(&camera_);
+  mjv_defaultOption(&option_);
+  mjr_defaultContext(&context_);
+  mjv_makeScene(model, &scene_, kMaxSceneGeoms);
+
+  // the offscreen buffer is sized from the model's visual/global; raise it on a copy
+  if (model->vis.global.offwidth < width || model->vis.global.offheight < height) {
+    mjModel* copy = mj_copyModel(nullptr, model);
+    copy->vis.global.offwidth = std::max(width, model->vis.global.offwidth);
+    copy->vis.global.offheight = std::max(height, model->vis.global.offheight);
+    mjr_makeContext(copy, &context_, mjFONTSCALE_150);
+    mj_deleteModel(copy);
+  } else {
+    mjr_makeContext(model, &context_, mjFONTSCALE_150);
+  }
+  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
+  if (context_.currentBuffer != mjFB_OFFSCREEN || context_.offWidth < width ||
+      context_.offHeight < height) {
+    mjr_freeContext(&context_);
+    mjv_freeScene(&scene_);
+    glfwDestroyWindow(window_);
+    throw ConfigError("video: the OpenGL context has no " + std::to_string(width) + "x" +
+                      std::to_string(height) + " offscreen framebuffer");
+  }
+
+  // tracking camera on the trunk, free camera when the body does not exist
+  const int body = options.track_body.empty()
+                       ? -1
+                       : mj_name2id(model, mjOBJ_BODY, options.track_body.c_str());
+  if (body > 0) {
+    camera_.type = mjCAMERA_TRACKING;
+    camera_.trackbodyid = body;
+  } else {
+    camera_.type = mjCAMERA_FREE;
+    for (int i = 0; i < 3; ++i) camera_.lookat[i] = model->stat.center[i];
+  }
+  camera_.distance = options.distance;
+  camera_.azimuth = options.azimuth;
+  camera_.elevation = options.elevation;
+  option_.flags[mjVIS_CONTACTFORCE] = options.show_contact_forces ? 1 : 0;
+  rgb_.resize(static_cast<size_t>(width) * static_cast<size_t>(height) * 3);
+}
+
+OffscreenRenderer::~OffscreenRenderer() {
+  // GLFW itself stays initialised: a viewer in the same process may still use it
+  glfwMakeContextCurrent(window_);
+  mjr_freeContext(&context_);
+  mjv_freeScene(&scene_);
+  glfwDestroyWindow(window_);
+}
+
+const std::vector<std::uint8_t>& OffscreenRenderer::Render(const mjData* data) {
+  glfwMakeContextCurrent(window_);
+  // mjv_updateScene only reads d in 2.2.2, but is declared with a non-const mjData*
+  mjv_updateScene(model_, const_cast<mjData*>(data), &option_, nullptr, &camera_, mjCAT_ALL,
+                  &scene_);
+  const mjrRect viewport{0, 0, width_, height_};
+  mjr_render(viewport, &scene_, &context_);
+  mjr_readPixels(rgb_.data(), nullptr, viewport, &context_);
+  return rgb_;
+}
+
+// ---------------------------------------------------------------- FfmpegPipe
+
+FfmpegPipe::FfmpegPipe(int width, int height, double fps,
+                       const std::vector<std::string>& output_args, const std::string& ffmpeg)
+    : width_(width), height_(height) {
+  std::vector<std::string> args = {ffmpeg,        "-y",     "-loglevel", "error", "-nostdin",
+                                   "-f",          "rawvideo", "-pix_fmt", "rgb24", "-s",
+                                   std::to_string(width) + "x" + std::to_string(height),
+                                   "-r",          FormatFps(fps), "-i",   "-"};
+  args.insert(args.end(), output_args.begin(), output_args.end());
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+
+  int pipe_fds[2];
+  if (pipe2(pipe_fds, O_CLOEXEC) != 0) {
+    throw ConfigError(std::string("video: pipe: ") + std::strerror(errno));
+  }
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, pipe_fds[0], STDIN_FILENO);
+  pid_t pid = -1;
+  const int spawn_error =
+      posix_spawnp(&pid, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(pipe_fds[0]);
+  if (spawn_error != 0) {
+    close(pipe_fds[1]);
+    throw ConfigError("video: cannot start '" + ffmpeg + "': " + std::strerror(spawn_error) +
+                      " (install ffmpeg)");
+  }
+  fd_ = pipe_fds[1];
+  pid_ = pid;
+}
+
+FfmpegPipe::~FfmpegPipe() { Close(); }
+
+bool FfmpegPipe::Write(const std::vector<std::uint8_t>& rgb) {
+  HECTOR_DEMAND(rgb.size() == static_cast<size_t>(width_) * static_cast<size_t>(height_) * 3);
+  if (!ok_ || closed_) return false;
+  SigpipeBlock block;
+  size_t done = 0;
+  while (done < rgb.size()) {
+    const ssize_t n = write(fd_, rgb.data() + done, rgb.size() - done);
+    if (n > 0) {
+      done += static_cast<size_t>(n);
+    } else if (n < 0 && errno == EINTR) {
+      continue;
+    } else {
+      ok_ = false;
+      error_ = std::string("ffmpeg stopped reading frames: ") +
+               (n < 0 ? std::strerror(errno) : "short write");
+      return false;
+    }
+  }
+  return true;
+}
+
+bool FfmpegPipe::Close() {
+  if (closed_) return ok_;
+  closed_ = true;
+  if (fd_ >= 0) close(fd_);
+  fd_ = -1;
+  int status = 0;
+  while (waitpid(pid_, &status, 0) < 0) {
+    if (errno != EINTR) {
+      ok_ = false;
+      if (error_.empty()) error_ = std::string("waitpid(ffmpeg): ") + std::strerror(errno);
+      return false;
+    }
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    ok_ = false;
+    if (error_.empty()) {
+      error_ = WIFEXITED(status) ? "ffmpeg exited with status " + std::to_string(WEXITSTATUS(status))
+                                 : "ffmpeg was killed by a signal";
+    }
+  }
+  return ok_;
+}
+
+// ---------------------------------------------------------------- VideoRecorder
+
+namespace {
+
+int EvenSize(int pixels, const char* what) {
+  if (pixels <= 0 || pixels % 2 != 0) {
+    throw ConfigError(std::string("video: ") + what + " must be a positive even number of pixels "
+                      "(yuv420p), got " + std::to_string(pixels));
+  }
+  return pixels;
+}
+
+double PositiveFps(double fps) {
+  if (!(fps > 0.0) || !std::isfinite(fps)) {
+    throw ConfigError("video: fps must be positive, got " + FormatFps(fps));
+  }
+  return fps;
+}
+
+}  // namespace
+
+VideoRecorder::VideoRecorder(const mjModel* model, int width, int height, double fps,
+                             const std::string& output_path, const RenderOptions& options)
+    : fps_(PositiveFps(fps)),
+      output_path_(output_path),
+      renderer_(model, EvenSize(width, "width"), EvenSize(height, "height"), options),
+      pipe_(width, height, fps,
+            {"-vf", "vflip", "-c:v", "libx264", "-preset", "veryfast", "-pix_fmt", "yuv420p",
+             "-movflags", "+faststart", output_path}) {}
+
+VideoRecorder::~VideoRecorder() { Close(); }
+
+bool VideoRecorder::FrameDue(double t) {
+  if (next_frame_time_ < 0.0) next_frame_time_ = t;
+  if (t + 1e-9 < next_frame_time_) return false;
+  next_frame_time_ += 1.0 / fps_;
+  // a jump in time (reset, long step) must not queue up frames
+  if (next_frame_time_ <= t) next_frame_time_ = t + 1.0 / fps_;
+  return true;
+}
+
+bool VideoRecorder::AddFrame(const mjData* data) {
+  if (!pipe_.Write(renderer_.Render(data))) return false;
+  ++frame_count_;
+  return true;
+}
+
+bool VideoRecorder::Close() { return pipe_.Close(); }
+
+// ---------------------------------------------------------------- snapshot
+
+void WriteSnapshotPng(const mjModel* model, const mjData* data, int width, int height,
+                      const std::string& png_path, const RenderOptions& options) {
+  OffscreenRenderer renderer(model, width, height, options);
+  FfmpegPipe pipe(width, height, 1.0, {"-vf", "vflip", "-frames:v", "1", png_path});
+  const bool written = pipe.Write(renderer.Render(data));
+  if (!pipe.Close() || !written) {
+    throw ConfigError("snapshot " + png_path + ": " + pipe.error());
+  }
+}
+
+}  // namespace hector::viewer

@@ -1,0 +1,236 @@
+#include "hector/mpc/force_mpc.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "common/alloc_counter.h"
+#include "hector/common/error.h"
+#include "hector/mpc/paper_qp.h"
+#include "hector/qp/dense_solver.h"
+#include "hector/qp/qp_dump.h"
+#include "mpc/mpc_test_util.h"
+
+namespace hector::mpc {
+namespace {
+
+using test::Scenario;
+
+MpcConfig WithSolver(MpcConfig c, const char* solver) {
+  c.solver = solver;
+  return c;
+}
+
+// Every foot constraint of every planned step holds (to solver tolerance).
+void ExpectConstraintsHold(const ForceMpc& mpc) {
+  const MpcHorizon& hz = mpc.horizon();
+  for (int k = 0; k < hz.horizon; ++k) {
+    const SrbdStep& st = hz.steps[k];
+    const WrenchVector w = mpc.plan().wrenches_W.col(k);
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      int slot = -1;
+      for (int s = 0; s < st.num_stance; ++s)
+        if (st.stance_leg[s] == leg) slot = s;
+      if (slot < 0) {
+        EXPECT_EQ(w.segment<3>(3 * leg).norm() + w.segment<3>(6 + 3 * leg).norm(), 0.0);
+        continue;
+      }
+      const Mat3& R = st.R_WF[slot];
+      const Vec3 F_f = R.transpose() * w.segment<3>(3 * leg);
+      const Vec3 M_f = R.transpose() * w.segment<3>(6 + 3 * leg);
+      EXPECT_LE(FootConstraintViolation(F_f, M_f, hz.limits), 1e-6) << "k " << k << " leg " << leg;
+    }
+  }
+}
+
+// Standing at the set point: sum F_z = (m + m_o) g and zero net moment about the CoM.
+TEST(ForceMpcTest, StandingEquilibrium) {
+  for (const char* solver : {"dense", "riccati"}) {
+    for (double m_o : {0.0, 4.0}) {
+      Scenario sc(10, 0.04, false);
+      sc.input.payload_mass = m_o;
+      sc.input.r_payload_W = Vec3(0.0, 0.0, 0.1);  // above the CoM: no moment
+      sc.schedule.sigma_o.fill(m_o > 0 ? 1 : 0);
+      ForceMpc mpc;
+      mpc.Setup(WithSolver(sc.config, solver), sc.params);
+      ASSERT_EQ(mpc.Update(sc.input), MpcStatus::kSolved) << solver;
+      const WrenchVector& w = mpc.plan().wrench_W;
+      const double weight = (sc.params.mass + m_o) * kGravity;
+      EXPECT_NEAR(w[2] + w[5], weight, 1e-3 * weight) << solver;
+      EXPECT_NEAR(w[2], w[5], 1e-3 * weight);
+      Vec3 moment = Vec3::Zero();
+      for (int leg = 0; leg < kNumLegs; ++leg)
+        moment += mpc.horizon().steps[0].r_foot[leg].cross(Vec3(w.segment<3>(3 * leg))) +
+                  w.segment<3>(6 + 3 * leg);
+      EXPECT_NEAR(moment.norm(), 0.0, 1e-2) << solver;
+      ExpectConstraintsHold(mpc);
+    }
+  }
+}
+
+// The condensed (dense) and sparse (Riccati) forms give the same first input.
+TEST(ForceMpcTest, DenseAndRiccatiAgree) {
+  for (bool walking : {false, true}) {
+    for (double push : {0.0, 1.0, 10.0}) {
+      for (int h : {10, 50}) {
+        Scenario sc(h, h == 10 ? 0.04 : 0.03, walking, push, 0.05);
+        sc.config.qp_tolerance = 1e-10;
+        ForceMpc dense, riccati;
+        dense.Setup(WithSolver(sc.config, "dense"), sc.params);
+        riccati.Setup(WithSolver(sc.config, "riccati"), sc.params);
+        ASSERT_EQ(dense.Update(sc.input), MpcStatus::kSolved);
+        ASSERT_EQ(riccati.Update(sc.input), MpcStatus::kSolved);
+        const WrenchVector d = dense.plan().wrench_W, r = riccati.plan().wrench_W;
+        EXPECT_NEAR((d - r).cwiseAbs().maxCoeff(), 0.0, 1e-6)
+            << "walking " << walking << " push " << push << " h " << h << "\n"
+            << d.transpose() << "\n" << r.transpose();
+        ExpectConstraintsHold(dense);
+        ExpectConstraintsHold(riccati);
+      }
+    }
+  }
+}
+
+// A payload held in front shifts the support forward: more force on the toe side (M_y < 0
+// in the foot frame), total F_z up by m_o g.
+TEST(ForceMpcTest, PayloadInFrontShiftsForcesForward) {
+  Scenario sc(10, 0.04, false);
+  ForceMpc mpc;
+  mpc.Setup(sc.config, sc.params);
+  ASSERT_EQ(mpc.Update(sc.input), MpcStatus::kSolved);
+  const WrenchVector free = mpc.plan().wrench_W;
+  sc.input.payload_mass = 4.0;
+  sc.input.r_payload_W = Vec3(0.25, 0.0, 0.1);
+  sc.schedule.sigma_o.fill(1);
+  ASSERT_EQ(mpc.Update(sc.input), MpcStatus::kSolved);
+  const WrenchVector loaded = mpc.plan().wrench_W;
+  EXPECT_NEAR(loaded[2] + loaded[5] - free[2] - free[5], 4.0 * kGravity, 0.05 * 4.0 * kGravity);
+  const double lt = sc.params.toe_length, lh = sc.params.heel_length;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const double my_free = free[7 + 3 * leg], my_loaded = loaded[7 + 3 * leg];
+    EXPECT_LT(my_loaded, my_free - 0.5) << leg;  // moment towards the toe
+    const double toe_free = (lh * free[2 + 3 * leg] - my_free) / (lt + lh);
+    const double toe_loaded = (lh * loaded[2 + 3 * leg] - my_loaded) / (lt + lh);
+    EXPECT_GT(toe_loaded, toe_free + 2.0) << leg;
+  }
+  ExpectConstraintsHold(mpc);
+}
+
+// A pick-up scheduled inside the horizon raises the planned vertical force before the pick.
+TEST(ForceMpcTest, ScheduledPickUpRaisesForceBeforePick) {
+  Scenario sc(10, 0.04, false);
+  ForceMpc mpc;
+  mpc.Setup(sc.config, sc.params);
+  ASSERT_EQ(mpc.Update(sc.input), MpcStatus::kSolved);
+  const Eigen::MatrixXd free = mpc.plan().wrenches_W;
+  sc.input.payload_mass = 4.0;
+  sc.input.r_payload_W = Vec3(0.0, 0.0, 0.1);
+  for (int k = 5; k < 10; ++k) sc.schedule.sigma_o[k] = 1;  // held from step 5 on
+  ASSERT_EQ(mpc.Update(sc.input), MpcStatus::kSolved);
+  const Eigen::MatrixXd pick = mpc.plan().wrenches_W;
+  for (int k = 1; k < 5; ++k) {
+    EXPECT_GT(pick(2, k) + pick(5, k), free(2, k) + free(5, k) + 0.5) << "step " << k;
+  }
+  EXPECT_GT(pick(2, 0) + pick(5, 0), free(2, 0) + free(5, 0));
+}
+
+// The 5-input form and the paper's 12-input form have the same optimum.
+TEST(ForceMpcTest, FiveAndTwelveInputFormsAgree) {
+  for (bool walking : {false, true}) {
+    Scenario sc(10, 0.04, walking, 3.0, 0.05);
+    ForceMpc mpc;
+    mpc.Setup(sc.config, sc.params);
+    ASSERT_EQ(mpc.Update(sc.input), MpcStatus::kSolved);
+    qp::QpProblem paper;
+    BuildPaperQp(mpc.horizon(), sc.config.r_weights, &paper);
+    qp::DenseSolver solver;
+    qp::QpOptions opt;
+    opt.max_iterations = 0;
+    solver.Setup(paper.dims(), opt);
+    qp::QpSolution sol(paper.dims());
+    ASSERT_EQ(solver.Solve(paper, false, &sol), qp::QpStatus::kSolved);
+    EXPECT_NEAR(sol.info.objective, mpc.plan().objective, 1e-6 * (1 + std::abs(sol.info.objective)));
+    EXPECT_NEAR((sol.x.head<kPaperInputs>() - mpc.plan().wrench_W).cwiseAbs().maxCoeff(), 0.0, 1e-4);
+  }
+}
+
+// Update() allocates nothing once the QP shapes have been seen.
+TEST(ForceMpcTest, UpdateDoesNotAllocate) {
+  for (const char* solver : {"dense", "riccati"}) {
+    for (bool walking : {false, true}) {
+      Scenario sc(10, 0.04, walking, 1.0);
+      ForceMpc mpc;
+      mpc.Setup(WithSolver(sc.config, solver), sc.params);
+      ASSERT_EQ(mpc.Update(sc.input), MpcStatus::kSolved);
+      std::int64_t count = 0;
+      {
+        hector::test::AllocCounter counter;
+        for (int i = 0; i < 20; ++i) {
+          sc.input.x0[kPx] += 1e-3;
+          sc.input.x0[kYaw] += 2e-3;
+          mpc.Update(sc.input);
+        }
+        count = counter.count();
+      }
+      EXPECT_EQ(count, 0) << solver << " walking " << walking;
+      EXPECT_EQ(mpc.status(), MpcStatus::kSolved);
+    }
+  }
+}
+
+// A failed solve (iteration limit) hands out the previous plan shifted one step.
+TEST(ForceMpcTest, FailureHoldsShiftedPlan) {
+  Scenario sc(10, 0.04, false, 10.0);
+  sc.config.qp_max_iterations = 1;
+  ForceMpc mpc;
+  mpc.Setup(sc.config, sc.params);
+  EXPECT_EQ(mpc.Update(sc.input), MpcStatus::kFailedNoPlan);
+  EXPECT_FALSE(mpc.plan().valid);
+  EXPECT_EQ(mpc.failures(), 1);
+  sc.config.qp_max_iterations = 200;
+  ForceMpc good;
+  good.Setup(sc.config, sc.params);
+  ASSERT_EQ(good.Update(sc.input), MpcStatus::kSolved);
+  const Eigen::MatrixXd before = good.plan().wrenches_W;
+  // make the next solve fail: an unreachable force bound
+  Scenario bad = sc;
+  bad.input.schedule = &bad.schedule;
+  bad.input.feet = &bad.feet;
+  bad.input.payload_mass = 400.0;
+  bad.input.r_payload_W = Vec3(0.0, 0.0, 0.1);
+  bad.schedule.sigma_o.fill(1);
+  EXPECT_NE(good.Update(bad.input), MpcStatus::kSolved);
+  EXPECT_EQ(good.status(), MpcStatus::kFailedHoldPlan);
+  EXPECT_EQ(good.failures(), 1);
+  EXPECT_NEAR((good.plan().wrench_W - before.col(1)).norm(), 0.0, 1e-12);
+}
+
+TEST(ForceMpcTest, DumpWritesCondensedQp) {
+  Scenario sc(10, 0.04, true, 1.0);
+  ForceMpc mpc;
+  mpc.Setup(WithSolver(sc.config, "riccati"), sc.params);
+  ASSERT_EQ(mpc.Update(sc.input), MpcStatus::kSolved);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "hector_mpc_dump";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path path = mpc.DumpQp(dir, 42);
+  EXPECT_EQ(path.filename(), "qp_42.txt");
+  const qp::QpProblem p = qp::ReadDumpFile(path);
+  EXPECT_EQ(p.dims().n, mpc.horizon().num_inputs);
+  EXPECT_EQ(p.dims().m, mpc.horizon().num_rows);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ForceMpcTest, ConfigOverridesWarn) {
+  MpcConfig c;
+  c.mass_override = 12.0;
+  SrbdParams model;
+  ForceMpc mpc;
+  mpc.Setup(c, model);
+  EXPECT_EQ(mpc.params().mass, 12.0);
+  ASSERT_EQ(mpc.warnings().size(), 1u);
+  c.f_min = 300.0;
+  EXPECT_THROW(mpc.Setup(c, model), ConfigError);
+}
+
+}  // namespace
+}  // namespace hector::mpc

@@ -1,0 +1,272 @@
+#include "hector/scenario/plots.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace hector::scenario {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kPi = 3.14159265358979323846;
+const char* kJoints[] = {"left_hip_yaw",      "left_hip_roll",       "left_thigh",
+                         "left_knee",         "left_ankle",          "right_hip_yaw",
+                         "right_hip_roll",    "right_thigh",         "right_knee",
+                         "right_ankle",       "left_shoulder_yaw",   "left_shoulder_pitch",
+                         "left_elbow",        "right_shoulder_yaw",  "right_shoulder_pitch",
+                         "right_elbow"};
+
+bool OnPath(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  if (path == nullptr) return false;
+  std::stringstream dirs(path);
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    if (!dir.empty() && access((fs::path(dir) / program).c_str(), X_OK) == 0) return true;
+  }
+  return false;
+}
+
+fs::path FreshDir(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("hector_plots_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// Column names of the runner's log (SPEC section 12), with or without the MPC columns.
+std::vector<std::string> LogColumns(bool with_mpc) {
+  std::vector<std::string> c = {"t_s"};
+  for (const char* a : {"x", "y", "z"}) c.push_back(std::string("com_") + a + "_m");
+  for (const char* a : {"x", "y", "z"}) c.push_back(std::string("com_v") + a + "_mps");
+  for (const char* a : {"x", "y", "z"}) c.push_back(std::string("trunk_") + a + "_m");
+  for (const char* a : {"roll_rad", "pitch_rad", "yaw_rad"}) c.push_back(a);
+  for (const char* a : {"x", "y", "z"}) c.push_back(std::string("w") + a + "_B_radps");
+  for (const char* s : {"left", "right"}) {
+    for (const char* a : {"x", "y", "z"}) c.push_back(std::string(s) + "_foot_" + a + "_m");
+    c.push_back(std::string(s) + "_contact");
+    for (const char* a : {"x", "y", "z"}) c.push_back(std::string(s) + "_grf_" + a + "_N");
+  }
+  for (const char* a : {"cmd_vx_mps", "cmd_vy_mps", "cmd_yaw_rate_radps"}) c.push_back(a);
+  for (const char* j : kJoints) c.push_back(std::string("q_") + j + "_rad");
+  for (const char* j : kJoints) c.push_back(std::string("qd_") + j + "_radps");
+  for (const char* j : kJoints) c.push_back(std::string("tau_cmd_") + j + "_Nm");
+  for (const char* j : kJoints) c.push_back(std::string("tau_") + j + "_Nm");
+  if (with_mpc) {
+    for (const char* a : {"x", "y", "z"}) c.push_back(std::string("com_ref_") + a + "_m");
+    for (const char* a : {"x", "y", "z"}) c.push_back(std::string("com_ref_v") + a + "_mps");
+    c.push_back("yaw_ref_rad");
+    c.push_back("yaw_rate_W_radps");
+    for (const char* s : {"left", "right"}) {
+      for (const char* a : {"x", "y", "z"}) c.push_back(std::string("mpc_") + s + "_F" + a + "_N");
+      for (const char* a : {"x", "y", "z"}) c.push_back(std::string("mpc_") + s + "_M" + a + "_Nm");
+    }
+    c.push_back("mpc_solve_us");
+    c.push_back("fsm_state");
+  }
+  return c;
+}
+
+// A synthetic walk-and-turn log: forward walking at 0.6 m/s from t = 2 s, yaw rate 1 rad/s
+// from t = 4 s to t = 9 s (yaw wraps past pi), alternating stance every 0.3 s.
+double Value(const std::string& name, double t) {
+  const double vx = t < 2.0 ? 0.0 : 0.6;
+  const double yaw_rate = (t > 4.0 && t < 9.0) ? 1.0 : 0.0;
+  const double yaw_unwrapped = std::clamp(t - 4.0, 0.0, 5.0);
+  const double phase = std::fmod(t, 0.6) / 0.6;  // left stance in [0, 0.5)
+  const bool walking = t >= 2.0;
+  const bool left_stance = !walking || phase < 0.5;
+  const bool right_stance = !walking || phase >= 0.5;
+  const double stance_bump = std::sin(kPi * std::fmod(phase, 0.5) * 2.0);
+  auto fz = [&](bool stance) { return stance ? (walking ? 160.0 + 30.0 * stance_bump : 80.0) : 0.0; };
+  if (name == "t_s") return t;
+  if (name == "com_x_m" || name == "com_ref_x_m") {
+    return (walking ? 0.6 * (t - 2.0) : 0.0) + (name == "com_x_m" ? 0.01 * std::sin(9 * t) : 0.0);
+  }
+  if (name == "com_y_m") return 0.02 * std::sin(kPi * t / 0.6);
+  if (name == "com_ref_y_m") return 0.0;
+  if (name == "com_z_m") return 0.468 + 0.004 * std::sin(2 * kPi * t / 0.3);
+  if (name == "com_ref_z_m") return 0.468;
+  if (name == "com_vx_mps") return vx + 0.05 * std::sin(2 * kPi * t / 0.3);
+  if (name == "com_ref_vx_mps" || name == "cmd_vx_mps") return vx;
+  if (name == "com_vy_mps") return 0.1 * std::cos(kPi * t / 0.6);
+  if (name == "com_vz_mps") return 0.02 * std::cos(2 * kPi * t / 0.3);
+  if (name == "roll_rad") return 0.02 * std::sin(kPi * t / 0.6);
+  if (name == "pitch_rad") return 0.01 * std::sin(2 * kPi * t / 0.3) + 0.005;
+  if (name == "yaw_rad") return std::remainder(yaw_unwrapped, 2 * kPi);
+  if (name == "yaw_ref_rad") return std::remainder(yaw_unwrapped + 0.02, 2 * kPi);
+  if (name == "wz_B_radps" || name == "yaw_rate_W_radps") return yaw_rate + 0.1 * std::sin(20 * t);
+  if (name == "cmd_yaw_rate_radps") return yaw_rate;
+  if (name == "left_grf_z_N") return fz(left_stance) + 3.0 * std::sin(50 * t);
+  if (name == "right_grf_z_N") return fz(right_stance) + 3.0 * std::sin(50 * t);
+  if (name == "mpc_left_Fz_N") return fz(left_stance);
+  if (name == "mpc_right_Fz_N") return fz(right_stance);
+  if (name.find("_Fx_N") != std::string::npos || name.find("grf_x") != std::string::npos) {
+    return (name.find("left") != std::string::npos ? left_stance : right_stance) ? 10.0 * std::cos(kPi * phase) : 0.0;
+  }
+  if (name.find("_My_Nm") != std::string::npos) {
+    return (name.find("left") != std::string::npos ? left_stance : right_stance) ? 2.0 * stance_bump : 0.0;
+  }
+  if (name.find("tau_cmd_") == 0 || name.find("tau_") == 0) {
+    const double amplitude = name.find("knee") != std::string::npos ? 45.0 : 20.0;
+    const double shift = name.find("right") != std::string::npos ? kPi : 0.0;
+    const double v = amplitude * std::sin(2 * kPi * t / 0.6 + shift);
+    return name.find("tau_cmd_") == 0 ? v : std::clamp(v, -33.5, 33.5);
+  }
+  if (name == "mpc_solve_us") return 30.0;
+  return 0.0;
+}
+
+void WriteLog(const fs::path& dir, bool with_mpc, bool nan_mpc = false) {
+  const std::vector<std::string> columns = LogColumns(with_mpc);
+  std::ofstream out(dir / "log.csv");
+  for (size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
+  out << "\n";
+  for (int k = 0; k <= 1000; ++k) {
+    const double t = 0.01 * k;
+    for (size_t i = 0; i < columns.size(); ++i) {
+      const bool mpc = columns[i].find("mpc_") == 0 || columns[i].find("_ref") != std::string::npos;
+      char buffer[32];
+      if (nan_mpc && mpc) {
+        std::snprintf(buffer, sizeof(buffer), "nan");
+      } else {
+        std::snprintf(buffer, sizeof(buffer), "%.9g", Value(columns[i], t));
+      }
+      out << (i ? "," : "") << buffer;
+    }
+    out << "\n";
+  }
+}
+
+bool Contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST(PlotsTest, ReadsHeaderAndSkipsColumnsWithoutData) {
+  const fs::path dir = FreshDir("header");
+  WriteLog(dir, /*with_mpc=*/true, /*nan_mpc=*/true);
+  std::string error;
+  const std::vector<std::string> header = ReadCsvHeader((dir / "log.csv").string(), &error);
+  EXPECT_EQ(header, LogColumns(true)) << error;
+  const std::vector<std::string> with_data =
+      ReadCsvColumnsWithData((dir / "log.csv").string(), &error);
+  // the MPC columns are NaN here, except the two that are not named mpc_ or *_ref
+  std::vector<std::string> expected = LogColumns(false);
+  expected.push_back("yaw_rate_W_radps");
+  expected.push_back("fsm_state");
+  EXPECT_EQ(with_data, expected);
+
+  EXPECT_TRUE(ReadCsvHeader((dir / "missing.csv").string(), &error).empty());
+  EXPECT_TRUE(Contains(error, "missing.csv")) << error;
+}
+
+TEST(PlotsTest, ScriptUsesMpcColumnsWhenPresent) {
+  const PlotScript script = BuildPlotScript(LogColumns(true), "walk", PlotOptions{});
+  EXPECT_EQ(script.figures, (std::vector<std::string>{"com.png", "forces.png", "torques.png",
+                                                       "yaw.png", "attitude.png"}));
+  EXPECT_TRUE(Contains(script.text, "\"com_ref_x_m\""));
+  EXPECT_TRUE(Contains(script.text, "\"mpc_left_Fz_N\""));
+  EXPECT_TRUE(Contains(script.text, "\"mpc_right_Mz_Nm\""));
+  EXPECT_TRUE(Contains(script.text, "\"yaw_rate_W_radps\""));
+  EXPECT_TRUE(Contains(script.text, "unwrap(column(\"yaw_ref_rad\"))"));
+  EXPECT_TRUE(Contains(script.text, "\"tau_cmd_left_knee_Nm\""));
+  EXPECT_TRUE(Contains(script.text, "\"tau_cmd_right_elbow_Nm\""));
+  EXPECT_TRUE(Contains(script.text, "51.9 with lines"));
+  EXPECT_TRUE(Contains(script.text, "knee (peak ±51.9 N m)"));
+  EXPECT_TRUE(Contains(script.text, "-33.5 with lines"));
+  EXPECT_TRUE(Contains(script.text, "walk: CoM position and velocity"));
+}
+
+TEST(PlotsTest, ScriptFallsBackToMeasuredForcesAndComputedYawRate) {
+  const PlotScript script = BuildPlotScript(LogColumns(false), "stand", PlotOptions{});
+  EXPECT_EQ(script.figures.size(), 5u);
+  EXPECT_FALSE(Contains(script.text, "mpc_"));
+  EXPECT_FALSE(Contains(script.text, "com_ref"));
+  EXPECT_TRUE(Contains(script.text, "\"left_grf_z_N\""));
+  EXPECT_TRUE(Contains(script.text, "measured ground reaction forces"));
+  // yaw rate as (R_WB w_B).z from the Euler angles and the body rate
+  EXPECT_TRUE(Contains(script.text, "cos(column(\"roll_rad\"))*cos(column(\"pitch_rad\"))"
+                                    "*column(\"wz_B_radps\")"));
+}
+
+TEST(PlotsTest, ScriptLeavesOutFiguresWithoutColumns) {
+  const PlotScript script =
+      BuildPlotScript({"t_s", "roll_rad", "pitch_rad", "tau_cmd_left_knee_Nm"}, "x", PlotOptions{});
+  EXPECT_EQ(script.figures, (std::vector<std::string>{"torques.png", "attitude.png"}));
+  EXPECT_TRUE(BuildPlotScript({"roll_rad"}, "x", PlotOptions{}).figures.empty());
+}
+
+TEST(PlotsTest, TitleFromMetricsOrFolder) {
+  const fs::path dir = FreshDir("title_folder");
+  EXPECT_EQ(ScenarioTitle(dir.string()), "hector_plots_test_title_folder");
+  EXPECT_EQ(ScenarioTitle(dir.string() + "/"), "hector_plots_test_title_folder");
+  std::ofstream(dir / "metrics.json") << "{\n  \"passed\": true,\n  \"scenario\" : \"turn \\\"fast\\\"\"\n}\n";
+  EXPECT_EQ(ScenarioTitle(dir.string()), "turn \"fast\"");
+}
+
+TEST(PlotsTest, MissingGnuplotIsAnErrorNotACrash) {
+  const fs::path dir = FreshDir("no_gnuplot");
+  WriteLog(dir, true);
+  PlotOptions options;
+  options.gnuplot = "/nonexistent/hector-gnuplot";
+  std::string error;
+  EXPECT_TRUE(WritePlots(dir.string(), options, &error).empty());
+  EXPECT_TRUE(Contains(error, "gnuplot")) << error;
+  // the script is still there for a later run
+  EXPECT_TRUE(fs::exists(dir / "plots.gp"));
+}
+
+TEST(PlotsTest, MissingLogIsAnError) {
+  const fs::path dir = FreshDir("no_log");
+  std::string error;
+  EXPECT_TRUE(WritePlots(dir.string(), &error).empty());
+  EXPECT_TRUE(Contains(error, "log.csv")) << error;
+}
+
+void ExpectFigures(const fs::path& dir, const std::vector<std::string>& written) {
+  ASSERT_EQ(written.size(), 5u);
+  for (const char* name : {"com.png", "forces.png", "torques.png", "yaw.png", "attitude.png"}) {
+    const fs::path png = dir / name;
+    ASSERT_TRUE(fs::exists(png)) << png;
+    // a blank 1200x800 PNG is about 5 kB; curves, labels and legends make it much larger
+    EXPECT_GT(fs::file_size(png), 20000u) << png;
+    std::ifstream in(png, std::ios::binary);
+    char magic[8] = {};
+    in.read(magic, 8);
+    EXPECT_EQ(std::string(magic + 1, 3), "PNG") << png;
+  }
+}
+
+TEST(PlotsTest, RendersPngFiguresWithMpcColumns) {
+  if (!OnPath("gnuplot")) GTEST_SKIP() << "gnuplot not installed";
+  const fs::path dir = FreshDir("render_mpc");
+  WriteLog(dir, true);
+  std::ofstream(dir / "metrics.json") << "{\"scenario\": \"walk_turn_synthetic\"}\n";
+  std::string error;
+  const std::vector<std::string> written = WritePlots(dir.string(), &error);
+  EXPECT_TRUE(error.empty()) << error;
+  ExpectFigures(dir, written);
+}
+
+TEST(PlotsTest, RendersPngFiguresWithoutMpcColumns) {
+  if (!OnPath("gnuplot")) GTEST_SKIP() << "gnuplot not installed";
+  const fs::path dir = FreshDir("render_plain");
+  WriteLog(dir, true, /*nan_mpc=*/true);
+  std::string error;
+  const std::vector<std::string> written = WritePlots(dir.string(), &error);
+  EXPECT_TRUE(error.empty()) << error;
+  ExpectFigures(dir, written);
+}
+
+}  // namespace
+}  // namespace hector::scenario
