@@ -76,6 +76,9 @@ void BM_PlantAdvanceStandHold(benchmark::State& state) {
     hold.kp[j] = 200.0;
     hold.kd[j] = 5.0;
   }
+  const JointVector q0 = plant.true_q();
+  const Vec3 p0 = plant.ground_truth().p_WB;
+  const Vec4 quat0 = plant.ground_truth().quat_WB;
   robot::Sensors sensors;
   auto tick = [&] {
     plant.WriteCommand(hold);
@@ -87,7 +90,7 @@ void BM_PlantAdvanceStandHold(benchmark::State& state) {
     for (int k = 0; k < kBatch; ++k) tick();
     if (plant.time() > 5.0) {
       state.PauseTiming();
-      plant.Reset(plant.keyframe_names().empty() ? std::string() : plant.keyframe_names()[0]);
+      plant.Reset(q0, p0, quat0);
       state.ResumeTiming();
     }
   }

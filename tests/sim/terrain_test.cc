@@ -57,7 +57,8 @@ TEST(TerrainTest, StripKeyframes) {
 
 TEST(TerrainTest, ExpandIncludesSkipsComments) {
   const std::string dir = TestModelsDir();
-  std::ofstream(std::filesystem::path(dir) / "part.xml") << "<mujoco><geom name=\"g\"/></mujoco>";
+  std::ofstream(std::filesystem::path(dir) / "part.xml")
+      << "<!-- the children of this <mujoco> --><mujoco><geom name=\"g\"/></mujoco>";
   const std::string out =
       ExpandIncludes("<!-- an <include> in a comment --><include file=\"part.xml\"/>", dir);
   EXPECT_EQ(out, "<!-- an <include> in a comment --><geom name=\"g\"/>");

@@ -16,12 +16,14 @@ std::string Default(const KeyInfo& k) {
   return k.default_text;
 }
 
-// markdown cells must not contain '|' (choices) or newlines
-std::string Cell(const std::string& text) {
+// markdown cells must not contain '|' (choices), raw '<' (read as HTML) or newlines
+std::string Cell(const std::string& text, bool in_code = false) {
   std::string out;
   for (char c : text) {
     if (c == '|') {
       out += "\\|";
+    } else if (c == '<' && !in_code) {
+      out += "&lt;";
     } else if (c == '\n') {
       out += ' ';
     } else {
@@ -63,7 +65,7 @@ std::string FormatKeyMarkdown(const std::vector<KeyInfo>& keys) {
   os << "|---|---|---|---|---|\n";
   for (const KeyInfo& k : keys) {
     const std::string key = detail::Cat({k.section ? "**`" : "`", k.key, k.section ? "`**" : "`"});
-    const std::string def = Default(k).empty() ? "" : detail::Cat({"`", Cell(Default(k)), "`"});
+    const std::string def = Default(k).empty() ? "" : detail::Cat({"`", Cell(Default(k), true), "`"});
     os << "| " << key << " | " << Cell(k.type) << " | " << def << " | " << Cell(Allowed(k))
        << " | " << Cell(k.doc) << " |\n";
   }

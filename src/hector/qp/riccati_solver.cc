@@ -21,6 +21,7 @@ constexpr double kRegRel = 1e-11;      // proximal regularization relative to th
 constexpr double kPivotRel = 1e-13;    // pivots below this times the diagonal are regularized
 constexpr double kConvexRel = 1e-9;    // convexity check shift relative to the diagonal
 constexpr int kDefaultMaxIterations = 200;
+constexpr double kSigmaEqRel = 1e8;   // 1 / (proximal dual term) of equality rows
 constexpr double kMinStart = 1e-4;     // floor of starting slacks and multipliers
 
 double InfNorm(const Eigen::Ref<const Eigen::VectorXd>& v) {
@@ -70,7 +71,7 @@ void RiccatiSolver::SetupOcp(const OcpDims& d, const QpOptions& options) {
   for (Eigen::VectorXd* v :
        {&lam_l_, &lam_u_, &s_l_, &s_u_, &lb_, &ub_, &mask_l_, &mask_u_, &v_, &rl_, &ru_, &sigma_,
         &rho_, &dv_, &ds_l_, &ds_u_, &dlam_l_, &dlam_u_, &ds_l_aff_, &ds_u_aff_, &dlam_l_aff_,
-        &dlam_u_aff_, &rcl_, &rcu_, &y_}) {
+        &dlam_u_aff_, &rcl_, &rcu_, &y_, &mask_e_, &y_eq_, &dy_eq_}) {
     v->setZero(nc_);
   }
   pvec_.setZero(nxs_);
@@ -213,19 +214,25 @@ void RiccatiSolver::InitIterate(const OcpQp& qp, bool warm) {
   }
   for (int i = 0; i < nc_; ++i) {
     const bool fl = Finite(lb_(i)), fu = Finite(ub_(i));
-    mask_l_(i) = fl ? 1.0 : 0.0;
-    mask_u_(i) = fu ? 1.0 : 0.0;
+    // equality rows (lb == ub) get a free multiplier and a proximal dual term instead of two
+    // tight slacks, whose multipliers would cancel and stall the dual residual
+    const bool eq = fl && fu && lb_(i) == ub_(i);
+    mask_e_(i) = eq ? 1.0 : 0.0;
+    mask_l_(i) = fl && !eq ? 1.0 : 0.0;
+    mask_u_(i) = fu && !eq ? 1.0 : 0.0;
     if (fl) bscale_ = std::max(bscale_, std::abs(lb_(i)));
     else lb_(i) = 0.0;
     if (fu) bscale_ = std::max(bscale_, std::abs(ub_(i)));
     else ub_(i) = 0.0;
-    n_sides_ += (fl ? 1 : 0) + (fu ? 1 : 0);
+    n_sides_ += static_cast<int>(mask_l_(i) + mask_u_(i));
   }
   reg_ = kRegRel * hscale;
+  sigma_eq_ = kSigmaEqRel * hscale;
 
   if (!warm) {
     z_.setZero();
     pi_.setZero();
+    y_eq_.setZero();
   }
   // row values of the starting point
   for (int k = 0; k <= dims_.N; ++k) {
@@ -258,7 +265,7 @@ void RiccatiSolver::InitIterate(const OcpQp& qp, bool warm) {
 }
 
 void RiccatiSolver::ComputeResiduals(const OcpQp& qp) {
-  y_ = lam_u_ - lam_l_;
+  y_ = lam_u_ - lam_l_ + y_eq_;
   double dyn_viol = 0.0, compl_dyn = 0.0, hz_n = 0.0, g_n = 0.0, aty_n = 0.0, stat_n = 0.0;
   for (int k = 0; k <= dims_.N; ++k) {
     const Stage& s = st_[k];
@@ -331,6 +338,7 @@ void RiccatiSolver::ComputeResiduals(const OcpQp& qp) {
       const double v = v_(i), y = y_(i);
       if (mask_l_(i) > 0.0) viol = std::max(viol, lb_(i) - v);
       if (mask_u_(i) > 0.0) viol = std::max(viol, v - ub_(i));
+      if (mask_e_(i) > 0.0) viol = std::max(viol, std::abs(v - lb_(i)));
       if (y < 0.0) compl_rows = std::max(compl_rows, -y * std::abs(v - lb_(i)));
       else if (y > 0.0) compl_rows = std::max(compl_rows, y * std::abs(ub_(i) - v));
       if (i >= s.oc + s.nv) ax_n = std::max(ax_n, std::abs(v));
@@ -353,7 +361,7 @@ void RiccatiSolver::ComputeResiduals(const OcpQp& qp) {
 // Newton system: square-root Riccati recursion
 
 bool RiccatiSolver::Factorize(const OcpQp& qp) {
-  sigma_ = lam_l_.cwiseQuotient(s_l_) + lam_u_.cwiseQuotient(s_u_);
+  sigma_ = lam_l_.cwiseQuotient(s_l_) + lam_u_.cwiseQuotient(s_u_) + sigma_eq_ * mask_e_;
   int regularized = 0;
   for (int k = dims_.N; k >= 0; --k) {
     Stage& s = st_[k];
@@ -393,7 +401,8 @@ void RiccatiSolver::SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl,
                                 const Eigen::VectorXd& rcu) {
   // rho: dlam_u - dlam_l = Sigma G dz + rho
   rho_ = mask_u_.cwiseProduct((-rcu - lam_u_.cwiseProduct(ru_)).cwiseQuotient(s_u_)) +
-         mask_l_.cwiseProduct((rcl + lam_l_.cwiseProduct(rl_)).cwiseQuotient(s_l_));
+         mask_l_.cwiseProduct((rcl + lam_l_.cwiseProduct(rl_)).cwiseQuotient(s_l_)) +
+         sigma_eq_ * mask_e_.cwiseProduct(v_ - lb_);
   // backward sweep: gradients p_k of the cost-to-go
   for (int k = dims_.N; k >= 0; --k) {
     const Stage& s = st_[k];
@@ -465,6 +474,8 @@ void RiccatiSolver::SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl,
   ds_u_ = mask_u_.cwiseProduct(ru_ - dv_);
   dlam_l_ = mask_l_.cwiseProduct((-rcl - lam_l_.cwiseProduct(ds_l_)).cwiseQuotient(s_l_));
   dlam_u_ = mask_u_.cwiseProduct((-rcu - lam_u_.cwiseProduct(ds_u_)).cwiseQuotient(s_u_));
+  // equality rows: a' dz - dy / sigma_eq = -(v - lb)
+  dy_eq_ = sigma_eq_ * mask_e_.cwiseProduct(dv_ + v_ - lb_);
 }
 
 double RiccatiSolver::MaxStep(double tau) const {
@@ -497,6 +508,7 @@ void RiccatiSolver::MehrotraStart(const OcpQp& qp) {
   }
   z_ += dz_;
   pi_ = pi_new_;
+  y_eq_ += dy_eq_;
   double min_s = kInf, min_l = kInf;
   for (int i = 0; i < nc_; ++i) {
     if (mask_l_(i) > 0.0) {
@@ -727,7 +739,7 @@ QpStatus RiccatiSolver::SolveOcp(const OcpQp& qp, OcpSolution* sol) {
                   it, mu_, res_primal_, res_dual_, res_compl_, alpha_aff, sigma, alpha);
     }
     if (!dz_.allFinite() || !pi_new_.allFinite() || !dlam_l_.allFinite() ||
-        !dlam_u_.allFinite()) {
+        !dlam_u_.allFinite() || !dy_eq_.allFinite()) {
       status = QpStatus::kNumericalError;
       break;
     }
@@ -736,6 +748,7 @@ QpStatus RiccatiSolver::SolveOcp(const OcpQp& qp, OcpSolution* sol) {
     s_u_ += alpha * ds_u_;
     lam_l_ += alpha * dlam_l_;
     lam_u_ += alpha * dlam_u_;
+    y_eq_ += alpha * dy_eq_;
     pi_ += alpha * (pi_new_ - pi_);
     // keep masked sides neutral
     s_l_ = s_l_.cwiseMax(1e-300);

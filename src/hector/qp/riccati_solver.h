@@ -107,7 +107,9 @@ class RiccatiSolver : public Solver {
   // iterate
   Eigen::VectorXd z_, pi_, lam_l_, lam_u_, s_l_, s_u_;
   // bounds (cleaned) and side masks (1 finite, 0 infinite)
-  Eigen::VectorXd lb_, ub_, mask_l_, mask_u_;
+  Eigen::VectorXd lb_, ub_, mask_l_, mask_u_, mask_e_;  // mask_e_: equality rows
+  Eigen::VectorXd y_eq_, dy_eq_;  // free multipliers of equality rows and their step
+  double sigma_eq_ = 0.0;         // barrier-free weight of equality rows
   // residuals and derived quantities
   Eigen::VectorXd v_;        // row values
   Eigen::VectorXd gt_;       // H z + g + G' y (no dynamics term), per stage

@@ -137,7 +137,20 @@ std::string ReadFile(const std::string& path) {
 
 // the children of the root <mujoco> element of MJCF text
 std::string MujocoInner(const std::string& text, const std::string& where) {
-  std::size_t open = text.find("<mujoco");
+  // the first <mujoco that is not inside a comment
+  std::size_t open = std::string::npos;
+  for (std::size_t pos = 0;;) {
+    const std::size_t candidate = text.find("<mujoco", pos);
+    const std::size_t comment = text.find("<!--", pos);
+    if (comment != std::string::npos && comment < candidate) {
+      const std::size_t comment_end = text.find("-->", comment);
+      if (comment_end == std::string::npos) break;
+      pos = comment_end + 3;
+      continue;
+    }
+    open = candidate;
+    break;
+  }
   const std::size_t close = text.rfind("</mujoco>");
   if (open == std::string::npos || close == std::string::npos) {
     throw ConfigError(where, 0, "", "no <mujoco> root element");
