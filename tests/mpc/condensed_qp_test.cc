@@ -44,6 +44,7 @@ MpcHorizon RandomHorizon(int h, std::mt19937* rng) {
   hz.x0[kOne] = 1.0;
   for (int k = 0; k <= h; ++k)
     for (int i = 0; i < kStateSize; ++i) hz.x_ref(i, k) = u(*rng);
+  for (int k = 0; k < h; ++k) hz.nominal_fz[k] = 50.0 * (u(*rng) + 1.0);
   hz.rows_per_foot = kFootRowsSloped;
   hz.UpdateLayout();
   return hz;
@@ -191,7 +192,9 @@ TEST(CondensedQpTest, SparseFormMatchesCondensedForm) {
     b.Allocate(h);
     b.BuildConstraints(hz, &qp);
     const Eigen::MatrixXd Dk = qp.A.block(hz.row_offset[k], hz.input_offset[k], dims.ng[k], dims.nu[k]);
-    EXPECT_EQ((Dk - st.D).cwiseAbs().maxCoeff(), 0.0);
+    if (Dk.size() > 0) {
+      EXPECT_EQ((Dk - st.D).cwiseAbs().maxCoeff(), 0.0);
+    }
   }
   EXPECT_NEAR(f_sparse + ref_const, HorizonCost(hz, U), 1e-8 * (1 + HorizonCost(hz, U)));
 }

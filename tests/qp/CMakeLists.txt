@@ -17,3 +17,7 @@ target_compile_definitions(qp_maros_large_test PRIVATE HECTOR_MAROS_LARGE=1)
 # --- dense dual active-set solver (DenseSolver) ---
 hector_add_test(qp_dense_solver_test SOURCES dense_solver_test.cc
                 DEPS hector_qp hector_test_support LABELS unit TIMEOUT 120)
+
+# --- Riccati interior-point solver (RiccatiSolver) ---
+hector_add_test(riccati_solver_test SOURCES riccati_solver_test.cc
+                DEPS hector_qp hector_test_support LABELS unit TIMEOUT 120)

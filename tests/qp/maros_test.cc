@@ -94,11 +94,11 @@ const std::vector<Reference>& Maros() {
   static const auto set = LoadSet("maros", "ref_opt_bpmpd", ".QPS");
   return set;
 }
-const std::vector<Reference>& MpcSet() {
+[[maybe_unused]] const std::vector<Reference>& MpcSet() {
   static const auto set = LoadSet("mpc", "ref_opt_cvxopt", ".QPS");
   return set;
 }
-const std::vector<Reference>& HectorSet() {
+[[maybe_unused]] const std::vector<Reference>& HectorSet() {
   static const auto set = LoadSet("hector", "ref_obj_qpoases", ".txt");
   return set;
 }
@@ -166,9 +166,9 @@ std::string Name(const ::testing::TestParamInfo<Param>& info) {
                  << " (set HECTOR_QP_DATA_DIR to the folder holding maros/, mpc/, hector/)"; \
   }
 
-bool IsLarge(const Reference& r) { return r.size >= kLargeSize; }
-bool IsSmall(const Reference& r) { return r.size < kLargeSize; }
-bool Any(const Reference&) { return true; }
+[[maybe_unused]] bool IsLarge(const Reference& r) { return r.size >= kLargeSize; }
+[[maybe_unused]] bool IsSmall(const Reference& r) { return r.size < kLargeSize; }
+[[maybe_unused]] bool Any(const Reference&) { return true; }
 
 // one Maros-Meszaros problem: positive definite ones must be solved within tolerance; the
 // others are reported (the 90% count is the summary test's)
@@ -221,10 +221,12 @@ TEST_P(MarosSummaryTest, AcceptanceCounts) {
       << "not within tolerance:" << failed;
 }
 
+std::string SolverParamName(const ::testing::TestParamInfo<std::string>& param) {
+  return ParamName(param.param);
+}
+
 INSTANTIATE_TEST_SUITE_P(AllSolvers, MarosSummaryTest, ::testing::ValuesIn(SolverNames()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           return ParamName(info.param);
-                         });
+                         SolverParamName);
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(MarosSummaryTest);
 
 #else

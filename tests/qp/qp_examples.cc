@@ -378,7 +378,7 @@ std::vector<QpExample> DegenerateExamples() {
 }
 
 std::vector<QpProblem> PerturbedSequence(const QpProblem& base, int steps, double relative,
-                                         unsigned seed) {
+                                         unsigned seed, const VectorXd& feasible_point) {
   std::mt19937 rng(seed);
   std::vector<QpProblem> out;
   QpProblem p = base;
@@ -393,7 +393,11 @@ std::vector<QpProblem> PerturbedSequence(const QpProblem& base, int steps, doubl
     p.H = (0.5 * (p.H + p.H.transpose())).eval();
     for (int j = 0; j < m; ++j) {
       const double row = std::max(1e-12, base.A.row(j).cwiseAbs().maxCoeff());
-      p.A.row(j) += relative * row * RandomNormal(1, n, &rng);
+      const Eigen::RowVectorXd delta = relative * row * RandomNormal(1, n, &rng);
+      p.A.row(j) += delta;
+      const double shift = delta.dot(feasible_point);
+      if (p.lbA(j) > -kInf) p.lbA(j) += shift;
+      if (p.ubA(j) < kInf) p.ubA(j) += shift;
     }
     p.g += relative * g_scale * RandomNormal(n, 1, &rng);
     out.push_back(p);

@@ -62,8 +62,9 @@ std::vector<QpExample> NonConvexExamples();
 std::vector<QpExample> DegenerateExamples();
 
 /// A sequence of problems around `base` with H, A and g perturbed by `relative` each step (H
-/// stays positive definite), as consecutive MPC ticks.
+/// stays positive definite), as consecutive MPC ticks. Finite row bounds move with A so that
+/// `feasible_point` (e.g. the base's x*) keeps its slacks: every problem stays feasible.
 std::vector<QpProblem> PerturbedSequence(const QpProblem& base, int steps, double relative,
-                                         unsigned seed);
+                                         unsigned seed, const Eigen::VectorXd& feasible_point);
 
 }  // namespace hector::qp::test

@@ -19,8 +19,10 @@ namespace hector::qp::test {
 namespace {
 
 constexpr double kKktTolerance = 1e-8;      // scaled residuals at a known optimum
-constexpr double kObjectiveTolerance = 1e-7;  // relative to max(1, |f*|)
-constexpr double kPointTolerance = 1e-5;    // unique minimizer, relative to max(1, |x*|)
+// objective and point at a known optimum: what a 1e-9 scaled complementarity allows an
+// interior-point solver (sum of y_i s_i over the active set) with margin
+constexpr double kObjectiveTolerance = 1e-6;  // relative to max(1, |f*|)
+constexpr double kPointTolerance = 1e-4;      // unique minimizer, relative to max(1, |x*|)
 constexpr double kWarmColdTolerance = 1e-7;
 
 // expects status solved and the example's optimum
@@ -131,7 +133,8 @@ TEST_P(SolverSuite, WarmStartAgreesWithCold) {
     spec.active_probability = 0.3;
     spec.seed = 101;
     const QpExample base = RandomFeasibleQp(spec);
-    const std::vector<QpProblem> seq = PerturbedSequence(base.problem, 10, c.relative, 7);
+    const std::vector<QpProblem> seq =
+        PerturbedSequence(base.problem, 10, c.relative, 7, base.x_star);
     SolverHarness warm(GetParam());
     SolverHarness cold(GetParam());
     QpSolution sw, sc;
@@ -142,8 +145,8 @@ TEST_P(SolverSuite, WarmStartAgreesWithCold) {
       const QpStatus status_warm = warm.Solve(seq[k], true, &sw);
       cold.solver().Reset();
       const QpStatus status_cold = cold.Solve(seq[k], false, &sc);
-      ASSERT_EQ(status_warm, QpStatus::kSolved) << StatusName(status_warm);
-      ASSERT_EQ(status_cold, QpStatus::kSolved) << StatusName(status_cold);
+      ASSERT_TRUE(status_warm == QpStatus::kSolved && status_cold == QpStatus::kSolved)
+          << "warm " << StatusName(status_warm) << ", cold " << StatusName(status_cold);
       const double scale = std::max(1.0, sc.x.lpNorm<Eigen::Infinity>());
       EXPECT_LE((sw.x - sc.x).lpNorm<Eigen::Infinity>(), kWarmColdTolerance * scale);
       const double fc = Objective(seq[k], sc.x);
@@ -179,7 +182,8 @@ TEST_P(SolverSuite, NoAllocationAfterSetup) {
   spec.num_equalities = 3;
   spec.seed = 301;
   const QpExample base = RandomFeasibleQp(spec);
-  const std::vector<QpProblem> seq = PerturbedSequence(base.problem, 10, 1e-2, 5);
+  const std::vector<QpProblem> seq =
+      PerturbedSequence(base.problem, 10, 1e-2, 5, base.x_star);
   spec.hessian_rank = 25;
   spec.seed = 302;
   const QpExample psd = RandomFeasibleQp(spec);

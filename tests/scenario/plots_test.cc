@@ -260,8 +260,9 @@ TEST(PlotsTest, RendersPngFiguresWithMpcColumns) {
 
 TEST(PlotsTest, RendersPngFiguresWithoutMpcColumns) {
   if (!OnPath("gnuplot")) GTEST_SKIP() << "gnuplot not installed";
+  // no MPC columns at all: measured forces, yaw rate computed from w_B and roll/pitch
   const fs::path dir = FreshDir("render_plain");
-  WriteLog(dir, true, /*nan_mpc=*/true);
+  WriteLog(dir, false);
   std::string error;
   const std::vector<std::string> written = WritePlots(dir.string(), &error);
   EXPECT_TRUE(error.empty()) << error;

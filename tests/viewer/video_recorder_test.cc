@@ -155,11 +155,14 @@ TEST(VideoRecorderTest, RecordsThirtyFramesToMp4) {
   sim::DataPtr data(mj_makeData(model.get()));
   const fs::path dir = FreshDir("mp4");
   const fs::path mp4 = dir / "out.mp4";
+  mj_forward(model.get(), data.get());  // the runner renders after mj_forward/mj_step too
   {
     VideoRecorder video(model.get(), 320, 240, 30.0, mp4.string());
     // 1 s of simulated time at 30 frames per second: frames at t = 0, 1/30, ..., 29/30
     while (data->time < 1.0 - 1e-9) {
-      if (video.FrameDue(data->time)) ASSERT_TRUE(video.AddFrame(data.get())) << video.error();
+      if (video.FrameDue(data->time)) {
+        ASSERT_TRUE(video.AddFrame(data.get())) << video.error();
+      }
       mj_step(model.get(), data.get());
     }
     EXPECT_EQ(video.frame_count(), 30);
@@ -187,6 +190,8 @@ TEST(VideoRecorderTest, RecordsThirtyFramesToMp4) {
                          png.string() + "'").c_str()),
             0);
   EXPECT_TRUE(IsPng(png));
+  // a black frame compresses to a few hundred bytes; the first frame shows floor and box
+  EXPECT_GT(fs::file_size(png), 5000u);
 }
 
 TEST(VideoRecorderTest, SnapshotPngLargerThanModelOffscreenBuffer) {

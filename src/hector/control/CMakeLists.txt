@@ -1,2 +1,6 @@
 set(HECTOR_CONTROL_SOURCES fixtures/stand_pd.cc)
-hector_add_library(control SOURCES ${HECTOR_CONTROL_SOURCES} DEPS hector_common hector_robot)
+# Low-level control (SPEC section 7): stance J^T, swing, arms, limits. No MuJoCo here.
+list(APPEND HECTOR_CONTROL_SOURCES chain_gravity.cc stance_leg.cc swing_leg.cc arm_control.cc
+     joint_limits.cc)
+hector_add_library(control SOURCES ${HECTOR_CONTROL_SOURCES}
+                   DEPS hector_common hector_robot hector_model)

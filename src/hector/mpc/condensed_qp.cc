@@ -144,7 +144,6 @@ void CondensedQpBuilder::BuildCost(const MpcHorizon& hz, qp::QpProblem* qp) {
           n.segment<3>(kWx) + dt * st.euler_rate_map.transpose() * n.segment<3>(kRoll);
     }
   }
-  qp->objective_constant = constant;
   for (int j = 0; j < h; ++j) {
     const SrbdStep& st = hz.steps[j];
     const StateVector& l = lambda_[j + 1];
@@ -152,8 +151,13 @@ void CondensedQpBuilder::BuildCost(const MpcHorizon& hz, qp::QpProblem* qp) {
       auto gs = qp->g.segment<kFootInputs>(hz.input_offset[j] + kFootInputs * s);
       gs.noalias() = 2.0 * st.B_omega[s].transpose() * l.segment<3>(kWx);
       gs.head<3>() += (2.0 * st.velocity_gain) * l.segment<3>(kVx);
+      // input reference: ||u - u_nom||^2_R = u'Ru - 2 u_nom' R u + u_nom' R u_nom
+      const double r_fz = hz.r[st.stance_leg[s]][kFz], nom = hz.nominal_fz[j];
+      gs[kFz] -= 2.0 * r_fz * nom;
+      constant += r_fz * nom * nom;
     }
   }
+  qp->objective_constant = constant;
 }
 
 void CondensedQpBuilder::BuildConstraints(const MpcHorizon& hz, qp::QpProblem* qp) const {

@@ -1,6 +1,7 @@
 // Condensed (dense) QP of the MPC (SPEC section 6):
 //   X = A_qp x0 + B_qp U,  x[k+1] = A_k ... A_0 x0 + sum_j A_k ... A_{j+1} B_j u[j]
-//   min 1/2 U' H U + g' U,  H = 2 (B_qp' Q B_qp + R),  g = 2 B_qp' Q (A_qp x0 - x_ref)
+//   min 1/2 U' H U + g' U,  H = 2 (B_qp' Q B_qp + R),  g = 2 B_qp' Q (A_qp x0 - x_ref) - 2 R U_nom
+// (U_nom = 0 gives the paper's cost; see MpcConfig::input_reference)
 // with the contact constraints of every stance foot and step as rows and F_z bounds.
 //
 // Efficient build (no dense products with A_qp or B_qp): with P_{h} = Q,
@@ -25,8 +26,8 @@ class CondensedQpBuilder {
  public:
   /// Sizes the workspace for horizons up to h_max.
   void Allocate(int h_max);
-  /// Writes H, g, objective_constant (||xhat - x_ref||^2_Q, so the QP objective is the MPC
-  /// cost) into qp. qp must have dims (hz.num_inputs, hz.num_rows). No heap.
+  /// Writes H, g, objective_constant (||xhat - x_ref||^2_Q + ||u_nom||^2_R, so the QP
+  /// objective is the MPC cost) into qp. qp must have dims (hz.num_inputs, hz.num_rows). No heap.
   void BuildCost(const MpcHorizon& hz, qp::QpProblem* qp);
   /// Writes the constraint blocks of A (only the nonzero blocks: the rest of A must be zero
   /// from construction), lbA, ubA, lb, ub. No heap.

@@ -46,6 +46,11 @@ struct MpcConfig {
   int dense_shape_cache = 4;        // condensed QP shapes (n, m) kept allocated
   int sparse_shape_cache = 32;      // stage-wise QP shapes (nu_k pattern) kept allocated
   bool hold_yaw_when_walking = true;  // yaw reference held at the set point when yaw rate = 0
+  // input reference of the R term: "gravity" weighs u - u_nom (u_nom: each stance foot
+  // carries (m + sigma_o m_o) g / n_stance in F_z), "zero" weighs u itself (the paper's cost,
+  // which makes the first force of a standing robot at its set point about 12 % above its
+  // weight at h = 10, dt = 0.04: the horizon's last inputs are nearly free to drop)
+  std::string input_reference = "gravity";
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -75,6 +80,9 @@ struct MpcConfig {
              "stage-wise QP shapes kept allocated (a new shape allocates once)", Range{1, 512});
     a->Visit("hold_yaw_when_walking", &hold_yaw_when_walking,
              "while walking with zero yaw rate, the yaw reference holds the set point");
+    a->Visit("input_reference", &input_reference,
+             "R weighs u - u_nom with u_nom the static weight split ('gravity') or u ('zero')",
+             Choices{{"gravity", "zero"}});
   }
 };
 

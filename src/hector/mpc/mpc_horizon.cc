@@ -8,6 +8,7 @@ namespace hector::mpc {
 void MpcHorizon::Allocate(int h_max) {
   HECTOR_DEMAND(h_max >= 1 && h_max <= gait::kMaxHorizon);
   steps.assign(h_max, SrbdStep{});
+  nominal_fz.assign(h_max, 0.0);
   x_ref = Eigen::MatrixXd::Zero(kStateSize, h_max + 1);
   input_offset.assign(h_max + 1, 0);
   row_offset.assign(h_max + 1, 0);
@@ -78,6 +79,11 @@ void BuildHorizon(const SrbdParams& params, const MpcConfig& config, const MpcIn
     // the payload is held in the hands: it turns with the predicted yaw
     si.r_payload = RotZ(yaw_k) * r_payload_Y;
     LinearizeSrbdStep(params, si, config.dt, &hz->steps[k]);
+    const int n_stance = hz->steps[k].num_stance;
+    hz->nominal_fz[k] =
+        (config.input_reference == "gravity" && n_stance > 0)
+            ? (params.mass + (si.payload_held ? in.payload_mass : 0.0)) * kGravity / n_stance
+            : 0.0;
   }
   hz->rows_per_foot = all_flat ? kFootRowsFlat : kFootRowsSloped;
   hz->UpdateLayout();
@@ -117,7 +123,8 @@ double HorizonCost(const MpcHorizon& hz, const Eigen::VectorXd& U) {
     const StateVector e = x - hz.x_ref.col(k + 1);
     cost += e.dot(hz.q.cwiseProduct(e));
     for (int s = 0; s < st.num_stance; ++s) {
-      const FootInputVector u = U.segment<kFootInputs>(hz.input_offset[k] + kFootInputs * s);
+      FootInputVector u = U.segment<kFootInputs>(hz.input_offset[k] + kFootInputs * s);
+      u[kFz] -= hz.nominal_fz[k];
       cost += u.dot(hz.r[st.stance_leg[s]].cwiseProduct(u));
     }
   }

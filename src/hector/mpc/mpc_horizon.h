@@ -35,6 +35,9 @@ struct MpcHorizon {
   StateVector x0 = StateVector::Unit(kOne);
   StateVector q = StateVector::Zero();  // Q diagonal
   std::array<FootInputVector, kNumLegs> r{};  // R diagonal per leg over [F_W; M_y; M_z]
+  /// u_nom of step k: F_W,z of every stance foot in the R term ||u - u_nom||^2_R [N]
+  /// ((m + sigma_o m_o) g / n_stance, or 0 with input_reference "zero"); other inputs 0.
+  std::vector<double> nominal_fz;
   ContactLimits limits;
   int rows_per_foot = kFootRowsFlat;    // 10 (flat feet, F_z by bounds) or 11
   std::vector<int> input_offset;        // h_max + 1: first QP variable of step k (5-input form)
@@ -60,7 +63,7 @@ void RolloutHorizon(const MpcHorizon& hz, const Eigen::VectorXd& U, Eigen::Matri
 /// World wrench [F1; F2; M1; M2] of step k from U (swing feet zero).
 void StepWrench(const MpcHorizon& hz, const Eigen::VectorXd& U, int k, WrenchVector* w);
 
-/// Cost sum_k ||x[k+1] - x_ref[k+1]||^2_Q + ||u[k]||^2_R of U, by rollout.
+/// Cost sum_k ||x[k+1] - x_ref[k+1]||^2_Q + ||u[k] - u_nom[k]||^2_R of U, by rollout.
 double HorizonCost(const MpcHorizon& hz, const Eigen::VectorXd& U);
 
 }  // namespace hector::mpc

@@ -41,6 +41,9 @@ void BuildPaperQp(const MpcHorizon& hz, const Eigen::Matrix<double, 12, 1>& r_we
     }
     for (int s = 0; s < st.num_stance; ++s) {
       const int leg = st.stance_leg[s];
+      const double r_fz = r_weights[3 * leg + 2], nom = hz.nominal_fz[k];
+      qp->g[col + 3 * leg + 2] -= 2.0 * r_fz * nom;
+      qp->objective_constant += r_fz * nom * nom;
       PaperFootConstraintRows(st.R_WF[s], hz.limits, qp::kInf, &C, &lo, &hi);
       qp->A.block<kPaperFootRows, 3>(row, col + 3 * leg) = C.leftCols<3>();
       qp->A.block<kPaperFootRows, 3>(row, col + 6 + 3 * leg) = C.rightCols<3>();

@@ -53,6 +53,7 @@ void BuildOcpQp(const MpcHorizon& hz, qp::OcpQp* ocp) {
     for (int s = 0; s < st.num_stance; ++s) {
       const int col = kFootInputs * s, row = rows * s;
       stage.R.diagonal().segment<kFootInputs>(col) = 2.0 * hz.r[st.stance_leg[s]];
+      stage.r[col + kFz] = -2.0 * hz.r[st.stance_leg[s]][kFz] * hz.nominal_fz[k];
       FootConstraintRows(st.R_WF[s], hz.limits, rows, qp::kInf, &C, &lo, &hi);
       stage.D.block(row, col, rows, kFootInputs) = C.topRows(rows);
       stage.lg.segment(row, rows) = lo.head(rows);

@@ -21,7 +21,7 @@ constexpr double kRegRel = 1e-11;      // proximal regularization relative to th
 constexpr double kPivotRel = 1e-13;    // pivots below this times the diagonal are regularized
 constexpr double kConvexRel = 1e-9;    // convexity check shift relative to the diagonal
 constexpr int kDefaultMaxIterations = 200;
-constexpr double kSigmaEqRel = 1e8;   // 1 / (proximal dual term) of equality rows
+constexpr double kSigmaEqRel = 1e6;   // 1 / (proximal dual term) of equality rows, relative   // 1 / (proximal dual term) of equality rows, relative   // 1 / (proximal dual term) of equality rows
 constexpr double kMinStart = 1e-4;     // floor of starting slacks and multipliers
 
 double InfNorm(const Eigen::Ref<const Eigen::VectorXd>& v) {

@@ -5,8 +5,11 @@
 // Method: Mehrotra predictor-corrector interior point on the OCP form of ocp_qp.h. Every
 // inequality side with a finite bound gets a slack s >= 0 and a multiplier lam >= 0:
 //   v - lb - s_l = 0,  ub - v - s_u = 0,  v = x, u (boxes) or C x + D u (general rows).
-// Equality rows (lb == ub) are kept as two tight sides (both slacks go to zero together);
-// infinite sides are masked out. Each Newton system is the KKT system of an equality-
+// Equality rows (lb == ub) get a free multiplier y and the regularized Newton row
+// a' dz - dy / sigma_eq = -(a' z - lb) (sigma_eq = 1e6 x Hessian scale; the fixed point is
+// exact, two tight slacks would make their multipliers cancel and stall the dual residual);
+// infinite sides are masked out. The start is Mehrotra's: a full affine step from s = lam = 1,
+// then shifted slacks and multipliers. Each Newton system is the KKT system of an equality-
 // constrained LQ problem whose stage Hessians are [R S; S' Q] + G' Sigma G (+ a tiny proximal
 // term), solved by a square-root backward Riccati recursion: one Cholesky factorization of the
 // (nu + nx) block R + B'PB ... per stage, whose trailing factor is the Cholesky factor of the
@@ -26,10 +29,11 @@
 // Farkas-type certificates built from diverging dual / primal directions (heuristic, checked
 // when iterations stall or steps blow up); kMaxIterations otherwise. Output never holds NaN.
 //
-// Warm start: interior points warm-start poorly. With warm_start the previous primal iterate
-// (z, pi) is reused as the starting point and slacks/multipliers are re-centred around it
-// (s = max(distance to bound, s0), lam = mu0 / s); it rarely saves more than an iteration or
-// two and is accepted only when the dims match the previous solve.
+// Warm start: interior points warm-start poorly. With warm_start (and a previous solved call)
+// the previous primal iterate (z, pi, equality multipliers) is the starting point and slacks /
+// multipliers are re-centred around it (s = max(distance to bound, 1), lam = 1 / s), skipping
+// Mehrotra's start. It helps when the problem barely changed; on a shifted MPC problem it can
+// cost iterations, so time-critical callers should measure both.
 //
 // Memory: SetupOcp()/Setup() allocate every buffer; SolveOcp()/Solve() never touch the heap for
 // OCP stage sizes (for very large dense single-stage problems Eigen's GEMM may need blocking

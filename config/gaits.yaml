@@ -1,0 +1,22 @@
+# Gait library (SPEC section 8). Keys are the fields of gait::GaitLibrary and gait::GaitConfig
+# (src/hector/gait/gait_scheduler.h, contact_schedule.h). A leg is in stance while its phase
+# frac((t - t0) / period + phase_offset) < duty.
+standing:
+  period: 0.4
+  duty: 1.0
+  phase_offset: [0.0, 0.0]
+  standing: true
+walk:
+  period: 0.4                   # s, walking periods must lie in [min_period, max_period]
+  duty: 0.5
+  phase_offset: [0.0, 0.5]      # left, right
+  standing: false
+step_in_place:
+  period: 0.4
+  duty: 0.5
+  phase_offset: [0.0, 0.5]
+  standing: false
+min_period: 0.3                 # s
+max_period: 0.7                 # s
+first_swing_leg: 0              # 0 left, 1 right: first leg to lift when walking starts
+start_delay: 0.0                # s, from a walk request to the first liftoff

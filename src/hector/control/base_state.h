@@ -1,0 +1,17 @@
+// Trunk state as the low-level controllers read it (from the estimator or the simulator's
+// ground truth). Frames (STYLE.md section 3): W world, B trunk.
+#pragma once
+
+#include "hector/common/types.h"
+
+namespace hector::control {
+
+/// Pose and twist of the trunk B in W.
+struct BaseState {
+  Vec3 p_WB = Vec3::Zero();         // m, trunk origin in W
+  Mat3 R_WB = Mat3::Identity();     // trunk orientation
+  Vec3 v_WB = Vec3::Zero();         // m/s, trunk origin velocity in W
+  Vec3 w_W = Vec3::Zero();          // rad/s, trunk angular velocity in W (= R_WB * w_B)
+};
+
+}  // namespace hector::control

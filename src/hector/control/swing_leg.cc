@@ -1,0 +1,168 @@
+#include "hector/control/swing_leg.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+#include "hector/common/error.h"
+#include "hector/common/rotation.h"
+#include "hector/control/chain_gravity.h"
+
+namespace hector::control {
+namespace {
+
+// 2-D rotation by yaw
+Eigen::Matrix2d Rot2(double yaw) {
+  const double c = std::cos(yaw);
+  const double s = std::sin(yaw);
+  Eigen::Matrix2d r;
+  r << c, -s, s, c;
+  return r;
+}
+
+}  // namespace
+
+double SwingBlend(double s) {
+  s = std::clamp(s, 0.0, 1.0);
+  return s * s * s * (10.0 + s * (-15.0 + 6.0 * s));
+}
+
+double SwingBlendRate(double s) {
+  s = std::clamp(s, 0.0, 1.0);
+  return 30.0 * s * s * (1.0 - s) * (1.0 - s);
+}
+
+void EvaluateSwingTrajectory(const Vec3& p0, const Vec3& pf, double apex_height, double s,
+                             double duration, Vec3* p, Vec3* v) {
+  HECTOR_ASSERT(p != nullptr && v != nullptr);
+  s = std::clamp(s, 0.0, 1.0);
+  const double rate = duration > 1e-6 ? 1.0 / duration : 0.0;  // ds/dt
+  // horizontal: one blend from liftoff to touchdown
+  const double b = SwingBlend(s);
+  const double db = SwingBlendRate(s) * rate;
+  p->head<2>() = p0.head<2>() + (pf.head<2>() - p0.head<2>()) * b;
+  v->head<2>() = (pf.head<2>() - p0.head<2>()) * db;
+  // vertical: up to the apex in the first half, down to touchdown in the second
+  const double z_apex = std::max(p0.z(), pf.z()) + apex_height;
+  if (s < 0.5) {
+    const double u = 2.0 * s;
+    (*p)(2) = p0.z() + (z_apex - p0.z()) * SwingBlend(u);
+    (*v)(2) = (z_apex - p0.z()) * SwingBlendRate(u) * 2.0 * rate;
+  } else {
+    const double u = 2.0 * s - 1.0;
+    (*p)(2) = z_apex + (pf.z() - z_apex) * SwingBlend(u);
+    (*v)(2) = (pf.z() - z_apex) * SwingBlendRate(u) * 2.0 * rate;
+  }
+}
+
+double TouchdownYaw(double yaw, double yaw_rate_cmd, double time_to_touchdown,
+                    double stance_duration) {
+  // SPEC section 7: aim at the body's yaw at mid-stance of the coming stance
+  return yaw + yaw_rate_cmd * (time_to_touchdown + 0.5 * stance_duration);
+}
+
+Vec3 RaibertFoothold(const SwingConfig& config, int leg, const Vec2& hip_offset_Y,
+                     const FootholdInput& in) {
+  const double t_td = std::max(in.time_to_touchdown, 0.0);
+  // trunk at touchdown, moved with the commanded velocity and yaw rate (midpoint heading)
+  const double yaw_td = in.yaw + in.yaw_rate_cmd * t_td;
+  const double yaw_mid = in.yaw + 0.5 * in.yaw_rate_cmd * t_td;
+  const Vec2 p_WB_td = in.p_WB.head<2>() + Rot2(yaw_mid) * in.v_cmd_Y * t_td;
+  const Eigen::Matrix2d R_WY_td = Rot2(yaw_td);
+  // Raibert offset in W: v_c T_stance / 2 + k_c (v_c - v_cmd), v_cmd in W at the current yaw
+  const Vec2 v_c = in.v_W.head<2>();
+  const Vec2 v_cmd_W = Rot2(in.yaw) * in.v_cmd_Y;
+  const Vec2 offset_W = 0.5 * in.stance_duration * v_c + config.k_c * (v_c - v_cmd_W);
+  // clamp in the touchdown yaw frame (reachable step)
+  Vec2 offset_Y = R_WY_td.transpose() * offset_W;
+  offset_Y.x() = std::clamp(offset_Y.x(), -config.max_step_x, config.max_step_x);
+  offset_Y.y() = std::clamp(offset_Y.y(), -config.max_step_y, config.max_step_y);
+  // keep the foot on its own side of the trunk's centre line
+  Vec2 rel_Y = hip_offset_Y + offset_Y;  // foothold relative to the trunk at touchdown, in Y
+  const double side = leg == kLeft ? 1.0 : -1.0;
+  if (side * rel_Y.y() < config.min_foot_width) rel_Y.y() = side * config.min_foot_width;
+  const Vec2 p_xy = p_WB_td + R_WY_td * rel_Y;
+  return Vec3(p_xy.x(), p_xy.y(), in.ground_height);
+}
+
+SwingLeg::SwingLeg(const model::RobotModel& model, int leg, const SwingConfig& config)
+    : model_(&model), leg_(leg), config_(config) {
+  HECTOR_DEMAND(leg == kLeft || leg == kRight);
+  // hip: the hip yaw joint origin in B, plus the configured offsets (outward for the width)
+  const Vec3& p_BH = model.legs[leg].links[model::kHipYaw].p_PL;
+  const double side = leg == kLeft ? 1.0 : -1.0;
+  hip_offset_Y_ = Vec2(p_BH.x() + config.hip_offset_x, p_BH.y() + side * config.hip_extra_width);
+}
+
+void SwingLeg::Compute(const SwingInput& in, SwingOutput* out) {
+  HECTOR_ASSERT(out != nullptr);
+  const BaseState& base = in.base;
+  model::ComputeLegKinematics(*model_, leg_, in.q, base.p_WB, base.R_WB, &kin_);
+  const Vec3& p_WF = kin_.p_WE;
+  const Mat3& R_WF = kin_.R_WE;
+  const Vec3 v_WF = base.v_WB + base.w_W.cross(p_WF - base.p_WB) +
+                    kin_.J_W.topRows<3>() * in.qd;
+  const Vec3 w_WF = base.w_W + kin_.J_W.bottomRows<3>() * in.qd;
+  out->p_WF = p_WF;
+  out->v_WF = v_WF;
+
+  // a new swing starts from the foot's pose (also when picked up mid-swing)
+  const double s_raw = std::clamp(in.swing_phase, 0.0, 1.0);
+  if (!active_ || s_raw + 1e-9 < last_phase_) {
+    active_ = true;
+    start_phase_ = std::min(s_raw, 0.95);
+    p0_W_ = p_WF;
+    yaw0_ = YawOf(R_WF);
+  }
+  last_phase_ = s_raw;
+  // phase and duration of the part of the swing this controller plans
+  const double s = (s_raw - start_phase_) / (1.0 - start_phase_);
+  const double duration = (1.0 - start_phase_) * in.swing_duration;
+
+  // foothold and touchdown yaw, re-planned every tick
+  const double yaw = YawOf(base.R_WB);
+  FootholdInput fh;
+  fh.p_WB = base.p_WB;
+  fh.yaw = yaw;
+  fh.v_W = in.v_com_W;
+  fh.v_cmd_Y = in.v_cmd_Y;
+  fh.yaw_rate_cmd = in.yaw_rate_cmd;
+  fh.time_to_touchdown = in.time_to_touchdown;
+  fh.stance_duration = in.stance_duration;
+  fh.ground_height = in.ground_height;
+  out->foothold_W = RaibertFoothold(config_, leg_, hip_offset_Y_, fh);
+  out->touchdown_yaw =
+      TouchdownYaw(yaw, in.yaw_rate_cmd, in.time_to_touchdown, in.stance_duration);
+
+  // trajectory point
+  EvaluateSwingTrajectory(p0_W_, out->foothold_W, config_.apex_height, s, duration,
+                          &out->p_des_W, &out->v_des_W);
+  const double dyaw = WrapAngle(out->touchdown_yaw - yaw0_);
+  out->yaw_des = yaw0_ + dyaw * SwingBlend(s);
+  const double yaw_rate_des = duration > 1e-6 ? dyaw * SwingBlendRate(s) / duration : 0.0;
+
+  // Cartesian PD in the yaw frame axes, expressed in W
+  const Mat3 R_WY = RotZ(yaw);
+  const Vec3 e_p_Y = R_WY.transpose() * (out->p_des_W - p_WF);
+  const Vec3 e_v_Y = R_WY.transpose() * (out->v_des_W - v_WF);
+  out->F_W = R_WY * (config_.kp.cwiseProduct(e_p_Y) + config_.kd.cwiseProduct(e_v_Y));
+
+  // flat foot aimed at yaw_des: pitch (y) and yaw (z) rows only, in the foot frame
+  const Mat3 R_des = RotZ(out->yaw_des);
+  const Eigen::AngleAxisd err(R_WF.transpose() * R_des);
+  const Vec3 e_R_F = err.angle() * err.axis();
+  const Vec3 e_w_F = R_WF.transpose() * (Vec3(0.0, 0.0, yaw_rate_des) - w_WF);
+  out->M_F = Vec3(0.0, config_.kp_orientation * e_R_F.y() + config_.kd_orientation * e_w_F.y(),
+                  config_.kp_orientation * e_R_F.z() + config_.kd_orientation * e_w_F.z());
+  const Vec3 M_W = R_WF * out->M_F;
+
+  // tau = J_v^T F + J_w^T M (no minus), plus the leg links' weight
+  out->tau.noalias() = kin_.J_W.topRows<3>().transpose() * out->F_W;
+  out->tau.noalias() += kin_.J_W.bottomRows<3>().transpose() * M_W;
+  if (config_.gravity_compensation) {
+    out->tau += ChainGravityTorque(model_->legs[leg_], kin_, base.R_WB);
+  }
+}
+
+}  // namespace hector::control
