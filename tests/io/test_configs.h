@@ -31,7 +31,7 @@ struct Mpc {
   void Visit(Archive* a) {
     a->Visit("horizon", &horizon, "prediction steps", Range{1, 100});
     a->Visit("dt", &dt, "MPC step [s]", Range{1e-3, 0.2});
-    a->Visit("solver", &solver, "QP solver", Choices{.values = {"dense", "riccati"}});
+    a->Visit("solver", &solver, "QP solver", Choices{{"dense", "riccati"}});
     a->Visit("weights", &weights, "cost weights");
   }
 };

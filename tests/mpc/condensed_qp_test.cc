@@ -92,17 +92,21 @@ TEST(CondensedQpTest, EfficientCondensingMatchesNaiveProducts) {
     BuildPredictionMatrices(hz, &Aqp, &Bqp);
     const int n = hz.num_inputs;
     Eigen::VectorXd Qbar(kStateSize * h), Rbar(n), Xref(kStateSize * h);
+    Eigen::VectorXd Unom = Eigen::VectorXd::Zero(n);
     for (int k = 0; k < h; ++k) {
       Qbar.segment<kStateSize>(kStateSize * k) = hz.q;
       Xref.segment<kStateSize>(kStateSize * k) = hz.x_ref.col(k + 1);
       const SrbdStep& st = hz.steps[k];
       for (int s = 0; s < st.num_stance; ++s)
         Rbar.segment<kFootInputs>(hz.input_offset[k] + kFootInputs * s) = hz.r[st.stance_leg[s]];
+      for (int s = 0; s < st.num_stance; ++s)
+        Unom[hz.input_offset[k] + kFootInputs * s + kFz] = hz.nominal_fz[k];
     }
     const Eigen::MatrixXd H_naive =
         2.0 * (Bqp.transpose() * Qbar.asDiagonal() * Bqp + Eigen::MatrixXd(Rbar.asDiagonal()));
     const Eigen::VectorXd e = Aqp * hz.x0 - Xref;
-    const Eigen::VectorXd g_naive = 2.0 * Bqp.transpose() * Qbar.asDiagonal() * e;
+    const Eigen::VectorXd g_naive =
+        2.0 * Bqp.transpose() * Qbar.asDiagonal() * e - 2.0 * Rbar.cwiseProduct(Unom);
     qp::QpProblem qp(qp::QpDims{n, hz.num_rows});
     CondensedQpBuilder builder;
     builder.Allocate(h);
@@ -111,7 +115,8 @@ TEST(CondensedQpTest, EfficientCondensingMatchesNaiveProducts) {
     EXPECT_NEAR((qp.H - H_naive).cwiseAbs().maxCoeff() / scale, 0.0, 1e-12) << "h " << h;
     EXPECT_NEAR((qp.g - g_naive).cwiseAbs().maxCoeff() / (1.0 + g_naive.cwiseAbs().maxCoeff()),
                 0.0, 1e-12);
-    EXPECT_NEAR(qp.objective_constant, e.dot(Qbar.cwiseProduct(e)), 1e-9 * (1 + e.squaredNorm()));
+    const double c_naive = e.dot(Qbar.cwiseProduct(e)) + Unom.dot(Rbar.cwiseProduct(Unom));
+    EXPECT_NEAR(qp.objective_constant, c_naive, 1e-9 * (1 + c_naive));
     // the QP objective is the MPC cost
     const Eigen::VectorXd U = RandomInputs(n, &rng);
     const double f = 0.5 * U.dot(qp.H * U) + qp.g.dot(U) + qp.objective_constant;
@@ -185,6 +190,8 @@ TEST(CondensedQpTest, SparseFormMatchesCondensedForm) {
     if (k == h) break;
     const Eigen::VectorXd uk = U.segment(hz.input_offset[k], dims.nu[k]);
     f_sparse += 0.5 * uk.dot(st.R * uk) + st.r.dot(uk);
+    for (int s = 0; s < hz.steps[k].num_stance; ++s)
+      ref_const += hz.r[hz.steps[k].stance_leg[s]][kFz] * hz.nominal_fz[k] * hz.nominal_fz[k];
     x = (k == 0 ? Eigen::VectorXd(st.B * uk + st.b) : Eigen::VectorXd(st.A * x + st.B * uk + st.b));
     // constraint rows equal the condensed rows of the same step
     qp::QpProblem qp(qp::QpDims{hz.num_inputs, hz.num_rows});

@@ -78,8 +78,12 @@ TEST(ForceMpcTest, DenseAndRiccatiAgree) {
         ForceMpc dense, riccati;
         dense.Setup(WithSolver(sc.config, "dense"), sc.params);
         riccati.Setup(WithSolver(sc.config, "riccati"), sc.params);
-        ASSERT_EQ(dense.Update(sc.input), MpcStatus::kSolved);
-        ASSERT_EQ(riccati.Update(sc.input), MpcStatus::kSolved);
+        ASSERT_EQ(dense.Update(sc.input), MpcStatus::kSolved)
+            << qp::StatusName(dense.qp_status()) << " walking " << walking << " push " << push
+            << " h " << h;
+        ASSERT_EQ(riccati.Update(sc.input), MpcStatus::kSolved)
+            << qp::StatusName(riccati.qp_status()) << " walking " << walking << " push " << push
+            << " h " << h;
         const WrenchVector d = dense.plan().wrench_W, r = riccati.plan().wrench_W;
         EXPECT_NEAR((d - r).cwiseAbs().maxCoeff(), 0.0, 1e-6)
             << "walking " << walking << " push " << push << " h " << h << "\n"
@@ -180,29 +184,23 @@ TEST(ForceMpcTest, UpdateDoesNotAllocate) {
 
 // A failed solve (iteration limit) hands out the previous plan shifted one step.
 TEST(ForceMpcTest, FailureHoldsShiftedPlan) {
-  Scenario sc(10, 0.04, false, 10.0);
-  sc.config.qp_max_iterations = 1;
+  Scenario sc(10, 0.04, false);
+  sc.config.qp_max_iterations = 2;
   ForceMpc mpc;
   mpc.Setup(sc.config, sc.params);
-  EXPECT_EQ(mpc.Update(sc.input), MpcStatus::kFailedNoPlan);
+  Scenario pushed(10, 0.04, false, 10.0);
+  EXPECT_EQ(mpc.Update(pushed.input), MpcStatus::kFailedNoPlan);
+  EXPECT_EQ(mpc.qp_status(), qp::QpStatus::kMaxIterations);
   EXPECT_FALSE(mpc.plan().valid);
   EXPECT_EQ(mpc.failures(), 1);
-  sc.config.qp_max_iterations = 200;
-  ForceMpc good;
-  good.Setup(sc.config, sc.params);
-  ASSERT_EQ(good.Update(sc.input), MpcStatus::kSolved);
-  const Eigen::MatrixXd before = good.plan().wrenches_W;
-  // make the next solve fail: an unreachable force bound
-  Scenario bad = sc;
-  bad.input.schedule = &bad.schedule;
-  bad.input.feet = &bad.feet;
-  bad.input.payload_mass = 400.0;
-  bad.input.r_payload_W = Vec3(0.0, 0.0, 0.1);
-  bad.schedule.sigma_o.fill(1);
-  EXPECT_NE(good.Update(bad.input), MpcStatus::kSolved);
-  EXPECT_EQ(good.status(), MpcStatus::kFailedHoldPlan);
-  EXPECT_EQ(good.failures(), 1);
-  EXPECT_NEAR((good.plan().wrench_W - before.col(1)).norm(), 0.0, 1e-12);
+  // at the set point the unconstrained optimum is feasible: solved within the limit
+  ASSERT_EQ(mpc.Update(sc.input), MpcStatus::kSolved);
+  const Eigen::MatrixXd before = mpc.plan().wrenches_W;
+  EXPECT_EQ(mpc.Update(pushed.input), MpcStatus::kFailedHoldPlan);
+  EXPECT_EQ(mpc.failures(), 2);
+  EXPECT_EQ(mpc.consecutive_failures(), 1);
+  EXPECT_TRUE(mpc.plan().valid);
+  EXPECT_NEAR((mpc.plan().wrench_W - before.col(1)).norm(), 0.0, 1e-12);
 }
 
 TEST(ForceMpcTest, DumpWritesCondensedQp) {

@@ -207,12 +207,13 @@ LegPhase GaitScheduler::PhaseOf(int leg, double t) const {
     p.time_to_touchdown = s.TimeToTouchdown(leg, t);
   }
   p.time_to_liftoff = s.TimeToLiftoff(leg, t);
-  if (pending_ahead && t + p.time_to_liftoff > switch_time_) {
-    // the liftoff falls after the switch: the pending gait decides
+  if (pending_ahead && t + p.time_to_liftoff > switch_time_ - 1e-6) {
+    // the liftoff falls at or after the switch: the pending gait decides
     p.time_to_liftoff =
         pending_schedule_.gait().standing
             ? kInf
-            : (switch_time_ - t) + pending_schedule_.TimeToLiftoff(leg, switch_time_);
+            : (switch_time_ - t) +
+                  pending_schedule_.TimeToLiftoff(leg, switch_time_ - 2.0 * kPhaseEpsilon);
   }
   return p;
 }

@@ -99,7 +99,7 @@ struct SeesawConfig {
 
   template <typename Archive>
   void Visit(Archive* a) {
-    a->Visit("foot", &foot, "foot on the tilting board", Choices{.values = {"left", "right"}});
+    a->Visit("foot", &foot, "foot on the tilting board", Choices{{"left", "right"}});
     a->Visit("amplitude_deg", &amplitude_deg, "peak tilt [deg]", Range{0.0, 30.0});
     a->Visit("frequency_hz", &frequency_hz, "tilt frequency [Hz]", Range{0.0, 10.0});
     a->Visit("size", &size, "side of the square board [m]", Range{0.05, 2.0});
@@ -120,7 +120,7 @@ struct TerrainConfig {
   template <typename Archive>
   void Visit(Archive* a) {
     a->Visit("kind", &kind, "terrain type",
-             Choices{.values = {"flat", "slope", "slats", "random_slats", "seesaw"}});
+             Choices{{"flat", "slope", "slats", "random_slats", "seesaw"}});
     a->Visit("mu", &mu, "sliding friction coefficient of ground and obstacles",
              Range{0.01, 5.0});
     a->Visit("seed", &seed, "random_slats layout seed (-1: the scenario seed)", Range{-1, 1e9});
@@ -140,7 +140,7 @@ struct InitialStateConfig {
   template <typename Archive>
   void Visit(Archive* a) {
     a->Visit("keyframe", &keyframe, "MJCF keyframe to start from",
-             Choices{.values = {"stand", "crouch"}});
+             Choices{{"stand", "crouch"}});
     a->Visit("position", &position, "offset added to the keyframe's trunk position, W [m]");
     a->Visit("yaw", &yaw, "initial trunk heading about W z [rad]", Range{-3.2, 3.2});
   }
@@ -212,7 +212,7 @@ struct ControlConfig {
   template <typename Archive>
   void Visit(Archive* a) {
     a->Visit("state_source", &state_source, "state the controller uses",
-             Choices{.values = {"ground_truth", "estimator"}});
+             Choices{{"ground_truth", "estimator"}});
     a->Visit("commands", &commands, "timed command script (sorted by t)");
   }
 };
@@ -290,7 +290,7 @@ struct ScenarioConfig {
   void Visit(Archive* a) {
     a->VisitRequired("name", &name, "short scenario id, e.g. walk");
     a->Visit("description", &description, "one-line description for reports");
-    a->Visit("robot", &robot, "robot form", Choices{.values = {"humanoid", "biped"}});
+    a->Visit("robot", &robot, "robot form", Choices{{"humanoid", "biped"}});
     a->Visit("model_file", &model_file, "MJCF file (empty: models/hector_<robot>.xml)");
     a->Visit("terrain", &terrain, "ground and obstacles");
     a->Visit("initial", &initial, "initial robot state");
