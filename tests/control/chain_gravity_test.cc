@@ -63,7 +63,7 @@ TEST(ChainGravityTest, ZeroForVerticalAxesOnly) {
   // a hip-yaw joint (vertical axis, trunk level) feels no gravity torque
   const model::RobotModel& m = test::Humanoid();
   model::LegKinematics kin;
-  model::ComputeLegKinematics(m, kLeft, LegJointsOf(m.q_nominal, kLeft), &kin);
+  model::ComputeLegKinematics(m, kLeft, model::LegJointsOf(m.q_nominal, kLeft), &kin);
   const Vec5 tau = ChainGravityTorque(m.legs[kLeft], kin, Mat3::Identity());
   EXPECT_NEAR(tau(model::kHipYaw), 0.0, 1e-9);
   EXPECT_GT(tau.norm(), 0.1);

@@ -19,7 +19,7 @@ constexpr char kPushYaml[] = R"(
 name: push
 description: pushes at the trunk CoM in stance
 robot: humanoid
-terrain: {kind: flat, mu: 0.8}
+terrain: {type: flat, friction: 0.8}
 initial: {keyframe: stand, position: [0, 0, 0], yaw: 0.1}
 duration_s: 20
 control:
@@ -43,13 +43,12 @@ constexpr char kSlatsYaml[] = R"(
 name: wet_grass
 duration_s: 15
 terrain:
-  kind: random_slats
-  mu: 0.4
-  seed: 7
-  random_slats: {count: 20, x_range: [1, 5], loose: true}
-  slats:
-    - {x: 1.0, height: 0.02}
-    - {x: 1.0, z: 0.02, height: 0.02}
+  type: random_slats
+  friction: 0.4
+  random_seed: 7
+  random_slat_count: 20
+  random_x_max: 5
+  slat_heights: [0.02, 0.04]
 payloads:
   - {t_pick: 0, mass: 2.5, r_o: [0.35, 0, -0.1]}
 control:
@@ -64,7 +63,7 @@ TEST(ScenarioConfigTest, LoadsPushScenario) {
   ScenarioConfig s;
   io::LoadYamlString(kPushYaml, &s, "push.yaml");
   EXPECT_EQ(s.name, "push");
-  EXPECT_EQ(s.terrain.mu, 0.8);
+  EXPECT_EQ(s.terrain.friction, 0.8);
   EXPECT_EQ(s.initial.yaw, 0.1);
   EXPECT_EQ(s.duration_s, 20.0);
   EXPECT_EQ(s.control.state_source, "ground_truth");
@@ -81,11 +80,11 @@ TEST(ScenarioConfigTest, LoadsPushScenario) {
 TEST(ScenarioConfigTest, LoadsSlatsAndPayloads) {
   ScenarioConfig s;
   io::LoadYamlString(kSlatsYaml, &s, "wet_grass.yaml");
-  EXPECT_EQ(s.terrain.kind, "random_slats");
-  EXPECT_EQ(s.terrain.random_slats.count, 20);
-  EXPECT_EQ(s.terrain.random_slats.x_range[1], 5.0);
-  ASSERT_EQ(s.terrain.slats.size(), 2u);
-  EXPECT_EQ(s.terrain.slats[1].z, 0.02);
+  EXPECT_EQ(s.terrain.type, "random_slats");
+  EXPECT_EQ(s.terrain.random_slat_count, 20);
+  EXPECT_EQ(s.terrain.random_x_max, 5.0);
+  ASSERT_EQ(s.terrain.slat_heights.size(), 2u);
+  EXPECT_EQ(s.terrain.slat_heights[1], 0.04);
   ASSERT_EQ(s.payloads.size(), 1u);
   EXPECT_EQ(s.payloads[0].mass, 2.5);
   EXPECT_EQ(s.payloads[0].t_drop, 1e6);
@@ -113,10 +112,10 @@ TEST(ScenarioConfigTest, Errors) {
     EXPECT_EQ(e.reason(), "missing required key");
   }
   try {
-    io::LoadYamlString("name: x\nduration_s: 1\nterrain: {kind: lava}\n", &s, "x.yaml");
+    io::LoadYamlString("name: x\nduration_s: 1\nterrain: {type: lava}\n", &s, "x.yaml");
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "terrain.kind");
+    EXPECT_EQ(e.key(), "terrain.type");
     EXPECT_EQ(e.line(), 3);
     EXPECT_THAT(e.reason(), HasSubstr("'flat', 'slope', 'slats', 'random_slats', 'seesaw'"));
   }
@@ -131,11 +130,11 @@ TEST(ScenarioConfigTest, Errors) {
 TEST(ScenarioConfigTest, OverridesForTheSuite) {
   ScenarioConfig s;
   io::LoadYamlString(kSlatsYaml, &s, "wet_grass.yaml");
-  io::ApplyOverrides({"seed=11", "terrain.mu=0.7", "control.commands[1].vx=0.4",
+  io::ApplyOverrides({"seed=11", "terrain.friction=0.7", "control.commands[1].vx=0.4",
                       "pass.max_com_drift=0.01", "robot=biped"},
                      &s);
   EXPECT_EQ(s.seed, 11);
-  EXPECT_EQ(s.terrain.mu, 0.7);
+  EXPECT_EQ(s.terrain.friction, 0.7);
   EXPECT_EQ(s.control.commands[1].vx, 0.4);
   EXPECT_EQ(*s.pass.max_com_drift, 0.01);
   EXPECT_EQ(s.robot, "biped");

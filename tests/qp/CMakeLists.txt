@@ -9,7 +9,8 @@ hector_add_test(qp_solver_suite_test SOURCES solver_suite_test.cc qp_examples.cc
                 DEPS hector_qp hector_test_support LABELS unit TIMEOUT 120)
 # Maros-Meszaros with n + m < 1000, the MPC set and the HECTOR samples
 hector_add_test(qp_maros_test SOURCES maros_test.cc DEPS hector_qp LABELS unit TIMEOUT 120)
-# Maros-Meszaros with n + m >= 1000 and the acceptance summary over all 56 (runs in CI too)
+# acceptance over all 56 Maros-Meszaros problems, one test per solver (the n + m >= 1000 ones
+# run only here; runs in CI too)
 hector_add_test(qp_maros_large_test SOURCES maros_test.cc DEPS hector_qp LABELS large
                 TIMEOUT 240)
 target_compile_definitions(qp_maros_large_test PRIVATE HECTOR_MAROS_LARGE=1)

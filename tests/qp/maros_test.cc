@@ -5,8 +5,9 @@
 //
 // Built twice: HECTOR_MAROS_LARGE=0 (ctest label unit) runs the Maros problems with
 // n + m < kLargeSize one by one plus the MPC and HECTOR sets; HECTOR_MAROS_LARGE=1 (label large)
-// runs the larger Maros problems one by one and a summary over all 56 that asserts the
-// acceptance counts: every positive definite problem within 1e-6 and at least 90% of all.
+// runs all 56 Maros problems per solver in one test (the larger ones only there, to keep CI
+// time down) and asserts the acceptance counts: every positive definite problem within 1e-6
+// and at least 90% of all.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -67,6 +68,7 @@ struct Reference {
   fs::path file;
   double ref = 0.0;
   bool positive_definite = false;
+  std::string hessian;  // "pd", "psd" or "-" (not in the table)
   int size = 0;  // n + m
 };
 
@@ -80,7 +82,8 @@ std::vector<Reference> LoadSet(const std::string& set, const std::string& ref_co
     r.name = row["name"];
     r.file = set == "hector" ? dir / (r.name + file_suffix) : dir / "qps" / (r.name + file_suffix);
     r.ref = std::stod(row[ref_column]);
-    r.positive_definite = row.count("hessian") && row["hessian"] == "pd";
+    r.hessian = row.count("hessian") ? (row["hessian"] == "pd" ? "pd" : "psd") : "-";
+    r.positive_definite = r.hessian == "pd";
     const int n = std::stoi(row["n"]);
     const int m = row.count("m") ? std::stoi(row["m"])
                                  : std::stoi(row["m_eq"]) + std::stoi(row["m_ineq"]);
@@ -129,7 +132,7 @@ Outcome SolveReference(const std::string& solver, const Reference& r) {
 
 void Print(const std::string& solver, const Reference& r, const Outcome& o) {
   std::printf("%-8s %-24s %-4s %-17s f %-+.10e ref %-+.10e err %.1e it %5d %.3f s\n",
-              solver.c_str(), r.name.c_str(), r.positive_definite ? "pd" : "psd",
+              solver.c_str(), r.name.c_str(), r.hessian.c_str(),
               std::string(StatusName(o.status)).c_str(), o.objective, r.ref, o.error,
               o.iterations, o.seconds);
   std::fflush(stdout);
@@ -138,7 +141,8 @@ void Print(const std::string& solver, const Reference& r, const Outcome& o) {
 // (solver, problem name) parameters, or one placeholder that skips when the data is missing
 using Param = std::tuple<std::string, std::string>;
 
-std::vector<Param> Params(const std::vector<Reference>& set, bool (*keep)(const Reference&)) {
+[[maybe_unused]] std::vector<Param> Params(const std::vector<Reference>& set,
+                                           bool (*keep)(const Reference&)) {
   std::vector<Param> out;
   for (const std::string& solver : SolverNames()) {
     if (set.empty()) out.emplace_back(solver, kMissing);
@@ -156,7 +160,7 @@ const Reference* Find(const std::vector<Reference>& set, const std::string& name
   return nullptr;
 }
 
-std::string Name(const ::testing::TestParamInfo<Param>& info) {
+[[maybe_unused]] std::string Name(const ::testing::TestParamInfo<Param>& info) {
   return ParamName(std::get<0>(info.param) + "_" + std::get<1>(info.param));
 }
 
@@ -166,7 +170,6 @@ std::string Name(const ::testing::TestParamInfo<Param>& info) {
                  << " (set HECTOR_QP_DATA_DIR to the folder holding maros/, mpc/, hector/)"; \
   }
 
-[[maybe_unused]] bool IsLarge(const Reference& r) { return r.size >= kLargeSize; }
 [[maybe_unused]] bool IsSmall(const Reference& r) { return r.size < kLargeSize; }
 [[maybe_unused]] bool Any(const Reference&) { return true; }
 
@@ -189,7 +192,6 @@ TEST_P(MarosTest, Solve) {
 }
 
 #if HECTOR_MAROS_LARGE
-INSTANTIATE_TEST_SUITE_P(Large, MarosTest, ::testing::ValuesIn(Params(Maros(), IsLarge)), Name);
 
 // acceptance over all 56 problems, per solver
 class MarosSummaryTest : public ::testing::TestWithParam<std::string> {};

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <string>
 
+#include <unistd.h>
+
 #include "hector/common/error.h"
 
 namespace hector::qp {
@@ -113,8 +115,8 @@ TEST(QpDumpTest, FormatIsToldFromTheContent) {
 }
 
 TEST(QpDumpTest, ReadQpFileDispatchesOnContentNotExtension) {
-  const fs::path dir = fs::temp_directory_path() / ("hector_qp_dump_test_" +
-                                                    std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("hector_qp_dump_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const QpProblem p = RandomProblem(3, 2, 9);
   WriteDumpFile(p, dir / "looks_like.qps");

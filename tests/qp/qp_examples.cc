@@ -295,7 +295,8 @@ std::vector<QpExample> DegenerateExamples() {
     const VectorXd ax = e.problem.A * e.x_star;
     std::vector<int> active;
     for (int j = 0; j < e.problem.A.rows(); ++j) {
-      if (std::abs(ax(j) - e.problem.lbA(j)) < 1e-12 || std::abs(ax(j) - e.problem.ubA(j)) < 1e-12) {
+      if (std::abs(ax(j) - e.problem.lbA(j)) < 1e-12 ||
+          std::abs(ax(j) - e.problem.ubA(j)) < 1e-12) {
         active.push_back(j);
       }
     }

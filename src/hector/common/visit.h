@@ -19,7 +19,9 @@
 //                                 Range range = {});
 // for T = bool, int, double, std::string, fixed-size Eigen vectors, std::array<double, N>,
 // std::vector of any of these or of visitable structs, and nested visitable structs.
-// A field with Choices accepts only the listed strings.
+// A field with Choices accepts only the listed strings: pass Choices{{"a", "b"}} (double
+// braces: the member is an initializer_list). Required keys use
+//   a->VisitRequired(name, field, doc, range);   // same overloads; absent key -> ConfigError
 #pragma once
 
 #include <initializer_list>
@@ -39,7 +41,7 @@ struct Range {
   }
 };
 
-/// Allowed values of a string field (pass as the range argument: Choices{"a", "b"}).
+/// Allowed values of a string field (pass as the range argument: Choices{{"a", "b"}}).
 struct Choices {
   std::initializer_list<std::string_view> values;
 };

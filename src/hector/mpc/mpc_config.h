@@ -41,13 +41,14 @@ struct MpcConfig {
   Vec3 inertia_override = Vec3::Zero();  // kg m^2, diag I_B override (zeros = from the model)
   // solver settings
   double qp_tolerance = 1e-9;       // primal/dual/complementarity tolerance of the QP solver
-  int qp_max_iterations = 200;      // a solve stopped here counts as failed
+  int qp_max_iterations = 0;        // 0 = solver default; a solve stopped here counts as failed
   bool warm_start = true;           // reuse the previous active set / iterate
   int dense_shape_cache = 4;        // condensed QP shapes (n, m) kept allocated
   int sparse_shape_cache = 32;      // stage-wise QP shapes (nu_k pattern) kept allocated
   bool hold_yaw_when_walking = true;  // yaw reference held at the set point when yaw rate = 0
   // input reference of the R term: "gravity" weighs u - u_nom (u_nom: each stance foot
-  // carries (m + sigma_o m_o) g / n_stance in F_z), "zero" weighs u itself (the paper's cost,
+  // carries (m + sigma_o[0] m_o) g / n_stance in F_z, the load held now), "zero" weighs u
+  // itself (the paper's cost,
   // which makes the first force of a standing robot at its set point about 12 % above its
   // weight at h = 10, dt = 0.04: the horizon's last inputs are nearly free to drop)
   std::string input_reference = "gravity";
@@ -72,7 +73,7 @@ struct MpcConfig {
              Range{0.0, 100.0});
     a->Visit("qp_tolerance", &qp_tolerance, "QP solver tolerance", Range{1e-14, 1e-2});
     a->Visit("qp_max_iterations", &qp_max_iterations, "QP iteration limit (reaching it fails)",
-             Range{1, 100000});
+             Range{0, 1000000});
     a->Visit("warm_start", &warm_start, "warm-start the QP solver across ticks");
     a->Visit("dense_shape_cache", &dense_shape_cache,
              "condensed QP shapes kept allocated (a new shape allocates once)", Range{1, 64});

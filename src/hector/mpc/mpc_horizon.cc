@@ -82,7 +82,8 @@ void BuildHorizon(const SrbdParams& params, const MpcConfig& config, const MpcIn
     const int n_stance = hz->steps[k].num_stance;
     hz->nominal_fz[k] =
         (config.input_reference == "gravity" && n_stance > 0)
-            ? (params.mass + (si.payload_held ? in.payload_mass : 0.0)) * kGravity / n_stance
+            ? (params.mass + (in.schedule->sigma_o[0] ? in.payload_mass : 0.0)) * kGravity /
+                  n_stance
             : 0.0;
   }
   hz->rows_per_foot = all_flat ? kFootRowsFlat : kFootRowsSloped;

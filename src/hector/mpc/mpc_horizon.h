@@ -36,7 +36,8 @@ struct MpcHorizon {
   StateVector q = StateVector::Zero();  // Q diagonal
   std::array<FootInputVector, kNumLegs> r{};  // R diagonal per leg over [F_W; M_y; M_z]
   /// u_nom of step k: F_W,z of every stance foot in the R term ||u - u_nom||^2_R [N]
-  /// ((m + sigma_o m_o) g / n_stance, or 0 with input_reference "zero"); other inputs 0.
+  /// ((m + sigma_o[0] m_o) g / n_stance(k): the load held now, so that a pick-up or drop
+  /// inside the horizon is anticipated; 0 with input_reference "zero"); other inputs 0.
   std::vector<double> nominal_fz;
   ContactLimits limits;
   int rows_per_foot = kFootRowsFlat;    // 10 (flat feet, F_z by bounds) or 11

@@ -34,7 +34,9 @@ void WriteRow(const double* begin, std::ptrdiff_t count, std::ptrdiff_t stride, 
 
 void WriteMatrix(const Eigen::MatrixXd& M, std::ostream& out) {
   // row-major: row i is M(i, 0..cols-1), stride = rows in column-major storage
-  for (Eigen::Index i = 0; i < M.rows(); ++i) WriteRow(M.data() + i, M.cols(), M.rows(), false, out);
+  for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    WriteRow(M.data() + i, M.cols(), M.rows(), false, out);
+  }
 }
 
 void WriteVector(const Eigen::VectorXd& v, bool bound, std::ostream& out) {
@@ -44,7 +46,8 @@ void WriteVector(const Eigen::VectorXd& v, bool bound, std::ostream& out) {
 // whitespace-separated tokens with their line numbers
 class TokenReader {
  public:
-  TokenReader(std::string text, const std::string& source) : text_(std::move(text)), source_(source) {}
+  TokenReader(std::string text, const std::string& source)
+      : text_(std::move(text)), source_(source) {}
 
   bool Next(std::string_view* token) {
     while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_]))) {

@@ -22,7 +22,9 @@ struct ParseFailure {
   std::string reason;
 };
 
-[[noreturn]] void Fail(int line, std::string reason) { throw ParseFailure{line, std::move(reason)}; }
+[[noreturn]] void Fail(int line, std::string reason) {
+  throw ParseFailure{line, std::move(reason)};
+}
 
 enum class Section { kNone, kName, kObjSense, kRows, kColumns, kRhs, kRanges, kBounds, kQuadObj,
                      kQMatrix, kEnd };

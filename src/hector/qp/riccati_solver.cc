@@ -21,8 +21,82 @@ constexpr double kRegRel = 1e-11;      // proximal regularization relative to th
 constexpr double kPivotRel = 1e-13;    // pivots below this times the diagonal are regularized
 constexpr double kConvexRel = 1e-9;    // convexity check shift relative to the diagonal
 constexpr int kDefaultMaxIterations = 200;
-constexpr double kSigmaEqRel = 1e6;   // 1 / (proximal dual term) of equality rows, relative   // 1 / (proximal dual term) of equality rows, relative   // 1 / (proximal dual term) of equality rows
+constexpr double kSigmaEqRel = 1e6;    // 1 / (proximal dual term) of equality rows, relative
 constexpr double kMinStart = 1e-4;     // floor of starting slacks and multipliers
+// stages with at least this many variables and a denser G use Eigen's blocked rank update
+constexpr int kDenseMinSize = 32;
+constexpr double kDenseFraction = 0.3;
+
+// Compressed-matrix kernels. "outer" is the compressed direction (columns of a CSC matrix or
+// rows of a CSR matrix); nonzero p of outer index o sits at inner index idx[p].
+//   SpScatter: y[idx[p]] += val[p] x[o]   (CSC: y += S x,  CSR: y += S' x)
+//   SpGather:  y[o] += sum val[p] x[idx[p]] (CSC: y += S' x, CSR: y += S x)
+inline void SpScatter(int nouter, const int* __restrict ptr, const int* __restrict idx,
+                      const double* __restrict val, const double* __restrict x,
+                      double* __restrict y) {
+  for (int o = 0; o < nouter; ++o) {
+    const double xo = x[o];
+    if (xo == 0.0) continue;
+    for (int p = ptr[o]; p < ptr[o + 1]; ++p) y[idx[p]] += val[p] * xo;
+  }
+}
+
+inline void SpGather(int nouter, const int* __restrict ptr, const int* __restrict idx,
+                     const double* __restrict val, const double* __restrict x,
+                     double* __restrict y) {
+  for (int o = 0; o < nouter; ++o) {
+    double acc = 0.0;
+    for (int p = ptr[o]; p < ptr[o + 1]; ++p) acc += val[p] * x[idx[p]];
+    y[o] += acc;
+  }
+}
+
+// Compresses the nouter x ninner entries at(o, i) (exact zeros dropped).
+template <class At>
+void Compress(int nouter, int ninner, const At& at, int* ptr, int* idx, double* val) {
+  int n = 0;
+  ptr[0] = 0;
+  for (int o = 0; o < nouter; ++o) {
+    for (int i = 0; i < ninner; ++i) {
+      const double v = at(o, i);
+      if (v != 0.0) {
+        idx[n] = i;
+        val[n] = v;
+        ++n;
+      }
+    }
+    ptr[o + 1] = n;
+  }
+}
+
+// y += P x for a full column-major n x n matrix with leading dimension ld
+inline void DenseMulAdd(int n, const double* __restrict P, int ld, const double* __restrict x,
+                        double* __restrict y) {
+  for (int l = 0; l < n; ++l) {
+    const double xl = x[l];
+    const double* col = P + static_cast<std::ptrdiff_t>(l) * ld;
+    for (int r = 0; r < n; ++r) y[r] += col[r] * xl;
+  }
+}
+
+// x <- L^-1 x and x <- L^-T x for the lower n x n factor L at L (leading dimension ld)
+inline void LowerSolve(int n, const double* L, int ld, double* x) {
+  for (int j = 0; j < n; ++j) {
+    const double* col = L + static_cast<std::ptrdiff_t>(j) * ld;
+    const double xj = x[j] / col[j];
+    x[j] = xj;
+    for (int i = j + 1; i < n; ++i) x[i] -= col[i] * xj;
+  }
+}
+
+inline void LowerTransposeSolve(int n, const double* L, int ld, double* x) {
+  for (int j = n - 1; j >= 0; --j) {
+    const double* col = L + static_cast<std::ptrdiff_t>(j) * ld;
+    double a = x[j];
+    for (int i = j + 1; i < n; ++i) a -= col[i] * x[i];
+    x[j] = a / col[j];
+  }
+}
 
 double InfNorm(const Eigen::Ref<const Eigen::VectorXd>& v) {
   return v.size() > 0 ? v.lpNorm<Eigen::Infinity>() : 0.0;
@@ -61,8 +135,17 @@ void RiccatiSolver::SetupOcp(const OcpDims& d, const QpOptions& options) {
     npi_ += s.nx1;
     nxs_ += s.nx;
     s.M.setZero(s.nv, s.nv);
-    s.T.setZero(s.nv, s.nx1);
-    s.W.setZero(s.ng, s.nv);
+    s.H.setZero(s.nv, s.nv);
+    if (s.nv >= kDenseMinSize && s.ng > 0) s.W.setZero(s.ng, s.nv);
+    s.ba.ptr.assign(s.nv + 1, 0);
+    s.ba.idx.assign(static_cast<std::size_t>(s.nx1) * s.nv, 0);
+    s.ba.val.assign(static_cast<std::size_t>(s.nx1) * s.nv, 0.0);
+    s.g.ptr.assign(s.ng + 1, 0);
+    s.g.idx.assign(static_cast<std::size_t>(s.ng) * s.nv, 0);
+    s.g.val.assign(static_cast<std::size_t>(s.ng) * s.nv, 0.0);
+    s.h.ptr.assign(s.nv + 1, 0);
+    s.h.idx.assign(static_cast<std::size_t>(s.nv) * s.nv, 0);
+    s.h.val.assign(static_cast<std::size_t>(s.nv) * s.nv, 0.0);
     max_nv = std::max(max_nv, s.nv);
     max_nx = std::max(max_nx, std::max(s.nx, s.nx1));
   }
@@ -80,6 +163,8 @@ void RiccatiSolver::SetupOcp(const OcpDims& d, const QpOptions& options) {
   wvec_.setZero(max_nx);
   tvec_.setZero(max_nx);
   hcheck_.setZero(max_nv, max_nv);
+  ytmp_.setZero(max_nv, max_nx);
+  yvec_.setZero(max_nx);
   is_setup_ = true;
   have_previous_ = false;
 }
@@ -130,12 +215,13 @@ QpStatus RiccatiSolver::Solve(const QpProblem& p, bool warm_start, QpSolution* s
 // ---------------------------------------------------------------------------------------------
 // factorization kernels
 
-int RiccatiSolver::Cholesky(Eigen::Ref<Eigen::MatrixXd> m, Eigen::Ref<Eigen::VectorXd> diag) {
+int RiccatiSolver::Cholesky(Eigen::Ref<Eigen::MatrixXd> m, int ncols,
+                            Eigen::Ref<Eigen::VectorXd> diag) {
   // right-looking lower Cholesky; columns are contiguous (column-major)
   const Eigen::Index n = m.rows();
   int regularized = 0;
   for (Eigen::Index j = 0; j < n; ++j) diag(j) = m(j, j);
-  for (Eigen::Index j = 0; j < n; ++j) {
+  for (Eigen::Index j = 0; j < ncols; ++j) {
     double d = m(j, j);
     const double floor = kPivotRel * std::max(diag(j), 1e-300);
     if (!(d > floor)) {  // zero, negative or NaN pivot: regularize
@@ -145,16 +231,40 @@ int RiccatiSolver::Cholesky(Eigen::Ref<Eigen::MatrixXd> m, Eigen::Ref<Eigen::Vec
     const double ljj = std::sqrt(d);
     m(j, j) = ljj;
     const double inv = 1.0 / ljj;
-    double* cj = &m(0, j);
+    double* __restrict cj = &m(0, j);
     for (Eigen::Index i = j + 1; i < n; ++i) cj[i] *= inv;
     for (Eigen::Index c = j + 1; c < n; ++c) {
       const double f = cj[c];
       if (f == 0.0) continue;
-      double* cc = &m(0, c);
+      double* __restrict cc = &m(0, c);
       for (Eigen::Index i = c; i < n; ++i) cc[i] -= cj[i] * f;
     }
   }
   return regularized;
+}
+
+void RiccatiSolver::PrepareStages(const OcpQp& qp) {
+  // stage Hessians and compressed [B A], G = [D C], H (the zero pattern may change per solve)
+  for (int k = 0; k <= dims_.N; ++k) {
+    Stage& s = st_[k];
+    const OcpStage& d = qp.stages[k];
+    const int nu = s.nu;
+    s.H.topLeftCorner(nu, nu) = d.R;
+    s.H.bottomLeftCorner(s.nx, nu) = d.S.transpose();
+    s.H.topRightCorner(nu, s.nx) = d.S;
+    s.H.bottomRightCorner(s.nx, s.nx) = d.Q;
+    const Eigen::MatrixXd& H = s.H;
+    Compress(s.nv, s.nv, [&](int j, int i) { return H(i, j); }, s.h.ptr.data(), s.h.idx.data(),
+             s.h.val.data());
+    if (k < dims_.N) {
+      Compress(s.nv, s.nx1,
+               [&](int j, int i) { return j < nu ? d.B(i, j) : d.A(i, j - nu); },
+               s.ba.ptr.data(), s.ba.idx.data(), s.ba.val.data());
+    }
+    Compress(s.ng, s.nv, [&](int r, int j) { return j < nu ? d.D(r, j) : d.C(r, j - nu); },
+             s.g.ptr.data(), s.g.idx.data(), s.g.val.data());
+    s.dense_g = s.W.size() > 0 && s.g.nnz() > kDenseFraction * s.ng * s.nv;
+  }
 }
 
 bool RiccatiSolver::CheckConvexity(const OcpQp& qp) {
@@ -162,12 +272,8 @@ bool RiccatiSolver::CheckConvexity(const OcpQp& qp) {
   for (int k = 0; k <= dims_.N; ++k) {
     const Stage& s = st_[k];
     if (s.nv == 0) continue;
-    const OcpStage& d = qp.stages[k];
     auto h = hcheck_.topLeftCorner(s.nv, s.nv);
-    h.topLeftCorner(s.nu, s.nu) = d.R;
-    h.bottomLeftCorner(s.nx, s.nu) = d.S.transpose();
-    h.bottomRightCorner(s.nx, s.nx) = d.Q;
-    h.topRightCorner(s.nu, s.nx) = d.S;
+    h = s.H;
     double scale = 1.0;
     for (int i = 0; i < s.nv; ++i) scale = std::max(scale, std::abs(h(i, i)));
     if (!h.allFinite()) return false;
@@ -210,7 +316,6 @@ void RiccatiSolver::InitIterate(const OcpQp& qp, bool warm) {
     for (int i = 0; i < s.nu; ++i) hscale = std::max(hscale, std::abs(d.R(i, i)));
     for (int i = 0; i < s.nx; ++i) hscale = std::max(hscale, std::abs(d.Q(i, i)));
     if (s.nx1 > 0) bscale_ = std::max(bscale_, InfNorm(d.b));
-    st_[k].c_nonzero = s.ng > 0 && s.nx > 0 && (d.C.array() != 0.0).any();
   }
   for (int i = 0; i < nc_; ++i) {
     const bool fl = Finite(lb_(i)), fu = Finite(ub_(i));
@@ -237,13 +342,10 @@ void RiccatiSolver::InitIterate(const OcpQp& qp, bool warm) {
   // row values of the starting point
   for (int k = 0; k <= dims_.N; ++k) {
     const Stage& s = st_[k];
-    const OcpStage& d = qp.stages[k];
     v_.segment(s.oc, s.nv) = z_.segment(s.oz, s.nv);
-    if (s.ng > 0) {
-      auto vg = v_.segment(s.oc + s.nv, s.ng);
-      vg.noalias() = d.D * z_.segment(s.oz, s.nu);
-      if (s.nx > 0) vg.noalias() += d.C * z_.segment(s.oz + s.nu, s.nx);
-    }
+    v_.segment(s.oc + s.nv, s.ng).setZero();
+    SpGather(s.ng, s.g.ptr.data(), s.g.idx.data(), s.g.val.data(), z_.data() + s.oz,
+             v_.data() + s.oc + s.nv);
   }
   // centred slacks and multipliers: lam s = 1 on every finite side
   for (int i = 0; i < nc_; ++i) {
@@ -270,37 +372,25 @@ void RiccatiSolver::ComputeResiduals(const OcpQp& qp) {
   for (int k = 0; k <= dims_.N; ++k) {
     const Stage& s = st_[k];
     const OcpStage& d = qp.stages[k];
-    const auto u = z_.segment(s.oz, s.nu);
-    const auto x = z_.segment(s.oz + s.nu, s.nx);
-    // row values
+    const double* zk = z_.data() + s.oz;
+    // row values and G' y_g
     v_.segment(s.oc, s.nv) = z_.segment(s.oz, s.nv);
     auto aty = aty_.segment(s.oz, s.nv);
+    aty.setZero();
     if (s.ng > 0) {
-      auto vg = v_.segment(s.oc + s.nv, s.ng);
-      const auto yg = y_.segment(s.oc + s.nv, s.ng);
-      vg.noalias() = d.D * u;
-      aty.head(s.nu).noalias() = d.D.transpose() * yg;
-      if (s.c_nonzero) {
-        vg.noalias() += d.C * x;
-        aty.tail(s.nx).noalias() = d.C.transpose() * yg;
-      } else {
-        aty.tail(s.nx).setZero();
-      }
-    } else {
-      aty.setZero();
+      v_.segment(s.oc + s.nv, s.ng).setZero();
+      SpGather(s.ng, s.g.ptr.data(), s.g.idx.data(), s.g.val.data(), zk,
+               v_.data() + s.oc + s.nv);
+      SpScatter(s.ng, s.g.ptr.data(), s.g.idx.data(), s.g.val.data(),
+                y_.data() + s.oc + s.nv, aty.data());
     }
     // H z
-    auto hu = hz_.segment(s.oz, s.nu);
-    auto hx = hz_.segment(s.oz + s.nu, s.nx);
-    hu.noalias() = d.R * u;
-    hx.noalias() = d.Q * x;
-    if (s.nx > 0 && s.nu > 0) {
-      hu.noalias() += d.S * x;
-      hx.noalias() += d.S.transpose() * u;
-    }
+    auto hzk = hz_.segment(s.oz, s.nv);
+    hzk.setZero();
+    SpScatter(s.nv, s.h.ptr.data(), s.h.idx.data(), s.h.val.data(), zk, hzk.data());
     // gradient without the dynamics term: H z + g + G' y
     auto gt = gt_.segment(s.oz, s.nv);
-    gt = hz_.segment(s.oz, s.nv) + aty + y_.segment(s.oc, s.nv);
+    gt = hzk + aty + y_.segment(s.oc, s.nv);
     gt.head(s.nu) += d.r;
     gt.tail(s.nx) += d.q;
     g_n = std::max({g_n, InfNorm(d.r), InfNorm(d.q)});
@@ -308,11 +398,9 @@ void RiccatiSolver::ComputeResiduals(const OcpQp& qp) {
     if (k < dims_.N) {
       const auto pik = pi_.segment(s.op, s.nx1);
       auto rd = rd_.segment(s.op, s.nx1);
-      rd.noalias() = d.B * u;
-      rd.noalias() += d.A * x;
-      rd += d.b - z_.segment(st_[k + 1].oz + st_[k + 1].nu, s.nx1);
-      aty.head(s.nu).noalias() += d.B.transpose() * pik;
-      aty.tail(s.nx).noalias() += d.A.transpose() * pik;
+      rd = d.b - z_.segment(st_[k + 1].oz + st_[k + 1].nu, s.nx1);
+      SpScatter(s.nv, s.ba.ptr.data(), s.ba.idx.data(), s.ba.val.data(), zk, rd.data());
+      SpGather(s.nv, s.ba.ptr.data(), s.ba.idx.data(), s.ba.val.data(), pik.data(), aty.data());
       dyn_viol = std::max(dyn_viol, InfNorm(rd));
       if (s.nx1 > 0) {
         compl_dyn = std::max(compl_dyn, pik.cwiseAbs().cwiseProduct(rd.cwiseAbs()).maxCoeff());
@@ -367,31 +455,69 @@ bool RiccatiSolver::Factorize(const OcpQp& qp) {
     Stage& s = st_[k];
     const OcpStage& d = qp.stages[k];
     auto& M = s.M;
-    // stage Hessian (lower triangle) + box barrier + proximal term
-    M.topLeftCorner(s.nu, s.nu) = d.R;
-    M.bottomLeftCorner(s.nx, s.nu) = d.S.transpose();
-    M.bottomRightCorner(s.nx, s.nx) = d.Q;
-    for (int i = 0; i < s.nv; ++i) M(i, i) += sigma_(s.oc + i) + reg_;
+    const int nv = s.nv;
+    // stage Hessian + box barrier + proximal term (only the lower triangle is used)
+    M = s.H;
+    for (int i = 0; i < nv; ++i) M(i, i) += sigma_(s.oc + i) + reg_;
     // general rows: G' Sigma G
-    if (s.ng > 0) {
+    if (s.ng > 0 && s.dense_g) {
       const auto sg = sigma_.segment(s.oc + s.nv, s.ng).cwiseSqrt();
       s.W.leftCols(s.nu).noalias() = sg.asDiagonal() * d.D;
-      if (s.c_nonzero) {
-        s.W.rightCols(s.nx).noalias() = sg.asDiagonal() * d.C;
-        M.selfadjointView<Eigen::Lower>().rankUpdate(s.W.transpose());
-      } else if (s.nu > 0) {
-        M.topLeftCorner(s.nu, s.nu).selfadjointView<Eigen::Lower>().rankUpdate(
-            s.W.leftCols(s.nu).transpose());
+      if (s.nx > 0) s.W.rightCols(s.nx).noalias() = sg.asDiagonal() * d.C;
+      M.selfadjointView<Eigen::Lower>().rankUpdate(s.W.transpose());
+    } else if (s.ng > 0) {
+      const int* ptr = s.g.ptr.data();
+      const int* idx = s.g.idx.data();
+      const double* val = s.g.val.data();
+      const double* sg = sigma_.data() + s.oc + s.nv;
+      for (int r = 0; r < s.ng; ++r) {
+        for (int a = ptr[r]; a < ptr[r + 1]; ++a) {
+          const double va = sg[r] * val[a];
+          double* col = M.data() + static_cast<std::ptrdiff_t>(idx[a]) * nv;
+          for (int b = a; b < ptr[r + 1]; ++b) col[idx[b]] += va * val[b];
+        }
       }
     }
-    // cost-to-go of the next stage: [B A]' P [B A] with P = L L'
+    // cost-to-go of the next stage: [B A]' P_{k+1} [B A], with Y = P_{k+1} [B A]
     if (k < dims_.N && s.nx1 > 0) {
-      const auto L1 = st_[k + 1].M.bottomRightCorner(s.nx1, s.nx1);
-      s.T.topRows(s.nu).noalias() = d.B.transpose() * L1.triangularView<Eigen::Lower>();
-      s.T.bottomRows(s.nx).noalias() = d.A.transpose() * L1.triangularView<Eigen::Lower>();
-      M.selfadjointView<Eigen::Lower>().rankUpdate(s.T);
+      const Stage& n = st_[k + 1];
+      const int nx1 = s.nx1;
+      const double* P1 = n.M.data() + static_cast<std::ptrdiff_t>(n.nu) * n.nv + n.nu;
+      const int* ptr = s.ba.ptr.data();
+      const int* idx = s.ba.idx.data();
+      const double* val = s.ba.val.data();
+      // Y' = [B A]' P_{k+1} (nv x nx1, column-major): row i of Y' is column i of Y
+      double* __restrict yt = ytmp_.data();
+      double* __restrict y = yvec_.data();
+      for (int i = 0; i < nv; ++i) {
+        for (int r = 0; r < nx1; ++r) y[r] = 0.0;
+        for (int p = ptr[i]; p < ptr[i + 1]; ++p) {
+          const double v = val[p];
+          const double* __restrict pl = P1 + static_cast<std::ptrdiff_t>(idx[p]) * n.nv;
+          for (int r = 0; r < nx1; ++r) y[r] += v * pl[r];
+        }
+        for (int r = 0; r < nx1; ++r) yt[static_cast<std::ptrdiff_t>(r) * nv + i] = y[r];
+      }
+      // lower part of [B A]' Y: column j gets sum over the nonzeros (l, j) of [B A] of
+      // [B A](l, j) Y'(j:nv, l), contiguous axpys
+      for (int j = 0; j < nv; ++j) {
+        double* __restrict mj = M.data() + static_cast<std::ptrdiff_t>(j) * nv;
+        for (int p = ptr[j]; p < ptr[j + 1]; ++p) {
+          const double v = val[p];
+          const double* __restrict yl = yt + static_cast<std::ptrdiff_t>(idx[p]) * nv;
+          for (int i = j; i < nv; ++i) mj[i] += v * yl[i];
+        }
+      }
     }
-    regularized += Cholesky(M, diag_.head(s.nv));
+    if (k > 0 || s.nx == 0) {
+      // eliminate the inputs; the Schur complement is P_k: store it full (symmetric)
+      regularized += Cholesky(M, s.nu, diag_.head(nv));
+      for (int j = s.nu; j < nv; ++j) {
+        for (int i = j + 1; i < nv; ++i) M(j, i) = M(i, j);
+      }
+    } else {
+      regularized += Cholesky(M, nv, diag_.head(nv));  // P_0 factor for the initial state
+    }
   }
   (void)regularized;
   return true;
@@ -399,6 +525,7 @@ bool RiccatiSolver::Factorize(const OcpQp& qp) {
 
 void RiccatiSolver::SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl,
                                 const Eigen::VectorXd& rcu) {
+  (void)qp;
   // rho: dlam_u - dlam_l = Sigma G dz + rho
   rho_ = mask_u_.cwiseProduct((-rcu - lam_u_.cwiseProduct(ru_)).cwiseQuotient(s_u_)) +
          mask_l_.cwiseProduct((rcl + lam_l_.cwiseProduct(rl_)).cwiseQuotient(s_l_)) +
@@ -406,68 +533,71 @@ void RiccatiSolver::SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl,
   // backward sweep: gradients p_k of the cost-to-go
   for (int k = dims_.N; k >= 0; --k) {
     const Stage& s = st_[k];
-    const OcpStage& d = qp.stages[k];
-    auto h = hvec_.head(s.nv);
-    h = gt_.segment(s.oz, s.nv) + rho_.segment(s.oc, s.nv);
+    const int nu = s.nu, nv = s.nv;
+    auto h = hvec_.head(nv);
+    h = gt_.segment(s.oz, nv) + rho_.segment(s.oc, nv);
     if (s.ng > 0) {
-      const auto rg = rho_.segment(s.oc + s.nv, s.ng);
-      h.head(s.nu).noalias() += d.D.transpose() * rg;
-      if (s.c_nonzero) h.tail(s.nx).noalias() += d.C.transpose() * rg;
+      SpScatter(s.ng, s.g.ptr.data(), s.g.idx.data(), s.g.val.data(),
+                rho_.data() + s.oc + nv, h.data());
     }
     if (k < dims_.N && s.nx1 > 0) {
-      const auto L1 = st_[k + 1].M.bottomRightCorner(s.nx1, s.nx1);
-      auto t = tvec_.head(s.nx1);
+      const Stage& n = st_[k + 1];
+      const double* P1 = n.M.data() + static_cast<std::ptrdiff_t>(n.nu) * n.nv + n.nu;
       auto w = wvec_.head(s.nx1);
-      t.noalias() = L1.triangularView<Eigen::Lower>().transpose() * rd_.segment(s.op, s.nx1);
-      w.noalias() = L1.triangularView<Eigen::Lower>() * t;
-      w += pvec_.segment(st_[k + 1].ox, s.nx1);
-      h.head(s.nu).noalias() += d.B.transpose() * w;
-      h.tail(s.nx).noalias() += d.A.transpose() * w;
+      w = pvec_.segment(n.ox, s.nx1);
+      DenseMulAdd(s.nx1, P1, n.nv, rd_.data() + s.op, w.data());
+      SpGather(nv, s.ba.ptr.data(), s.ba.idx.data(), s.ba.val.data(), w.data(), h.data());
     }
-    auto lu = lu_.segment(s.oz, s.nu);
-    lu = h.head(s.nu);
-    s.M.topLeftCorner(s.nu, s.nu).triangularView<Eigen::Lower>().solveInPlace(lu);
-    auto p = pvec_.segment(s.ox, s.nx);
-    p = h.tail(s.nx);
-    p.noalias() -= s.M.bottomLeftCorner(s.nx, s.nu) * lu;
+    double* lu = lu_.data() + s.oz;
+    for (int i = 0; i < nu; ++i) lu[i] = h(i);
+    LowerSolve(nu, s.M.data(), nv, lu);
+    double* p = pvec_.data() + s.ox;
+    for (int i = 0; i < s.nx; ++i) p[i] = h(nu + i);
+    for (int j = 0; j < nu; ++j) {
+      const double* col = s.M.data() + static_cast<std::ptrdiff_t>(j) * nv + nu;
+      const double lj = lu[j];
+      for (int i = 0; i < s.nx; ++i) p[i] -= col[i] * lj;
+    }
   }
   // forward sweep
   {
     const Stage& s = st_[0];
-    auto dx = dz_.segment(s.oz + s.nu, s.nx);
-    dx = -pvec_.segment(s.ox, s.nx);
-    const auto Lxx = s.M.bottomRightCorner(s.nx, s.nx);
-    Lxx.triangularView<Eigen::Lower>().solveInPlace(dx);
-    Lxx.triangularView<Eigen::Lower>().transpose().solveInPlace(dx);
+    double* dx = dz_.data() + s.oz + s.nu;
+    for (int i = 0; i < s.nx; ++i) dx[i] = -pvec_(s.ox + i);
+    const double* Lxx = s.M.data() + static_cast<std::ptrdiff_t>(s.nu) * s.nv + s.nu;
+    LowerSolve(s.nx, Lxx, s.nv, dx);
+    LowerTransposeSolve(s.nx, Lxx, s.nv, dx);
   }
   for (int k = 0; k <= dims_.N; ++k) {
     const Stage& s = st_[k];
-    const OcpStage& d = qp.stages[k];
-    auto du = dz_.segment(s.oz, s.nu);
-    const auto dx = dz_.segment(s.oz + s.nu, s.nx);
-    du.noalias() = -s.M.bottomLeftCorner(s.nx, s.nu).transpose() * dx;
-    du -= lu_.segment(s.oz, s.nu);
-    s.M.topLeftCorner(s.nu, s.nu).triangularView<Eigen::Lower>().transpose().solveInPlace(du);
+    const int nu = s.nu, nv = s.nv;
+    double* du = dz_.data() + s.oz;
+    const double* dx = du + nu;
+    const double* lu = lu_.data() + s.oz;
+    for (int j = 0; j < nu; ++j) {
+      const double* col = s.M.data() + static_cast<std::ptrdiff_t>(j) * nv + nu;
+      double a = -lu[j];
+      for (int i = 0; i < s.nx; ++i) a -= col[i] * dx[i];
+      du[j] = a;
+    }
+    LowerTransposeSolve(nu, s.M.data(), nv, du);
     if (k < dims_.N) {
       const Stage& n = st_[k + 1];
-      auto dx1 = dz_.segment(n.oz + n.nu, s.nx1);
-      dx1.noalias() = d.B * du;
-      dx1.noalias() += d.A * dx;
-      dx1 += rd_.segment(s.op, s.nx1);
+      double* dx1 = dz_.data() + n.oz + n.nu;
+      for (int i = 0; i < s.nx1; ++i) dx1[i] = rd_(s.op + i);
+      SpScatter(nv, s.ba.ptr.data(), s.ba.idx.data(), s.ba.val.data(), du, dx1);
       // pi_k = P_{k+1} dx_{k+1} + p_{k+1}
-      const auto L1 = n.M.bottomRightCorner(s.nx1, s.nx1);
-      auto t = tvec_.head(s.nx1);
-      auto pik = pi_new_.segment(s.op, s.nx1);
-      t.noalias() = L1.triangularView<Eigen::Lower>().transpose() * dx1;
-      pik.noalias() = L1.triangularView<Eigen::Lower>() * t;
-      pik += pvec_.segment(n.ox, s.nx1);
+      const double* P1 = n.M.data() + static_cast<std::ptrdiff_t>(n.nu) * n.nv + n.nu;
+      double* pik = pi_new_.data() + s.op;
+      for (int i = 0; i < s.nx1; ++i) pik[i] = pvec_(n.ox + i);
+      DenseMulAdd(s.nx1, P1, n.nv, dx1, pik);
     }
     // row steps
-    dv_.segment(s.oc, s.nv) = dz_.segment(s.oz, s.nv);
+    dv_.segment(s.oc, nv) = dz_.segment(s.oz, nv);
     if (s.ng > 0) {
-      auto dvg = dv_.segment(s.oc + s.nv, s.ng);
-      dvg.noalias() = d.D * du;
-      if (s.c_nonzero) dvg.noalias() += d.C * dx;
+      double* dvg = dv_.data() + s.oc + nv;
+      for (int i = 0; i < s.ng; ++i) dvg[i] = 0.0;
+      SpGather(s.ng, s.g.ptr.data(), s.g.idx.data(), s.g.val.data(), du, dvg);
     }
   }
   ds_l_ = mask_l_.cwiseProduct(dv_ + rl_);
@@ -664,6 +794,7 @@ QpStatus RiccatiSolver::SolveOcp(const OcpQp& qp, OcpSolution* sol) {
   }
   const bool warm = options_.warm_start && have_previous_;
   have_previous_ = false;
+  PrepareStages(qp);
   if (!CheckConvexity(qp)) {
     z_.setZero();
     pi_.setZero();

@@ -11,10 +11,14 @@
 // infinite sides are masked out. The start is Mehrotra's: a full affine step from s = lam = 1,
 // then shifted slacks and multipliers. Each Newton system is the KKT system of an equality-
 // constrained LQ problem whose stage Hessians are [R S; S' Q] + G' Sigma G (+ a tiny proximal
-// term), solved by a square-root backward Riccati recursion: one Cholesky factorization of the
-// (nu + nx) block R + B'PB ... per stage, whose trailing factor is the Cholesky factor of the
-// next cost-to-go P_k. Cost per iteration is linear in N. Predictor and corrector reuse the
-// factorization (two cheap vector sweeps).
+// term), solved by a classic backward Riccati recursion: per stage the (nu + nx) block
+// M = [R S; S' Q] + G' Sigma G + [B A]' P_{k+1} [B A] is Cholesky-factorized in its nu input
+// columns only, and the Schur complement left in the trailing block is the next cost-to-go
+// Hessian P_k (no nx x nx factorization except at stage 0 when nx[0] > 0). [B A], G = [D C]
+// and the stage Hessian are compressed (exact zeros dropped) once per solve, so the products
+// follow the data's sparsity (SRBD: A = I + dt Ac, most of B and D zero); everything runs in
+// hand-written loops on memory sized at setup. Cost per iteration is linear in N. Predictor
+// and corrector reuse the factorization (two cheap vector sweeps).
 //
 // Multiplier conventions of OcpSolution (same as QpSolution):
 //   y > 0 at an upper bound, y < 0 at a lower bound, and the Lagrangian is
@@ -74,6 +78,16 @@ class RiccatiSolver : public Solver {
   const OcpDims& ocp_dims() const { return dims_; }
 
  private:
+  // Sparse matrix in compressed columns (or rows) with capacity fixed at setup; filled at the
+  // start of every solve from the dense stage data (exact zeros are dropped), so the solve
+  // exploits whatever zero pattern the data has (SRBD: A = I + dt Ac, B and D mostly zero).
+  struct Compressed {
+    std::vector<int> ptr;     // outer + 1
+    std::vector<int> idx;     // inner index of each nonzero (ascending per outer index)
+    std::vector<double> val;  // value of each nonzero
+    int nnz() const { return ptr.empty() ? 0 : ptr.back(); }
+  };
+
   // per-stage sizes and offsets into the global vectors
   struct Stage {
     int nx = 0, nu = 0, ng = 0, nx1 = 0, nv = 0, nc = 0;
@@ -81,12 +95,19 @@ class RiccatiSolver : public Solver {
     int oc = 0;   // offset of the rows [u box; x box; general] in the row vectors
     int op = 0;   // offset of pi_k (nx1) in pi
     int ox = 0;   // offset of p_k (nx) in the cost-to-go gradient
-    bool c_nonzero = true;  // C_k has a nonzero entry (else the x part of G'SG is skipped)
-    Eigen::MatrixXd M;      // nv x nv: Riccati matrix, factorized in place (lower)
-    Eigen::MatrixXd T;      // nv x nx1: [B A]' L_{k+1}
-    Eigen::MatrixXd W;      // ng x nv: sqrt(Sigma_g) G, scratch
+    bool dense_g = false;  // large dense general rows: G' Sigma G by Eigen's rank update
+    // Riccati matrix (nv x nv, lower): after Factorize() the top nu columns hold the Cholesky
+    // factor [L_uu; L_xu] of the input block and the bottom-right nx x nx block holds the
+    // cost-to-go Hessian P_k (full, symmetric; at k = 0 its Cholesky factor instead)
+    Eigen::MatrixXd M;
+    Eigen::MatrixXd H;  // nv x nv stage Hessian [R S; S' Q] (full), assembled per solve
+    Eigen::MatrixXd W;  // ng x nv: sqrt(Sigma_g) G, scratch (dense_g only)
+    Compressed ba;      // [B A] (nx1 x nv) by columns
+    Compressed g;       // G = [D C] (ng x nv) by rows
+    Compressed h;       // H by columns
   };
 
+  void PrepareStages(const OcpQp& qp);
   bool CheckConvexity(const OcpQp& qp);
   void InitIterate(const OcpQp& qp, bool warm);
   void MehrotraStart(const OcpQp& qp);
@@ -99,7 +120,9 @@ class RiccatiSolver : public Solver {
   void WriteSolution(QpStatus status, int iterations, OcpSolution* sol);
   // in-place lower Cholesky of the leading n x n block of m with pivot regularization;
   // returns the number of regularized pivots
-  int Cholesky(Eigen::Ref<Eigen::MatrixXd> m, Eigen::Ref<Eigen::VectorXd> diag_scratch);
+  // (only the first ncols columns are eliminated: the trailing block becomes the Schur
+  // complement, lower triangle)
+  int Cholesky(Eigen::Ref<Eigen::MatrixXd> m, int ncols, Eigen::Ref<Eigen::VectorXd> diag_scratch);
 
   QpOptions options_;
   OcpDims dims_;
@@ -129,6 +152,8 @@ class RiccatiSolver : public Solver {
   Eigen::VectorXd pvec_, lu_, hvec_, wvec_, tvec_;  // Riccati vectors
   Eigen::VectorXd diag_;     // scratch for Cholesky
   Eigen::MatrixXd hcheck_;   // scratch for the convexity check (max nv square)
+  Eigen::MatrixXd ytmp_;     // scratch [B A]' P_{k+1} (max nv x max nx1)
+  Eigen::VectorXd yvec_;     // scratch column of P_{k+1} [B A]
   Eigen::VectorXd y_;        // lam_u - lam_l
   double mu_ = 0.0;
   int n_sides_ = 0;

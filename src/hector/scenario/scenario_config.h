@@ -15,121 +15,9 @@
 
 #include "hector/common/types.h"
 #include "hector/common/visit.h"
+#include "hector/sim/terrain_config.h"
 
 namespace hector::scenario {
-
-/// One rectangular slat (a box lying on the ground or on another slat).
-struct SlatConfig {
-  double x = 1.0;            // m, centre of the slat along W x
-  double y = 0.0;            // m, centre along W y
-  double z = 0.0;            // m, height of the slat's bottom face (stack slats with it)
-  double yaw = 0.0;          // rad, rotation about W z
-  double height = 0.02;      // m, thickness
-  double depth = 0.1;        // m, size along the slat's x (walking direction)
-  double width = 1.0;        // m, size along the slat's y
-  bool loose = false;        // free body (can slide and tip) instead of fixed to the world
-  double mass = 0.5;         // kg, only for loose slats
-
-  template <typename Archive>
-  void Visit(Archive* a) {
-    a->Visit("x", &x, "centre along W x [m]");
-    a->Visit("y", &y, "centre along W y [m]");
-    a->Visit("z", &z, "height of the bottom face [m] (stacking)", Range{0.0, 2.0});
-    a->Visit("yaw", &yaw, "rotation about W z [rad]", Range{-3.2, 3.2});
-    a->Visit("height", &height, "thickness [m]", Range{0.001, 0.5});
-    a->Visit("depth", &depth, "size along the walking direction [m]", Range{0.005, 5.0});
-    a->Visit("width", &width, "size across the walking direction [m]", Range{0.005, 10.0});
-    a->Visit("loose", &loose, "free body instead of fixed to the world");
-    a->Visit("mass", &mass, "mass of a loose slat [kg]", Range{0.001, 100.0});
-  }
-};
-
-/// Inclined plane: flat run-up, incline up, top plateau, incline down (if descend).
-struct SlopeConfig {
-  double angle_deg = 18.0;       // deg, incline angle (SPEC section 10: 18 deg)
-  double start_x = 1.0;          // m, where the incline starts along W x
-  double length = 2.0;           // m, horizontal length of each incline
-  double plateau_length = 1.0;   // m, flat top between the up and the down incline
-  bool descend = true;           // add the downward incline after the plateau
-  double width = 3.0;            // m, across the walking direction
-
-  template <typename Archive>
-  void Visit(Archive* a) {
-    a->Visit("angle_deg", &angle_deg, "incline angle [deg]", Range{-45.0, 45.0});
-    a->Visit("start_x", &start_x, "start of the incline along W x [m]", Range{0.0, 100.0});
-    a->Visit("length", &length, "horizontal length of each incline [m]", Range{0.1, 100.0});
-    a->Visit("plateau_length", &plateau_length, "flat top length [m]", Range{0.0, 100.0});
-    a->Visit("descend", &descend, "add the downward incline after the plateau");
-    a->Visit("width", &width, "width across the walking direction [m]", Range{0.1, 100.0});
-  }
-};
-
-/// Randomly placed slats (kind random_slats), drawn from terrain.seed.
-struct RandomSlatsConfig {
-  int count = 12;                                  // number of slats
-  std::array<double, 2> x_range = {0.8, 4.0};      // m, slat centres along W x
-  std::array<double, 2> y_range = {-0.3, 0.3};     // m, slat centres along W y
-  std::array<double, 2> height_range = {0.01, 0.04};  // m, thickness
-  std::array<double, 2> yaw_range = {-0.6, 0.6};   // rad
-  double depth = 0.05;                             // m
-  double width = 0.6;                              // m
-  bool loose = true;                               // free bodies (SPEC: loose slats)
-  double mass = 0.3;                               // kg per slat
-
-  template <typename Archive>
-  void Visit(Archive* a) {
-    a->Visit("count", &count, "number of slats", Range{0, 500});
-    a->Visit("x_range", &x_range, "[min, max] of slat centres along W x [m]");
-    a->Visit("y_range", &y_range, "[min, max] of slat centres along W y [m]");
-    a->Visit("height_range", &height_range, "[min, max] thickness [m]", Range{0.001, 0.5});
-    a->Visit("yaw_range", &yaw_range, "[min, max] yaw about W z [rad]", Range{-3.2, 3.2});
-    a->Visit("depth", &depth, "size along the slat's x [m]", Range{0.005, 5.0});
-    a->Visit("width", &width, "size along the slat's y [m]", Range{0.005, 10.0});
-    a->Visit("loose", &loose, "free bodies instead of fixed to the world");
-    a->Visit("mass", &mass, "mass of each loose slat [kg]", Range{0.001, 100.0});
-  }
-};
-
-/// Seesaw: the support under one foot tilts sinusoidally about an axis along W x.
-struct SeesawConfig {
-  std::string foot = "left";     // which foot stands on the tilting board
-  double amplitude_deg = 5.0;    // deg, peak tilt (SPEC section 10: +-5 deg)
-  double frequency_hz = 0.5;     // Hz (SPEC section 10: 0.5 Hz)
-  double size = 0.3;             // m, side of the square board
-
-  template <typename Archive>
-  void Visit(Archive* a) {
-    a->Visit("foot", &foot, "foot on the tilting board", Choices{{"left", "right"}});
-    a->Visit("amplitude_deg", &amplitude_deg, "peak tilt [deg]", Range{0.0, 30.0});
-    a->Visit("frequency_hz", &frequency_hz, "tilt frequency [Hz]", Range{0.0, 10.0});
-    a->Visit("size", &size, "side of the square board [m]", Range{0.05, 2.0});
-  }
-};
-
-/// Ground and obstacles. Only the parameters of the selected kind are used; slats listed in
-/// `slats` are added for every kind (e.g. wet grass = flat, mu 0.4, plus random slats).
-struct TerrainConfig {
-  std::string kind = "flat";
-  double mu = 1.0;     // friction coefficient of the ground and obstacles (sliding)
-  int seed = -1;       // random_slats layout seed; -1 uses the scenario seed
-  SlopeConfig slope;
-  std::vector<SlatConfig> slats;  // fixed list of slats (kind slats, or extras)
-  RandomSlatsConfig random_slats;
-  SeesawConfig seesaw;
-
-  template <typename Archive>
-  void Visit(Archive* a) {
-    a->Visit("kind", &kind, "terrain type",
-             Choices{{"flat", "slope", "slats", "random_slats", "seesaw"}});
-    a->Visit("mu", &mu, "sliding friction coefficient of ground and obstacles",
-             Range{0.01, 5.0});
-    a->Visit("seed", &seed, "random_slats layout seed (-1: the scenario seed)", Range{-1, 1e9});
-    a->Visit("slope", &slope, "kind slope: inclined plane");
-    a->Visit("slats", &slats, "listed slats (kind slats; extra obstacles for any kind)");
-    a->Visit("random_slats", &random_slats, "kind random_slats: random layout");
-    a->Visit("seesaw", &seesaw, "kind seesaw: tilting board under one foot");
-  }
-};
 
 /// Initial robot state (the plant is reset to a keyframe, then moved and turned).
 struct InitialStateConfig {
@@ -276,7 +164,7 @@ struct ScenarioConfig {
   std::string description;           // one line for reports
   std::string robot = "humanoid";    // robot form
   std::string model_file;            // MJCF path; empty: models/hector_<robot>.xml
-  TerrainConfig terrain;
+  sim::TerrainConfig terrain;
   InitialStateConfig initial;
   double duration_s = 10.0;          // s, simulated time
   ControlConfig control;

@@ -16,76 +16,9 @@
 #include "hector/common/types.h"
 #include "hector/common/visit.h"
 #include "hector/sim/mujoco_util.h"
+#include "hector/sim/terrain_config.h"
 
 namespace hector::sim {
-
-/// Terrain description (YAML key `terrain`). Lengths in m, x forward from the robot's start.
-struct TerrainConfig {
-  std::string type = "flat";   // flat | slope | slats | random_slats | seesaw
-  double friction = 1.0;       // sliding friction of the floor and terrain geoms
-  // slope: up ramp, plateau, down ramp
-  double slope_deg = 18.0;
-  double slope_start_x = 0.8;  // m, foot of the up ramp
-  double slope_length = 1.5;   // m, along each ramp surface
-  double plateau_length = 1.0; // m
-  // slats: boxes across the path, one per height
-  std::vector<double> slat_heights{0.02, 0.04, 0.06};  // m
-  double slats_start_x = 0.6;  // m, front edge of the first slat
-  double slat_depth = 0.15;    // m, along x
-  double slat_width = 1.2;     // m, along y
-  double slat_spacing = 0.6;   // m, front edge to front edge
-  // random loose slats (free bodies)
-  int random_slat_count = 12;
-  int random_seed = 0;
-  double random_x_min = 0.5;   // m
-  double random_x_max = 3.0;   // m
-  double random_y_half_width = 0.4;  // m
-  Vec3 random_slat_size{0.5, 0.05, 0.02};  // m, full length, width, thickness
-  double random_slat_mass = 0.3;           // kg
-  // seesaw: a mocap plate under one foot tilting about its top centre, on a pad; a pad of the same height under
-  // the other foot
-  std::string seesaw_side = "left";        // left | right
-  std::string seesaw_axis = "pitch";       // pitch (about y) | roll (about x)
-  double seesaw_amplitude_deg = 5.0;
-  double seesaw_frequency_hz = 0.5;
-  double seesaw_foot_y = 0.1;              // m, |y| of the plate and pad centres
-  Vec3 seesaw_plate_size{0.4, 0.16, 0.02}; // m, full length (x), width (y), thickness
-
-  template <typename Archive>
-  void Visit(Archive* a) {
-    a->Visit("type", &type, "terrain kind",
-             Choices{{"flat", "slope", "slats", "random_slats", "seesaw"}});
-    a->Visit("friction", &friction, "sliding friction of floor and terrain", Range{0.01, 5});
-    a->Visit("slope_deg", &slope_deg, "ramp angle [deg]", Range{0, 45});
-    a->Visit("slope_start_x", &slope_start_x, "start of the up ramp [m]", Range{-100, 100});
-    a->Visit("slope_length", &slope_length, "length of each ramp surface [m]", Range{0.1, 100});
-    a->Visit("plateau_length", &plateau_length, "length of the top [m]", Range{0, 100});
-    a->Visit("slat_heights", &slat_heights, "heights of the slats [m]", Range{0.001, 0.5});
-    a->Visit("slats_start_x", &slats_start_x, "front edge of the first slat [m]",
-             Range{-100, 100});
-    a->Visit("slat_depth", &slat_depth, "slat size along x [m]", Range{0.01, 5});
-    a->Visit("slat_width", &slat_width, "slat size along y [m]", Range{0.01, 10});
-    a->Visit("slat_spacing", &slat_spacing, "slat pitch along x [m]", Range{0.01, 10});
-    a->Visit("random_slat_count", &random_slat_count, "number of loose slats", Range{0, 200});
-    a->Visit("random_seed", &random_seed, "seed of the slat layout", Range{0, 2147483647.0});
-    a->Visit("random_x_min", &random_x_min, "slat area start [m]", Range{-100, 100});
-    a->Visit("random_x_max", &random_x_max, "slat area end [m]", Range{-100, 100});
-    a->Visit("random_y_half_width", &random_y_half_width, "slat area half width [m]",
-             Range{0, 100});
-    a->Visit("random_slat_size", &random_slat_size, "slat length, width, thickness [m]",
-             Range{0.001, 5});
-    a->Visit("random_slat_mass", &random_slat_mass, "slat mass [kg]", Range{0.001, 100});
-    a->Visit("seesaw_side", &seesaw_side, "foot on the seesaw", Choices{{"left", "right"}});
-    a->Visit("seesaw_axis", &seesaw_axis, "tilt axis", Choices{{"pitch", "roll"}});
-    a->Visit("seesaw_amplitude_deg", &seesaw_amplitude_deg, "tilt amplitude [deg]",
-             Range{0, 45});
-    a->Visit("seesaw_frequency_hz", &seesaw_frequency_hz, "tilt frequency [Hz]", Range{0, 20});
-    a->Visit("seesaw_foot_y", &seesaw_foot_y, "|y| of plate and pad centres [m]",
-             Range{0, 1});
-    a->Visit("seesaw_plate_size", &seesaw_plate_size, "plate length, width, thickness [m]",
-             Range{0.001, 5});
-  }
-};
 
 /// A keyframe of the scene (full scene qpos, nq).
 struct Keyframe {

@@ -1,0 +1,131 @@
+// MPC time per tick (build + condense + solve), SPEC section 11: standing and walking at
+// h = 10 (dt 0.04) and h = 50 (dt 0.03), nominal and pushed states, dense and riccati solvers,
+// along a sequence of slowly varying states (H and A change every tick, 300 Hz phase steps
+// while walking). Each Update() is timed into a preallocated array; median and p99 are
+// reported as counters (microseconds), with the median build / condense / solve parts.
+// A solve that fails (including the iteration limit) is counted in `failures` and the
+// benchmark is marked with SkipWithError.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+#include "hector/gait/contact_schedule.h"
+#include "hector/mpc/force_mpc.h"
+
+namespace hector::mpc {
+namespace {
+
+constexpr int kSequence = 120;  // ticks in the state sequence (0.4 s at 300 Hz)
+
+struct Tick {
+  gait::HorizonSchedule schedule;
+  FootPlan feet;
+  MpcInput input;
+};
+
+// Builds tick i of a sequence: the state drifts slowly, the gait phase advances at 300 Hz.
+void MakeTick(int i, int h, double dt, bool walking, double amp, Tick* t) {
+  const double time = i / 300.0;
+  gait::GaitConfig g;
+  g.standing = !walking;
+  const gait::ContactSchedule cs(g, 0.0);
+  cs.FillHorizon(time, dt, h, &t->schedule);
+  const std::array<Vec3, kNumLegs> p{Vec3(0.0, 0.1, 0.0), Vec3(0.0, -0.1, 0.0)};
+  const std::array<Mat3, kNumLegs> R{Mat3::Identity(), Mat3::Identity()};
+  if (walking) {
+    const std::array<Vec3, kNumLegs> next{Vec3(0.12, 0.1, 0.0), Vec3(0.12, -0.1, 0.0)};
+    FillFootPlan(cs, time, dt, h, p, R, next, {0.0, 0.0}, Vec3(0.24, 0.0, 0.0), 0.0, &t->feet);
+    t->input.command.walking = true;
+    t->input.command.vx = 0.3;
+  } else {
+    t->feet.SetFixed(p, R, h);
+  }
+  const double s = std::sin(2.0 * M_PI * i / kSequence), c = std::cos(2.0 * M_PI * i / kSequence);
+  StateVector& x = t->input.x0;
+  x.setZero();
+  x[kPx] = 0.01 * amp * s;
+  x[kPy] = -0.008 * amp * c;
+  x[kPz] = 0.46 - 0.005 * amp * s;
+  x[kRoll] = 0.03 * amp * c;
+  x[kPitch] = -0.04 * amp * s;
+  x[kYaw] = 0.05 * amp * c;
+  x[kVx] = 0.05 * amp * c + (walking ? 0.3 : 0.0);
+  x[kVy] = -0.04 * amp * s;
+  x[kWx] = 0.05 * amp * s;
+  x[kWy] = -0.03 * amp * c;
+  x[kOne] = 1.0;
+  t->input.setpoint.p_W = Vec3(0.0, 0.0, 0.46);
+  t->input.schedule = &t->schedule;
+  t->input.feet = &t->feet;
+}
+
+double Percentile(std::vector<double>* v, double q) {
+  std::sort(v->begin(), v->end());
+  const size_t i = std::min(v->size() - 1, static_cast<size_t>(q * (v->size() - 1) + 0.5));
+  return (*v)[i];
+}
+
+// args: solver (0 dense, 1 riccati), walking, horizon, pushed
+void BM_MpcTick(benchmark::State& state) {
+  const bool riccati = state.range(0) == 1;
+  const bool walking = state.range(1) == 1;
+  const int h = static_cast<int>(state.range(2));
+  const bool pushed = state.range(3) == 1;
+  const double dt = h == 10 ? 0.04 : 0.03;
+  MpcConfig config;
+  config.horizon = h;
+  config.dt = dt;
+  config.solver = riccati ? "riccati" : "dense";
+  ForceMpc mpc;
+  mpc.Setup(config, SrbdParams{});
+  std::vector<Tick> ticks(kSequence);
+  for (int i = 0; i < kSequence; ++i) MakeTick(i, h, dt, walking, pushed ? 10.0 : 1.0, &ticks[i]);
+  // warm-up: one pass allocates every QP shape of the sequence
+  for (int i = 0; i < kSequence; ++i) mpc.Update(ticks[i].input);
+  const std::int64_t failures_before = mpc.failures();
+  std::vector<double> total, build, condense, solve;
+  const size_t capacity = 200000;
+  total.reserve(capacity);
+  build.reserve(capacity);
+  condense.reserve(capacity);
+  solve.reserve(capacity);
+  int i = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    mpc.Update(ticks[i].input);
+    const auto t1 = std::chrono::steady_clock::now();
+    if (total.size() < capacity) {
+      total.push_back(std::chrono::duration<double>(t1 - t0).count() * 1e6);
+      build.push_back(mpc.timings().build_s * 1e6);
+      condense.push_back(mpc.timings().condense_s * 1e6);
+      solve.push_back(mpc.timings().solve_s * 1e6);
+    }
+    i = (i + 1) % kSequence;
+  }
+  const std::int64_t failures = mpc.failures() - failures_before;
+  state.counters["median_us"] = Percentile(&total, 0.5);
+  state.counters["p99_us"] = Percentile(&total, 0.99);
+  state.counters["build_us"] = Percentile(&build, 0.5);
+  state.counters["condense_us"] = Percentile(&condense, 0.5);
+  state.counters["solve_us"] = Percentile(&solve, 0.5);
+  state.counters["failures"] = static_cast<double>(failures);
+  state.counters["shapes"] = mpc.shape_allocations();
+  state.SetLabel(std::string(riccati ? "riccati" : "dense") + (walking ? " walking" : " standing") +
+                 " h" + std::to_string(h) + (pushed ? " pushed" : " nominal"));
+  if (failures > 0) state.SkipWithError("MPC solves failed (iteration limit or solver error)");
+}
+
+BENCHMARK(BM_MpcTick)
+    ->ArgNames({"riccati", "walking", "h", "pushed"})
+    ->ArgsProduct({{0, 1}, {0, 1}, {10, 50}, {0, 1}})
+    ->Unit(benchmark::kMicrosecond)
+    ->MinTime(0.5);
+
+}  // namespace
+}  // namespace hector::mpc
+
+BENCHMARK_MAIN();

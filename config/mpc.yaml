@@ -1,0 +1,21 @@
+# Force-and-moment MPC (SPEC sections 4-6). Every key is listed in src/hector/mpc/mpc_config.h.
+horizon: 10                 # prediction steps h (up to 100; h = 50 at dt = 0.03 is 1.5 s)
+dt: 0.04                    # MPC step [s]
+solver: dense               # dense (condensed QP, dual active set) | riccati (stage-wise, IPM)
+# Q over [p (3); Theta (3); v (3); omega (3); 1], R over [F1; F2; M1; M2] (paper's tuning)
+q_weights: [500, 500, 500, 150, 150, 150, 1, 1, 3, 1, 1, 1, 0]
+r_weights: [1.0e-3, 1.0e-3, 1.0e-3, 1.0e-3, 1.0e-3, 1.0e-3, 5.0e-3, 5.0e-3, 5.0e-3, 5.0e-3, 5.0e-3, 5.0e-3]
+input_reference: gravity    # gravity: R weighs u - static weight split; zero: the paper's ||u||_R
+mu: 0.6                     # friction coefficient; the QP uses mu / sqrt(2). Slopes: >= 0.7
+f_min: 1.0                  # minimum stance normal force [N]
+f_max: 250.0                # maximum stance normal force [N]
+toe_length: 0.0             # l_t override [m] (0 = robot model, 0.09)
+heel_length: 0.0            # l_h override [m] (0 = robot model, 0.05)
+mass_override: 0.0          # SRBD mass override [kg] (0 = robot model total mass)
+inertia_override: [0.0, 0.0, 0.0]  # SRBD I_B diagonal override [kg m^2] (zeros = model)
+qp_tolerance: 1.0e-9        # QP solver tolerance
+qp_max_iterations: 0        # 0 = solver default; reaching the limit counts as a failed solve
+warm_start: true
+dense_shape_cache: 4        # condensed QP shapes kept allocated
+sparse_shape_cache: 32      # stage-wise QP shapes kept allocated
+hold_yaw_when_walking: true

@@ -1,0 +1,51 @@
+#include "hector/control/gains_config.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "hector/io/config_io.h"
+#include "hector/io/yaml_util.h"
+
+namespace hector::control {
+namespace {
+
+// every leaf key of the struct is written in the file (dotted paths of io::ListKeys)
+template <typename T>
+void ExpectEveryKeyPresent(const T& root, const std::string& path) {
+  const YAML::Node file = io::ParseYamlFile(path);
+  for (const io::KeyInfo& info : io::ListKeys(root)) {
+    if (info.type == "mapping") continue;
+    YAML::Node node = YAML::Clone(file);
+    std::string rest = info.key;
+    bool found = true;
+    while (found && !rest.empty()) {
+      const std::size_t dot = rest.find('.');
+      const std::string part = rest.substr(0, dot);
+      rest = dot == std::string::npos ? "" : rest.substr(dot + 1);
+      node = node[part];
+      found = node.IsDefined();
+    }
+    EXPECT_TRUE(found) << path << " misses key " << info.key;
+  }
+}
+
+// config/gains.yaml lists every key with the struct defaults (SPEC section 7 released values)
+TEST(GainsConfigTest, YamlFileHasEveryKeyWithTheDefaults) {
+  GainsConfig defaults;
+  EXPECT_EQ(defaults.swing.kp, Vec3(300, 300, 300));
+  EXPECT_EQ(defaults.swing.kd, Vec3(10, 10, 10));
+  EXPECT_DOUBLE_EQ(defaults.swing.apex_height, 0.15);
+  GainsConfig loaded;
+  loaded.swing.k_c = 0.9;  // must be overwritten by the file
+  io::ReadOptions options;
+  options.check_required = true;
+  io::LoadYamlFile(std::string(HECTOR_SOURCE_DIR) + "/config/gains.yaml", &loaded, options);
+  EXPECT_EQ(io::WriteYaml(loaded), io::WriteYaml(defaults));
+  ExpectEveryKeyPresent(defaults, std::string(HECTOR_SOURCE_DIR) + "/config/gains.yaml");
+}
+
+}  // namespace
+}  // namespace hector::control

@@ -1,0 +1,290 @@
+#include "hector/control/swing_leg.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/alloc_counter.h"
+#include "control/control_test_util.h"
+#include "hector/common/rotation.h"
+#include "hector/control/chain_gravity.h"
+
+namespace hector::control {
+namespace {
+
+constexpr double kT = 0.2;  // s, swing and stance duration of the default walk
+
+TEST(SwingTrajectoryTest, EndpointsApexAndZeroEndVelocities) {
+  const Vec3 p0(0.1, 0.2, 0.0);
+  const Vec3 pf(0.3, 0.15, 0.05);
+  Vec3 p, v;
+  EvaluateSwingTrajectory(p0, pf, 0.1, 0.0, kT, &p, &v);
+  EXPECT_LT((p - p0).norm(), 1e-12);
+  EXPECT_LT(v.norm(), 1e-12);
+  EvaluateSwingTrajectory(p0, pf, 0.1, 1.0, kT, &p, &v);
+  EXPECT_LT((p - pf).norm(), 1e-12);
+  EXPECT_LT(v.norm(), 1e-12);
+  EvaluateSwingTrajectory(p0, pf, 0.1, 0.5, kT, &p, &v);
+  EXPECT_NEAR(p.z(), 0.15, 1e-12);  // max(z0, zf) + apex
+  EXPECT_NEAR(v.z(), 0.0, 1e-12);
+  EXPECT_LT((p.head<2>() - 0.5 * (p0 + pf).head<2>()).norm(), 1e-12);
+  // outside [0, 1] it stays at the ends
+  EvaluateSwingTrajectory(p0, pf, 0.1, 1.3, kT, &p, &v);
+  EXPECT_LT((p - pf).norm(), 1e-12);
+}
+
+TEST(SwingTrajectoryTest, ContinuousWithVelocityMatchingFiniteDifferences) {
+  const Vec3 p0(0.0, 0.1, 0.02);
+  const Vec3 pf(0.25, 0.12, -0.01);
+  const int n = 2000;
+  Vec3 p_prev, v_prev;
+  EvaluateSwingTrajectory(p0, pf, 0.12, 0.0, kT, &p_prev, &v_prev);
+  double max_jump = 0.0;
+  double max_dv = 0.0;
+  double z_max = -1.0;
+  for (int i = 1; i <= n; ++i) {
+    const double s = static_cast<double>(i) / n;
+    Vec3 p, v, p_plus, v_plus, p_minus, v_minus;
+    EvaluateSwingTrajectory(p0, pf, 0.12, s, kT, &p, &v);
+    max_jump = std::max(max_jump, (p - p_prev).norm());
+    max_dv = std::max(max_dv, (v - v_prev).norm());
+    z_max = std::max(z_max, p.z());
+    // velocity = dp/ds / T
+    const double h = 1e-6;
+    if (s > h && s < 1.0 - h) {
+      EvaluateSwingTrajectory(p0, pf, 0.12, s + h, kT, &p_plus, &v_plus);
+      EvaluateSwingTrajectory(p0, pf, 0.12, s - h, kT, &p_minus, &v_minus);
+      EXPECT_LT(((p_plus - p_minus) / (2 * h * kT) - v).norm(), 1e-5) << s;
+    }
+    p_prev = p;
+    v_prev = v;
+  }
+  // 0.1 ms steps: positions and velocities move by tiny amounts (no jumps, incl. the apex)
+  EXPECT_LT(max_jump, 5e-4);
+  EXPECT_LT(max_dv, 0.02);
+  EXPECT_NEAR(z_max, 0.14, 1e-6);
+}
+
+TEST(SwingTrajectoryTest, BlendIsSmoothstepOfOrderFive) {
+  EXPECT_EQ(SwingBlend(0.0), 0.0);
+  EXPECT_EQ(SwingBlend(1.0), 1.0);
+  EXPECT_NEAR(SwingBlend(0.5), 0.5, 1e-15);
+  EXPECT_EQ(SwingBlendRate(0.0), 0.0);
+  EXPECT_EQ(SwingBlendRate(1.0), 0.0);
+  EXPECT_NEAR(SwingBlendRate(0.5), 1.875, 1e-12);
+}
+
+FootholdInput StandingStill() {
+  FootholdInput in;
+  in.p_WB = Vec3(1.0, 2.0, 0.59);
+  in.yaw = 0.0;
+  in.time_to_touchdown = 0.1;
+  in.stance_duration = kT;
+  in.ground_height = 0.03;
+  return in;
+}
+
+TEST(RaibertFootholdTest, ZeroSpeedLandsUnderTheHip) {
+  SwingConfig c;
+  const Vec2 hip(0.0, 0.1);
+  FootholdInput in = StandingStill();
+  Vec3 p = RaibertFoothold(c, kLeft, hip, in);
+  EXPECT_NEAR(p.x(), 1.0, 1e-12);
+  EXPECT_NEAR(p.y(), 2.1, 1e-12);
+  EXPECT_NEAR(p.z(), 0.03, 1e-12);  // the stance foot's height, not 0
+  // turned trunk: the hip offset turns with it
+  in.yaw = M_PI / 2;
+  p = RaibertFoothold(c, kRight, Vec2(0.0, -0.1), in);
+  EXPECT_NEAR(p.x(), 1.1, 1e-12);
+  EXPECT_NEAR(p.y(), 2.0, 1e-12);
+}
+
+TEST(RaibertFootholdTest, ForwardSpeedLandsAhead) {
+  SwingConfig c;
+  const Vec2 hip(0.0, 0.1);
+  FootholdInput in = StandingStill();
+  in.v_W = Vec3(0.5, 0.0, 0.0);
+  in.v_cmd_Y = Vec2(0.5, 0.0);
+  const Vec3 p = RaibertFoothold(c, kLeft, hip, in);
+  // trunk moves 0.5 x 0.1 until touchdown, plus v T_stance / 2 = 0.05
+  EXPECT_NEAR(p.x(), 1.0 + 0.05 + 0.05, 1e-12);
+  EXPECT_NEAR(p.y(), 2.1, 1e-12);
+  // the same in a yawed frame: ahead along the heading
+  in.yaw = 0.7;
+  in.v_W = Vec3(0.5 * std::cos(0.7), 0.5 * std::sin(0.7), 0.0);
+  const Vec3 q = RaibertFoothold(c, kLeft, hip, in);
+  const Vec2 rel = RotZ(0.7).topLeftCorner<2, 2>().transpose() * (q - in.p_WB).head<2>();
+  EXPECT_NEAR(rel.x(), 0.1, 1e-12);
+  EXPECT_NEAR(rel.y(), 0.1, 1e-12);
+}
+
+TEST(RaibertFootholdTest, FeedbackSignStepsIntoTheVelocityError) {
+  SwingConfig c;
+  c.k_c = 0.08;
+  const Vec2 hip(0.0, 0.1);
+  FootholdInput in = StandingStill();
+  in.v_cmd_Y = Vec2(0.3, 0.0);
+  in.v_W = Vec3(0.3, 0.0, 0.0);
+  const double x_nominal = RaibertFoothold(c, kLeft, hip, in).x();
+  // faster than commanded: step further ahead (to brake); slower: step less far
+  in.v_W = Vec3(0.5, 0.0, 0.0);
+  const double x_fast = RaibertFoothold(c, kLeft, hip, in).x();
+  EXPECT_NEAR(x_fast - x_nominal, 0.2 * kT / 2 + 0.08 * 0.2, 1e-12);
+  in.v_W = Vec3(0.1, 0.0, 0.0);
+  EXPECT_LT(RaibertFoothold(c, kLeft, hip, in).x(), x_nominal);
+  // a lateral push to the right: the right foot steps out further
+  in.v_W = Vec3(0.3, -0.4, 0.0);
+  EXPECT_LT(RaibertFoothold(c, kRight, Vec2(0.0, -0.1), in).y(), 2.0 - 0.1 - 0.04);
+}
+
+TEST(RaibertFootholdTest, ClampsToAReachableStepAndNeverCrosses) {
+  SwingConfig c;
+  c.max_step_x = 0.2;
+  c.max_step_y = 0.1;
+  c.min_foot_width = 0.05;
+  const Vec2 hip(0.0, 0.1);
+  FootholdInput in = StandingStill();
+  in.v_W = Vec3(5.0, 0.0, 0.0);
+  EXPECT_NEAR(RaibertFoothold(c, kLeft, hip, in).x(), 1.2, 1e-12);
+  in.v_W = Vec3(-5.0, 0.0, 0.0);
+  EXPECT_NEAR(RaibertFoothold(c, kLeft, hip, in).x(), 0.8, 1e-12);
+  // a large leftward velocity error would put the right foot left of the centre line
+  in.v_W = Vec3(0.0, 3.0, 0.0);
+  EXPECT_NEAR(RaibertFoothold(c, kLeft, hip, in).y(), 2.2, 1e-12);
+  EXPECT_NEAR(RaibertFoothold(c, kRight, Vec2(0.0, -0.1), in).y(), 2.0 - 0.05, 1e-12);
+}
+
+TEST(RaibertFootholdTest, TouchdownYawAimsAtMidStance) {
+  // 2 rad/s, 0.1 s to touchdown, 0.2 s stance: 2 x (0.1 + 0.1)
+  EXPECT_NEAR(TouchdownYaw(0.3, 2.0, 0.1, 0.2), 0.7, 1e-12);
+}
+
+// a swing leg at the nominal stance pose, trunk level at the origin
+SwingInput NominalSwingInput(const model::RobotModel& m, int leg) {
+  SwingInput in;
+  in.base.p_WB = Vec3(0.0, 0.0, 0.59);
+  in.q = model::LegJointsOf(m.q_nominal, leg);
+  in.swing_phase = 0.0;
+  in.swing_duration = kT;
+  in.stance_duration = kT;
+  in.time_to_touchdown = kT;
+  return in;
+}
+
+TEST(SwingLegTest, StartsAtTheFootAndMapsTheForceThroughTheJacobian) {
+  const model::RobotModel& m = test::Humanoid();
+  SwingConfig c;
+  c.gravity_compensation = false;
+  SwingLeg swing(m, kLeft, c);
+  SwingInput in = NominalSwingInput(m, kLeft);
+  model::LegKinematics kin;
+  model::ComputeLegKinematics(m, kLeft, in.q, in.base.p_WB, in.base.R_WB, &kin);
+  in.ground_height = kin.p_WE.z();
+  SwingOutput out;
+  swing.Compute(in, &out);
+  // phase 0: target = the foot, so no force; flat foot at the trunk's yaw: no moment
+  EXPECT_LT((out.p_des_W - kin.p_WE).norm(), 1e-12);
+  EXPECT_LT(out.F_W.norm(), 1e-9);
+  EXPECT_LT(out.tau.norm(), 1e-6);
+  // later in the swing: tau = J_v^T F + J_w^T R_WF M_F (no minus)
+  in.swing_phase = 0.3;
+  in.time_to_touchdown = 0.7 * kT;
+  swing.Compute(in, &out);
+  EXPECT_GT(out.p_des_W.z(), kin.p_WE.z() + 0.05);
+  EXPECT_GT(out.F_W.z(), 0.0);  // lift
+  const Vec5 expected = kin.J_W.topRows<3>().transpose() * out.F_W +
+                        kin.J_W.bottomRows<3>().transpose() * (kin.R_WE * out.M_F);
+  EXPECT_LT((out.tau - expected).norm(), 1e-9);
+  EXPECT_EQ(out.M_F.x(), 0.0);
+  // a small joint step along tau moves the foot towards the target
+  SwingInput moved = in;
+  moved.q = in.q + 1e-4 * out.tau;
+  model::LegKinematics kin2;
+  model::ComputeLegKinematics(m, kLeft, moved.q, in.base.p_WB, in.base.R_WB, &kin2);
+  EXPECT_LT((kin2.p_WE - out.p_des_W).norm(), (kin.p_WE - out.p_des_W).norm());
+}
+
+TEST(SwingLegTest, FootYawAndPitchErrorsAreCorrected) {
+  const model::RobotModel& m = test::Humanoid();
+  SwingConfig c;
+  c.gravity_compensation = false;
+  c.kp.setZero();
+  c.kd.setZero();
+  SwingLeg swing(m, kRight, c);
+  SwingInput in = NominalSwingInput(m, kRight);
+  in.swing_phase = 0.5;
+  in.yaw_rate_cmd = 2.0;  // touchdown yaw ahead of the foot's liftoff yaw
+  SwingOutput out;
+  swing.Reset();
+  SwingInput start = in;
+  start.swing_phase = 0.0;
+  swing.Compute(start, &out);
+  swing.Compute(in, &out);
+  EXPECT_GT(out.yaw_des, 0.0);
+  EXPECT_GT(out.M_F.z(), 0.0);  // turn the foot left, towards yaw_des
+  // toe pointing down (ankle pitched positive): a pitch moment brings it back
+  in.q(model::kAnkle) += 0.2;
+  swing.Compute(in, &out);
+  EXPECT_LT(out.M_F.y(), 0.0);
+}
+
+TEST(SwingLegTest, RePlannedTargetIsContinuous) {
+  const model::RobotModel& m = test::Humanoid();
+  SwingLeg swing(m, kLeft, SwingConfig{});
+  SwingInput in = NominalSwingInput(m, kLeft);
+  SwingOutput out;
+  Vec3 last = Vec3::Zero();
+  double max_jump = 0.0;
+  const int ticks = static_cast<int>(std::lround(kT / 1e-3));
+  for (int i = 0; i <= ticks; ++i) {
+    const double t = i * 1e-3;
+    in.swing_phase = t / kT;
+    in.time_to_touchdown = kT - t;
+    // the measured velocity keeps changing, so does the foothold
+    in.v_com_W = Vec3(0.4 * std::sin(20 * t), 0.2 * std::cos(15 * t), 0.0);
+    in.v_cmd_Y = Vec2(0.3, 0.0);
+    in.base.p_WB.x() = 0.3 * t;
+    swing.Compute(in, &out);
+    if (i > 0) max_jump = std::max(max_jump, (out.p_des_W - last).norm());
+    last = out.p_des_W;
+  }
+  EXPECT_LT(max_jump, 4e-3);  // m per 1 ms tick
+  EXPECT_LT((last - out.foothold_W).norm(), 1e-9);  // ends on the latest foothold
+}
+
+TEST(SwingLegTest, NewSwingStartsWhenThePhaseWraps) {
+  const model::RobotModel& m = test::Humanoid();
+  SwingLeg swing(m, kLeft, SwingConfig{});
+  SwingInput in = NominalSwingInput(m, kLeft);
+  SwingOutput out;
+  in.swing_phase = 0.6;  // picked up mid-swing: starts at the foot, not at a jump
+  swing.Compute(in, &out);
+  EXPECT_LT((out.p_des_W - out.p_WF).norm(), 1e-12);
+  in.swing_phase = 0.8;
+  swing.Compute(in, &out);
+  in.base.p_WB.x() += 0.1;
+  in.swing_phase = 0.05;  // the next swing
+  swing.Compute(in, &out);
+  EXPECT_LT((swing.liftoff_W() - out.p_WF).norm(), 1e-12);
+}
+
+TEST(SwingLegTest, ComputeDoesNotAllocate) {
+  const model::RobotModel& m = test::Humanoid();
+  SwingLeg swing(m, kRight, SwingConfig{});
+  SwingInput in = NominalSwingInput(m, kRight);
+  SwingOutput out;
+  double sum = 0.0;
+  hector::test::AllocCounter counter;
+  for (int i = 0; i < 1000; ++i) {
+    in.swing_phase = (i % 200) / 200.0;
+    in.time_to_touchdown = kT * (1.0 - in.swing_phase);
+    in.yaw_rate_cmd = 0.5;
+    swing.Compute(in, &out);
+    sum += out.tau.sum();
+  }
+  EXPECT_EQ(counter.count(), 0);
+  EXPECT_NE(sum, 0.0);
+}
+
+}  // namespace
+}  // namespace hector::control
