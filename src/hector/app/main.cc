@@ -8,25 +8,15 @@
 #include "hector/app/exit_code.h"
 #include "hector/common/error.h"
 
-#if __has_include("hector/app/run_command.h")
-#include "hector/app/run_command.h"
-#define HECTOR_HAVE_RUN 1
-#endif
-#if __has_include("hector/app/qp_command.h")
 #include "hector/app/qp_command.h"
-#define HECTOR_HAVE_QP 1
-#endif
+#include "hector/app/run_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"HECTOR humanoid control stack: MuJoCo simulation and force-and-moment MPC"};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Print help for every subcommand");
-#ifdef HECTOR_HAVE_RUN
   hector::app::AddRunCommand(&app);
-#endif
-#ifdef HECTOR_HAVE_QP
   hector::app::AddQpCommand(&app);
-#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

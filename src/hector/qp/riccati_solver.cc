@@ -217,27 +217,54 @@ QpStatus RiccatiSolver::Solve(const QpProblem& p, bool warm_start, QpSolution* s
 
 int RiccatiSolver::Cholesky(Eigen::Ref<Eigen::MatrixXd> m, int ncols,
                             Eigen::Ref<Eigen::VectorXd> diag) {
-  // right-looking lower Cholesky; columns are contiguous (column-major)
-  const Eigen::Index n = m.rows();
+  // right-looking lower Cholesky, blocked by panels of 4 columns: the panel is factorized
+  // column by column, then the trailing columns get one rank-4 update (4 multiply-adds per
+  // load and store); columns are contiguous (column-major)
+  const int n = static_cast<int>(m.rows());
+  const std::ptrdiff_t ld = m.outerStride();
+  double* a = m.data();
   int regularized = 0;
-  for (Eigen::Index j = 0; j < n; ++j) diag(j) = m(j, j);
-  for (Eigen::Index j = 0; j < ncols; ++j) {
-    double d = m(j, j);
-    const double floor = kPivotRel * std::max(diag(j), 1e-300);
-    if (!(d > floor)) {  // zero, negative or NaN pivot: regularize
-      d = std::max(floor, reg_);
-      ++regularized;
+  for (int j = 0; j < n; ++j) diag(j) = a[j * ld + j];
+  for (int jb = 0; jb < ncols; jb += 4) {
+    const int je = std::min(jb + 4, ncols);
+    for (int j = jb; j < je; ++j) {
+      double* __restrict cj = a + j * ld;
+      double d = cj[j];
+      const double floor = kPivotRel * std::max(diag(j), 1e-300);
+      if (!(d > floor)) {  // zero, negative or NaN pivot: regularize
+        d = std::max(floor, reg_);
+        ++regularized;
+      }
+      const double ljj = std::sqrt(d);
+      cj[j] = ljj;
+      const double inv = 1.0 / ljj;
+      for (int i = j + 1; i < n; ++i) cj[i] *= inv;
+      for (int c = j + 1; c < je; ++c) {
+        const double f = cj[c];
+        double* __restrict cc = a + c * ld;
+        for (int i = c; i < n; ++i) cc[i] -= cj[i] * f;
+      }
     }
-    const double ljj = std::sqrt(d);
-    m(j, j) = ljj;
-    const double inv = 1.0 / ljj;
-    double* __restrict cj = &m(0, j);
-    for (Eigen::Index i = j + 1; i < n; ++i) cj[i] *= inv;
-    for (Eigen::Index c = j + 1; c < n; ++c) {
-      const double f = cj[c];
-      if (f == 0.0) continue;
-      double* __restrict cc = &m(0, c);
-      for (Eigen::Index i = c; i < n; ++i) cc[i] -= cj[i] * f;
+    if (je - jb == 4) {
+      const double* __restrict l0 = a + jb * ld;
+      const double* __restrict l1 = l0 + ld;
+      const double* __restrict l2 = l1 + ld;
+      const double* __restrict l3 = l2 + ld;
+      for (int c = je; c < n; ++c) {
+        const double f0 = l0[c], f1 = l1[c], f2 = l2[c], f3 = l3[c];
+        double* __restrict cc = a + c * ld;
+        for (int i = c; i < n; ++i) cc[i] -= l0[i] * f0 + l1[i] * f1 + l2[i] * f2 + l3[i] * f3;
+      }
+    } else {
+      for (int c = je; c < n; ++c) {
+        double* __restrict cc = a + c * ld;
+        for (int t = jb; t < je; ++t) {
+          const double* __restrict lt = a + t * ld;
+          const double f = lt[c];
+          if (f == 0.0) continue;
+          for (int i = c; i < n; ++i) cc[i] -= lt[i] * f;
+        }
+      }
     }
   }
   return regularized;
@@ -502,7 +529,14 @@ bool RiccatiSolver::Factorize(const OcpQp& qp) {
       // [B A](l, j) Y'(j:nv, l), contiguous axpys
       for (int j = 0; j < nv; ++j) {
         double* __restrict mj = M.data() + static_cast<std::ptrdiff_t>(j) * nv;
-        for (int p = ptr[j]; p < ptr[j + 1]; ++p) {
+        int p = ptr[j];
+        for (; p + 1 < ptr[j + 1]; p += 2) {
+          const double v0 = val[p], v1 = val[p + 1];
+          const double* __restrict y0 = yt + static_cast<std::ptrdiff_t>(idx[p]) * nv;
+          const double* __restrict y1 = yt + static_cast<std::ptrdiff_t>(idx[p + 1]) * nv;
+          for (int i = j; i < nv; ++i) mj[i] += v0 * y0[i] + v1 * y1[i];
+        }
+        if (p < ptr[j + 1]) {
           const double v = val[p];
           const double* __restrict yl = yt + static_cast<std::ptrdiff_t>(idx[p]) * nv;
           for (int i = j; i < nv; ++i) mj[i] += v * yl[i];

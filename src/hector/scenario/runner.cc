@@ -195,7 +195,11 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
   const std::string robot_file =
       sc.model_file.empty() ? "hector_" + sc.robot + ".xml" : sc.model_file;
   sim::MujocoPlant plant(sim::BuildScene(sc.terrain, robot_file), sim_config);
-  const model::RobotModel robot = sim::BuildRobotModel(*plant.model(), robot_file);
+  // the controller's model comes from the robot MJCF itself (the scene adds terrain only)
+  const std::string robot_path = fs::path(robot_file).is_absolute()
+                                     ? robot_file
+                                     : sim::ModelPath(robot_file);
+  const model::RobotModel robot = sim::LoadRobotModel(robot_path);
   plant.SetDisturbances(ToPlantDisturbances(sc.disturbances));
 
   // initial state: keyframe, then the offset and heading
