@@ -50,6 +50,6 @@ case "${1:-}" in
   --test)
     ctest --test-dir "$BUILD_DIR" -j"$(nproc)" --output-on-failure
     # benchmarks are built and smoke-run, never asserted (SPEC section 6)
-    if [ -x "$BUILD_DIR/bench/smoke.sh" ]; then "$BUILD_DIR/bench/smoke.sh"; fi
+    bench/smoke.sh "$BUILD_DIR"
     ;;
 esac

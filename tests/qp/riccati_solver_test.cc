@@ -39,6 +39,7 @@ struct RandomOcpSpec {
   bool semidefinite = false;     // rank-deficient Q, zero R on some inputs
   int num_equalities = 0;        // general rows per stage that are equalities
   double active_fraction = 0.3;  // fraction of sides put at the reference trajectory
+  double zero_fraction = 0.0;    // entries of A, B, C, D set to exactly 0 (sparse data)
   unsigned seed = 1;
 };
 
@@ -55,6 +56,14 @@ Eigen::MatrixXd StableA(int n, std::mt19937& rng) {
   Eigen::MatrixXd a = RandomMatrix(n, n, rng);
   const double rho = a.eigenvalues().cwiseAbs().maxCoeff();
   return a * (0.95 / std::max(rho, 1e-9));
+}
+
+// Sets each entry of m to exactly zero with probability frac.
+void Sparsify(Eigen::MatrixXd* m, double frac, std::mt19937& rng) {
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  for (int j = 0; j < m->cols(); ++j)
+    for (int i = 0; i < m->rows(); ++i)
+      if (uni(rng) < frac) (*m)(i, j) = 0.0;
 }
 
 // Builds a feasible OCP: a random reference trajectory satisfies all constraints, some sides
@@ -97,6 +106,10 @@ OcpQp RandomOcp(const RandomOcpSpec& sp) {
       s.A = sp.time_varying ? StableA(nx1, rng).leftCols(nx).eval() : a_fixed.leftCols(nx).eval();
       if (nx == 0) s.A.resize(nx1, 0);
       s.B = sp.time_varying ? RandomMatrix(nx1, nu, rng) : b_fixed;
+      if (sp.zero_fraction > 0.0) {
+        Sparsify(&s.A, sp.zero_fraction, rng);
+        Sparsify(&s.B, sp.zero_fraction, rng);
+      }
       // b makes the reference trajectory dynamically consistent
       Eigen::VectorXd pred = s.B * ur[k];
       if (nx > 0) pred += s.A * xr[k];
@@ -118,6 +131,10 @@ OcpQp RandomOcp(const RandomOcpSpec& sp) {
     }
     s.C = RandomMatrix(ng, nx, rng);
     s.D = RandomMatrix(ng, nu, rng);
+    if (sp.zero_fraction > 0.0) {
+      Sparsify(&s.C, sp.zero_fraction, rng);
+      Sparsify(&s.D, sp.zero_fraction, rng);
+    }
     const Eigen::VectorXd gv = s.C * xr[k] + s.D * ur[k];
     for (int j = 0; j < ng; ++j) bounds(gv(j), &s.lg(j), &s.ug(j), j < sp.num_equalities);
   }
@@ -277,7 +294,97 @@ TEST_P(RandomOcpTest, MatchesDenseSemidefiniteWithEqualities) {
   CheckAgainstDense(spec);
 }
 
+// The solver compresses [B A], [D C] and the stage Hessian once per solve: data with many exact
+// zeros (as the SRBD dynamics) must give the same solutions.
+TEST_P(RandomOcpTest, MatchesDenseSparseData) {
+  RandomOcpSpec spec;
+  spec.seed = 300 + GetParam();
+  spec.nx = 6;
+  spec.nu = 3;
+  spec.ng = 4;
+  spec.free_x0 = GetParam() % 2 == 0;
+  spec.zero_fraction = 0.6;
+  // zero rows make some problems degenerate for the dense reference; KKT is the check here
+  const OcpQp qp = RandomOcp(spec);
+  const OcpRun run = SolveOcpOnce(qp);
+  ASSERT_EQ(run.status, QpStatus::kSolved) << "seed " << spec.seed;
+  const DenseOcp dq = ToDense(qp);
+  const QpSolution s = ToDenseSolution(dq, qp, run.sol);
+  ExpectKkt(dq.p, s, 1e-8, "sparse-data OCP on the sparse dense form");
+  EXPECT_NEAR(Objective(dq.p, s.x), run.sol.info.objective,
+              1e-9 * std::max(1.0, std::abs(run.sol.info.objective)));
+}
+
 INSTANTIATE_TEST_SUITE_P(Seeds, RandomOcpTest, ::testing::Range(1, 9));
+
+// One solver, problems of the same dims whose zero patterns differ: the compressed structure
+// is rebuilt on every solve (cold and warm).
+TEST(RiccatiSolver, ZeroPatternChangesBetweenSolves) {
+  RandomOcpSpec spec;
+  spec.nx = 5;
+  spec.nu = 3;
+  spec.ng = 3;
+  spec.free_x0 = true;
+  std::vector<OcpQp> qps;
+  for (const double frac : {0.7, 0.0, 0.4}) {
+    spec.zero_fraction = frac;
+    spec.seed += 7;
+    qps.push_back(RandomOcp(spec));
+  }
+  RiccatiSolver solver;
+  solver.SetupOcp(qps[0].dims, QpOptions{});
+  OcpSolution sol(qps[0].dims);
+  for (int r = 0; r < 6; ++r) {
+    const OcpQp& qp = qps[r % 3];
+    solver.options().warm_start = r >= 3;
+    ASSERT_EQ(solver.SolveOcp(qp, &sol), QpStatus::kSolved) << "solve " << r;
+    const DenseOcp dq = ToDense(qp);
+    ExpectKkt(dq.p, ToDenseSolution(dq, qp, sol), 1e-8, "changing zero pattern");
+  }
+}
+
+// A dense single-stage QP large enough for the blocked rank update of dense rows, with an
+// allocation-free solve.
+TEST(RiccatiSolver, DenseRowsLargeSingleStage) {
+  // feasible by construction: the rows and boxes hold at x_r, some sides exactly there
+  std::mt19937 rng(77);
+  const int n = 40, m = 30;
+  DenseOcp dq;
+  QpProblem& p = dq.p;
+  p = QpProblem(QpDims{n, m});
+  const Eigen::MatrixXd L = RandomMatrix(n, n + 2, rng);
+  p.H = L * L.transpose() + 0.1 * Eigen::MatrixXd::Identity(n, n);
+  p.g = RandomMatrix(n, 1, rng, 5.0);
+  p.A = RandomMatrix(m, n, rng);
+  const Eigen::VectorXd xr = RandomMatrix(n, 1, rng, 0.5);
+  const Eigen::VectorXd ax = p.A * xr;
+  for (int i = 0; i < m; ++i) {
+    p.lbA(i) = i < 2 ? ax(i) : ax(i) - 0.5 * (i % 3);
+    p.ubA(i) = i < 2 ? ax(i) : (i % 4 == 0 ? kInf : ax(i) + 0.1 * (i % 5));
+  }
+  for (int i = 0; i < n; i += 3) {
+    p.lb(i) = xr(i) - 0.05 * (i % 2);
+    p.ub(i) = xr(i) + 1.0;
+  }
+  RiccatiSolver solver;
+  solver.Setup(dq.p.dims(), QpOptions{});
+  QpSolution s(dq.p.dims());
+  ASSERT_EQ(solver.Solve(dq.p, false, &s), QpStatus::kSolved);
+  ExpectKkt(dq.p, s, 1e-8, "dense rows, n = 40");
+  QpStatus dense_status;
+  const QpSolution ref = SolveDense(dq.p, &dense_status);
+  ASSERT_EQ(dense_status, QpStatus::kSolved);
+  EXPECT_NEAR(Objective(dq.p, s.x), Objective(dq.p, ref.x),
+              1e-7 * std::max(1.0, std::abs(Objective(dq.p, ref.x))));
+  std::int64_t count = 0;
+  {
+    test::AllocCounter counter;
+    solver.Solve(dq.p, false, &s);
+    count = counter.count();
+  }
+  EXPECT_EQ(count, 0);
+  EXPECT_EQ(s.info.status, QpStatus::kSolved);
+}
 
 TEST(RiccatiSolver, UnconstrainedLqrIsOneNewtonStep) {
   RandomOcpSpec spec;

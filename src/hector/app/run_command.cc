@@ -17,7 +17,9 @@ struct RunArgs {
   std::vector<std::string> overrides;
   std::string out_dir;
   std::string config_dir;
+  std::string dump_qp_dir;
   bool quiet = false;
+  bool no_plots = false;
 };
 
 void Run(const RunArgs& args) {
@@ -28,6 +30,8 @@ void Run(const RunArgs& args) {
   scenario::RunOptions options;
   options.out_dir = args.out_dir;
   options.quiet = args.quiet;
+  options.dump_qp_dir = args.dump_qp_dir;
+  options.plots = !args.no_plots;
   const scenario::RunResult r = scenario::RunScenario(config, options);
   std::printf("scenario %s: %s\n", config.scenario.name.c_str(),
               r.passed ? "PASS" : (r.error ? "ERROR" : (r.interrupted ? "INTERRUPTED" : "FAIL")));
@@ -39,6 +43,7 @@ void Run(const RunArgs& args) {
   std::printf("  simulated %.2f s in %.2f s wall (%.1fx real time)\n", r.metrics.duration,
               r.wall_time_s, r.realtime_factor);
   std::printf("  log:     %s\n  metrics: %s\n", r.log_path.c_str(), r.metrics_path.c_str());
+  for (const std::string& p : r.plots) std::printf("  plot:    %s\n", p.c_str());
   SetExitCode(r.exit_code());
 }
 
@@ -54,6 +59,9 @@ void AddRunCommand(CLI::App* app) {
   cmd->add_option("--out", args->out_dir, "Output folder (default out/<scenario name>)");
   cmd->add_option("--config-dir", args->config_dir,
                   "Folder with the default config YAML files (default: the repo's config/)");
+  cmd->add_option("--dump-qp", args->dump_qp_dir,
+                  "Write every QP the MPC builds to DIR/qp_<tick>.txt (SPEC section 6 format)");
+  cmd->add_flag("--no-plots", args->no_plots, "Do not write PNG plots");
   cmd->add_flag("--quiet", args->quiet, "No progress output");
   cmd->callback([args] { Run(*args); });
 }

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <cstdio>
+#include <cstdlib>
 
 namespace hector::qp {
 
@@ -21,6 +23,7 @@ void DenseSolver::Setup(const QpDims& dims, const QpOptions& options) {
   n_ = dims.n;
   m_ = dims.m;
   options_ = options;
+  if (const char* e = std::getenv("DENSE_BULK")) settings_.bulk_fraction = std::atof(e);
   const int n = n_, m = m_, nc = n + m;
   L_ = Eigen::MatrixXd::Zero(n, n);
   N_ = Eigen::MatrixXd::Zero(n, n + 1);
@@ -32,6 +35,9 @@ void DenseSolver::Setup(const QpDims& dims, const QpOptions& options) {
   ax_ = VectorXd::Zero(m);
   aty_ = VectorXd::Zero(n);
   row_norm_ = VectorXd::Zero(m);
+  cand_ = VectorXd::Zero(2 * nc + 1);
+  cand_idx_.assign(2 * nc + 1, 0);
+  order_.assign(2 * nc + 1, 0);
   act_.assign(n + 1, 0);
   side_.assign(n + 1, 0);
   eq_.assign(n + 1, 0);
@@ -91,7 +97,7 @@ double DenseSolver::Beta(const QpProblem& p, int k) const {
   return side_[k] * bnd + N_.col(k).dot(v_);
 }
 
-bool DenseSolver::Add(const QpProblem& p, int c, int sigma, bool equality) {
+bool DenseSolver::Add(const QpProblem& p, int c, int sigma, bool equality, double dep_tol) {
   const int q = q_;
   double* col = N_.col(q).data();
   if (c < n_) {
@@ -110,7 +116,7 @@ bool DenseSolver::Add(const QpProblem& p, int c, int sigma, bool equality) {
     C_.topLeftCorner(q, q).triangularView<Eigen::Lower>().solveInPlace(w);
   }
   const double d2 = nn - w.squaredNorm();
-  if (q < n_ && nn > 0.0 && d2 > settings_.dependency_tol * nn) {
+  if (q < n_ && nn > 0.0 && d2 > dep_tol * nn) {
     for (int k = 0; k < q; ++k) C_(q, k) = w(k);
     C_(q, q) = std::sqrt(d2);
     act_[q] = c;
@@ -201,6 +207,42 @@ bool DenseSolver::Refine(const QpProblem& p) {
   return true;
 }
 
+void DenseSolver::Candidate(int c, int side, double viol, int* count) {
+  const int k = *count;
+  cand_(k) = viol;
+  cand_idx_[k] = side > 0 ? c + 1 : -(c + 1);
+  *count = k + 1;
+}
+
+// After the most violated constraint `best` entered W, also add the other violated constraints
+// whose scaled violation is at least bulk_fraction of the largest, most violated first, as long
+// as they are clearly independent of W (one primal solve for many additions). Their
+// multipliers start at zero, so the dual stays feasible; the next dual step drops the ones
+// that do not belong.
+void DenseSolver::AddBulk(const QpProblem& p, int best, double best_v, int ncand) {
+  if (settings_.bulk_fraction >= 1.0 || ncand <= 1) return;
+  const double thr = settings_.bulk_fraction * best_v;
+  int k = 0;
+  for (int i = 0; i < ncand; ++i) {
+    if (cand_(i) >= thr) {
+      cand_(k) = cand_(i);
+      cand_idx_[k] = cand_idx_[i];
+      ++k;
+    }
+  }
+  for (int i = 0; i < k; ++i) order_[i] = i;
+  std::sort(order_.begin(), order_.begin() + k,
+            [&](int a, int b) { return cand_(a) > cand_(b); });
+  int added = 0;
+  for (int i = 0; i < k && q_ < n_ && added < settings_.bulk_max; ++i) {
+    const int code = cand_idx_[order_[i]];
+    const int c = std::abs(code) - 1;
+    if (c == best || state_[c] != 0) continue;
+    const int side = code > 0 ? 1 : -1;
+    if (Add(p, c, side, Lower(p, c) == Upper(p, c), settings_.bulk_dependency_tol)) ++added;
+  }
+}
+
 DenseSolver::Inner DenseSolver::RunActiveSet(const QpProblem& p, int max_iter) {
   int refined = 0;
   bool skip_dual = false;  // after a refinement, check the refined lambda directly
@@ -243,18 +285,20 @@ DenseSolver::Inner DenseSolver::RunActiveSet(const QpProblem& p, int max_iter) {
 
     // Primal: x for this lambda, then the most violated constraint (scaled by its norm).
     ComputePrimal(p);
-    int best = -1, best_side = 0;
+    int best = -1, best_side = 0, ncand = 0;
     double best_v = 0.0;
     const double tol = ptol_;
     for (int i = 0; i < n_; ++i) {
       if (state_[i] != 0) continue;
       const double xi = x_(i);
       const double lo = p.lb(i), hi = p.ub(i);
-      if (lo > -kInf && lo - xi > tol && lo - xi > best_v) {
-        best_v = lo - xi; best = i; best_side = -1;
+      if (lo > -kInf && lo - xi > tol) {
+        Candidate(i, -1, lo - xi, &ncand);
+        if (lo - xi > best_v) { best_v = lo - xi; best = i; best_side = -1; }
       }
-      if (hi < kInf && xi - hi > tol && xi - hi > best_v) {
-        best_v = xi - hi; best = i; best_side = 1;
+      if (hi < kInf && xi - hi > tol) {
+        Candidate(i, 1, xi - hi, &ncand);
+        if (xi - hi > best_v) { best_v = xi - hi; best = i; best_side = 1; }
       }
     }
     for (int j = 0; j < m_; ++j) {
@@ -263,11 +307,13 @@ DenseSolver::Inner DenseSolver::RunActiveSet(const QpProblem& p, int max_iter) {
       const double aj = ax_(j);
       const double lo = p.lbA(j), hi = p.ubA(j);
       const double s = row_norm_(j);
-      if (lo > -kInf && lo - aj > tol && (lo - aj) * s > best_v) {
-        best_v = (lo - aj) * s; best = c; best_side = -1;
+      if (lo > -kInf && lo - aj > tol) {
+        Candidate(c, -1, (lo - aj) * s, &ncand);
+        if ((lo - aj) * s > best_v) { best_v = (lo - aj) * s; best = c; best_side = -1; }
       }
-      if (hi < kInf && aj - hi > tol && (aj - hi) * s > best_v) {
-        best_v = (aj - hi) * s; best = c; best_side = 1;
+      if (hi < kInf && aj - hi > tol) {
+        Candidate(c, 1, (aj - hi) * s, &ncand);
+        if ((aj - hi) * s > best_v) { best_v = (aj - hi) * s; best = c; best_side = 1; }
       }
     }
     if (best < 0) {
@@ -278,7 +324,10 @@ DenseSolver::Inner DenseSolver::RunActiveSet(const QpProblem& p, int max_iter) {
     }
     ++iterations_;
     const bool equality = Lower(p, best) == Upper(p, best);
-    if (Add(p, best, best_side, equality)) continue;
+    if (Add(p, best, best_side, equality, settings_.dependency_tol)) {
+      AddBulk(p, best, best_v, ncand);
+      continue;
+    }
 
     // Dependent violated row: move lambda along the dual ray (-p, +1) until an inequality in W
     // reaches zero; without one the dual is unbounded, i.e. the QP is infeasible.
@@ -304,7 +353,7 @@ DenseSolver::Inner DenseSolver::RunActiveSet(const QpProblem& p, int max_iter) {
     lam_.head(q) -= tstep * dep_.head(q);
     lam_(blk) = 0.0;
     Remove(blk);
-    if (Add(p, best, best_side, equality)) lam_(q_ - 1) = tstep;
+    if (Add(p, best, best_side, equality, settings_.dependency_tol)) lam_(q_ - 1) = tstep;
   }
 }
 
@@ -472,14 +521,16 @@ QpStatus DenseSolver::Solve(const QpProblem& p, bool warm_start, QpSolution* sol
       const int s = warm_side_[k];
       const double lo = Lower(p, c), hi = Upper(p, c);
       if ((s > 0 && !(hi < kInf)) || (s < 0 && !(lo > -kInf))) continue;
-      Add(p, c, s, lo == hi);  // dependent rows are skipped
+      Add(p, c, s, lo == hi, settings_.dependency_tol);  // dependent rows are skipped
     }
   }
 
   const double gscale = std::max(1.0, p.g.lpNorm<Eigen::Infinity>());
   Inner result = Inner::kOptimal;
   bool unbounded = false, prox_limit = false;
+  int dbg_outer = 0;
   for (int outer = 0;; ++outer) {
+    dbg_outer = outer;
     result = RunActiveSet(p, max_iter);
     if (result != Inner::kOptimal || eps_ == 0.0) break;
     dx_ = x_ - xk_;
@@ -509,6 +560,11 @@ QpStatus DenseSolver::Solve(const QpProblem& p, bool warm_start, QpSolution* sol
 
   FillSolution(p, solution);
   const KktResiduals r = Residuals(p, *solution);  // leaves H x in hx_
+  if (std::getenv("DENSE_DEBUG")) {
+    int neq = 0, nb = 0;
+    for (int k = 0; k < q_; ++k) { neq += eq_[k]; nb += act_[k] < n; }
+    std::fprintf(stderr, "DBG n %d m %d q %d eq %d bounds %d outer %d it %d eps %g res %g %g %g\n", n, m, q_, neq, nb, dbg_outer, iterations_, eps_, r.primal, r.dual, r.complementarity);
+  }
   info.objective = 0.5 * solution->x.dot(hx_) + p.g.dot(solution->x) + p.objective_constant;
   info.primal_residual = r.primal;
   info.dual_residual = r.dual;

@@ -57,6 +57,9 @@ struct DenseSolverSettings {
   double prox_eps = 1e-4;          // proximal weight relative to max(1, max H_ii)
   double dependency_tol = 1e-11;   // squared sine below which a new normal is dependent
   int max_prox_iterations = 5000;  // outer proximal-point steps
+  double bulk_fraction = 0.5;      // add every violated row within this fraction of the worst
+  int bulk_max = 1 << 30;          // at most this many extra additions per primal solve
+  double bulk_dependency_tol = 1e-4;  // squared sine a bulk addition needs (well conditioned)
 };
 
 class DenseSolver : public Solver {
@@ -84,7 +87,9 @@ class DenseSolver : public Solver {
   double Upper(const QpProblem& p, int c) const;
   // Adds constraint c on side sigma to W. Returns false (and fills dep_) if its normal is
   // dependent on W; W is unchanged then.
-  bool Add(const QpProblem& p, int c, int sigma, bool equality);
+  bool Add(const QpProblem& p, int c, int sigma, bool equality, double dep_tol);
+  void Candidate(int c, int side, double viol, int* count);
+  void AddBulk(const QpProblem& p, int best, double best_v, int ncand);
   void Remove(int k);
   double Beta(const QpProblem& p, int k) const;
   void ComputePrimal(const QpProblem& p);
@@ -106,6 +111,9 @@ class DenseSolver : public Solver {
   Eigen::VectorXd u_, x_, ax_, gk_, xk_, dx_, row_norm_;
   Eigen::VectorXd lam_, lam_star_, beta_, dep_, wq_, wn_, wn2_;
   Eigen::VectorXd hx_, aty_, res_;
+  Eigen::VectorXd cand_;            // scaled violations of the last scan
+  std::vector<int> cand_idx_;       // +-(c + 1): constraint and side of cand_
+  std::vector<int> order_;
   std::vector<int> act_;            // constraint index (bounds 0..n-1, rows n..n+m-1)
   std::vector<signed char> side_;   // +1 upper side, -1 lower side
   std::vector<char> eq_;            // equality: never removed, free multiplier

@@ -69,13 +69,48 @@ void Compress(int nouter, int ninner, const At& at, int* ptr, int* idx, double* 
   }
 }
 
+// Kernels on the state dimension n take N = n as a template argument for the common size
+// kFixedNx (the SRBD's reduced state), so that their short loops are fully unrolled; N = 0 is
+// the general runtime-size version.
+constexpr int kFixedNx = 12;
+
 // y += P x for a full column-major n x n matrix with leading dimension ld
-inline void DenseMulAdd(int n, const double* __restrict P, int ld, const double* __restrict x,
-                        double* __restrict y) {
+template <int N>
+inline void DenseMulAddN(int n_rt, const double* __restrict P, int ld,
+                         const double* __restrict x, double* __restrict y) {
+  const int n = N > 0 ? N : n_rt;
   for (int l = 0; l < n; ++l) {
     const double xl = x[l];
     const double* col = P + static_cast<std::ptrdiff_t>(l) * ld;
     for (int r = 0; r < n; ++r) y[r] += col[r] * xl;
+  }
+}
+
+inline void DenseMulAdd(int n, const double* __restrict P, int ld, const double* __restrict x,
+                        double* __restrict y) {
+  if (n == kFixedNx) {
+    DenseMulAddN<kFixedNx>(n, P, ld, x, y);
+  } else {
+    DenseMulAddN<0>(n, P, ld, x, y);
+  }
+}
+
+// Y' = S' P (nv x n, column-major, leading dimension nv) for S (n x nv) compressed by
+// columns and P (n x n, symmetric, leading dimension ldp); y is an n-vector scratch
+template <int N>
+void SparseTransposeTimesDense(int nv, int n_rt, const int* __restrict ptr,
+                               const int* __restrict idx, const double* __restrict val,
+                               const double* __restrict P, int ldp, double* __restrict y,
+                               double* __restrict yt) {
+  const int n = N > 0 ? N : n_rt;
+  for (int i = 0; i < nv; ++i) {
+    for (int r = 0; r < n; ++r) y[r] = 0.0;
+    for (int p = ptr[i]; p < ptr[i + 1]; ++p) {
+      const double v = val[p];
+      const double* __restrict pl = P + static_cast<std::ptrdiff_t>(idx[p]) * ldp;
+      for (int r = 0; r < n; ++r) y[r] += v * pl[r];
+    }
+    for (int r = 0; r < n; ++r) yt[static_cast<std::ptrdiff_t>(r) * nv + i] = y[r];
   }
 }
 
@@ -154,7 +189,7 @@ void RiccatiSolver::SetupOcp(const OcpDims& d, const QpOptions& options) {
   for (Eigen::VectorXd* v :
        {&lam_l_, &lam_u_, &s_l_, &s_u_, &lb_, &ub_, &mask_l_, &mask_u_, &v_, &rl_, &ru_, &sigma_,
         &rho_, &dv_, &ds_l_, &ds_u_, &dlam_l_, &dlam_u_, &ds_l_aff_, &ds_u_aff_, &dlam_l_aff_,
-        &dlam_u_aff_, &rcl_, &rcu_, &y_, &mask_e_, &y_eq_, &dy_eq_}) {
+        &dlam_u_aff_, &rcl_, &rcu_, &y_, &mask_e_, &y_eq_, &dy_eq_, &inv_sl_, &inv_su_}) {
     v->setZero(nc_);
   }
   pvec_.setZero(nxs_);
@@ -476,7 +511,10 @@ void RiccatiSolver::ComputeResiduals(const OcpQp& qp) {
 // Newton system: square-root Riccati recursion
 
 bool RiccatiSolver::Factorize(const OcpQp& qp) {
-  sigma_ = lam_l_.cwiseQuotient(s_l_) + lam_u_.cwiseQuotient(s_u_) + sigma_eq_ * mask_e_;
+  // slack reciprocals, reused by both Newton sweeps of this iteration
+  inv_sl_ = s_l_.cwiseInverse();
+  inv_su_ = s_u_.cwiseInverse();
+  sigma_ = lam_l_.cwiseProduct(inv_sl_) + lam_u_.cwiseProduct(inv_su_) + sigma_eq_ * mask_e_;
   int regularized = 0;
   for (int k = dims_.N; k >= 0; --k) {
     Stage& s = st_[k];
@@ -515,15 +553,10 @@ bool RiccatiSolver::Factorize(const OcpQp& qp) {
       const double* val = s.ba.val.data();
       // Y' = [B A]' P_{k+1} (nv x nx1, column-major): row i of Y' is column i of Y
       double* __restrict yt = ytmp_.data();
-      double* __restrict y = yvec_.data();
-      for (int i = 0; i < nv; ++i) {
-        for (int r = 0; r < nx1; ++r) y[r] = 0.0;
-        for (int p = ptr[i]; p < ptr[i + 1]; ++p) {
-          const double v = val[p];
-          const double* __restrict pl = P1 + static_cast<std::ptrdiff_t>(idx[p]) * n.nv;
-          for (int r = 0; r < nx1; ++r) y[r] += v * pl[r];
-        }
-        for (int r = 0; r < nx1; ++r) yt[static_cast<std::ptrdiff_t>(r) * nv + i] = y[r];
+      if (nx1 == kFixedNx) {
+        SparseTransposeTimesDense<kFixedNx>(nv, nx1, ptr, idx, val, P1, n.nv, yvec_.data(), yt);
+      } else {
+        SparseTransposeTimesDense<0>(nv, nx1, ptr, idx, val, P1, n.nv, yvec_.data(), yt);
       }
       // lower part of [B A]' Y: column j gets sum over the nonzeros (l, j) of [B A] of
       // [B A](l, j) Y'(j:nv, l), contiguous axpys
@@ -561,8 +594,8 @@ void RiccatiSolver::SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl,
                                 const Eigen::VectorXd& rcu) {
   (void)qp;
   // rho: dlam_u - dlam_l = Sigma G dz + rho
-  rho_ = mask_u_.cwiseProduct((-rcu - lam_u_.cwiseProduct(ru_)).cwiseQuotient(s_u_)) +
-         mask_l_.cwiseProduct((rcl + lam_l_.cwiseProduct(rl_)).cwiseQuotient(s_l_)) +
+  rho_ = mask_u_.cwiseProduct((-rcu - lam_u_.cwiseProduct(ru_)).cwiseProduct(inv_su_)) +
+         mask_l_.cwiseProduct((rcl + lam_l_.cwiseProduct(rl_)).cwiseProduct(inv_sl_)) +
          sigma_eq_ * mask_e_.cwiseProduct(v_ - lb_);
   // backward sweep: gradients p_k of the cost-to-go
   for (int k = dims_.N; k >= 0; --k) {
@@ -636,8 +669,8 @@ void RiccatiSolver::SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl,
   }
   ds_l_ = mask_l_.cwiseProduct(dv_ + rl_);
   ds_u_ = mask_u_.cwiseProduct(ru_ - dv_);
-  dlam_l_ = mask_l_.cwiseProduct((-rcl - lam_l_.cwiseProduct(ds_l_)).cwiseQuotient(s_l_));
-  dlam_u_ = mask_u_.cwiseProduct((-rcu - lam_u_.cwiseProduct(ds_u_)).cwiseQuotient(s_u_));
+  dlam_l_ = mask_l_.cwiseProduct((-rcl - lam_l_.cwiseProduct(ds_l_)).cwiseProduct(inv_sl_));
+  dlam_u_ = mask_u_.cwiseProduct((-rcu - lam_u_.cwiseProduct(ds_u_)).cwiseProduct(inv_su_));
   // equality rows: a' dz - dy / sigma_eq = -(v - lb)
   dy_eq_ = sigma_eq_ * mask_e_.cwiseProduct(dv_ + v_ - lb_);
 }

@@ -7,15 +7,19 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include "hector/common/error.h"
 #include "hector/common/rotation.h"
 #include "hector/control/fixtures/stand_pd.h"
+#include "hector/control/hector_controller.h"
+#include "hector/gait/gait_scheduler.h"
 #include "hector/io/config_io.h"
 #include "hector/io/csv_log.h"
 #include "hector/io/json_writer.h"
 #include "hector/model/robot_model.h"
 #include "hector/scenario/command_script.h"
+#include "hector/scenario/plots.h"
 #include "hector/sim/model_loader.h"
 #include "hector/sim/mujoco_plant.h"
 #include "hector/sim/terrain.h"
@@ -80,6 +84,8 @@ void LoadDefaults(const fs::path& dir, const char* file, T* section) {
 struct LogColumns {
   int t, com, com_v, trunk, rpy, w_B, foot[kNumLegs], contact[kNumLegs], grf[kNumLegs], cmd;
   int q, qd, tau_cmd, tau;
+  int com_ref, com_ref_v, yaw_ref, yaw_rate_W, mpc_F[kNumLegs], mpc_M[kNumLegs], mpc_us, fsm,
+      stance[kNumLegs], saturated;
 };
 
 LogColumns DeclareColumns(io::CsvLog* log, int num_joints) {
@@ -97,6 +103,19 @@ LogColumns DeclareColumns(io::CsvLog* log, int num_joints) {
     c.grf[leg] = log->AddColumns({s + "_grf_x_N", s + "_grf_y_N", s + "_grf_z_N"});
   }
   c.cmd = log->AddColumns({"cmd_vx_mps", "cmd_vy_mps", "cmd_yaw_rate_radps"});
+  c.com_ref = log->AddColumns({"com_ref_x_m", "com_ref_y_m", "com_ref_z_m"});
+  c.com_ref_v = log->AddColumns({"com_ref_vx_mps", "com_ref_vy_mps", "com_ref_vz_mps"});
+  c.yaw_ref = log->AddColumn("yaw_ref_rad");
+  c.yaw_rate_W = log->AddColumn("yaw_rate_W_radps");
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const std::string s = leg == kLeft ? "mpc_left_" : "mpc_right_";
+    c.mpc_F[leg] = log->AddColumns({s + "Fx_N", s + "Fy_N", s + "Fz_N"});
+    c.mpc_M[leg] = log->AddColumns({s + "Mx_Nm", s + "My_Nm", s + "Mz_Nm"});
+    c.stance[leg] = log->AddColumn(leg == kLeft ? "left_stance" : "right_stance");
+  }
+  c.mpc_us = log->AddColumn("mpc_solve_us");
+  c.fsm = log->AddColumn("fsm_state");
+  c.saturated = log->AddColumn("saturated_joints");
   std::vector<std::string> names;
   for (int j = 0; j < num_joints; ++j) names.push_back(std::string("q_") + sim::kJointNames[j] + "_rad");
   c.q = log->AddColumns(names);
@@ -172,6 +191,10 @@ RunConfig LoadRunConfig(const std::string& scenario_path, const LoadOptions& opt
   const fs::path dir = options.config_dir.empty() ? DefaultConfigDir() : options.config_dir;
   LoadDefaults(dir, "sim.yaml", &config.sim);
   LoadDefaults(dir, "fixture.yaml", &config.fixture);
+  LoadDefaults(dir, "controller.yaml", &config.controller);
+  LoadDefaults(dir, "mpc.yaml", &config.mpc);
+  LoadDefaults(dir, "gains.yaml", &config.gains);
+  LoadDefaults(dir, "gaits.yaml", &config.gaits);
   io::LoadYamlFile(scenario_path, &config);
   io::ApplyOverrides(options.overrides, &config);
   ValidateCommandScript(config.scenario.control.commands, scenario_path);
@@ -216,6 +239,29 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
   for (int j = 0; j < nj; ++j) peak_torque(j) = model::JointLimitsOf(robot, j).tau_max;
 
   control::StandPdFixture fixture(robot.q_nominal, nj, config.fixture);
+  control::ControllerConfig controller_config = config.controller;
+  controller_config.state_source = sc.control.state_source;
+  auto controller = std::make_unique<control::HectorController>();
+  if (!config.use_fixture) {
+    controller->Setup(robot, controller_config, config.mpc, config.gains, config.gaits,
+                      plant.control_period());
+    if (!options.dump_qp_dir.empty()) {
+      fs::create_directories(options.dump_qp_dir, ec);
+      if (ec) {
+        throw ConfigError(options.dump_qp_dir, 0, "--dump-qp", "cannot create: " + ec.message());
+      }
+      controller->SetQpDumpFolder(options.dump_qp_dir);
+    }
+    if (!sc.payloads.empty()) {
+      const PayloadConfig& p = sc.payloads.front();
+      control::PayloadState payload;
+      payload.schedule.pick_time = p.t_pick;
+      payload.schedule.drop_time = p.t_drop;
+      payload.schedule.mass = p.mass;
+      payload.r_o_B = p.r_o;
+      controller->SetPayload(payload);
+    }
+  }
 
   const double dt = plant.control_period();
   const auto ticks = static_cast<std::int64_t>(std::llround(sc.duration_s / dt));
@@ -237,7 +283,21 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
       }
       plant.ReadSensors(&sensors);
       const Command cmd = CommandAt(sc.control.commands, sensors.time);
-      fixture.Compute(sensors, &command);
+      if (config.use_fixture) {
+        fixture.Compute(sensors, &command);
+      } else {
+        control::OperatorCommand op;
+        op.vx = cmd.vx;
+        op.vy = cmd.vy;
+        op.yaw_rate = cmd.yaw_rate;
+        op.height = cmd.height;
+        if (cmd.gait != nullptr) {
+          const std::optional<gait::GaitId> id = gait::GaitIdFromName(*cmd.gait);
+          if (id) op.gait = *id;
+        }
+        controller->SetCommand(op);
+        controller->Compute(sensors, &command);
+      }
       plant.WriteCommand(command);
       if (!plant.Advance()) throw std::runtime_error("the plant stopped (simulation error)");
 
@@ -283,6 +343,21 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
         row[col.cmd] = cmd.vx;
         row[col.cmd + 1] = cmd.vy;
         row[col.cmd + 2] = cmd.yaw_rate;
+        if (!config.use_fixture) {
+          const control::ControllerTelemetry& tm = controller->telemetry();
+          Put3(row, col.com_ref, tm.p_ref_W);
+          Put3(row, col.com_ref_v, tm.v_ref_W);
+          row[col.yaw_ref] = tm.yaw_ref;
+          for (int leg = 0; leg < kNumLegs; ++leg) {
+            Put3(row, col.mpc_F[leg], tm.wrench_W.segment<3>(3 * leg));
+            Put3(row, col.mpc_M[leg], tm.wrench_W.segment<3>(6 + 3 * leg));
+            row[col.stance[leg]] = tm.stance[leg] ? 1.0 : 0.0;
+          }
+          row[col.mpc_us] = tm.mpc_solve_s * 1e6;
+          row[col.fsm] = static_cast<double>(tm.state);
+        }
+        row[col.yaw_rate_W] = s.yaw_rate_W;
+        row[col.saturated] = torques.num_saturated();
         const JointVector q = plant.true_q();
         const JointVector qd = plant.true_qd();
         for (int j = 0; j < nj; ++j) {
@@ -311,8 +386,13 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
   result.metrics = recorder.Finish();
   result.verdict = Judge(result.metrics, sc.pass);
   result.passed = result.verdict.passed && !result.error && !result.interrupted;
-  WriteMetricsJson(config, result, result.metrics_path);
   log.Close();
+  WriteMetricsJson(config, result, result.metrics_path);
+  if (options.plots) {
+    std::string plot_error;
+    result.plots = WritePlots(out.string(), &plot_error);
+    if (!plot_error.empty()) std::fprintf(stderr, "warning: plots: %s\n", plot_error.c_str());
+  }
   return result;
 }
 

@@ -25,6 +25,8 @@ RunConfig LoadRunConfig(const std::string& scenario_path, const LoadOptions& opt
 struct RunOptions {
   std::string out_dir;      // created if missing; log.csv, metrics.json, config.yaml
   bool quiet = false;       // no progress lines on stdout
+  std::string dump_qp_dir;  // --dump-qp: every MPC QP as qp_<tick>.txt (SPEC section 6)
+  bool plots = true;        // write PNG plots of the run (gnuplot)
 };
 
 struct RunResult {
@@ -38,6 +40,7 @@ struct RunResult {
   double realtime_factor = 0.0;  // simulated seconds per wall second
   std::string log_path;
   std::string metrics_path;
+  std::vector<std::string> plots;  // PNG files written
   /// 0 pass, 1 fail / error / interrupted.
   int exit_code() const { return passed ? 0 : 1; }
 };

@@ -94,7 +94,7 @@ struct PayloadConfig {
 
 /// Control options of the run.
 struct ControlConfig {
-  std::string state_source = "estimator";   // what the controller sees
+  std::string state_source = "ground_truth";  // what the controller sees (estimator: later)
   std::vector<CommandEntry> commands;       // timed command script, sorted by t
 
   template <typename Archive>

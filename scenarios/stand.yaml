@@ -1,0 +1,12 @@
+# SPEC section 10 "stand": 20 s of double stance on the MPC; CoM drift < 1 cm, no fall.
+name: stand
+description: humanoid balancing in double stance on the force-and-moment MPC for 20 s
+robot: humanoid
+duration_s: 20.0
+initial:
+  keyframe: stand
+control:
+  state_source: ground_truth
+pass:
+  must_not_fall: true
+  max_com_drift: 0.01

@@ -1,0 +1,38 @@
+#include "hector/control/fsm/fsm.h"
+
+namespace hector::control {
+
+std::string_view FsmStateName(FsmState s) {
+  switch (s) {
+    case FsmState::kPassive: return "passive";
+    case FsmState::kStandUp: return "stand_up";
+    case FsmState::kBalance: return "balance";
+    case FsmState::kWalk: return "walk";
+    case FsmState::kDamping: return "damping";
+  }
+  return "unknown";
+}
+
+FsmState NextState(FsmState current, const FsmInputs& in) {
+  // faults, from any state; damping is latched
+  if (current == FsmState::kDamping) return FsmState::kDamping;
+  if (in.inputs_non_finite || in.damping_requested) return FsmState::kDamping;
+  const bool on_mpc = current == FsmState::kBalance || current == FsmState::kWalk;
+  if (on_mpc && (in.fall_detected || in.mpc_failed_repeatedly)) return FsmState::kDamping;
+
+  switch (current) {
+    case FsmState::kPassive:
+      return in.start_requested ? FsmState::kStandUp : FsmState::kPassive;
+    case FsmState::kStandUp:
+      return in.stand_up_done ? FsmState::kBalance : FsmState::kStandUp;
+    case FsmState::kBalance:
+      return in.walk_requested ? FsmState::kWalk : FsmState::kBalance;
+    case FsmState::kWalk:
+      return (!in.walk_requested && in.both_feet_down) ? FsmState::kBalance : FsmState::kWalk;
+    case FsmState::kDamping:
+      return FsmState::kDamping;
+  }
+  return FsmState::kDamping;
+}
+
+}  // namespace hector::control

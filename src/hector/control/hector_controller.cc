@@ -1,0 +1,352 @@
+#include "hector/control/hector_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "hector/common/error.h"
+#include "hector/common/rotation.h"
+#include "hector/control/stance_leg.h"
+#include "hector/model/srbd_params.h"
+#include "hector/mpc/reference.h"
+
+namespace hector::control {
+namespace {
+
+bool AllFinite(const JointVector& v, int n) {
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(v(i))) return false;
+  }
+  return true;
+}
+
+template <typename Derived>
+bool AllFinite(const Eigen::MatrixBase<Derived>& v) {
+  return v.allFinite();
+}
+
+}  // namespace
+
+void HectorController::Setup(const model::RobotModel& model, const ControllerConfig& config,
+                             const mpc::MpcConfig& mpc_config, const GainsConfig& gains,
+                             const gait::GaitLibrary& gaits, double control_period) {
+  if (config.state_source != "ground_truth") {
+    throw ConfigError("", 0, "control.state_source",
+                      "the state estimator is not available yet; use ground_truth");
+  }
+  model_ = model;
+  config_ = config;
+  gains_ = gains;
+  control_period_ = control_period;
+  num_joints_ = model_.num_joints();
+  mpc_every_ = std::max(1, static_cast<int>(std::lround(1.0 / (config.mpc_rate_hz * control_period))));
+
+  // SRBD parameters from the MJCF-derived model (SPEC section 3), overridable in config
+  const model::SrbdParameters srbd = model::ComputeSrbdParameters(model_);
+  mpc::SrbdParams from_model;
+  from_model.mass = srbd.mass;
+  from_model.inertia_B = srbd.inertia_B;
+  from_model.toe_length = model_.toe_length;
+  from_model.heel_length = model_.heel_length;
+  mpc::SrbdParams params;
+  for (const std::string& w : mpc::ResolveSrbdParams(from_model, mpc_config, &params)) {
+    std::fprintf(stderr, "warning: %s\n", w.c_str());
+  }
+  mpc_ = std::make_unique<mpc::ForceMpc>();
+  mpc_->Setup(mpc_config, params);
+
+  gait_.Setup(gaits, 0.0);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    swing_[leg] = std::make_unique<SwingLeg>(model_, leg, gains_.swing);
+  }
+  if (model_.has_arms) {
+    arms_ = std::make_unique<ArmController>(model_, gains_.arm);
+    for (int arm = 0; arm < kNumArms; ++arm) {
+      hand_target_B_[arm] = arms_->HandPosition(arm, model::ArmJointsOf(model_.q_nominal, arm));
+    }
+  }
+  limiter_ = std::make_unique<JointLimiter>(model_, gains_.limits);
+  com_height_ = config.com_height > 0.0 ? config.com_height : model_.nominal_com_height;
+  state_ = FsmState::kPassive;
+  tick_ = 0;
+}
+
+bool HectorController::InputsFinite(const robot::Sensors& s) const {
+  return AllFinite(s.joints.q, num_joints_) && AllFinite(s.joints.qd, num_joints_) &&
+         AllFinite(s.imu.gyro_B) && AllFinite(s.imu.accel_B) && AllFinite(s.imu.quat_WB) &&
+         AllFinite(s.truth.p_WB) && AllFinite(s.truth.quat_WB) && AllFinite(s.truth.v_WB) &&
+         AllFinite(s.truth.w_B) && std::isfinite(s.time);
+}
+
+void HectorController::EstimateState(const robot::Sensors& s) {
+  // state source: ground truth of the base ("cheater"); the estimator replaces this block
+  base_.p_WB = s.truth.p_WB;
+  base_.R_WB = RotationFromQuat(s.truth.quat_WB(0), s.truth.quat_WB(1), s.truth.quat_WB(2),
+                                s.truth.quat_WB(3));
+  base_.v_WB = s.truth.v_WB;
+  base_.w_W = base_.R_WB * s.truth.w_B;
+  q_ = s.joints.q;
+  qd_ = s.joints.qd;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    model::ComputeLegKinematics(model_, leg, model::LegJointsOf(q_, leg), base_.p_WB,
+                                base_.R_WB, &legs_[leg]);
+  }
+  // CoM from the joint angles and the base pose (legs' own motion neglected in v_WC)
+  const model::MassProperties mp = model::ComputeMassProperties(model_, q_);
+  const Vec3 r_W = base_.R_WB * mp.p_BC;
+  p_WC_ = base_.p_WB + r_W;
+  v_WC_ = base_.v_WB + base_.w_W.cross(r_W);
+  rpy_ = EulerZyxFromRotation(base_.R_WB);
+}
+
+void HectorController::EnterBalance() {
+  // stance set point: CoM above the middle of the feet at the commanded height, current yaw
+  const Vec3 mid = 0.5 * (legs_[kLeft].p_WE + legs_[kRight].p_WE);
+  const double height = command_.height > 0.0 ? command_.height : com_height_;
+  setpoint_.p_W = Vec3(mid.x(), mid.y(), mid.z() + height);
+  setpoint_.rpy = Vec3(0.0, 0.0, rpy_.z());
+  for (int leg = 0; leg < kNumLegs; ++leg) swing_[leg]->Reset();
+}
+
+void HectorController::UpdateMpc(double t) {
+  const mpc::MpcConfig& mc = mpc_->config();
+  const int h = mc.horizon;
+  const double dt = mc.dt;
+  gait_.FillHorizon(t, dt, h, &schedule_);
+  const bool holding = has_payload_;
+  if (holding) {
+    payload_.schedule.FillHorizon(t, dt, h, &schedule_);
+  } else {
+    std::fill(schedule_.sigma_o.begin(), schedule_.sigma_o.begin() + h, 0);
+  }
+
+  // footholds: current stance feet stay; swing feet land on their Raibert footholds; later
+  // steps advance by one gait period of the commanded velocity
+  const double yaw = rpy_.z();
+  const gait::ContactSchedule& cs = gait_.ScheduleAt(t);
+  const double period = cs.gait().standing ? 0.0 : cs.gait().period;
+  const Vec3 v_cmd_W(std::cos(yaw) * command_.vx - std::sin(yaw) * command_.vy,
+                     std::sin(yaw) * command_.vx + std::cos(yaw) * command_.vy, 0.0);
+  const Vec3 step_W = v_cmd_W * period;
+  const double step_yaw = command_.yaw_rate * period;
+  std::array<Vec3, kNumLegs> p_now, next;
+  std::array<Mat3, kNumLegs> R_now;
+  std::array<double, kNumLegs> td_yaw;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    p_now[leg] = legs_[leg].p_WE;
+    R_now[leg] = legs_[leg].R_WE;
+    if (stance_[leg]) {
+      next[leg] = p_now[leg] + step_W;
+      td_yaw[leg] = yaw + step_yaw;
+    } else {
+      next[leg] = foothold_W_[leg];
+      td_yaw[leg] = touchdown_yaw_[leg];
+    }
+  }
+  mpc::FillFootPlan(cs, t, dt, h, p_now, R_now, next, td_yaw, step_W, step_yaw, &foot_plan_);
+
+  mpc::MpcInput in;
+  in.x0.setZero();
+  in.x0.segment<3>(mpc::kPx) = p_WC_;
+  in.x0.segment<3>(mpc::kRoll) = rpy_;
+  in.x0.segment<3>(mpc::kVx) = v_WC_;
+  in.x0.segment<3>(mpc::kWx) = base_.w_W;
+  in.x0(mpc::kOne) = 1.0;
+  in.command.walking = state_ == FsmState::kWalk;
+  in.command.vx = in.command.walking ? command_.vx : 0.0;
+  in.command.vy = in.command.walking ? command_.vy : 0.0;
+  in.command.yaw_rate = in.command.walking ? command_.yaw_rate : 0.0;
+  if (in.command.walking) {
+    // walking: the reference starts at the current state; keep height, roll and pitch
+    setpoint_.p_W.x() = p_WC_.x();
+    setpoint_.p_W.y() = p_WC_.y();
+    if (std::abs(command_.yaw_rate) > 1e-6) setpoint_.rpy.z() = yaw;
+    const double height = command_.height > 0.0 ? command_.height : com_height_;
+    const double ground = stance_[kLeft] && stance_[kRight]
+                              ? 0.5 * (p_now[kLeft].z() + p_now[kRight].z())
+                              : (stance_[kLeft] ? p_now[kLeft].z() : p_now[kRight].z());
+    setpoint_.p_W.z() = ground + height;
+  }
+  in.setpoint = setpoint_;
+  in.schedule = &schedule_;
+  in.feet = &foot_plan_;
+  in.payload_mass = holding ? payload_.schedule.mass : 0.0;
+  in.r_payload_W = base_.R_WB * payload_.r_o_B;
+  const mpc::MpcStatus status = mpc_->Update(in);
+  if (!dump_folder_.empty()) mpc_->DumpQp(dump_folder_, tick_);
+  telemetry_.mpc_status = static_cast<int>(status);
+  telemetry_.mpc_solve_s = mpc_->timings().total_s;
+  telemetry_.mpc_failures = mpc_->failures();
+  const Eigen::MatrixXd& xr = mpc_->horizon().x_ref;
+  if (xr.cols() > 1) {
+    telemetry_.p_ref_W = xr.col(1).segment<3>(mpc::kPx);
+    telemetry_.v_ref_W = xr.col(1).segment<3>(mpc::kVx);
+    telemetry_.yaw_ref = xr(mpc::kYaw, 1);
+  }
+}
+
+void HectorController::CommandLegs(double t, JointVector* tau) {
+  const mpc::MpcPlan& plan = mpc_->plan();
+  const mpc::WrenchVector wrench = plan.valid ? plan.wrench_W : mpc::WrenchVector::Zero();
+  telemetry_.wrench_W = wrench;
+  const double yaw = rpy_.z();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const gait::LegPhase phase = gait_.PhaseOf(leg, t);
+    const bool was_stance = stance_[leg];
+    stance_[leg] = phase.contact;
+    Vec5 tau_leg = Vec5::Zero();
+    if (stance_[leg]) {
+      const Vec6 w = LegWrenchOf(wrench, leg);
+      tau_leg = StanceLegTorque(gains_.stance, model_, leg, legs_[leg], base_.R_WB, w,
+                                model::LegJointsOf(qd_, leg));
+      foothold_W_[leg] = legs_[leg].p_WE;
+    } else {
+      if (was_stance) swing_[leg]->Reset();
+      SwingInput in;
+      in.base = base_;
+      in.v_com_W = v_WC_;
+      in.v_cmd_Y = Vec2(command_.vx, command_.vy);
+      in.yaw_rate_cmd = command_.yaw_rate;
+      in.q = model::LegJointsOf(q_, leg);
+      in.qd = model::LegJointsOf(qd_, leg);
+      in.swing_phase = phase.swing_phase;
+      in.swing_duration = phase.swing_duration;
+      in.stance_duration = phase.stance_duration;
+      in.time_to_touchdown = phase.time_to_touchdown;
+      const int other = 1 - leg;
+      in.ground_height = legs_[other].p_WE.z();
+      SwingOutput out;
+      swing_[leg]->Compute(in, &out);
+      tau_leg = out.tau;
+      foothold_W_[leg] = out.foothold_W;
+      touchdown_yaw_[leg] = out.touchdown_yaw;
+    }
+    tau->segment<kLegJoints>(leg * kLegJoints) = tau_leg;
+  }
+  (void)yaw;
+  telemetry_.stance = stance_;
+  telemetry_.foothold_W = foothold_W_;
+}
+
+void HectorController::CommandArms(double t, JointVector* tau) {
+  if (!arms_) return;
+  ArmInput in;
+  in.R_WB = base_.R_WB;
+  const bool held = has_payload_ && payload_.schedule.Held(t);
+  for (int arm = 0; arm < kNumArms; ++arm) {
+    in.q[arm] = model::ArmJointsOf(q_, arm);
+    in.qd[arm] = model::ArmJointsOf(qd_, arm);
+    in.p_BE_des[arm] = hand_target_B_[arm];
+    in.q_des[arm] = model::ArmJointsOf(model_.q_nominal, arm);
+    in.load_mass[arm] = held ? 0.5 * payload_.schedule.mass : 0.0;
+  }
+  ArmOutput out;
+  arms_->Compute(in, &out);
+  for (int arm = 0; arm < kNumArms; ++arm) {
+    tau->segment<kArmJoints>(kLegJointsTotal + arm * kArmJoints) = out.tau[arm];
+  }
+}
+
+void HectorController::Compute(const robot::Sensors& sensors, robot::JointCommand* cmd) {
+  const double t = sensors.time;
+  const bool finite = InputsFinite(sensors);
+  if (finite) EstimateState(sensors);
+  gait_.Update(t);
+
+  // command limits
+  command_.vx = std::clamp(command_.vx, -config_.max_vx, config_.max_vx);
+  command_.vy = std::clamp(command_.vy, -config_.max_vy, config_.max_vy);
+  command_.yaw_rate = std::clamp(command_.yaw_rate, -config_.max_yaw_rate, config_.max_yaw_rate);
+  const bool moving = std::hypot(command_.vx, command_.vy) > config_.walk_speed_deadband ||
+                      std::abs(command_.yaw_rate) > 1e-3;
+  const bool walk_requested = command_.gait != gait::GaitId::kStanding || moving;
+
+  // gait requests while on the MPC
+  if (state_ == FsmState::kWalk || state_ == FsmState::kBalance) {
+    const gait::GaitId wanted = walk_requested
+                                    ? (command_.gait == gait::GaitId::kStanding ? gait::GaitId::kWalk
+                                                                                : command_.gait)
+                                    : gait::GaitId::kStanding;
+    const gait::GaitId target = gait_.switch_pending() ? *gait_.pending_gait() : gait_.current_gait();
+    if (wanted != target && (state_ == FsmState::kWalk || walk_requested)) {
+      gait_.RequestGait(wanted, t);
+    }
+  }
+
+  // fall detector on the estimated state (SPEC section 10), only used in balance and walk
+  double feet_z = 0.0;
+  int n_stance = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (stance_[leg]) {
+      feet_z += legs_[leg].p_WE.z();
+      ++n_stance;
+    }
+  }
+  feet_z = n_stance > 0 ? feet_z / n_stance : std::min(legs_[0].p_WE.z(), legs_[1].p_WE.z());
+  FsmInputs in;
+  in.start_requested = t >= config_.start_time;
+  in.stand_up_done = t - state_entry_time_ >= config_.stand_up_time;
+  in.walk_requested = walk_requested;
+  in.both_feet_down = gait_.current_gait() == gait::GaitId::kStanding && !gait_.switch_pending();
+  in.fall_detected = finite && (std::abs(rpy_.x()) > config_.fall_tilt ||
+                                std::abs(rpy_.y()) > config_.fall_tilt ||
+                                base_.p_WB.z() - feet_z < config_.fall_height);
+  in.inputs_non_finite = !finite;
+  in.mpc_failed_repeatedly = mpc_->consecutive_failures() >= config_.max_mpc_failures;
+  in.damping_requested = command_.damp;
+  const FsmState next = NextState(state_, in);
+  if (next != state_) {
+    state_entry_time_ = t;
+    if (next == FsmState::kStandUp) q_stand_start_ = q_;
+    if (next == FsmState::kBalance) EnterBalance();
+    if (next == FsmState::kWalk) {
+      for (int leg = 0; leg < kNumLegs; ++leg) swing_[leg]->Reset();
+    }
+    state_ = next;
+  }
+  telemetry_.state = state_;
+
+  cmd->tau_ff.setZero();
+  cmd->q_des.setZero();
+  cmd->qd_des.setZero();
+  cmd->kp.setZero();
+  cmd->kd.setZero();
+  switch (state_) {
+    case FsmState::kPassive:
+      break;
+    case FsmState::kStandUp: {
+      // cosine blend of the joint targets from the start pose to the nominal stance
+      const double s = config_.stand_up_time > 0.0
+                           ? std::clamp((t - state_entry_time_) / config_.stand_up_time, 0.0, 1.0)
+                           : 1.0;
+      const double blend = 0.5 - 0.5 * std::cos(M_PI * s);
+      for (int j = 0; j < num_joints_; ++j) {
+        cmd->q_des(j) = q_stand_start_(j) + blend * (model_.q_nominal(j) - q_stand_start_(j));
+        cmd->kp(j) = config_.stand_up_kp;
+        cmd->kd(j) = config_.stand_up_kd;
+      }
+      break;
+    }
+    case FsmState::kBalance:
+    case FsmState::kWalk: {
+      if (tick_ % mpc_every_ == 0 || !mpc_->plan().valid) UpdateMpc(t);
+      JointVector tau = JointVector::Zero();
+      CommandLegs(t, &tau);
+      CommandArms(t, &tau);
+      limiter_->Apply(q_, qd_, &tau, &telemetry_.limits);
+      cmd->tau_ff = tau;
+      break;
+    }
+    case FsmState::kDamping:
+      for (int j = 0; j < num_joints_; ++j) cmd->kd(j) = config_.damping_kd;
+      break;
+  }
+  telemetry_.p_WC = p_WC_;
+  telemetry_.v_WC = v_WC_;
+  telemetry_.rpy = rpy_;
+  telemetry_.yaw_rate_W = base_.w_W.z();
+  for (int leg = 0; leg < kNumLegs; ++leg) telemetry_.p_WF[leg] = legs_[leg].p_WE;
+  ++tick_;
+}
+
+}  // namespace hector::control

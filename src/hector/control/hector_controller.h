@@ -1,0 +1,182 @@
+// The product controller (SPEC sections 2, 7, 8): state machine, gait scheduler, the
+// force-and-moment MPC at a configurable rate (latest plan held in between), stance legs by
+// tau = -J^T w, swing legs by Raibert footholds and Cartesian PD, arms by Cartesian PD, and the
+// torque limits last. It reads only robot::Sensors and writes robot::JointCommand: it never
+// sees the simulator. Compute() does not allocate after Setup().
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "hector/common/types.h"
+#include "hector/common/visit.h"
+#include "hector/control/arm_control.h"
+#include "hector/control/base_state.h"
+#include "hector/control/fsm/fsm.h"
+#include "hector/control/gains_config.h"
+#include "hector/control/joint_limits.h"
+#include "hector/control/swing_leg.h"
+#include "hector/gait/gait_scheduler.h"
+#include "hector/model/kinematics.h"
+#include "hector/model/robot_model.h"
+#include "hector/mpc/force_mpc.h"
+#include "hector/mpc/mpc_config.h"
+#include "hector/robot/robot_interface.h"
+
+namespace hector::control {
+
+/// Controller settings (config/controller.yaml).
+struct ControllerConfig {
+  std::string state_source = "ground_truth";  // "ground_truth" (cheater) | "estimator"
+  double mpc_rate_hz = 200.0;      // MPC solves per second (100 to 1000), plan held between
+  double start_time = 0.0;         // s, passive until then, then stand up
+  double stand_up_time = 1.0;      // s, joint blend to the nominal stance
+  double stand_up_kp = 500.0;      // N m/rad, joint PD during the stand-up (legs)
+  double stand_up_kd = 8.0;        // N m s/rad
+  double damping_kd = 3.0;         // N m s/rad, damping state
+  int max_mpc_failures = 25;       // consecutive failed MPC solves before damping
+  double fall_tilt = 0.6;          // rad, |roll| or |pitch| of the estimate (SPEC section 10)
+  double fall_height = 0.30;       // m, trunk height above the stance feet (SPEC section 10)
+  double walk_speed_deadband = 0.02;  // m/s, |v| below which no walking is requested
+  double max_vx = 0.8;             // m/s, command limits
+  double max_vy = 0.3;
+  double max_yaw_rate = 2.5;       // rad/s
+  double com_height = 0.0;         // m, CoM height above the feet; 0 = model's nominal
+
+  template <typename Archive>
+  void Visit(Archive* a) {
+    a->Visit("state_source", &state_source, "state the controller uses",
+             Choices{{"ground_truth", "estimator"}});
+    a->Visit("mpc_rate_hz", &mpc_rate_hz, "MPC solve rate [Hz]", Range{10, 1000});
+    a->Visit("start_time", &start_time, "passive until this time [s]", Range{0, 1e4});
+    a->Visit("stand_up_time", &stand_up_time, "stand-up blend duration [s]", Range{0, 20});
+    a->Visit("stand_up_kp", &stand_up_kp, "stand-up joint stiffness [N m/rad]", Range{0, 5000});
+    a->Visit("stand_up_kd", &stand_up_kd, "stand-up joint damping [N m s/rad]", Range{0, 200});
+    a->Visit("damping_kd", &damping_kd, "damping-state joint damping [N m s/rad]",
+             Range{0, 200});
+    a->Visit("max_mpc_failures", &max_mpc_failures,
+             "consecutive failed MPC solves before damping", Range{1, 100000});
+    a->Visit("fall_tilt", &fall_tilt, "fall detector tilt limit [rad]", Range{0.05, 3.2});
+    a->Visit("fall_height", &fall_height, "fall detector trunk height above feet [m]",
+             Range{0.0, 2.0});
+    a->Visit("walk_speed_deadband", &walk_speed_deadband,
+             "speed below which no walking is requested [m/s]", Range{0, 1});
+    a->Visit("max_vx", &max_vx, "forward speed limit [m/s]", Range{0, 5});
+    a->Visit("max_vy", &max_vy, "lateral speed limit [m/s]", Range{0, 5});
+    a->Visit("max_yaw_rate", &max_yaw_rate, "yaw rate limit [rad/s]", Range{0, 10});
+    a->Visit("com_height", &com_height, "CoM height above the feet [m] (0: nominal)",
+             Range{0, 2});
+  }
+};
+
+/// Operator command (yaw frame Y velocities).
+struct OperatorCommand {
+  double vx = 0.0;        // m/s
+  double vy = 0.0;        // m/s
+  double yaw_rate = 0.0;  // rad/s
+  double height = 0.0;    // m, CoM height above the feet; 0 = nominal
+  gait::GaitId gait = gait::GaitId::kStanding;  // kStanding with a nonzero velocity = walk
+  bool damp = false;      // e-stop
+};
+
+/// A payload held in the hands (external-force model, SPEC section 4).
+struct PayloadState {
+  gait::LoadSchedule schedule;      // pick/drop times and mass m_o
+  Vec3 r_o_B = Vec3(0.3, 0.0, 0.0); // m, payload CoM from the robot CoM, in B
+};
+
+/// What the controller did this tick, for logs and plots.
+struct ControllerTelemetry {
+  FsmState state = FsmState::kPassive;
+  mpc::WrenchVector wrench_W = mpc::WrenchVector::Zero();  // MPC [F1; F2; M1; M2], W
+  Vec3 p_WC = Vec3::Zero();       // estimated CoM
+  Vec3 v_WC = Vec3::Zero();
+  Vec3 rpy = Vec3::Zero();
+  Vec3 p_ref_W = Vec3::Zero();    // reference CoM of the first MPC step
+  Vec3 v_ref_W = Vec3::Zero();
+  double yaw_ref = 0.0;
+  double yaw_rate_W = 0.0;
+  std::array<bool, kNumLegs> stance{true, true};
+  std::array<Vec3, kNumLegs> foothold_W{Vec3::Zero(), Vec3::Zero()};
+  std::array<Vec3, kNumLegs> p_WF{Vec3::Zero(), Vec3::Zero()};
+  double mpc_solve_s = 0.0;       // total time of the last MPC update
+  int mpc_status = 0;             // mpc::MpcStatus of the last update
+  std::int64_t mpc_failures = 0;
+  LimitsReport limits;
+};
+
+class HectorController {
+ public:
+  HectorController() = default;
+  HectorController(const HectorController&) = delete;
+  HectorController& operator=(const HectorController&) = delete;
+
+  /// Allocates everything. Throws ConfigError on inconsistent configs.
+  void Setup(const model::RobotModel& model, const ControllerConfig& config,
+             const mpc::MpcConfig& mpc_config, const GainsConfig& gains,
+             const gait::GaitLibrary& gaits, double control_period);
+
+  void SetCommand(const OperatorCommand& command) { command_ = command; }
+  void SetPayload(const PayloadState& payload) { payload_ = payload; has_payload_ = true; }
+
+  /// One 1 kHz tick: sensors in, command out. No heap allocation.
+  void Compute(const robot::Sensors& sensors, robot::JointCommand* command);
+
+  FsmState state() const { return state_; }
+  const ControllerTelemetry& telemetry() const { return telemetry_; }
+  const mpc::ForceMpc& mpc() const { return *mpc_; }
+  const model::RobotModel& model() const { return model_; }
+  /// Dump folder for every QP the MPC builds (empty: none). Setup-time only.
+  void SetQpDumpFolder(const std::string& folder) { dump_folder_ = folder; }
+
+ private:
+  void EstimateState(const robot::Sensors& sensors);
+  bool InputsFinite(const robot::Sensors& sensors) const;
+  void UpdateMpc(double t);
+  void CommandLegs(double t, JointVector* tau);
+  void CommandArms(double t, JointVector* tau);
+  void EnterBalance();
+
+  model::RobotModel model_;
+  ControllerConfig config_;
+  GainsConfig gains_;
+  std::unique_ptr<mpc::ForceMpc> mpc_;
+  gait::GaitScheduler gait_;
+  gait::HorizonSchedule schedule_;
+  mpc::FootPlan foot_plan_;
+  std::array<std::unique_ptr<SwingLeg>, kNumLegs> swing_;
+  std::unique_ptr<ArmController> arms_;
+  std::unique_ptr<JointLimiter> limiter_;
+  std::array<Vec3, kNumArms> hand_target_B_{Vec3::Zero(), Vec3::Zero()};
+  double control_period_ = 0.001;
+  int mpc_every_ = 5;
+  int num_joints_ = 0;
+  std::int64_t tick_ = 0;
+  std::string dump_folder_;
+
+  FsmState state_ = FsmState::kPassive;
+  double state_entry_time_ = 0.0;
+  JointVector q_stand_start_ = JointVector::Zero();
+  OperatorCommand command_;
+  PayloadState payload_;
+  bool has_payload_ = false;
+  mpc::StanceSetpoint setpoint_;
+
+  // estimated state of this tick
+  BaseState base_;
+  JointVector q_ = JointVector::Zero();
+  JointVector qd_ = JointVector::Zero();
+  Vec3 p_WC_ = Vec3::Zero();
+  Vec3 v_WC_ = Vec3::Zero();
+  Vec3 rpy_ = Vec3::Zero();
+  std::array<model::LegKinematics, kNumLegs> legs_{};
+  std::array<bool, kNumLegs> stance_{true, true};
+  std::array<Vec3, kNumLegs> foothold_W_{Vec3::Zero(), Vec3::Zero()};
+  std::array<double, kNumLegs> touchdown_yaw_{0.0, 0.0};
+  double com_height_ = 0.46;
+  ControllerTelemetry telemetry_;
+};
+
+}  // namespace hector::control
