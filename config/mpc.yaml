@@ -2,9 +2,14 @@
 horizon: 10                 # prediction steps h (up to 100; h = 50 at dt = 0.03 is 1.5 s)
 dt: 0.04                    # MPC step [s]
 solver: dense               # dense (condensed QP, dual active set) | riccati (stage-wise, IPM)
-# Q over [p (3); Theta (3); v (3); omega (3); 1], R over [F1; F2; M1; M2] (paper's tuning)
+# Q over [p (3); Theta (3); v (3); omega (3); 1], R over [F1; F2; M1; M2].
+# Q is the paper's. R: the paper's R = 1e-3 (forces), 5e-3 (moments) (the code default in
+# mpc_config.h) makes lateral balance on line feet too weak: with no M_x, moving the CoM
+# sideways needs unequal F_z, which that R prices above the y error, and the closed loop
+# drifts sideways and falls after ~18 s of standing (scenarios/stand.yaml). 10x smaller R
+# restores it (tests/mpc/force_mpc_test.cc: LateralOffsetIsRestored).
 q_weights: [500, 500, 500, 150, 150, 150, 1, 1, 3, 1, 1, 1, 0]
-r_weights: [1.0e-3, 1.0e-3, 1.0e-3, 1.0e-3, 1.0e-3, 1.0e-3, 5.0e-3, 5.0e-3, 5.0e-3, 5.0e-3, 5.0e-3, 5.0e-3]
+r_weights: [1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 5.0e-4, 5.0e-4, 5.0e-4, 5.0e-4, 5.0e-4, 5.0e-4]
 input_reference: gravity    # gravity: R weighs u - static weight split; zero: the paper's ||u||_R
 mu: 0.6                     # friction coefficient; the QP uses mu / sqrt(2). Slopes: >= 0.7
 f_min: 1.0                  # minimum stance normal force [N]

@@ -10,3 +10,4 @@ control:
 pass:
   must_not_fall: true
   max_com_drift: 0.01
+  drift_start_time: 1.5   # after the 1 s stand-up blend

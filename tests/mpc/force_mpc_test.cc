@@ -107,6 +107,31 @@ TEST(ForceMpcTest, DenseAndRiccatiAgree) {
 
 // A payload held in front shifts the support forward: more force on the toe side (M_y < 0
 // in the foot frame), total F_z up by m_o g.
+// With the tuned R of config/mpc.yaml (10x below the paper's), a CoM displaced sideways or
+// forwards is pushed back: the net horizontal ground force points to the set point and the
+// predicted offset shrinks over the horizon, for both QP forms.
+TEST(ForceMpcTest, LateralOffsetIsRestored) {
+  for (const char* solver : {"dense", "riccati"}) {
+    for (int axis : {kPx, kPy}) {
+      for (double offset : {0.01, -0.02}) {
+        Scenario s(10, 0.04, false);
+        s.config.solver = solver;
+        for (int i = 0; i < 6; ++i) s.config.r_weights(i) = 1e-4;
+        for (int i = 6; i < 12; ++i) s.config.r_weights(i) = 5e-4;
+        s.input.x0[axis] = offset;
+        ForceMpc mpc;
+        mpc.Setup(s.config, s.params);
+        ASSERT_EQ(mpc.Update(s.input), MpcStatus::kSolved) << solver;
+        const WrenchVector& w = mpc.plan().wrench_W;
+        const double net = w(axis) + w(3 + axis);  // F1 + F2 along the offset axis
+        EXPECT_LT(net * offset, 0.0) << solver << " axis " << axis << " offset " << offset;
+        const double end = mpc.plan().states(axis, 10);
+        EXPECT_LT(std::abs(end), 0.6 * std::abs(offset)) << solver << " axis " << axis;
+      }
+    }
+  }
+}
+
 TEST(ForceMpcTest, PayloadInFrontShiftsForcesForward) {
   Scenario sc(10, 0.04, false);
   ForceMpc mpc;

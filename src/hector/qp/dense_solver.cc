@@ -24,15 +24,20 @@ void DenseSolver::Setup(const QpDims& dims, const QpOptions& options) {
   m_ = dims.m;
   options_ = options;
   if (const char* e = std::getenv("DENSE_BULK")) settings_.bulk_fraction = std::atof(e);
+  if (const char* e = std::getenv("DENSE_CG")) settings_.max_cg_iterations = std::atoi(e);
   const int n = n_, m = m_, nc = n + m;
   L_ = Eigen::MatrixXd::Zero(n, n);
   N_ = Eigen::MatrixXd::Zero(n, n + 1);
   C_ = Eigen::MatrixXd::Zero(n + 1, n + 1);
-  for (VectorXd* v : {&v_, &u_, &x_, &gk_, &xk_, &dx_, &wn_, &wn2_, &hx_, &res_, &warm_x_}) {
+  for (VectorXd* v : {&v_, &u_, &x_, &gk_, &xk_, &dx_, &wn_, &wn2_, &hx_, &res_, &warm_x_,
+                      &cg_g_, &cg_z_, &cg_p_, &cg_hp_, &cg_vh_}) {
     *v = VectorXd::Zero(n);
   }
   for (VectorXd* v : {&lam_, &lam_star_, &beta_, &dep_, &wq_}) *v = VectorXd::Zero(n + 1);
   ax_ = VectorXd::Zero(m);
+  cg_ax_ = VectorXd::Zero(m);
+  cg_ap_ = VectorXd::Zero(m);
+  cg_w_ = VectorXd::Zero(n + 1);
   aty_ = VectorXd::Zero(n);
   row_norm_ = VectorXd::Zero(m);
   cand_ = VectorXd::Zero(2 * nc + 1);
@@ -444,6 +449,84 @@ KktResiduals DenseSolver::Residuals(const QpProblem& p, const QpSolution& s) {
   return k;
 }
 
+// d = argmin 1/2 d'(H + eps I) d + c'd subject to the working-set rows (as equalities) being
+// zero on d: the proximal step for gradient c, i.e. -P c with P = Z (Z'(H + eps I) Z)^-1 Z'.
+void DenseSolver::ApplyPrecond(const VectorXd& c, VectorXd* d) {
+  cg_vh_ = c;
+  ForwardSolve(0, cg_vh_.data());
+  const int q = q_;
+  if (q > 0) {
+    auto w = cg_w_.head(q);
+    w.noalias() = N_.leftCols(q).transpose() * cg_vh_;
+    auto Cq = C_.topLeftCorner(q, q);
+    Cq.triangularView<Eigen::Lower>().solveInPlace(w);
+    Cq.triangularView<Eigen::Lower>().transpose().solveInPlace(w);
+    d->noalias() = N_.leftCols(q) * w;
+    *d -= cg_vh_;
+  } else {
+    *d = -cg_vh_;
+  }
+  BackwardSolve(d->data());
+}
+
+// Finite termination for semidefinite H. The proximal steps on a fixed working set are a
+// Richardson iteration for the equality-constrained QP of W with the original H, preconditioned
+// by (Z'(H + eps I) Z)^-1; it converges only linearly when H is nearly singular on the null
+// space of W. Here the same preconditioner drives conjugate gradients instead, from x_ (which
+// satisfies W) with the original H, stopping at the first inactive constraint the step would
+// cross (primal ratio test) or when the proximal step is below the dual tolerance. The result
+// is the next proximal center xk_; the inner solve from there checks multipliers and
+// feasibility and changes W if needed, so the outcome is verified by the usual criteria.
+void DenseSolver::Accelerate(const QpProblem& p, double gscale, double hscale) {
+  const int n = n_, m = m_;
+  constexpr double kBig = std::numeric_limits<double>::infinity();
+  xk_ = x_;
+  if (m > 0) cg_ax_ = ax_;
+  cg_g_.noalias() = p.H * xk_;
+  cg_g_ += p.g;
+  ApplyPrecond(cg_g_, &cg_z_);
+  double rz = -cg_g_.dot(cg_z_);
+  if (!(rz > 0.0) || !std::isfinite(rz)) return;
+  cg_p_ = cg_z_;
+  const double stop = 0.01 * options_.dual_tolerance * gscale / eps_;
+  for (int it = 0; it < settings_.max_cg_iterations; ++it) {
+    if (cg_z_.lpNorm<Eigen::Infinity>() <= stop) break;
+    cg_hp_.noalias() = p.H * cg_p_;
+    const double php = cg_p_.dot(cg_hp_);
+    const double alpha = php > 1e-13 * hscale * cg_p_.squaredNorm() ? rz / php : kBig;
+    double tau = kBig;
+    for (int i = 0; i < n; ++i) {
+      if (state_[i] != 0) continue;
+      const double d = cg_p_(i);
+      if (d > 0.0 && p.ub(i) < kInf) tau = std::min(tau, (p.ub(i) + ptol_ - xk_(i)) / d);
+      if (d < 0.0 && p.lb(i) > -kInf) tau = std::min(tau, (p.lb(i) - ptol_ - xk_(i)) / d);
+    }
+    if (m > 0) cg_ap_.noalias() = p.A * cg_p_;
+    for (int j = 0; j < m; ++j) {
+      if (state_[n + j] != 0) continue;
+      const double d = cg_ap_(j);
+      if (d > 0.0 && p.ubA(j) < kInf) tau = std::min(tau, (p.ubA(j) + ptol_ - cg_ax_(j)) / d);
+      if (d < 0.0 && p.lbA(j) > -kInf) tau = std::min(tau, (p.lbA(j) - ptol_ - cg_ax_(j)) / d);
+    }
+    tau = std::max(0.0, tau);
+    if (tau < alpha) {
+      if (tau < kBig) xk_ += tau * cg_p_;
+      if (std::getenv("DENSE_DEBUG2")) std::fprintf(stderr, "  cg %d blocked tau %g alpha %g php %g z %g stop %g\n", it, tau, alpha, php, cg_z_.lpNorm<Eigen::Infinity>(), stop);
+      break;
+    }
+    xk_ += alpha * cg_p_;
+    if (m > 0) cg_ax_ += alpha * cg_ap_;
+    cg_g_ += alpha * cg_hp_;
+    ApplyPrecond(cg_g_, &cg_z_);
+    const double rz_new = -cg_g_.dot(cg_z_);
+    if (!(rz_new > 0.0) || !std::isfinite(rz_new)) break;
+    cg_p_ = cg_z_ + (rz_new / rz) * cg_p_;
+    rz = rz_new;
+  }
+  if (!xk_.allFinite()) xk_ = x_;
+  if (std::getenv("DENSE_DEBUG2")) std::fprintf(stderr, "  cg end z %g stop %g rz %g move %g\n", cg_z_.lpNorm<Eigen::Infinity>(), stop, rz, (xk_-x_).lpNorm<Eigen::Infinity>());
+}
+
 QpStatus DenseSolver::Solve(const QpProblem& p, bool warm_start, QpSolution* solution) {
   const auto t0 = std::chrono::steady_clock::now();
   SolveInfo& info = solution->info;
@@ -543,6 +626,7 @@ QpStatus DenseSolver::Solve(const QpProblem& p, bool warm_start, QpSolution* sol
         kr.complementarity <= 0.5 * options_.complementarity_tolerance) {
       break;
     }
+    if (std::getenv("DENSE_DEBUG2")) std::fprintf(stderr, "outer %d it %d q %d step %g kkt %g %g %g\n", outer, iterations_, q_, step, kr.primal, kr.dual, kr.complementarity);
     if (outer >= 2 && UnboundedDirection(p, dx_)) {
       unbounded = true;
       break;
@@ -551,7 +635,8 @@ QpStatus DenseSolver::Solve(const QpProblem& p, bool warm_start, QpSolution* sol
       prox_limit = true;
       break;
     }
-    xk_ = x_;
+    if (settings_.max_cg_iterations > 0) Accelerate(p, gscale, hscale);
+    else xk_ = x_;
     gk_ = p.g - eps_ * xk_;
     v_ = gk_;
     ForwardSolve(0, v_.data());

@@ -59,7 +59,8 @@ struct DenseSolverSettings {
   int max_prox_iterations = 5000;  // outer proximal-point steps
   double bulk_fraction = 0.5;      // add every violated row within this fraction of the worst
   int bulk_max = 1 << 30;          // at most this many extra additions per primal solve
-  double bulk_dependency_tol = 1e-4;  // squared sine a bulk addition needs (well conditioned)
+  double bulk_dependency_tol = 1e-4;
+  int max_cg_iterations = 200;     // conjugate-gradient steps per proximal step (0: off)  // squared sine a bulk addition needs (well conditioned)
 };
 
 class DenseSolver : public Solver {
@@ -98,6 +99,8 @@ class DenseSolver : public Solver {
   bool UnboundedDirection(const QpProblem& p, const Eigen::VectorXd& d);
   void FillSolution(const QpProblem& p, QpSolution* s) const;
   KktResiduals Residuals(const QpProblem& p, const QpSolution& s);
+  void ApplyPrecond(const Eigen::VectorXd& c, Eigen::VectorXd* d);
+  void Accelerate(const QpProblem& p, double gscale, double hscale);
 
   DenseSolverSettings settings_;
   QpOptions options_;
@@ -111,6 +114,7 @@ class DenseSolver : public Solver {
   Eigen::VectorXd u_, x_, ax_, gk_, xk_, dx_, row_norm_;
   Eigen::VectorXd lam_, lam_star_, beta_, dep_, wq_, wn_, wn2_;
   Eigen::VectorXd hx_, aty_, res_;
+  Eigen::VectorXd cg_g_, cg_z_, cg_p_, cg_hp_, cg_vh_, cg_ax_, cg_ap_, cg_w_;
   Eigen::VectorXd cand_;            // scaled violations of the last scan
   std::vector<int> cand_idx_;       // +-(c + 1): constraint and side of cand_
   std::vector<int> order_;

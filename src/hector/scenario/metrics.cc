@@ -62,12 +62,25 @@ ScenarioMetrics MetricsRecorder::Finish() const {
   m.duration = samples_[n - 1].t;
   m.final_height = samples_[n - 1].p_WB.z();
 
-  // drift, torque and saturation statistics, furthest x
+  auto index_at = [&](double t) {
+    int lo = 0, hi = n - 1;
+    while (lo < hi) {
+      const int mid = (lo + hi) / 2;
+      if (samples_[mid].t < t) lo = mid + 1;
+      else hi = mid;
+    }
+    return lo;
+  };
+
+  // drift (from drift_start_time on), torque and saturation statistics, furthest x
   int saturated_ticks = 0;
   m.max_x = first.p_WB.x();
+  const int i_drift = index_at(scenario_.pass.drift_start_time);
   for (int i = 0; i < n; ++i) {
     const MetricsSample& s = samples_[i];
-    m.max_com_drift = std::max(m.max_com_drift, Horizontal(s.p_WC, first.p_WC));
+    if (i >= i_drift) {
+      m.max_com_drift = std::max(m.max_com_drift, Horizontal(s.p_WC, samples_[i_drift].p_WC));
+    }
     m.max_torque_fraction = std::max(m.max_torque_fraction, s.max_torque_fraction);
     if (s.saturated) ++saturated_ticks;
     m.max_x = std::max(m.max_x, s.p_WB.x());
@@ -95,15 +108,6 @@ ScenarioMetrics MetricsRecorder::Finish() const {
 
   // push recovery: CoM error at (push end + recovery_time) against the CoM just before it
   const double recovery_time = scenario_.pass.recovery_time.value_or(2.0);
-  auto index_at = [&](double t) {
-    int lo = 0, hi = n - 1;
-    while (lo < hi) {
-      const int mid = (lo + hi) / 2;
-      if (samples_[mid].t < t) lo = mid + 1;
-      else hi = mid;
-    }
-    return lo;
-  };
   m.max_recovery_error = scenario_.disturbances.empty() ? kNaN : 0.0;
   for (const DisturbanceConfig& d : scenario_.disturbances) {
     const int i0 = std::max(0, index_at(d.t) - 1);

@@ -110,6 +110,7 @@ struct ControlConfig {
 struct PassCriteria {
   bool must_not_fall = true;                    // a scenario fall fails the run
   std::optional<double> max_com_drift;          // m, horizontal CoM drift from its start
+  double drift_start_time = 0.0;                // s, the CoM drift is measured from here on
   std::optional<double> max_recovery_error;     // m, CoM distance allowed after recovery_time
   std::optional<double> recovery_time;          // s after each disturbance ends
   std::optional<double> max_foot_slip;          // m, stance foot displacement
@@ -129,6 +130,9 @@ struct PassCriteria {
   void Visit(Archive* a) {
     a->Visit("must_not_fall", &must_not_fall, "a fall (SPEC section 10 definition) fails");
     a->Visit("max_com_drift", &max_com_drift, "max horizontal CoM drift [m]", Range{0.0, 100.0});
+    a->Visit("drift_start_time", &drift_start_time,
+             "time from which the CoM drift is measured [s] (after the stand-up)",
+             Range{0.0, 1e6});
     a->Visit("max_recovery_error", &max_recovery_error,
              "max CoM error after recovery_time [m]", Range{0.0, 100.0});
     a->Visit("recovery_time", &recovery_time, "time to recover after a push ends [s]",
