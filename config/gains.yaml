@@ -2,11 +2,13 @@
 # src/hector/control/: swing -> SwingConfig (swing_leg.h), stance -> StanceConfig
 # (stance_leg.h), arm -> ArmConfig (arm_control.h), limits -> LimitsConfig (joint_limits.h).
 swing:
-  kp: [300.0, 300.0, 300.0]     # N/m, foot position gain per yaw-frame axis (x, y, z)
-  kd: [10.0, 10.0, 10.0]        # N s/m
+  # kp, kd, apex: the released 300 / 10 / 0.15 m let the foot lag its 0.2 s swing by 5-7 cm
+  # at the scheduled touchdown (late touchdown under a full-weight stance command)
+  kp: [1500.0, 1500.0, 1500.0]  # N/m, foot position gain per yaw-frame axis (x, y, z)
+  kd: [40.0, 40.0, 40.0]        # N s/m
   kp_orientation: 20.0          # N m/rad, foot pitch and yaw (roll is not controllable)
   kd_orientation: 0.5           # N m s/rad
-  apex_height: 0.15             # m, above the higher of liftoff and touchdown
+  apex_height: 0.08             # m, above the higher of liftoff and touchdown
   k_c: 0.05                     # s, Raibert feedback k_c (v_c - v_cmd)
   hip_extra_width: 0.0          # m, outward, added to the hip's lateral offset
   hip_offset_x: 0.0             # m, forward, added to the hip's offset
@@ -14,6 +16,14 @@ swing:
   max_step_y: 0.15              # m, Raibert offset clamp (lateral)
   min_foot_width: 0.04          # m, foothold distance from the trunk's centre line
   gravity_compensation: true    # hold the swing leg's links against gravity
+  # capture-point foothold (swing_leg.h CaptureFoothold): a line foot has no roll moment, so
+  # lateral balance comes from where the foot lands (LIP orbit of step_width, deadbeat gain)
+  lip_foothold: true
+  step_width: 0.18              # m, nominal lateral distance between the feet
+  min_step_width: 0.12          # m, foothold's lateral distance from the stance foot
+  max_step_width: 0.40          # m
+  lip_velocity_gain: 0.0        # s, lateral velocity gain; 0 = deadbeat coth(omega T) / omega
+  late_descent_speed: 0.3       # m/s, swing target descent after a missed touchdown
 stance:
   joint_damping: 0.0            # N m s/rad, tau -= d qd
   gravity_compensation: true    # hold the stance leg's links against gravity

@@ -35,9 +35,9 @@ void ExpectEveryKeyPresent(const T& root, const std::string& path) {
 // config/gains.yaml lists every key with the struct defaults (SPEC section 7 released values)
 TEST(GainsConfigTest, YamlFileHasEveryKeyWithTheDefaults) {
   GainsConfig defaults;
-  EXPECT_EQ(defaults.swing.kp, Vec3(300, 300, 300));
-  EXPECT_EQ(defaults.swing.kd, Vec3(10, 10, 10));
-  EXPECT_DOUBLE_EQ(defaults.swing.apex_height, 0.15);
+  EXPECT_EQ(defaults.swing.kp, Vec3(1500, 1500, 1500));
+  EXPECT_EQ(defaults.swing.kd, Vec3(40, 40, 40));
+  EXPECT_DOUBLE_EQ(defaults.swing.apex_height, 0.08);
   GainsConfig loaded;
   loaded.swing.k_c = 0.9;  // must be overwritten by the file
   io::ReadOptions options;

@@ -5,11 +5,13 @@
 #include <cstdio>
 #include <exception>
 
+#include "hector/app/config_command.h"
 #include "hector/app/exit_code.h"
 #include "hector/common/error.h"
 
 #include "hector/app/qp_command.h"
 #include "hector/app/run_command.h"
+#include "hector/app/suite_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"HECTOR humanoid control stack: MuJoCo simulation and force-and-moment MPC"};
@@ -17,6 +19,8 @@ int main(int argc, char** argv) {
   app.set_help_all_flag("--help-all", "Print help for every subcommand");
   hector::app::AddRunCommand(&app);
   hector::app::AddQpCommand(&app);
+  hector::app::AddSuiteCommand(&app);
+  hector::app::AddConfigCommand(&app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -108,11 +108,47 @@ void HectorController::EnterBalance() {
   for (int leg = 0; leg < kNumLegs; ++leg) swing_[leg]->Reset();
 }
 
+bool HectorController::UpdateContacts(double t) {
+  std::array<bool, kNumLegs> next = stance_;
+  for (int leg = 0; leg < kNumLegs; ++leg) phase_[leg] = gait_.PhaseOf(leg, t);
+  // touchdowns: scheduled, and the foot is down (or it is too late to wait)
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (!phase_[leg].contact || stance_[leg]) continue;
+    if (late_start_[leg] < 0.0) late_start_[leg] = t;
+    late_s_[leg] = t - late_start_[leg];
+    const int other = 1 - leg;
+    const double ground = legs_[other].p_WE.z();
+    const bool down = !config_.touchdown_detection ||
+                      legs_[leg].p_WE.z() - ground < config_.contact_height ||
+                      late_s_[leg] >= config_.max_touchdown_delay;
+    if (down) next[leg] = true;
+  }
+  // liftoffs: scheduled, and the other foot is down
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (phase_[leg].contact || !stance_[leg]) continue;
+    const int other = 1 - leg;
+    if (!config_.touchdown_detection || next[other]) next[leg] = false;
+  }
+  bool changed = false;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    liftoff_[leg] = stance_[leg] && !next[leg];
+    if (next[leg]) {
+      late_start_[leg] = -1.0;
+      late_s_[leg] = 0.0;
+    }
+    changed = changed || next[leg] != stance_[leg];
+    stance_[leg] = next[leg];
+  }
+  return changed;
+}
+
 void HectorController::UpdateMpc(double t) {
   const mpc::MpcConfig& mc = mpc_->config();
   const int h = mc.horizon;
   const double dt = mc.dt;
   gait_.FillHorizon(t, dt, h, &schedule_);
+  // the first step sees the actual contacts (late touchdown, delayed liftoff)
+  for (int leg = 0; leg < kNumLegs; ++leg) schedule_.sigma[leg][0] = stance_[leg] ? 1 : 0;
   const bool holding = has_payload_;
   if (holding) {
     payload_.schedule.FillHorizon(t, dt, h, &schedule_);
@@ -133,7 +169,9 @@ void HectorController::UpdateMpc(double t) {
   std::array<Mat3, kNumLegs> R_now;
   std::array<double, kNumLegs> td_yaw;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    p_now[leg] = legs_[leg].p_WE;
+    // a late foot is planned at its foothold, not in the air
+    const bool late = !stance_[leg] && phase_[leg].contact;
+    p_now[leg] = late ? foothold_W_[leg] : legs_[leg].p_WE;
     R_now[leg] = legs_[leg].R_WE;
     if (stance_[leg]) {
       next[leg] = p_now[leg] + step_W;
@@ -191,9 +229,7 @@ void HectorController::CommandLegs(double t, JointVector* tau) {
   telemetry_.wrench_W = wrench;
   const double yaw = rpy_.z();
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const gait::LegPhase phase = gait_.PhaseOf(leg, t);
-    const bool was_stance = stance_[leg];
-    stance_[leg] = phase.contact;
+    const gait::LegPhase& phase = phase_[leg];
     Vec5 tau_leg = Vec5::Zero();
     if (stance_[leg]) {
       const Vec6 w = LegWrenchOf(wrench, leg);
@@ -201,7 +237,8 @@ void HectorController::CommandLegs(double t, JointVector* tau) {
                                 model::LegJointsOf(qd_, leg));
       foothold_W_[leg] = legs_[leg].p_WE;
     } else {
-      if (was_stance) swing_[leg]->Reset();
+      if (liftoff_[leg]) swing_[leg]->Reset();
+      const bool late = phase.contact;  // scheduled stance, not down yet
       SwingInput in;
       in.base = base_;
       in.v_com_W = v_WC_;
@@ -209,12 +246,16 @@ void HectorController::CommandLegs(double t, JointVector* tau) {
       in.yaw_rate_cmd = command_.yaw_rate;
       in.q = model::LegJointsOf(q_, leg);
       in.qd = model::LegJointsOf(qd_, leg);
-      in.swing_phase = phase.swing_phase;
+      in.swing_phase = late ? 1.0 : phase.swing_phase;
       in.swing_duration = phase.swing_duration;
       in.stance_duration = phase.stance_duration;
-      in.time_to_touchdown = phase.time_to_touchdown;
+      in.time_to_touchdown = late ? 0.0 : phase.time_to_touchdown;
+      in.late_s = late ? late_s_[leg] : 0.0;
       const int other = 1 - leg;
       in.ground_height = legs_[other].p_WE.z();
+      in.p_WC = p_WC_;
+      in.p_WS = legs_[other].p_WE;
+      in.step_duration = 0.5 * (phase.stance_duration + phase.swing_duration);
       SwingOutput out;
       swing_[leg]->Compute(in, &out);
       tau_leg = out.tau;
@@ -329,7 +370,8 @@ void HectorController::Compute(const robot::Sensors& sensors, robot::JointComman
     }
     case FsmState::kBalance:
     case FsmState::kWalk: {
-      if (tick_ % mpc_every_ == 0 || !mpc_->plan().valid) UpdateMpc(t);
+      const bool contacts_changed = UpdateContacts(t);
+      if (tick_ % mpc_every_ == 0 || contacts_changed || !mpc_->plan().valid) UpdateMpc(t);
       JointVector tau = JointVector::Zero();
       CommandLegs(t, &tau);
       CommandArms(t, &tau);

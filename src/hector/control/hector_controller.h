@@ -44,6 +44,11 @@ struct ControllerConfig {
   double max_vy = 0.3;
   double max_yaw_rate = 2.5;       // rad/s
   double com_height = 0.0;         // m, CoM height above the feet; 0 = model's nominal
+  // contact handling: a scheduled touchdown counts only once the foot is down, a scheduled
+  // liftoff waits until the other foot is down (the MPC and the legs use the actual phases)
+  bool touchdown_detection = true;
+  double contact_height = 0.01;    // m, foot above the stance foot's height that counts as down
+  double max_touchdown_delay = 0.08;  // s, a late foot counts as down after this long
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -68,6 +73,12 @@ struct ControllerConfig {
     a->Visit("max_yaw_rate", &max_yaw_rate, "yaw rate limit [rad/s]", Range{0, 10});
     a->Visit("com_height", &com_height, "CoM height above the feet [m] (0: nominal)",
              Range{0, 2});
+    a->Visit("touchdown_detection", &touchdown_detection,
+             "stance starts at the detected touchdown, liftoff waits for the other foot");
+    a->Visit("contact_height", &contact_height,
+             "foot height above the stance foot counted as touchdown [m]", Range{0, 0.2});
+    a->Visit("max_touchdown_delay", &max_touchdown_delay,
+             "a late foot counts as down after this long [s]", Range{0, 1});
   }
 };
 
@@ -134,6 +145,9 @@ class HectorController {
  private:
   void EstimateState(const robot::Sensors& sensors);
   bool InputsFinite(const robot::Sensors& sensors) const;
+  /// Actual stance of each leg from the schedule and the detected touchdowns; true when a
+  /// leg changed phase this tick.
+  bool UpdateContacts(double t);
   void UpdateMpc(double t);
   void CommandLegs(double t, JointVector* tau);
   void CommandArms(double t, JointVector* tau);
@@ -175,6 +189,10 @@ class HectorController {
   std::array<bool, kNumLegs> stance_{true, true};
   std::array<Vec3, kNumLegs> foothold_W_{Vec3::Zero(), Vec3::Zero()};
   std::array<double, kNumLegs> touchdown_yaw_{0.0, 0.0};
+  std::array<gait::LegPhase, kNumLegs> phase_{};
+  std::array<double, kNumLegs> late_s_{0.0, 0.0};       // s, past a scheduled touchdown
+  std::array<double, kNumLegs> late_start_{-1.0, -1.0};  // s, time of the missed touchdown
+  std::array<bool, kNumLegs> liftoff_{false, false};     // lifted off this tick
   double com_height_ = 0.46;
   ControllerTelemetry telemetry_;
 };

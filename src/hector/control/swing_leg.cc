@@ -86,6 +86,53 @@ Vec3 RaibertFoothold(const SwingConfig& config, int leg, const Vec2& hip_offset_
   return Vec3(p_xy.x(), p_xy.y(), in.ground_height);
 }
 
+Vec3 CaptureFoothold(const SwingConfig& config, int leg, const Vec2& hip_offset_Y,
+                     const FootholdInput& in) {
+  constexpr double kGravity = 9.81;
+  const double t_td = std::max(in.time_to_touchdown, 0.0);
+  const double h = std::max(in.p_WC.z() - in.p_WS.z(), 0.2);
+  const double omega = std::sqrt(kGravity / h);
+  // CoM at touchdown in the current yaw frame, relative to the stance foot: LIP laterally,
+  // constant velocity forward (the MPC tracks the forward speed)
+  const Eigen::Matrix2d R_WY = Rot2(in.yaw);
+  const Vec2 rel_Y = R_WY.transpose() * (in.p_WC - in.p_WS).head<2>();
+  const Vec2 v_Y = R_WY.transpose() * in.v_W.head<2>();
+  const double ch = std::cosh(omega * t_td);
+  const double sh = std::sinh(omega * t_td);
+  const Vec2 rel_td(rel_Y.x() + v_Y.x() * t_td, rel_Y.y() * ch + v_Y.y() / omega * sh);
+  const Vec2 v_td_Y(v_Y.x(), rel_Y.y() * omega * sh + v_Y.y() * ch);
+  const Vec2 c_td = in.p_WS.head<2>() + R_WY * rel_td;
+  // everything else in the touchdown yaw frame
+  const double yaw_td = in.yaw + in.yaw_rate_cmd * t_td;
+  const Eigen::Matrix2d R_WT = Rot2(yaw_td);
+  const Vec2 v = R_WT.transpose() * (R_WY * v_td_Y);
+  const Vec2& v_cmd = in.v_cmd_Y;
+  const double side = leg == kLeft ? 1.0 : -1.0;
+  const double T = std::max(in.step_duration, 0.05);
+  const double w = 0.5 * config.step_width;
+  const double v_star = w * omega * std::tanh(0.5 * omega * T);
+  const double K = config.lip_velocity_gain > 0.0 ? config.lip_velocity_gain
+                                                  : 1.0 / (omega * std::tanh(omega * T));
+  Vec2 offset;
+  offset.x() = std::clamp(0.5 * in.stance_duration * v.x() + config.k_c * (v.x() - v_cmd.x()),
+                          -config.max_step_x, config.max_step_x) +
+               hip_offset_Y.x();
+  offset.y() = side * (w - K * v_star) + K * (v.y() - v_cmd.y()) + 0.5 * T * v_cmd.y();
+  Vec2 p_xy = c_td + R_WT * offset;
+  // lateral limits in the touchdown yaw frame: from the stance foot, and the centre line
+  const Vec2 c_now = in.p_WC.head<2>();
+  Vec2 from_stance = R_WT.transpose() * (p_xy - in.p_WS.head<2>());
+  from_stance.y() = side * std::clamp(side * from_stance.y(), config.min_step_width,
+                                      config.max_step_width);
+  p_xy = in.p_WS.head<2>() + R_WT * from_stance;
+  Vec2 from_trunk = R_WT.transpose() * (p_xy - c_now);
+  if (side * from_trunk.y() < config.min_foot_width) {
+    from_trunk.y() = side * config.min_foot_width;
+    p_xy = c_now + R_WT * from_trunk;
+  }
+  return Vec3(p_xy.x(), p_xy.y(), in.ground_height);
+}
+
 SwingLeg::SwingLeg(const model::RobotModel& model, int leg, const SwingConfig& config)
     : model_(&model), leg_(leg), config_(config) {
   HECTOR_DEMAND(leg == kLeft || leg == kRight);
@@ -131,13 +178,22 @@ void SwingLeg::Compute(const SwingInput& in, SwingOutput* out) {
   fh.time_to_touchdown = in.time_to_touchdown;
   fh.stance_duration = in.stance_duration;
   fh.ground_height = in.ground_height;
-  out->foothold_W = RaibertFoothold(config_, leg_, hip_offset_Y_, fh);
+  fh.p_WC = in.p_WC;
+  fh.p_WS = in.p_WS;
+  fh.step_duration = in.step_duration;
+  out->foothold_W = config_.lip_foothold ? CaptureFoothold(config_, leg_, hip_offset_Y_, fh)
+                                         : RaibertFoothold(config_, leg_, hip_offset_Y_, fh);
   out->touchdown_yaw =
       TouchdownYaw(yaw, in.yaw_rate_cmd, in.time_to_touchdown, in.stance_duration);
 
   // trajectory point
   EvaluateSwingTrajectory(p0_W_, out->foothold_W, config_.apex_height, s, duration,
                           &out->p_des_W, &out->v_des_W);
+  // missed touchdown: keep reaching down for the ground
+  if (in.late_s > 0.0) {
+    out->p_des_W.z() -= config_.late_descent_speed * in.late_s;
+    out->v_des_W.z() = -config_.late_descent_speed;
+  }
   const double dyaw = WrapAngle(out->touchdown_yaw - yaw0_);
   out->yaw_des = yaw0_ + dyaw * SwingBlend(s);
   const double yaw_rate_des = duration > 1e-6 ? dyaw * SwingBlendRate(s) / duration : 0.0;

@@ -44,11 +44,11 @@ namespace hector::control {
 
 /// Swing leg gains and foothold parameters (config/gains.yaml, key "swing").
 struct SwingConfig {
-  Vec3 kp = Vec3(300.0, 300.0, 300.0);  // N/m, foot position gain per Y axis
-  Vec3 kd = Vec3(10.0, 10.0, 10.0);     // N s/m
+  Vec3 kp = Vec3(1500.0, 1500.0, 1500.0);  // N/m, foot position gain per Y axis
+  Vec3 kd = Vec3(40.0, 40.0, 40.0);     // N s/m
   double kp_orientation = 20.0;         // N m/rad, foot pitch and yaw
   double kd_orientation = 0.5;          // N m s/rad
-  double apex_height = 0.15;            // m, above the higher of liftoff and touchdown
+  double apex_height = 0.08;            // m, above the higher of liftoff and touchdown
   double k_c = 0.05;                    // s, Raibert velocity feedback gain
   double hip_extra_width = 0.0;         // m, added to the hip's lateral offset (outward)
   double hip_offset_x = 0.0;            // m, added to the hip's forward offset
@@ -56,6 +56,13 @@ struct SwingConfig {
   double max_step_y = 0.15;             // m, clamp of the Raibert offset, lateral
   double min_foot_width = 0.04;         // m, foothold at least this far on its own side
   bool gravity_compensation = true;     // hold the leg links against gravity
+  // capture-point (LIP) foothold, see CaptureFoothold(); false: RaibertFoothold()
+  bool lip_foothold = true;
+  double step_width = 0.18;             // m, nominal lateral distance between the feet
+  double min_step_width = 0.12;         // m, lateral foothold distance from the stance foot
+  double max_step_width = 0.40;         // m
+  double lip_velocity_gain = 0.0;       // s, K_v of the lateral feedback; 0 = deadbeat
+  double late_descent_speed = 0.3;      // m/s, target descent after a missed touchdown
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -76,6 +83,19 @@ struct SwingConfig {
              Range{0, 0.5});
     a->Visit("gravity_compensation", &gravity_compensation,
              "hold the swing leg's links against gravity");
+    a->Visit("lip_foothold", &lip_foothold,
+             "capture-point (LIP) foothold instead of the hip-based Raibert foothold");
+    a->Visit("step_width", &step_width, "nominal lateral distance between the feet [m]",
+             Range{0.0, 1.0});
+    a->Visit("min_step_width", &min_step_width,
+             "smallest lateral foothold distance from the stance foot [m]", Range{0.0, 1.0});
+    a->Visit("max_step_width", &max_step_width,
+             "largest lateral foothold distance from the stance foot [m]", Range{0.0, 2.0});
+    a->Visit("lip_velocity_gain", &lip_velocity_gain,
+             "lateral velocity feedback gain of the LIP foothold [s] (0: deadbeat)",
+             Range{0.0, 2.0});
+    a->Visit("late_descent_speed", &late_descent_speed,
+             "swing target descent speed after a missed touchdown [m/s]", Range{0.0, 5.0});
   }
 };
 
@@ -89,11 +109,29 @@ struct FootholdInput {
   double time_to_touchdown = 0.0;  // s
   double stance_duration = 0.2;    // s, T_stance of the coming stance
   double ground_height = 0.0;      // m, touchdown height (current stance foot height)
+  // for CaptureFoothold only
+  Vec3 p_WC = Vec3::Zero();        // m, CoM
+  Vec3 p_WS = Vec3::Zero();        // m, the other (stance) foot
+  double step_duration = 0.2;      // s, touchdown to the other leg's next touchdown
 };
 
 /// Raibert foothold in W for a hip at hip_offset_Y (x, y in the yaw frame, incl. the extra
 /// width) of leg `leg` (the side for min_foot_width). z = ground_height.
 Vec3 RaibertFoothold(const SwingConfig& config, int leg, const Vec2& hip_offset_Y,
+                     const FootholdInput& in);
+
+/// Capture-point foothold (linear inverted pendulum, height h = CoM above the stance foot,
+/// omega = sqrt(g / h)), in W; z = ground_height. The CoM at touchdown is predicted from the
+/// stance foot p_WS: laterally by the LIP, forward at constant velocity. In the touchdown yaw
+/// frame Y, relative to that predicted CoM c and velocity v:
+///   x = hip_x + v_x T_stance / 2 + k_c (v_x - v_cmd,x)               (Raibert, |.| clamped)
+///   y = side (w - K v*) + K (v_y - v_cmd,y) + v_cmd,y T / 2
+/// with T = step_duration, w = step_width / 2, v* = w omega tanh(omega T / 2) the lateral
+/// speed of the periodic in-place orbit at touchdown, and K = coth(omega T) / omega (the
+/// deadbeat gain of the LIP step-to-step map) unless lip_velocity_gain > 0. The foothold's
+/// lateral distance from the stance foot is kept in [min_step_width, max_step_width] on the
+/// leg's own side, and at least min_foot_width from the trunk's centre line.
+Vec3 CaptureFoothold(const SwingConfig& config, int leg, const Vec2& hip_offset_Y,
                      const FootholdInput& in);
 
 /// Touchdown yaw of the foot: the body's yaw at mid-stance of the coming stance.
@@ -122,6 +160,10 @@ struct SwingInput {
   double stance_duration = 0.2;  // s, of the coming stance
   double time_to_touchdown = 0.2;  // s
   double ground_height = 0.0;    // m, current stance foot height
+  Vec3 p_WC = Vec3::Zero();      // m, CoM (CaptureFoothold)
+  Vec3 p_WS = Vec3::Zero();      // m, the stance foot (CaptureFoothold)
+  double step_duration = 0.2;    // s, touchdown to the other leg's next touchdown
+  double late_s = 0.0;           // s, time since the scheduled touchdown without contact
 };
 
 /// Results of one tick.

@@ -30,7 +30,7 @@ void DenseSolver::Setup(const QpDims& dims, const QpOptions& options) {
   N_ = Eigen::MatrixXd::Zero(n, n + 1);
   C_ = Eigen::MatrixXd::Zero(n + 1, n + 1);
   for (VectorXd* v : {&v_, &u_, &x_, &gk_, &xk_, &dx_, &wn_, &wn2_, &hx_, &res_, &warm_x_,
-                      &cg_g_, &cg_z_, &cg_p_, &cg_hp_, &cg_vh_}) {
+                      &cg_g_, &cg_z_, &cg_p_, &cg_hp_, &cg_vh_, &cg_best_}) {
     *v = VectorXd::Zero(n);
   }
   for (VectorXd* v : {&lam_, &lam_star_, &beta_, &dep_, &wq_}) *v = VectorXd::Zero(n + 1);
@@ -489,40 +489,72 @@ void DenseSolver::Accelerate(const QpProblem& p, double gscale, double hscale) {
   if (!(rz > 0.0) || !std::isfinite(rz)) return;
   cg_p_ = cg_z_;
   const double stop = 0.01 * options_.dual_tolerance * gscale / eps_;
+  // The plain proximal step (center x_) would leave a step of ||z0||; keep the iterate whose
+  // step is smallest (CG may wander along directions of tiny curvature without gaining).
+  double best_z = cg_z_.lpNorm<Eigen::Infinity>();
+  cg_best_ = x_;
   for (int it = 0; it < settings_.max_cg_iterations; ++it) {
     if (cg_z_.lpNorm<Eigen::Infinity>() <= stop) break;
     cg_hp_.noalias() = p.H * cg_p_;
     const double php = cg_p_.dot(cg_hp_);
     const double alpha = php > 1e-13 * hscale * cg_p_.squaredNorm() ? rz / php : kBig;
     double tau = kBig;
+    int block = -1, block_side = 0;
+    auto ratio = [&](int c, double d, double val, double lo, double hi) {
+      if (d > 0.0 && hi < kInf) {
+        const double t = (hi + ptol_ - val) / d;
+        if (t < tau) { tau = t; block = c; block_side = 1; }
+      } else if (d < 0.0 && lo > -kInf) {
+        const double t = (lo - ptol_ - val) / d;
+        if (t < tau) { tau = t; block = c; block_side = -1; }
+      }
+    };
     for (int i = 0; i < n; ++i) {
-      if (state_[i] != 0) continue;
-      const double d = cg_p_(i);
-      if (d > 0.0 && p.ub(i) < kInf) tau = std::min(tau, (p.ub(i) + ptol_ - xk_(i)) / d);
-      if (d < 0.0 && p.lb(i) > -kInf) tau = std::min(tau, (p.lb(i) - ptol_ - xk_(i)) / d);
+      if (state_[i] == 0) ratio(i, cg_p_(i), xk_(i), p.lb(i), p.ub(i));
     }
     if (m > 0) cg_ap_.noalias() = p.A * cg_p_;
     for (int j = 0; j < m; ++j) {
-      if (state_[n + j] != 0) continue;
-      const double d = cg_ap_(j);
-      if (d > 0.0 && p.ubA(j) < kInf) tau = std::min(tau, (p.ubA(j) + ptol_ - cg_ax_(j)) / d);
-      if (d < 0.0 && p.lbA(j) > -kInf) tau = std::min(tau, (p.lbA(j) - ptol_ - cg_ax_(j)) / d);
+      if (state_[n + j] == 0) ratio(n + j, cg_ap_(j), cg_ax_(j), p.lbA(j), p.ubA(j));
     }
     tau = std::max(0.0, tau);
     if (tau < alpha) {
-      if (tau < kBig) xk_ += tau * cg_p_;
-      if (std::getenv("DENSE_DEBUG2")) std::fprintf(stderr, "  cg %d blocked tau %g alpha %g php %g z %g stop %g\n", it, tau, alpha, php, cg_z_.lpNorm<Eigen::Infinity>(), stop);
-      break;
+      if (block < 0) break;  // no curvature and nothing blocks: left to the outer loop
+      // Step to the blocking constraint and take it into W with a zero multiplier (the dual
+      // stays feasible; the next dual step drops it if it does not belong), then restart.
+      xk_ += tau * cg_p_;
+      if (m > 0) cg_ax_ += tau * cg_ap_;
+      cg_g_ += tau * cg_hp_;
+      if (q_ >= n || !Add(p, block, block_side, Lower(p, block) == Upper(p, block),
+                          settings_.bulk_dependency_tol)) {
+        break;
+      }
+      ++iterations_;
+      ApplyPrecond(cg_g_, &cg_z_);
+      const double zn = cg_z_.lpNorm<Eigen::Infinity>();
+      if (zn < best_z) {
+        best_z = zn;
+        cg_best_ = xk_;
+      }
+      rz = -cg_g_.dot(cg_z_);
+      if (!(rz > 0.0) || !std::isfinite(rz)) break;
+      cg_p_ = cg_z_;
+      continue;
     }
     xk_ += alpha * cg_p_;
     if (m > 0) cg_ax_ += alpha * cg_ap_;
     cg_g_ += alpha * cg_hp_;
     ApplyPrecond(cg_g_, &cg_z_);
+    const double zn = cg_z_.lpNorm<Eigen::Infinity>();
+    if (zn < best_z) {
+      best_z = zn;
+      cg_best_ = xk_;
+    }
     const double rz_new = -cg_g_.dot(cg_z_);
     if (!(rz_new > 0.0) || !std::isfinite(rz_new)) break;
     cg_p_ = cg_z_ + (rz_new / rz) * cg_p_;
     rz = rz_new;
   }
+  xk_ = cg_best_;
   if (!xk_.allFinite()) xk_ = x_;
   if (std::getenv("DENSE_DEBUG2")) std::fprintf(stderr, "  cg end z %g stop %g rz %g move %g\n", cg_z_.lpNorm<Eigen::Infinity>(), stop, rz, (xk_-x_).lpNorm<Eigen::Infinity>());
 }

@@ -114,7 +114,7 @@ class DenseSolver : public Solver {
   Eigen::VectorXd u_, x_, ax_, gk_, xk_, dx_, row_norm_;
   Eigen::VectorXd lam_, lam_star_, beta_, dep_, wq_, wn_, wn2_;
   Eigen::VectorXd hx_, aty_, res_;
-  Eigen::VectorXd cg_g_, cg_z_, cg_p_, cg_hp_, cg_vh_, cg_ax_, cg_ap_, cg_w_;
+  Eigen::VectorXd cg_g_, cg_z_, cg_p_, cg_hp_, cg_vh_, cg_ax_, cg_ap_, cg_w_, cg_best_;
   Eigen::VectorXd cand_;            // scaled violations of the last scan
   std::vector<int> cand_idx_;       // +-(c + 1): constraint and side of cand_
   std::vector<int> order_;

@@ -599,7 +599,7 @@ bool RiccatiSolver::Factorize(const OcpQp& qp) {
       regularized += Cholesky(M, nv, diag_.head(nv));  // P_0 factor for the initial state
     }
   }
-  regularized_ = regularized;
+  (void)regularized;
   return true;
 }
 
@@ -661,10 +661,6 @@ void RiccatiSolver::SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl,
       du[j] = a;
     }
     LowerTransposeSolve(nu, s.M.data(), nv, du);
-    if (dims_.N == 0 && regularized_ == 0) {
-      RefineSingleStage();
-      RefineSingleStage();
-    }
     if (k < dims_.N) {
       const Stage& n = st_[k + 1];
       double* dx1 = dz_.data() + n.oz + n.nu;
@@ -689,34 +685,7 @@ void RiccatiSolver::SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl,
   dlam_l_ = mask_l_.cwiseProduct((-rcl - lam_l_.cwiseProduct(ds_l_)).cwiseProduct(inv_sl_));
   dlam_u_ = mask_u_.cwiseProduct((-rcu - lam_u_.cwiseProduct(ds_u_)).cwiseProduct(inv_su_));
   // equality rows: a' dz - dy / sigma_eq = -(v - lb)
-  dy_eq_ = sigma_eq_ * mask_e_.cwiseProduct(dv_ + v_ - lb_);
-}
-
-void RiccatiSolver::RefineSingleStage() {
-  // one step of iterative refinement of M dz = -h for a single-stage (dense) problem, where
-  // M = L L' is the full factor: ill-conditioned dense QPs (equality rows weighted by
-  // sigma_eq) otherwise stall with dual residuals near the tolerance
-  const Stage& s = st_[0];
-  const int nv = s.nv;
-  double* z = dz_.data() + s.oz;
-  double* r = lu_.data() + s.oz;  // free once du is known
-  double* hz = diag_.data();      // Cholesky scratch, free here
-  for (int i = 0; i < nv; ++i) {
-    r[i] = -hvec_(i) - (sigma_(s.oc + i) + reg_) * z[i];
-    hz[i] = 0.0;
-  }
-  SpScatter(nv, s.h.ptr.data(), s.h.idx.data(), s.h.val.data(), z, hz);
-  for (int i = 0; i < nv; ++i) r[i] -= hz[i];
-  if (s.ng > 0) {
-    double* gz = dv_.data() + s.oc + nv;  // overwritten by the row steps afterwards
-    for (int i = 0; i < s.ng; ++i) gz[i] = 0.0;
-    SpGather(s.ng, s.g.ptr.data(), s.g.idx.data(), s.g.val.data(), z, gz);
-    for (int i = 0; i < s.ng; ++i) gz[i] *= -sigma_(s.oc + nv + i);
-    SpScatter(s.ng, s.g.ptr.data(), s.g.idx.data(), s.g.val.data(), gz, r);
-  }
-  LowerSolve(nv, s.M.data(), nv, r);
-  LowerTransposeSolve(nv, s.M.data(), nv, r);
-  for (int i = 0; i < nv; ++i) z[i] += r[i];
+  dy_eq_ = sigma_eq_ * mask_e_.cwiseProduct(dv_ + (v_ - lb_));  // small residual first
 }
 
 double RiccatiSolver::MaxStep(double tau) const {

@@ -114,7 +114,6 @@ class RiccatiSolver : public Solver {
   void ComputeResiduals(const OcpQp& qp);
   bool Factorize(const OcpQp& qp);
   void SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl, const Eigen::VectorXd& rcu);
-  void RefineSingleStage();
   double MaxStep(double tau) const;
   bool CheckDualInfeasible(const OcpQp& qp);
   bool CheckPrimalInfeasible(const OcpQp& qp);
@@ -164,7 +163,6 @@ class RiccatiSolver : public Solver {
   double hz_norm_ = 0.0, g_norm_ = 0.0;
   double objective_lin_ = 0.0;
   double reg_ = 0.0;         // proximal regularization on the Riccati diagonal
-  int regularized_ = 0;      // pivots regularized by the last factorization
   // scaled KKT measures of the current iterate
   double res_primal_ = 0.0, res_dual_ = 0.0, res_compl_ = 0.0;
 

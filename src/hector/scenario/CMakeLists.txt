@@ -1,2 +1,2 @@
-hector_add_library(scenario SOURCES metrics.cc command_script.cc runner.cc plots.cc
+hector_add_library(scenario SOURCES metrics.cc command_script.cc runner.cc plots.cc suite.cc
                    DEPS hector_common hector_robot hector_io hector_sim hector_control hector_model)

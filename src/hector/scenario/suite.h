@@ -1,0 +1,37 @@
+// `hector suite`: every scenario under a folder (fixtures/ excluded), run one after another,
+// summarized as a table (scenario, pass, key metrics) on stdout, in suite.md and suite.json.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "hector/scenario/runner.h"
+
+namespace hector::scenario {
+
+struct SuiteOptions {
+  std::string scenario_dir;             // default: the repository's scenarios/
+  std::string out_dir = "out/suite";    // one subfolder per scenario
+  std::vector<std::string> overrides;   // applied to every scenario (--set)
+  std::vector<std::string> only;        // run only these scenario names (empty: all)
+  bool plots = true;
+};
+
+struct SuiteEntry {
+  std::string file;
+  std::string name;
+  bool passed = false;
+  std::string error;   // setup error (bad file), empty otherwise
+  RunResult result;
+};
+
+/// Scenario files of the suite: *.yaml directly in dir, sorted, fixtures excluded.
+std::vector<std::string> ListSuiteScenarios(const std::string& dir);
+
+/// Runs the suite; progress goes to stdout. Writes out_dir/suite.md and suite.json.
+std::vector<SuiteEntry> RunSuite(const SuiteOptions& options);
+
+/// Markdown table of the results.
+std::string SuiteMarkdown(const std::vector<SuiteEntry>& entries);
+
+}  // namespace hector::scenario
