@@ -3,3 +3,15 @@
 hector_add_test(plots_test
   SOURCES plots_test.cc ${HECTOR_SOURCE_DIR}/src/hector/scenario/plots.cc
   LABELS unit)
+
+# Short closed-loop scenarios in MuJoCo, judged on ground truth (SPEC section 10). Each runs
+# `hector run` on the repository's scenario file with a shorter duration; exit 0 = pass.
+function(hector_scenario_test name file duration)
+  add_test(NAME scenario_${name}
+           COMMAND $<TARGET_FILE:hector> run ${HECTOR_SOURCE_DIR}/scenarios/${file}
+                   --set duration_s=${duration} --no-plots --quiet
+                   --out ${CMAKE_BINARY_DIR}/scenario_runs/${name} ${ARGN})
+  set_tests_properties(scenario_${name} PROPERTIES LABELS scenario TIMEOUT 300)
+endfunction()
+hector_scenario_test(stand_pd_fixture fixtures/stand_pd.yaml 3.0)
+hector_scenario_test(stand stand.yaml 8.0)

@@ -25,6 +25,7 @@ void DenseSolver::Setup(const QpDims& dims, const QpOptions& options) {
   options_ = options;
   if (const char* e = std::getenv("DENSE_BULK")) settings_.bulk_fraction = std::atof(e);
   if (const char* e = std::getenv("DENSE_CG")) settings_.max_cg_iterations = std::atoi(e);
+  if (const char* e = std::getenv("DENSE_STALL")) settings_.cg_stall = std::atoi(e);
   const int n = n_, m = m_, nc = n + m;
   L_ = Eigen::MatrixXd::Zero(n, n);
   N_ = Eigen::MatrixXd::Zero(n, n + 1);
@@ -493,6 +494,7 @@ void DenseSolver::Accelerate(const QpProblem& p, double gscale, double hscale) {
   // step is smallest (CG may wander along directions of tiny curvature without gaining).
   double best_z = cg_z_.lpNorm<Eigen::Infinity>();
   cg_best_ = x_;
+  int stalled = 0;
   for (int it = 0; it < settings_.max_cg_iterations; ++it) {
     if (cg_z_.lpNorm<Eigen::Infinity>() <= stop) break;
     cg_hp_.noalias() = p.H * cg_p_;
@@ -518,27 +520,15 @@ void DenseSolver::Accelerate(const QpProblem& p, double gscale, double hscale) {
     }
     tau = std::max(0.0, tau);
     if (tau < alpha) {
-      if (block < 0) break;  // no curvature and nothing blocks: left to the outer loop
-      // Step to the blocking constraint and take it into W with a zero multiplier (the dual
-      // stays feasible; the next dual step drops it if it does not belong), then restart.
-      xk_ += tau * cg_p_;
-      if (m > 0) cg_ax_ += tau * cg_ap_;
-      cg_g_ += tau * cg_hp_;
-      if (q_ >= n || !Add(p, block, block_side, Lower(p, block) == Upper(p, block),
-                          settings_.bulk_dependency_tol)) {
-        break;
+      // Stop at the first inactive constraint on the way: the inner solve from there decides.
+      if (block >= 0 && tau > 0.0) {
+        xk_ += tau * cg_p_;
+        cg_g_ += tau * cg_hp_;
+        ApplyPrecond(cg_g_, &cg_z_);
+        const double zn = cg_z_.lpNorm<Eigen::Infinity>();
+        if (zn < best_z) cg_best_ = xk_;
       }
-      ++iterations_;
-      ApplyPrecond(cg_g_, &cg_z_);
-      const double zn = cg_z_.lpNorm<Eigen::Infinity>();
-      if (zn < best_z) {
-        best_z = zn;
-        cg_best_ = xk_;
-      }
-      rz = -cg_g_.dot(cg_z_);
-      if (!(rz > 0.0) || !std::isfinite(rz)) break;
-      cg_p_ = cg_z_;
-      continue;
+      break;
     }
     xk_ += alpha * cg_p_;
     if (m > 0) cg_ax_ += alpha * cg_ap_;
@@ -548,6 +538,9 @@ void DenseSolver::Accelerate(const QpProblem& p, double gscale, double hscale) {
     if (zn < best_z) {
       best_z = zn;
       cg_best_ = xk_;
+      stalled = 0;
+    } else if (++stalled >= settings_.cg_stall) {
+      break;
     }
     const double rz_new = -cg_g_.dot(cg_z_);
     if (!(rz_new > 0.0) || !std::isfinite(rz_new)) break;

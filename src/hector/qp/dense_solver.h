@@ -60,7 +60,8 @@ struct DenseSolverSettings {
   double bulk_fraction = 0.5;      // add every violated row within this fraction of the worst
   int bulk_max = 1 << 30;          // at most this many extra additions per primal solve
   double bulk_dependency_tol = 1e-4;
-  int max_cg_iterations = 200;     // conjugate-gradient steps per proximal step (0: off)  // squared sine a bulk addition needs (well conditioned)
+  int max_cg_iterations = 100;     // conjugate-gradient steps per proximal step (0: off)
+  int cg_stall = 5;                // stop CG after this many steps without a smaller step  // squared sine a bulk addition needs (well conditioned)
 };
 
 class DenseSolver : public Solver {

@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# End-to-end checks of the `hector` CLI (SPEC section 12): exit codes 0 pass / 1 fail / 2 bad
+# input, messages that name the file, line and key, logs written on every exit path, --help on
+# every subcommand, and `hector qp solve --json`.
+# Usage: cli_test.sh HECTOR_BINARY REPO_DIR QP_DATA_DIR
+set -u
+hector="$1"; repo="$2"; qpdata="$3"
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+fails=0; passes=0
+check() {  # check NAME EXPECTED_EXIT ACTUAL_EXIT
+  if [ "$2" = "$3" ]; then passes=$((passes + 1)); else echo "FAIL: $1: exit $3, expected $2"; fails=$((fails + 1)); fi
+}
+contains() {  # contains NAME FILE TEXT
+  if grep -q -- "$3" "$2"; then passes=$((passes + 1)); else echo "FAIL: $1: '$3' not in output:"; cat "$2"; fails=$((fails + 1)); fi
+}
+
+# --help everywhere
+for sub in "" run suite config "qp solve"; do
+  $hector $sub --help > "$tmp/help.txt" 2>&1; check "help $sub" 0 $?
+done
+
+# a passing run writes log, metrics and config; exit 0
+$hector run "$repo/scenarios/fixtures/stand_pd.yaml" --set duration_s=1.0 --no-plots \
+  --out "$tmp/ok" > "$tmp/ok.txt" 2>&1
+check "run pass" 0 $?
+for f in log.csv metrics.json config.yaml; do
+  [ -s "$tmp/ok/$f" ] && passes=$((passes + 1)) || { echo "FAIL: run pass: $f missing"; fails=$((fails + 1)); }
+done
+contains "csv header" "$tmp/ok/log.csv" "t_s,com_x_m"
+contains "metrics verdict" "$tmp/ok/metrics.json" '"passed": true'
+
+# a failing run (impossible criterion) exits 1 and still writes its log and metrics
+$hector run "$repo/scenarios/fixtures/stand_pd.yaml" --set duration_s=0.5 --no-plots \
+  --set pass.max_com_drift=0.0 --out "$tmp/fail" > "$tmp/fail.txt" 2>&1
+check "run fail" 1 $?
+[ -s "$tmp/fail/log.csv" ] && passes=$((passes + 1)) || { echo "FAIL: failed run lost its log"; fails=$((fails + 1)); }
+contains "failed verdict" "$tmp/fail/metrics.json" '"passed": false'
+
+# bad input: exit 2 with file, line, key and reason
+cat > "$tmp/unknown.yaml" <<'YAML'
+name: bad
+duration_s: 1
+robott: humanoid
+YAML
+$hector run "$tmp/unknown.yaml" --out "$tmp/x" > "$tmp/unknown.txt" 2>&1
+check "unknown key" 2 $?
+contains "unknown key message" "$tmp/unknown.txt" "unknown.yaml:3"
+contains "unknown key name" "$tmp/unknown.txt" "robott"
+
+printf 'name: bad\nduration_s: fast\n' > "$tmp/type.yaml"
+$hector run "$tmp/type.yaml" > "$tmp/type.txt" 2>&1
+check "wrong type" 2 $?
+contains "wrong type message" "$tmp/type.txt" "duration_s"
+
+printf 'name: bad\nduration_s: 1\nsim:\n  timestep: 0.5\n' > "$tmp/range.yaml"
+$hector run "$tmp/range.yaml" > "$tmp/range.txt" 2>&1
+check "out of range" 2 $?
+contains "out of range message" "$tmp/range.txt" "sim.timestep"
+
+printf 'name: [unclosed\n' > "$tmp/syntax.yaml"
+$hector run "$tmp/syntax.yaml" > "$tmp/syntax.txt" 2>&1
+check "yaml syntax" 2 $?
+
+$hector run "$repo/scenarios/fixtures/stand_pd.yaml" --set mpc.horizn=3 > "$tmp/set.txt" 2>&1
+check "bad --set" 2 $?
+contains "bad --set message" "$tmp/set.txt" "horizn"
+
+$hector run "$tmp/does_not_exist.yaml" > "$tmp/missing.txt" 2>&1
+check "missing file" 2 $?
+
+# QP solve: JSON lines with the documented keys; a failed solve exits non-zero
+if [ -d "$qpdata/hector" ]; then
+  $hector qp solve "$qpdata/hector/h10_walking_amp1_0000.txt" --json --reps 3 > "$tmp/qp.json" 2>&1
+  check "qp solve" 0 $?
+  for key in name status objective primal_residual dual_residual iterations solve_time_s; do
+    contains "qp json $key" "$tmp/qp.json" "\"$key\""
+  done
+  contains "qp solved" "$tmp/qp.json" '"status": *"solved"'
+fi
+printf '2 1\n1 0 0 1\n0 0\n1 1\n-1e20 -1e20\n1e20 1e20\n3\n1\n' > "$tmp/infeasible.txt"
+$hector qp solve "$tmp/infeasible.txt" > "$tmp/inf.txt" 2>&1
+check "qp infeasible exits 1" 1 $?
+
+echo "$passes passed, $fails failed"
+[ "$fails" = 0 ]
