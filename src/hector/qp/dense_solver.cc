@@ -5,8 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <cstdio>
-#include <cstdlib>
 
 namespace hector::qp {
 
@@ -23,9 +21,6 @@ void DenseSolver::Setup(const QpDims& dims, const QpOptions& options) {
   n_ = dims.n;
   m_ = dims.m;
   options_ = options;
-  if (const char* e = std::getenv("DENSE_BULK")) settings_.bulk_fraction = std::atof(e);
-  if (const char* e = std::getenv("DENSE_CG")) settings_.max_cg_iterations = std::atoi(e);
-  if (const char* e = std::getenv("DENSE_STALL")) settings_.cg_stall = std::atoi(e);
   const int n = n_, m = m_, nc = n + m;
   L_ = Eigen::MatrixXd::Zero(n, n);
   N_ = Eigen::MatrixXd::Zero(n, n + 1);
@@ -452,7 +447,8 @@ KktResiduals DenseSolver::Residuals(const QpProblem& p, const QpSolution& s) {
 
 // d = argmin 1/2 d'(H + eps I) d + c'd subject to the working-set rows (as equalities) being
 // zero on d: the proximal step for gradient c, i.e. -P c with P = Z (Z'(H + eps I) Z)^-1 Z'.
-void DenseSolver::ApplyPrecond(const VectorXd& c, VectorXd* d) {
+// Returns c'P c = ||L' d||^2 (computed in u-space, so never negative).
+double DenseSolver::ApplyPrecond(const VectorXd& c, VectorXd* d) {
   cg_vh_ = c;
   ForwardSolve(0, cg_vh_.data());
   const int q = q_;
@@ -467,7 +463,9 @@ void DenseSolver::ApplyPrecond(const VectorXd& c, VectorXd* d) {
   } else {
     *d = -cg_vh_;
   }
+  const double cpc = d->squaredNorm();
   BackwardSolve(d->data());
+  return cpc;
 }
 
 // Finite termination for semidefinite H. The proximal steps on a fixed working set are a
@@ -485,8 +483,7 @@ void DenseSolver::Accelerate(const QpProblem& p, double gscale, double hscale) {
   if (m > 0) cg_ax_ = ax_;
   cg_g_.noalias() = p.H * xk_;
   cg_g_ += p.g;
-  ApplyPrecond(cg_g_, &cg_z_);
-  double rz = -cg_g_.dot(cg_z_);
+  double rz = ApplyPrecond(cg_g_, &cg_z_);
   if (!(rz > 0.0) || !std::isfinite(rz)) return;
   cg_p_ = cg_z_;
   const double stop = 0.01 * options_.dual_tolerance * gscale / eps_;
@@ -533,7 +530,7 @@ void DenseSolver::Accelerate(const QpProblem& p, double gscale, double hscale) {
     xk_ += alpha * cg_p_;
     if (m > 0) cg_ax_ += alpha * cg_ap_;
     cg_g_ += alpha * cg_hp_;
-    ApplyPrecond(cg_g_, &cg_z_);
+    const double rz_new = ApplyPrecond(cg_g_, &cg_z_);
     const double zn = cg_z_.lpNorm<Eigen::Infinity>();
     if (zn < best_z) {
       best_z = zn;
@@ -542,14 +539,12 @@ void DenseSolver::Accelerate(const QpProblem& p, double gscale, double hscale) {
     } else if (++stalled >= settings_.cg_stall) {
       break;
     }
-    const double rz_new = -cg_g_.dot(cg_z_);
     if (!(rz_new > 0.0) || !std::isfinite(rz_new)) break;
     cg_p_ = cg_z_ + (rz_new / rz) * cg_p_;
     rz = rz_new;
   }
   xk_ = cg_best_;
   if (!xk_.allFinite()) xk_ = x_;
-  if (std::getenv("DENSE_DEBUG2")) std::fprintf(stderr, "  cg end z %g stop %g rz %g move %g\n", cg_z_.lpNorm<Eigen::Infinity>(), stop, rz, (xk_-x_).lpNorm<Eigen::Infinity>());
 }
 
 QpStatus DenseSolver::Solve(const QpProblem& p, bool warm_start, QpSolution* solution) {
@@ -636,9 +631,7 @@ QpStatus DenseSolver::Solve(const QpProblem& p, bool warm_start, QpSolution* sol
   const double gscale = std::max(1.0, p.g.lpNorm<Eigen::Infinity>());
   Inner result = Inner::kOptimal;
   bool unbounded = false, prox_limit = false;
-  int dbg_outer = 0;
   for (int outer = 0;; ++outer) {
-    dbg_outer = outer;
     result = RunActiveSet(p, max_iter);
     if (result != Inner::kOptimal || eps_ == 0.0) break;
     dx_ = x_ - xk_;
@@ -651,7 +644,6 @@ QpStatus DenseSolver::Solve(const QpProblem& p, bool warm_start, QpSolution* sol
         kr.complementarity <= 0.5 * options_.complementarity_tolerance) {
       break;
     }
-    if (std::getenv("DENSE_DEBUG2")) std::fprintf(stderr, "outer %d it %d q %d step %g kkt %g %g %g\n", outer, iterations_, q_, step, kr.primal, kr.dual, kr.complementarity);
     if (outer >= 2 && UnboundedDirection(p, dx_)) {
       unbounded = true;
       break;
@@ -670,11 +662,6 @@ QpStatus DenseSolver::Solve(const QpProblem& p, bool warm_start, QpSolution* sol
 
   FillSolution(p, solution);
   const KktResiduals r = Residuals(p, *solution);  // leaves H x in hx_
-  if (std::getenv("DENSE_DEBUG")) {
-    int neq = 0, nb = 0;
-    for (int k = 0; k < q_; ++k) { neq += eq_[k]; nb += act_[k] < n; }
-    std::fprintf(stderr, "DBG n %d m %d q %d eq %d bounds %d outer %d it %d eps %g res %g %g %g\n", n, m, q_, neq, nb, dbg_outer, iterations_, eps_, r.primal, r.dual, r.complementarity);
-  }
   info.objective = 0.5 * solution->x.dot(hx_) + p.g.dot(solution->x) + p.objective_constant;
   info.primal_residual = r.primal;
   info.dual_residual = r.dual;

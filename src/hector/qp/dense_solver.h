@@ -29,7 +29,16 @@
 // pd_threshold * max(1, max H_ii), an outer proximal-point loop solves
 //   x_{k+1} = argmin f(x) + eps/2 ||x - x_k||^2
 // with one factorization of H + eps I; successive inner solves only change g, so the working
-// set and its factor carry over and each outer step is a few iterations. The loop stops when
+// set and its factor carry over and each outer step is a few iterations. On a fixed working set
+// these steps are a Richardson iteration, preconditioned by (Z'(H + eps I) Z)^-1, for the
+// equality-constrained QP of W with the original H, which converges only linearly when H is
+// nearly singular there. So after each inner solve, conjugate gradients with that
+// preconditioner and the original H run from x on W (Accelerate()): each step costs two
+// triangular solves, H p and A p; a primal ratio test stops it at the first inactive constraint
+// it would cross, and the iterate with the smallest proximal step becomes the next center (CG
+// may wander along directions of tiny curvature without gaining). The inner solve from that
+// center then checks multiplier signs and feasibility as usual and changes W if needed; this
+// gives the finite termination a plain proximal loop lacks. The loop stops when
 // eps ||x_{k+1} - x_k|| is below the dual tolerance (that term is the dual residual). If the
 // step d = x_{k+1} - x_k keeps satisfying H d ~ 0, g'd < 0 and A d feasible for the infinite
 // sides only, that is a certificate of unboundedness: kDualInfeasible. If H + eps I is not
@@ -37,8 +46,16 @@
 //
 // A solve reports kSolved only if the scaled residuals of qp_types.h ComputeKkt() (computed here
 // without allocation) meet the tolerances; otherwise kNumericalError with the best iterate.
-// iterations counts every working-set change (add, remove) over all proximal steps; the limit
-// is options.max_iterations, or max(1000, 10 (n + m)) when it is 0.
+// Bulk additions: after one primal solve, the most violated constraint enters W and with it
+// every other violated constraint whose scaled violation is at least bulk_fraction of the
+// largest, most violated first, as long as it is clearly independent of W (squared sine above
+// bulk_dependency_tol). Their multipliers start at zero, so the dual stays feasible and the next
+// dual steps drop the ones that do not belong. A cold start on problems with hundreds of active
+// constraints then needs far fewer primal solves (O(mn) each).
+//
+// iterations counts working-set changes over all proximal steps: every removal, and every
+// round of additions after one primal solve (one constraint or a bulk); the limit is
+// options.max_iterations, or max(1000, 10 (n + m)) when it is 0.
 //
 // Memory: Setup() allocates everything (O(n^2 + m)); Solve() never touches the heap.
 #pragma once
@@ -57,7 +74,7 @@ struct DenseSolverSettings {
   double prox_eps = 1e-4;          // proximal weight relative to max(1, max H_ii)
   double dependency_tol = 1e-11;   // squared sine below which a new normal is dependent
   int max_prox_iterations = 5000;  // outer proximal-point steps
-  double bulk_fraction = 0.5;      // add every violated row within this fraction of the worst
+  double bulk_fraction = 0.3;      // add every violated row within this fraction of the worst
   int bulk_max = 1 << 30;          // at most this many extra additions per primal solve
   double bulk_dependency_tol = 1e-4;
   int max_cg_iterations = 100;     // conjugate-gradient steps per proximal step (0: off)
@@ -100,7 +117,7 @@ class DenseSolver : public Solver {
   bool UnboundedDirection(const QpProblem& p, const Eigen::VectorXd& d);
   void FillSolution(const QpProblem& p, QpSolution* s) const;
   KktResiduals Residuals(const QpProblem& p, const QpSolution& s);
-  void ApplyPrecond(const Eigen::VectorXd& c, Eigen::VectorXd* d);
+  double ApplyPrecond(const Eigen::VectorXd& c, Eigen::VectorXd* d);
   void Accelerate(const QpProblem& p, double gscale, double hscale);
 
   DenseSolverSettings settings_;
