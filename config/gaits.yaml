@@ -11,9 +11,9 @@ walk:
   duty: 0.5
   phase_offset: [0.0, 0.5]      # left, right
   standing: false
-step_in_place:
-  period: 0.4
-  duty: 0.5
+step_in_place:                  # 0.5 s, duty 0.6 (double support) turns more smoothly
+  period: 0.5
+  duty: 0.6
   phase_offset: [0.0, 0.5]
   standing: false
 min_period: 0.3                 # s

@@ -8,7 +8,9 @@ solver: dense               # dense (condensed QP, dual active set) | riccati (s
 # sideways needs unequal F_z, which that R prices above the y error, and the closed loop
 # drifts sideways and falls after ~18 s of standing (scenarios/stand.yaml). 10x smaller R
 # restores it (tests/mpc/force_mpc_test.cc: LateralOffsetIsRestored).
-q_weights: [500, 500, 500, 150, 150, 150, 1, 1, 3, 1, 1, 1, 0]
+# Q departs from the paper on yaw (150 -> 300) and yaw rate (1 -> 5): turning in place at
+# 2 rad/s tracked the rate with a per-step oscillation of +-1 rad/s (scenarios/turn.yaml).
+q_weights: [500, 500, 500, 150, 150, 300, 1, 1, 3, 1, 1, 5, 0]
 r_weights: [1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 5.0e-4, 5.0e-4, 5.0e-4, 5.0e-4, 5.0e-4, 5.0e-4]
 input_reference: gravity    # gravity: R weighs u - static weight split; zero: the paper's ||u||_R
 mu: 0.6                     # friction coefficient; the QP uses mu / sqrt(2). Slopes: >= 0.7
@@ -17,7 +19,13 @@ f_max: 250.0                # maximum stance normal force [N]
 toe_length: 0.0             # l_t override [m] (0 = robot model, 0.09)
 heel_length: 0.0            # l_h override [m] (0 = robot model, 0.05)
 mass_override: 0.0          # SRBD mass override [kg] (0 = robot model total mass)
-inertia_override: [0.0, 0.0, 0.0]  # SRBD I_B diagonal override [kg m^2] (zeros = model)
+# Izz: the composite model value (0.078 humanoid, 0.070 biped) makes the yaw loop too
+# aggressive: the real trunk turns against the stance leg's hip yaw and the swing leg's yaw
+# reaction, which the SRBD does not see, and the yaw rate oscillates by +-1 rad/s per step
+# when turning at 2 rad/s. A larger model Izz (0.4) softens the yaw control: RMSE 0.70 ->
+# 0.22 rad/s (with the Q change above and the 0.5 s step_in_place gait). The override takes
+# all three entries: Ixx, Iyy are the humanoid's model values (biped: 0.479, 0.457, 8 % less).
+inertia_override: [0.52, 0.49, 0.4]  # SRBD I_B diagonal override [kg m^2] (zeros = model)
 qp_tolerance: 1.0e-9        # QP solver tolerance
 qp_max_iterations: 0        # 0 = solver default; reaching the limit counts as a failed solve
 warm_start: true

@@ -154,6 +154,49 @@ TEST(RaibertFootholdTest, ClampsToAReachableStepAndNeverCrosses) {
   EXPECT_NEAR(RaibertFoothold(c, kRight, Vec2(0.0, -0.1), in).y(), 2.0 - 0.05, 1e-12);
 }
 
+// capture-point foothold: stance (right) foot at y = -0.09, CoM 0.46 m above it
+FootholdInput CaptureInput() {
+  FootholdInput in;
+  in.p_WB = Vec3(0.0, 0.0, 0.59);
+  in.p_WC = Vec3(0.0, 0.0, 0.46);
+  in.p_WS = Vec3(0.0, -0.09, 0.0);
+  in.time_to_touchdown = 0.1;
+  in.stance_duration = kT;
+  in.step_duration = kT;
+  return in;
+}
+
+TEST(CaptureFootholdTest, StepsOutwardWithTheLateralVelocityAndNeverCrosses) {
+  SwingConfig c;
+  const Vec2 hip(0.0, 0.09);
+  FootholdInput in = CaptureInput();
+  double y_prev = -1e9;
+  for (double vy : {-0.6, -0.2, 0.0, 0.2, 0.6}) {
+    in.v_W = Vec3(0.0, vy, 0.0);
+    const Vec3 p = CaptureFoothold(c, kLeft, hip, in);
+    // on the left of the stance foot by [min_step_width, max_step_width]
+    EXPECT_GE(p.y() - in.p_WS.y(), c.min_step_width - 1e-12);
+    EXPECT_LE(p.y() - in.p_WS.y(), c.max_step_width + 1e-12);
+    EXPECT_GE(p.y(), y_prev - 1e-12);  // monotonic in the lateral velocity
+    EXPECT_NEAR(p.z(), in.ground_height, 1e-12);
+    y_prev = p.y();
+  }
+  // mirrored for the right leg about the stance foot on the left
+  in.p_WS = Vec3(0.0, 0.09, 0.0);
+  in.v_W = Vec3(0.0, 0.6, 0.0);
+  EXPECT_LE(CaptureFoothold(c, kRight, Vec2(0.0, -0.09), in).y(), 0.09 - c.min_step_width);
+}
+
+TEST(CaptureFootholdTest, ForwardSpeedLandsAheadOfTheCom) {
+  SwingConfig c;
+  FootholdInput in = CaptureInput();
+  in.v_W = Vec3(0.5, 0.0, 0.0);
+  in.v_cmd_Y = Vec2(0.5, 0.0);
+  const Vec3 p = CaptureFoothold(c, kLeft, Vec2(0.0, 0.09), in);
+  // CoM at touchdown 0.05 ahead, plus v T_stance / 2 = 0.05
+  EXPECT_NEAR(p.x(), 0.1, 1e-12);
+}
+
 TEST(RaibertFootholdTest, TouchdownYawAimsAtMidStance) {
   // 2 rad/s, 0.1 s to touchdown, 0.2 s stance: 2 x (0.1 + 0.1)
   EXPECT_NEAR(TouchdownYaw(0.3, 2.0, 0.1, 0.2), 0.7, 1e-12);

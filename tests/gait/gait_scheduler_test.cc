@@ -194,6 +194,7 @@ TEST(GaitSchedulerTest, StopWithDoubleSupportIsImmediate) {
 TEST(GaitSchedulerTest, ChangingThePeriodKeepsThePhaseConsistent) {
   GaitLibrary lib;
   lib.step_in_place.period = 0.6;
+  lib.step_in_place.duty = 0.5;
   GaitScheduler s(lib, 0.0);
   s.RequestGait(GaitId::kWalk, 0.0);
   s.Update(0.0);

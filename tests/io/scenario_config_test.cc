@@ -90,7 +90,7 @@ TEST(ScenarioConfigTest, LoadsSlatsAndPayloads) {
   EXPECT_EQ(s.payloads[0].t_drop, 1e6);
   ASSERT_EQ(s.control.commands.size(), 2u);
   EXPECT_EQ(s.control.commands[1].ramp_s, 1.0);
-  EXPECT_EQ(s.control.state_source, "estimator");  // default
+  EXPECT_EQ(s.control.state_source, "ground_truth");  // default until the estimator lands
   EXPECT_EQ(*s.pass.reach_x, 5.5);
 }
 

@@ -103,7 +103,9 @@ void HectorController::EnterBalance() {
   // stance set point: CoM above the middle of the feet at the commanded height, current yaw
   const Vec3 mid = 0.5 * (legs_[kLeft].p_WE + legs_[kRight].p_WE);
   const double height = command_.height > 0.0 ? command_.height : com_height_;
-  setpoint_.p_W = Vec3(mid.x(), mid.y(), mid.z() + height);
+  const double yaw = rpy_.z();
+  setpoint_.p_W = Vec3(mid.x() + std::cos(yaw) * config_.stance_com_offset_x,
+                       mid.y() + std::sin(yaw) * config_.stance_com_offset_x, mid.z() + height);
   setpoint_.rpy = Vec3(0.0, 0.0, rpy_.z());
   for (int leg = 0; leg < kNumLegs; ++leg) swing_[leg]->Reset();
 }
@@ -191,8 +193,26 @@ void HectorController::UpdateMpc(double t) {
   in.x0.segment<3>(mpc::kWx) = base_.w_W;
   in.x0(mpc::kOne) = 1.0;
   in.command.walking = state_ == FsmState::kWalk;
-  in.command.vx = in.command.walking ? command_.vx : 0.0;
-  in.command.vy = in.command.walking ? command_.vy : 0.0;
+  if (in.command.walking) {
+    // speed integral in the yaw frame (only while a speed is commanded)
+    const Vec2 v_Y(std::cos(yaw) * v_WC_.x() + std::sin(yaw) * v_WC_.y(),
+                   -std::sin(yaw) * v_WC_.x() + std::cos(yaw) * v_WC_.y());
+    const Vec2 v_cmd_Y(command_.vx, command_.vy);
+    if (v_cmd_Y.norm() > config_.walk_speed_deadband) {
+      const double mpc_period = mpc_every_ * control_period_;
+      speed_correction_Y_ += config_.speed_integral_gain * mpc_period * (v_cmd_Y - v_Y);
+      const double n = speed_correction_Y_.norm();
+      if (n > config_.speed_integral_limit) {
+        speed_correction_Y_ *= config_.speed_integral_limit / n;
+      }
+    } else {
+      speed_correction_Y_.setZero();
+    }
+  } else {
+    speed_correction_Y_.setZero();
+  }
+  in.command.vx = in.command.walking ? command_.vx + speed_correction_Y_.x() : 0.0;
+  in.command.vy = in.command.walking ? command_.vy + speed_correction_Y_.y() : 0.0;
   in.command.yaw_rate = in.command.walking ? command_.yaw_rate : 0.0;
   if (in.command.walking) {
     // walking: the reference starts at the current state; keep height, roll and pitch
@@ -233,8 +253,8 @@ void HectorController::CommandLegs(double t, JointVector* tau) {
     Vec5 tau_leg = Vec5::Zero();
     if (stance_[leg]) {
       const Vec6 w = LegWrenchOf(wrench, leg);
-      tau_leg = StanceLegTorque(gains_.stance, model_, leg, legs_[leg], base_.R_WB, w,
-                                model::LegJointsOf(qd_, leg));
+      const Vec5 qd_leg = model::LegJointsOf(qd_, leg);
+      tau_leg = StanceLegTorque(gains_.stance, model_, leg, legs_[leg], base_.R_WB, w, qd_leg);
       foothold_W_[leg] = legs_[leg].p_WE;
     } else {
       if (liftoff_[leg]) swing_[leg]->Reset();
@@ -242,7 +262,7 @@ void HectorController::CommandLegs(double t, JointVector* tau) {
       SwingInput in;
       in.base = base_;
       in.v_com_W = v_WC_;
-      in.v_cmd_Y = Vec2(command_.vx, command_.vy);
+      in.v_cmd_Y = Vec2(command_.vx, command_.vy) + speed_correction_Y_;
       in.yaw_rate_cmd = command_.yaw_rate;
       in.q = model::LegJointsOf(q_, leg);
       in.qd = model::LegJointsOf(qd_, leg);

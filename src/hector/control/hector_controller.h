@@ -49,6 +49,14 @@ struct ControllerConfig {
   bool touchdown_detection = true;
   double contact_height = 0.01;    // m, foot above the stance foot's height that counts as down
   double max_touchdown_delay = 0.08;  // s, a late foot counts as down after this long
+  // walking: integral action on the horizontal speed error (yaw frame); the MPC and the
+  // footholds get v_cmd + k_i * integral of (v_cmd - v), which removes the 8 % steady speed
+  // deficit of the MPC's small velocity weight
+  double speed_integral_gain = 1.0;   // 1/s
+  double speed_integral_limit = 0.2;  // m/s, largest speed correction
+  // balance: CoM set point ahead of the feet's midpoint (yaw frame). The support of a line
+  // foot is [-l_h, l_t] = [-0.05, 0.09] m about the ankle (0 keeps the CoM above the feet)
+  double stance_com_offset_x = 0.0;  // m
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -79,6 +87,12 @@ struct ControllerConfig {
              "foot height above the stance foot counted as touchdown [m]", Range{0, 0.2});
     a->Visit("max_touchdown_delay", &max_touchdown_delay,
              "a late foot counts as down after this long [s]", Range{0, 1});
+    a->Visit("speed_integral_gain", &speed_integral_gain,
+             "walking speed error integral gain [1/s]", Range{0, 100});
+    a->Visit("speed_integral_limit", &speed_integral_limit,
+             "largest walking speed correction [m/s]", Range{0, 2});
+    a->Visit("stance_com_offset_x", &stance_com_offset_x,
+             "balance CoM set point ahead of the feet's midpoint [m]", Range{-0.2, 0.2});
   }
 };
 
@@ -193,6 +207,7 @@ class HectorController {
   std::array<double, kNumLegs> late_s_{0.0, 0.0};       // s, past a scheduled touchdown
   std::array<double, kNumLegs> late_start_{-1.0, -1.0};  // s, time of the missed touchdown
   std::array<bool, kNumLegs> liftoff_{false, false};     // lifted off this tick
+  Vec2 speed_correction_Y_ = Vec2::Zero();  // m/s, integral of the walking speed error
   double com_height_ = 0.46;
   ControllerTelemetry telemetry_;
 };

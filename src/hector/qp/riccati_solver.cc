@@ -26,6 +26,14 @@ constexpr double kMinStart = 1e-4;     // floor of starting slacks and multiplie
 // stages with at least this many variables and a denser G use Eigen's blocked rank update
 constexpr int kDenseMinSize = 32;
 constexpr double kDenseFraction = 0.3;
+constexpr double kGapFactor = 10.0;   // duality gap tolerance / complementarity tolerance
+// floor of the per-side complementarity tolerance: per side lam s is about mu, which the
+// Newton steps cannot push far below 1e-10 without losing the dual residual
+constexpr double kSideFloor = 1e-7;
+// iterations without a better merit (worst measure / tolerance) before the solve gives up with
+// kNumericalError: near mu = 0 the Newton steps lose accuracy and the iterate only drifts
+constexpr int kStallIterations = 10;
+constexpr double kRefineMerit = 10.0;  // merit below which Newton steps get one refinement
 
 // Compressed-matrix kernels. "outer" is the compressed direction (columns of a CSC matrix or
 // rows of a CSR matrix); nonzero p of outer index o sits at inner index idx[p].
@@ -184,12 +192,15 @@ void RiccatiSolver::SetupOcp(const OcpDims& d, const QpOptions& options) {
     max_nv = std::max(max_nv, s.nv);
     max_nx = std::max(max_nx, std::max(s.nx, s.nx1));
   }
-  for (Eigen::VectorXd* v : {&z_, &dz_, &dz_aff_, &lu_, &gt_, &hz_, &aty_}) v->setZero(nz_);
-  for (Eigen::VectorXd* v : {&pi_, &pi_new_, &rd_}) v->setZero(npi_);
+  for (Eigen::VectorXd* v : {&z_, &dz_, &dz_aff_, &lu_, &gt_, &hz_, &aty_, &ref_e_, &sv_dz_}) {
+    v->setZero(nz_);
+  }
+  for (Eigen::VectorXd* v : {&pi_, &pi_new_, &rd_, &zero_pi_, &sv_pi_}) v->setZero(npi_);
   for (Eigen::VectorXd* v :
        {&lam_l_, &lam_u_, &s_l_, &s_u_, &lb_, &ub_, &mask_l_, &mask_u_, &v_, &rl_, &ru_, &sigma_,
         &rho_, &dv_, &ds_l_, &ds_u_, &dlam_l_, &dlam_u_, &ds_l_aff_, &ds_u_aff_, &dlam_l_aff_,
-        &dlam_u_aff_, &rcl_, &rcu_, &y_, &mask_e_, &y_eq_, &dy_eq_, &inv_sl_, &inv_su_}) {
+        &dlam_u_aff_, &rcl_, &rcu_, &y_, &mask_e_, &y_eq_, &dy_eq_, &inv_sl_, &inv_su_,
+        &zero_nc_, &sv_dv_, &sv_dsl_, &sv_dsu_, &sv_dll_, &sv_dlu_, &sv_dye_}) {
     v->setZero(nc_);
   }
   pvec_.setZero(nxs_);
@@ -235,8 +246,12 @@ QpStatus RiccatiSolver::Solve(const QpProblem& p, bool warm_start, QpSolution* s
   s.ubu = p.ub;
   s.lg = p.lbA;
   s.ug = p.ubA;
+  // dense QPs always start cold: an interior-point warm start from the previous iterate ends
+  // at a (slightly) different point within the tolerances, and the Solver interface promises
+  // warm and cold solves that agree; warm_start is accepted and ignored
+  (void)warm_start;
   const bool saved = options_.warm_start;
-  options_.warm_start = warm_start;
+  options_.warm_start = false;
   const QpStatus status = SolveOcp(dense_qp_, &dense_sol_);
   options_.warm_start = saved;
   solution->x = dense_sol_.u[0];
@@ -495,13 +510,45 @@ void RiccatiSolver::ComputeResiduals(const OcpQp& qp) {
   rl_ = mask_l_.cwiseProduct(v_ - lb_ - s_l_);
   ru_ = mask_u_.cwiseProduct(ub_ - v_ - s_u_);
   double viol = dyn_viol, compl_rows = 0.0, ax_n = 0.0, ybox_n = 0.0, gap = 0.0;
+  // duality gap f_primal - f_dual, with f_dual = -1/2 z'Hz + pi'b + lam_l'lb - lam_u'ub - y_eq'lb
+  // (exact at a stationary point), and the magnitude of its terms for a round-off floor
+  double dgap = 0.0, dgap_mag = 0.0, side = 0.0;
   for (int k = 0; k <= dims_.N; ++k) {
     const Stage& s = st_[k];
+    const OcpStage& d = qp.stages[k];
+    const double zhz = z_.segment(s.oz, s.nv).dot(hz_.segment(s.oz, s.nv));
+    const double gz = d.r.dot(z_.segment(s.oz, s.nu)) + d.q.dot(z_.segment(s.oz + s.nu, s.nx));
+    dgap += zhz + gz;
+    dgap_mag += std::abs(zhz) + std::abs(gz);
+    if (k < dims_.N && s.nx1 > 0) {
+      const double pb = pi_.segment(s.op, s.nx1).dot(d.b);
+      dgap -= pb;
+      dgap_mag += std::abs(pb);
+    }
     for (int i = s.oc; i < s.oc + s.nc; ++i) {
       const double v = v_(i), y = y_(i);
-      if (mask_l_(i) > 0.0) viol = std::max(viol, lb_(i) - v);
-      if (mask_u_(i) > 0.0) viol = std::max(viol, v - ub_(i));
-      if (mask_e_(i) > 0.0) viol = std::max(viol, std::abs(v - lb_(i)));
+      if (mask_l_(i) > 0.0) {
+        viol = std::max(viol, lb_(i) - v);
+        const double t = lam_l_(i) * lb_(i);
+        dgap -= t;
+        dgap_mag += std::abs(t);
+        side = std::max(side, lam_l_(i) * std::abs(v - lb_(i)) /
+                                  (std::max(1.0, lam_l_(i)) * std::max(1.0, std::abs(lb_(i)))));
+      }
+      if (mask_u_(i) > 0.0) {
+        viol = std::max(viol, v - ub_(i));
+        const double t = lam_u_(i) * ub_(i);
+        dgap += t;
+        dgap_mag += std::abs(t);
+        side = std::max(side, lam_u_(i) * std::abs(ub_(i) - v) /
+                                  (std::max(1.0, lam_u_(i)) * std::max(1.0, std::abs(ub_(i)))));
+      }
+      if (mask_e_(i) > 0.0) {
+        viol = std::max(viol, std::abs(v - lb_(i)));
+        const double t = y_eq_(i) * lb_(i);
+        dgap += t;
+        dgap_mag += std::abs(t);
+      }
       if (y < 0.0) compl_rows = std::max(compl_rows, -y * std::abs(v - lb_(i)));
       else if (y > 0.0) compl_rows = std::max(compl_rows, y * std::abs(ub_(i) - v));
       if (i >= s.oc + s.nv) ax_n = std::max(ax_n, std::abs(v));
@@ -515,6 +562,19 @@ void RiccatiSolver::ComputeResiduals(const OcpQp& qp) {
   res_primal_ = viol / pscale;
   res_dual_ = stat_n / dscale;
   res_compl_ = std::max(compl_rows, compl_dyn) / (pscale * dscale);
+  {
+    double pobj = 0.0;
+    for (int k = 0; k <= dims_.N; ++k) {
+      const Stage& s = st_[k];
+      const OcpStage& d = qp.stages[k];
+      pobj += 0.5 * z_.segment(s.oz, s.nv).dot(hz_.segment(s.oz, s.nv)) +
+              d.r.dot(z_.segment(s.oz, s.nu)) + d.q.dot(z_.segment(s.oz + s.nu, s.nx));
+    }
+    // below the round-off of its terms the gap carries no information
+    const double floor = 1e-14 * dgap_mag;
+    res_gap_ = std::max(0.0, std::abs(dgap) - floor) / std::max(1.0, std::abs(pobj));
+  }
+  res_side_ = side;
   dscale_ = dscale;
   hz_norm_ = hz_n;
   g_norm_ = g_n;
@@ -604,18 +664,23 @@ bool RiccatiSolver::Factorize(const OcpQp& qp) {
 }
 
 void RiccatiSolver::SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl,
-                                const Eigen::VectorXd& rcu) {
+                                const Eigen::VectorXd& rcu, bool homogeneous) {
   (void)qp;
+  const Eigen::VectorXd& grad = homogeneous ? ref_e_ : gt_;
+  const Eigen::VectorXd& rdv = homogeneous ? zero_pi_ : rd_;
+  const Eigen::VectorXd& rl = homogeneous ? zero_nc_ : rl_;
+  const Eigen::VectorXd& ru = homogeneous ? zero_nc_ : ru_;
+  const double eq_res = homogeneous ? 0.0 : 1.0;
   // rho: dlam_u - dlam_l = Sigma G dz + rho
-  rho_ = mask_u_.cwiseProduct((-rcu - lam_u_.cwiseProduct(ru_)).cwiseProduct(inv_su_)) +
-         mask_l_.cwiseProduct((rcl + lam_l_.cwiseProduct(rl_)).cwiseProduct(inv_sl_)) +
-         sigma_eq_ * mask_e_.cwiseProduct(v_ - lb_);
+  rho_ = mask_u_.cwiseProduct((-rcu - lam_u_.cwiseProduct(ru)).cwiseProduct(inv_su_)) +
+         mask_l_.cwiseProduct((rcl + lam_l_.cwiseProduct(rl)).cwiseProduct(inv_sl_)) +
+         (eq_res * sigma_eq_) * mask_e_.cwiseProduct(v_ - lb_);
   // backward sweep: gradients p_k of the cost-to-go
   for (int k = dims_.N; k >= 0; --k) {
     const Stage& s = st_[k];
     const int nu = s.nu, nv = s.nv;
     auto h = hvec_.head(nv);
-    h = gt_.segment(s.oz, nv) + rho_.segment(s.oc, nv);
+    h = grad.segment(s.oz, nv) + rho_.segment(s.oc, nv);
     if (s.ng > 0) {
       SpScatter(s.ng, s.g.ptr.data(), s.g.idx.data(), s.g.val.data(),
                 rho_.data() + s.oc + nv, h.data());
@@ -625,7 +690,7 @@ void RiccatiSolver::SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl,
       const double* P1 = n.M.data() + static_cast<std::ptrdiff_t>(n.nu) * n.nv + n.nu;
       auto w = wvec_.head(s.nx1);
       w = pvec_.segment(n.ox, s.nx1);
-      DenseMulAdd(s.nx1, P1, n.nv, rd_.data() + s.op, w.data());
+      DenseMulAdd(s.nx1, P1, n.nv, rdv.data() + s.op, w.data());
       SpGather(nv, s.ba.ptr.data(), s.ba.idx.data(), s.ba.val.data(), w.data(), h.data());
     }
     double* lu = lu_.data() + s.oz;
@@ -664,7 +729,7 @@ void RiccatiSolver::SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl,
     if (k < dims_.N) {
       const Stage& n = st_[k + 1];
       double* dx1 = dz_.data() + n.oz + n.nu;
-      for (int i = 0; i < s.nx1; ++i) dx1[i] = rd_(s.op + i);
+      for (int i = 0; i < s.nx1; ++i) dx1[i] = rdv(s.op + i);
       SpScatter(nv, s.ba.ptr.data(), s.ba.idx.data(), s.ba.val.data(), du, dx1);
       // pi_k = P_{k+1} dx_{k+1} + p_{k+1}
       const double* P1 = n.M.data() + static_cast<std::ptrdiff_t>(n.nu) * n.nv + n.nu;
@@ -680,12 +745,54 @@ void RiccatiSolver::SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl,
       SpGather(s.ng, s.g.ptr.data(), s.g.idx.data(), s.g.val.data(), du, dvg);
     }
   }
-  ds_l_ = mask_l_.cwiseProduct(dv_ + rl_);
-  ds_u_ = mask_u_.cwiseProduct(ru_ - dv_);
+  ds_l_ = mask_l_.cwiseProduct(dv_ + rl);
+  ds_u_ = mask_u_.cwiseProduct(ru - dv_);
   dlam_l_ = mask_l_.cwiseProduct((-rcl - lam_l_.cwiseProduct(ds_l_)).cwiseProduct(inv_sl_));
   dlam_u_ = mask_u_.cwiseProduct((-rcu - lam_u_.cwiseProduct(ds_u_)).cwiseProduct(inv_su_));
   // equality rows: a' dz - dy / sigma_eq = -(v - lb)
-  dy_eq_ = sigma_eq_ * mask_e_.cwiseProduct(dv_ + (v_ - lb_));  // small residual first
+  dy_eq_ = sigma_eq_ * mask_e_.cwiseProduct(dv_ + eq_res * (v_ - lb_));  // small residual first
+}
+
+void RiccatiSolver::RefineNewton(const OcpQp& qp) {
+  // residual of the stationarity row of the Newton system at the computed step,
+  //   e = H dz + G'(dlam_u - dlam_l + dy_eq) + E'pi_new + (H z + g + G'y),
+  // (the other rows hold by construction) and the correction solves the same system with
+  // gradient e and no other residuals
+  y_ = dlam_u_ - dlam_l_ + dy_eq_;  // scratch: y_ is recomputed by ComputeResiduals
+  for (int k = 0; k <= dims_.N; ++k) {
+    const Stage& s = st_[k];
+    auto e = ref_e_.segment(s.oz, s.nv);
+    e = gt_.segment(s.oz, s.nv) + y_.segment(s.oc, s.nv);
+    SpScatter(s.nv, s.h.ptr.data(), s.h.idx.data(), s.h.val.data(), dz_.data() + s.oz,
+              e.data());
+    if (s.ng > 0) {
+      SpScatter(s.ng, s.g.ptr.data(), s.g.idx.data(), s.g.val.data(),
+                y_.data() + s.oc + s.nv, e.data());
+    }
+    if (k < dims_.N && s.nx1 > 0) {
+      SpGather(s.nv, s.ba.ptr.data(), s.ba.idx.data(), s.ba.val.data(),
+               pi_new_.data() + s.op, e.data());
+    }
+    if (k > 0) e.tail(s.nx) -= pi_new_.segment(st_[k - 1].op, s.nx);
+  }
+  y_ = lam_u_ - lam_l_ + y_eq_;
+  sv_dz_ = dz_;
+  sv_pi_ = pi_new_;
+  sv_dv_ = dv_;
+  sv_dsl_ = ds_l_;
+  sv_dsu_ = ds_u_;
+  sv_dll_ = dlam_l_;
+  sv_dlu_ = dlam_u_;
+  sv_dye_ = dy_eq_;
+  SolveNewton(qp, zero_nc_, zero_nc_, true);
+  dz_ += sv_dz_;
+  pi_new_ += sv_pi_;
+  dv_ += sv_dv_;
+  ds_l_ += sv_dsl_;
+  ds_u_ += sv_dsu_;
+  dlam_l_ += sv_dll_;
+  dlam_u_ += sv_dlu_;
+  dy_eq_ += sv_dye_;
 }
 
 double RiccatiSolver::MaxStep(double tau) const {
@@ -771,6 +878,9 @@ void RiccatiSolver::MehrotraStart(const OcpQp& qp) {
 
 bool RiccatiSolver::CheckPrimalInfeasible(const OcpQp& qp) {
   // Farkas: G'y + E'pi = 0 and support(y) - b'pi < 0 (E z = -b are the dynamics)
+  // a (nearly) feasible iterate rules out a certificate: large multipliers on a feasible
+  // problem with a large objective scale are no evidence of infeasibility
+  if (!(res_primal_ > options_.primal_tolerance)) return false;
   const double ny = std::max(InfNorm(y_), InfNorm(pi_));
   if (!(ny > 1e6 * std::max({1.0, hz_norm_, g_norm_}))) return false;
   double atyf = 0.0, support = 0.0;
@@ -789,34 +899,51 @@ bool RiccatiSolver::CheckPrimalInfeasible(const OcpQp& qp) {
 }
 
 bool RiccatiSolver::CheckDualInfeasible(const OcpQp& qp) {
-  // direction d with H d = 0, g'd < 0, E d = 0, G d in the recession cone of the bounds
-  const double nd = InfNorm(dz_);
-  if (!(nd > 1e6 * std::max(1.0, InfNorm(z_)))) return false;
-  double gd = 0.0, hd = 0.0, gn = 0.0;
+  // the Newton step (once it dwarfs the iterate) and the iterate itself (once it is huge
+  // compared with the data) are candidate recession directions
+  // a dual feasible iterate rules out unboundedness
+  if (!(res_dual_ > options_.dual_tolerance)) return false;
+  const double nz = InfNorm(z_);
+  if (InfNorm(dz_) > 1e3 * std::max(1.0, nz) && IsRecessionDirection(qp, dz_, dv_)) return true;
+  return nz > 1e6 * std::max(bscale_, g_norm_) && IsRecessionDirection(qp, z_, v_);
+}
+
+bool RiccatiSolver::IsRecessionDirection(const OcpQp& qp, const Eigen::VectorXd& dir,
+                                         const Eigen::VectorXd& dir_rows) {
+  // direction d with H d = 0, g'd < 0, E d = 0 (dynamics), G d in the recession cone of the
+  // bounds: a certificate of unboundedness once the problem is feasible
+  const double nd = InfNorm(dir);
+  if (!(nd > 0.0) || !std::isfinite(nd)) return false;
+  double gd = 0.0, hd = 0.0, gn = 0.0, ed = 0.0;
   for (int k = 0; k <= dims_.N; ++k) {
     const Stage& s = st_[k];
     const OcpStage& d = qp.stages[k];
-    const auto du = dz_.segment(s.oz, s.nu);
-    const auto dx = dz_.segment(s.oz + s.nu, s.nx);
+    const auto du = dir.segment(s.oz, s.nu);
+    const auto dx = dir.segment(s.oz + s.nu, s.nx);
     gd += d.r.dot(du) + d.q.dot(dx);
     gn = std::max({gn, InfNorm(d.r), InfNorm(d.q)});
     auto h = hvec_.head(s.nv);
-    h.head(s.nu).noalias() = d.R * du;
-    h.tail(s.nx).noalias() = d.Q * dx;
-    if (s.nx > 0 && s.nu > 0) {
-      h.head(s.nu).noalias() += d.S * dx;
-      h.tail(s.nx).noalias() += d.S.transpose() * du;
-    }
+    h.setZero();
+    SpScatter(s.nv, s.h.ptr.data(), s.h.idx.data(), s.h.val.data(), dir.data() + s.oz,
+              h.data());
     hd = std::max(hd, InfNorm(h));
+    if (k < dims_.N && s.nx1 > 0) {
+      auto w = wvec_.head(s.nx1);
+      w = -dir.segment(st_[k + 1].oz + st_[k + 1].nu, s.nx1);
+      SpScatter(s.nv, s.ba.ptr.data(), s.ba.idx.data(), s.ba.val.data(), dir.data() + s.oz,
+                w.data());
+      ed = std::max(ed, InfNorm(w));
+    }
   }
   gd /= nd;
   hd /= nd;
   if (!(gd < -1e-9 * std::max(1.0, gn)) || hd > 1e-6 * std::max(1.0, -gd)) return false;
-  if (InfNorm(rd_) / nd > 1e-6) return false;
+  if (ed / nd > 1e-6) return false;
   for (int i = 0; i < nc_; ++i) {
-    const double dv = dv_(i) / nd;
+    const double dv = dir_rows(i) / nd;
     if (mask_l_(i) > 0.0 && dv < -1e-6) return false;
     if (mask_u_(i) > 0.0 && dv > 1e-6) return false;
+    if (mask_e_(i) > 0.0 && std::abs(dv) > 1e-6) return false;
   }
   return true;
 }
@@ -858,9 +985,42 @@ void RiccatiSolver::WriteSolution(QpStatus status, int iterations, OcpSolution* 
 // ---------------------------------------------------------------------------------------------
 // main loop
 
+bool RiccatiSolver::Converged() const {
+  // the shared ComputeKkt scaling alone is loose on problems with large bounds (complementarity
+  // divided by bound scale times dual scale), so the gap and per-side tests are required too
+  return Merit() <= 1.0;
+}
+
+double RiccatiSolver::Merit() const {
+  // worst ratio of a convergence measure to its tolerance; the relative duality gap is allowed
+  // kGapFactor times the complementarity tolerance (without iterative refinement the Newton
+  // steps near mu = 0 limit its accuracy to about 1e-9 relative)
+  const double ct = std::max(options_.complementarity_tolerance, 1e-300);
+  return std::max({res_primal_ / std::max(options_.primal_tolerance, 1e-300),
+                   res_dual_ / std::max(options_.dual_tolerance, 1e-300), res_compl_ / ct,
+                   res_gap_ / (kGapFactor * ct),
+                   res_side_ / std::max(kGapFactor * ct, kSideFloor)});
+}
+
 QpStatus RiccatiSolver::SolveOcp(const OcpQp& qp, OcpSolution* sol) {
   const auto t0 = std::chrono::steady_clock::now();
   HECTOR_DEMAND(sol != nullptr);
+  const bool warm = options_.warm_start && have_previous_;
+  QpStatus status = SolveOcpOnce(qp, sol, warm);
+  if (warm && status != QpStatus::kSolved && status != QpStatus::kNotSetUp &&
+      status != QpStatus::kNonConvex) {
+    // a warm start that did not converge falls back to a cold start
+    const int warm_iterations = sol->info.iterations;
+    status = SolveOcpOnce(qp, sol, false);
+    sol->info.iterations += warm_iterations;
+  }
+  sol->info.solve_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return status;
+}
+
+QpStatus RiccatiSolver::SolveOcpOnce(const OcpQp& qp, OcpSolution* sol, bool warm) {
+  const auto t0 = std::chrono::steady_clock::now();
   auto finish = [&](QpStatus status, int iterations) {
     WriteSolution(status, iterations, sol);
     sol->info.solve_time_s =
@@ -872,7 +1032,6 @@ QpStatus RiccatiSolver::SolveOcp(const OcpQp& qp, OcpSolution* sol) {
     sol->info.status = QpStatus::kNotSetUp;
     return QpStatus::kNotSetUp;
   }
-  const bool warm = options_.warm_start && have_previous_;
   have_previous_ = false;
   PrepareStages(qp);
   if (!CheckConvexity(qp)) {
@@ -898,15 +1057,26 @@ QpStatus RiccatiSolver::SolveOcp(const OcpQp& qp, OcpSolution* sol) {
       options_.max_iterations > 0 ? options_.max_iterations : kDefaultMaxIterations;
   QpStatus status = QpStatus::kMaxIterations;
   int it = 0;
+  double best_merit = kInf;
+  int best_it = 0;
   for (;; ++it) {
     ComputeResiduals(qp);
-    if (!std::isfinite(res_primal_ + res_dual_ + res_compl_)) {
+    if (!std::isfinite(res_primal_ + res_dual_ + res_compl_ + res_gap_ + res_side_)) {
       status = QpStatus::kNumericalError;
       break;
     }
-    if (res_primal_ <= options_.primal_tolerance && res_dual_ <= options_.dual_tolerance &&
-        res_compl_ <= options_.complementarity_tolerance) {
+    if (Converged()) {
       status = QpStatus::kSolved;
+      break;
+    }
+    const double merit = Merit();
+    if (merit < 0.5 * best_merit) {
+      best_merit = merit;
+      best_it = it;
+    } else if ((it - best_it >= kStallIterations &&
+                mu_ < 1e-3 * options_.complementarity_tolerance) ||
+               it - best_it >= 5 * kStallIterations) {
+      status = QpStatus::kNumericalError;  // accuracy limit reached short of the tolerances
       break;
     }
     if (CheckPrimalInfeasible(qp)) {
@@ -922,6 +1092,15 @@ QpStatus RiccatiSolver::SolveOcp(const OcpQp& qp, OcpSolution* sol) {
     rcl_ = lam_l_.cwiseProduct(s_l_);
     rcu_ = lam_u_.cwiseProduct(s_u_);
     SolveNewton(qp, rcl_, rcu_);
+    // breakdown of the factorization (near-singular Newton system close to mu = 0): retry
+    // with a stronger proximal regularization
+    for (int retry = 0; retry < 3 && !(dz_.allFinite() && pi_new_.allFinite() &&
+                                       dlam_l_.allFinite() && dlam_u_.allFinite());
+         ++retry) {
+      reg_ *= 1e3;
+      Factorize(qp);
+      SolveNewton(qp, rcl_, rcu_);
+    }
     if (CheckDualInfeasible(qp)) {
       status = QpStatus::kDualInfeasible;
       break;
@@ -944,10 +1123,12 @@ QpStatus RiccatiSolver::SolveOcp(const OcpQp& qp, OcpSolution* sol) {
                                   Eigen::VectorXd::Constant(nc_, smu));
       SolveNewton(qp, rcl_, rcu_);
     }
+    // near convergence the Newton step's rounding limits the attainable dual accuracy
+    if (merit < kRefineMerit) RefineNewton(qp);
     const double alpha = MaxStep(kTau);
     if (options_.verbose) {
-      std::printf("riccati it %2d  mu %.2e  res p %.2e d %.2e c %.2e  a_aff %.3f  sigma %.2e  a %.3f\n",
-                  it, mu_, res_primal_, res_dual_, res_compl_, alpha_aff, sigma, alpha);
+      std::printf("riccati it %2d  mu %.2e  res p %.2e d %.2e c %.2e gap %.2e side %.2e a_aff %.3f  sigma %.2e  a %.3f\n",
+                  it, mu_, res_primal_, res_dual_, res_compl_, res_gap_, res_side_, alpha_aff, sigma, alpha);
     }
     if (!dz_.allFinite() || !pi_new_.allFinite() || !dlam_l_.allFinite() ||
         !dlam_u_.allFinite() || !dy_eq_.allFinite()) {

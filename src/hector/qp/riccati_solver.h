@@ -28,12 +28,22 @@
 // pi_k is exactly that row's multiplier in the QpSolution convention.
 //
 // Statuses: kSolved only when the scaled residuals (ComputeKkt scaling applied to the sparse
-// QP) meet QpOptions; kNonConvex when a stage Hessian [R S; S' Q] has negative curvature
+// QP) meet QpOptions and, stricter (ComputeKkt's complementarity scaling is loose with large
+// bounds), the relative duality gap |f_primal - f_dual| / max(1, |f|) <= 10 x the
+// complementarity tolerance and every side's lam_i dist_i / (max(1, lam_i) max(1, |bound_i|))
+// <= max(10 x tolerance, 1e-7); near convergence each Newton step gets one step of iterative
+// refinement (the conditioning near mu = 0 otherwise limits the dual residual);
+// kNumericalError when the iteration stalls short of those tolerances (no better merit for 10
+// iterations at mu below the tolerance, or for 50 iterations) or the steps break down;
+// infeasibility certificates are only accepted while the iterate is not primal (resp. dual)
+// feasible; kNonConvex when a stage Hessian [R S; S' Q] has negative curvature
 // (checked by a regularized Cholesky before iterating); kPrimalInfeasible / kDualInfeasible from
 // Farkas-type certificates built from diverging dual / primal directions (heuristic, checked
 // when iterations stall or steps blow up); kMaxIterations otherwise. Output never holds NaN.
 //
-// Warm start: interior points warm-start poorly. With warm_start (and a previous solved call)
+// Warm start (SolveOcp only; the dense Solve() always starts cold): interior points warm-start
+// poorly. A warm solve that does not reach kSolved is repeated cold. With warm_start (and a
+// previous solved call)
 // the previous primal iterate (z, pi, equality multipliers) is the starting point and slacks /
 // multipliers are re-centred around it (s = max(distance to bound, 1), lam = 1 / s), skipping
 // Mehrotra's start. It helps when the problem barely changed; on a shifted MPC problem it can
@@ -62,7 +72,8 @@ class RiccatiSolver : public Solver {
 
   /// Dense QP as a single stage (N = 0, nx = 0, nu = n, ng = m). Allocates everything.
   void Setup(const QpDims& dims, const QpOptions& options) override;
-  /// Solves the dense QP p through the OCP path (O(n^3) per iteration).
+  /// Solves the dense QP p through the OCP path (O(n^3) per iteration). Always starts cold
+  /// (warm_start is ignored, so warm and cold solves agree exactly).
   QpStatus Solve(const QpProblem& p, bool warm_start, QpSolution* solution) override;
   /// Forgets the previous iterate (warm-start information).
   void Reset() override { have_previous_ = false; }
@@ -107,15 +118,22 @@ class RiccatiSolver : public Solver {
     Compressed h;       // H by columns
   };
 
+  QpStatus SolveOcpOnce(const OcpQp& qp, OcpSolution* sol, bool warm);
   void PrepareStages(const OcpQp& qp);
   bool CheckConvexity(const OcpQp& qp);
   void InitIterate(const OcpQp& qp, bool warm);
   void MehrotraStart(const OcpQp& qp);
   void ComputeResiduals(const OcpQp& qp);
   bool Factorize(const OcpQp& qp);
-  void SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl, const Eigen::VectorXd& rcu);
+  // homogeneous: residual-free system with gradient ref_e_ (iterative refinement correction)
+  void SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl, const Eigen::VectorXd& rcu,
+                   bool homogeneous = false);
+  // one step of iterative refinement of the current Newton step (rounding near mu = 0)
+  void RefineNewton(const OcpQp& qp);
   double MaxStep(double tau) const;
   bool CheckDualInfeasible(const OcpQp& qp);
+  bool IsRecessionDirection(const OcpQp& qp, const Eigen::VectorXd& dir,
+                            const Eigen::VectorXd& dir_rows);
   bool CheckPrimalInfeasible(const OcpQp& qp);
   void WriteSolution(QpStatus status, int iterations, OcpSolution* sol);
   // in-place lower Cholesky of the leading n x n block of m with pivot regularization;
@@ -150,6 +168,9 @@ class RiccatiSolver : public Solver {
   Eigen::VectorXd dz_, pi_new_, dv_, ds_l_, ds_u_, dlam_l_, dlam_u_;
   Eigen::VectorXd ds_l_aff_, ds_u_aff_, dlam_l_aff_, dlam_u_aff_, dz_aff_;
   Eigen::VectorXd rcl_, rcu_;
+  // iterative refinement: residual gradient, zero vectors and the saved step
+  Eigen::VectorXd ref_e_, zero_nc_, zero_pi_;
+  Eigen::VectorXd sv_dz_, sv_pi_, sv_dv_, sv_dsl_, sv_dsu_, sv_dll_, sv_dlu_, sv_dye_;
   Eigen::VectorXd pvec_, lu_, hvec_, wvec_, tvec_;  // Riccati vectors
   Eigen::VectorXd diag_;     // scratch for Cholesky
   Eigen::MatrixXd hcheck_;   // scratch for the convexity check (max nv square)
@@ -165,6 +186,12 @@ class RiccatiSolver : public Solver {
   double reg_ = 0.0;         // proximal regularization on the Riccati diagonal
   // scaled KKT measures of the current iterate
   double res_primal_ = 0.0, res_dual_ = 0.0, res_compl_ = 0.0;
+  // stricter own convergence measures: relative duality gap |f_primal - f_dual| /
+  // max(1, |f_primal|) and the worst per-side complementarity lam_i dist_i /
+  // (max(1, lam_i) max(1, |bound_i|))
+  double res_gap_ = 0.0, res_side_ = 0.0;
+  bool Converged() const;
+  double Merit() const;
 
   // dense single-stage adapter
   OcpQp dense_qp_;

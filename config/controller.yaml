@@ -1,0 +1,26 @@
+# Product controller settings (SPEC sections 2, 7, 8, 10). Keys are the fields of
+# control::ControllerConfig (src/hector/control/hector_controller.h), values its defaults.
+state_source: ground_truth    # ground_truth (cheater) | estimator (not available yet)
+mpc_rate_hz: 200.0            # MPC solves per second; also re-solved at every touchdown/liftoff
+start_time: 0.0               # s, passive until then, then stand up
+stand_up_time: 1.0            # s, joint blend to the nominal stance
+stand_up_kp: 500.0            # N m/rad, stand-up joint PD (legs)
+stand_up_kd: 8.0              # N m s/rad
+damping_kd: 3.0               # N m s/rad, damping state
+max_mpc_failures: 25          # consecutive failed MPC solves before damping
+fall_tilt: 0.6                # rad, |roll| or |pitch| of the estimate
+fall_height: 0.30             # m, trunk height above the stance feet
+walk_speed_deadband: 0.02     # m/s, |v| below which no walking is requested
+max_vx: 0.8                   # m/s, command limits
+max_vy: 0.3                   # m/s
+max_yaw_rate: 2.5             # rad/s
+com_height: 0.0               # m, CoM height above the feet; 0 = the model's nominal
+# contact handling: stance starts at the detected touchdown (foot within contact_height of
+# the stance foot's height), a scheduled liftoff waits until the other foot is down
+touchdown_detection: true
+contact_height: 0.01          # m
+max_touchdown_delay: 0.08     # s, a late foot counts as down after this long
+# walking speed integral (yaw frame): removes the MPC's ~8 % steady speed deficit
+speed_integral_gain: 1.0      # 1/s
+speed_integral_limit: 0.2     # m/s
+stance_com_offset_x: 0.0      # m, balance CoM set point ahead of the feet's midpoint
