@@ -6,3 +6,7 @@ hector_add_test(control_test
   DEPS hector_control hector_sim hector_io hector_test_support)
 hector_add_test(control_sim_test SOURCES stance_sim_test.cc
   DEPS hector_control hector_sim hector_test_support LABELS sim)
+# state machine transitions, and the product controller in closed loop with the plant
+hector_add_test(control_fsm_test SOURCES fsm_test.cc DEPS hector_control)
+hector_add_test(control_closed_loop_test SOURCES hector_controller_test.cc
+  DEPS hector_control hector_sim hector_io hector_test_support LABELS sim)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 
 #include "hector/common/error.h"
@@ -366,6 +367,13 @@ void HectorController::Compute(const robot::Sensors& sensors, robot::JointComman
     state_ = next;
   }
   telemetry_.state = state_;
+  if (state_ != FsmState::kBalance && state_ != FsmState::kWalk) {
+    // no MPC reference off the MPC states: NaN, so logs and plots show a gap, not zeros
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    telemetry_.p_ref_W.setConstant(nan);
+    telemetry_.v_ref_W.setConstant(nan);
+    telemetry_.yaw_ref = nan;
+  }
 
   cmd->tau_ff.setZero();
   cmd->q_des.setZero();

@@ -1,0 +1,68 @@
+// Every transition of the controller state machine (STYLE.md section 10).
+#include "hector/control/fsm/fsm.h"
+
+#include <gtest/gtest.h>
+
+namespace hector::control {
+namespace {
+
+TEST(FsmTest, PassiveWaitsForStart) {
+  FsmInputs in;
+  EXPECT_EQ(NextState(FsmState::kPassive, in), FsmState::kPassive);
+  in.start_requested = true;
+  EXPECT_EQ(NextState(FsmState::kPassive, in), FsmState::kStandUp);
+}
+
+TEST(FsmTest, StandUpThenBalance) {
+  FsmInputs in;
+  in.start_requested = true;
+  EXPECT_EQ(NextState(FsmState::kStandUp, in), FsmState::kStandUp);
+  in.stand_up_done = true;
+  EXPECT_EQ(NextState(FsmState::kStandUp, in), FsmState::kBalance);
+}
+
+TEST(FsmTest, BalanceToWalkAndBack) {
+  FsmInputs in;
+  EXPECT_EQ(NextState(FsmState::kBalance, in), FsmState::kBalance);
+  in.walk_requested = true;
+  EXPECT_EQ(NextState(FsmState::kBalance, in), FsmState::kWalk);
+  // walk ends only when no walk is requested and both feet are down
+  in.walk_requested = false;
+  in.both_feet_down = false;
+  EXPECT_EQ(NextState(FsmState::kWalk, in), FsmState::kWalk);
+  in.both_feet_down = true;
+  EXPECT_EQ(NextState(FsmState::kWalk, in), FsmState::kBalance);
+}
+
+TEST(FsmTest, FallDetectorActsOnlyOnTheMpcStates) {
+  FsmInputs in;
+  in.fall_detected = true;
+  EXPECT_EQ(NextState(FsmState::kBalance, in), FsmState::kDamping);
+  EXPECT_EQ(NextState(FsmState::kWalk, in), FsmState::kDamping);
+  // a crouching robot looks "fallen" to the height check: not acted on before balance
+  EXPECT_EQ(NextState(FsmState::kPassive, in), FsmState::kPassive);
+  EXPECT_EQ(NextState(FsmState::kStandUp, in), FsmState::kStandUp);
+}
+
+TEST(FsmTest, FaultsFromAnyStateAndDampingIsLatched) {
+  for (FsmState s : {FsmState::kPassive, FsmState::kStandUp, FsmState::kBalance,
+                     FsmState::kWalk}) {
+    FsmInputs nan;
+    nan.inputs_non_finite = true;
+    EXPECT_EQ(NextState(s, nan), FsmState::kDamping) << FsmStateName(s);
+    FsmInputs estop;
+    estop.damping_requested = true;
+    EXPECT_EQ(NextState(s, estop), FsmState::kDamping) << FsmStateName(s);
+  }
+  FsmInputs mpc;
+  mpc.mpc_failed_repeatedly = true;
+  EXPECT_EQ(NextState(FsmState::kBalance, mpc), FsmState::kDamping);
+  EXPECT_EQ(NextState(FsmState::kWalk, mpc), FsmState::kDamping);
+  // latched: nothing brings it back
+  FsmInputs all;
+  all.start_requested = all.stand_up_done = all.walk_requested = true;
+  EXPECT_EQ(NextState(FsmState::kDamping, all), FsmState::kDamping);
+}
+
+}  // namespace
+}  // namespace hector::control

@@ -1,0 +1,146 @@
+// The product controller in closed loop with the MuJoCo plant: the state machine's transitions
+// on the real robot (stand-up from a crouch, walk and back, fall -> damping, NaN -> damping)
+// and the allocation-free control tick (SPEC sections 8, 10; STYLE.md section 5).
+#include "hector/control/hector_controller.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "common/alloc_counter.h"
+#include "control/control_test_util.h"
+#include "hector/io/config_io.h"
+#include "hector/sim/mujoco_plant.h"
+
+namespace hector::control {
+namespace {
+
+struct Loop {
+  sim::MujocoPlant plant;
+  HectorController controller;
+  robot::Sensors sensors;
+  robot::JointCommand command;
+
+  explicit Loop(const std::string& keyframe)
+      : plant(test::ModelFile("hector_humanoid.xml"), Config()) {
+    plant.Reset(keyframe);
+    const std::string dir = std::string(HECTOR_SOURCE_DIR) + "/config/";
+    ControllerConfig cc;
+    mpc::MpcConfig mc;
+    GainsConfig gains;
+    gait::GaitLibrary gaits;
+    io::ReadOptions partial;
+    partial.check_required = false;
+    io::LoadYamlFile(dir + "controller.yaml", &cc, partial);
+    io::LoadYamlFile(dir + "mpc.yaml", &mc, partial);
+    io::LoadYamlFile(dir + "gains.yaml", &gains, partial);
+    io::LoadYamlFile(dir + "gaits.yaml", &gaits, partial);
+    controller.Setup(test::Humanoid(), cc, mc, gains, gaits, plant.control_period());
+  }
+  static sim::SimConfig Config() {
+    sim::SimConfig c;
+    c.imu.enabled = false;
+    c.encoder.enabled = false;
+    c.vio.enabled = false;
+    return c;
+  }
+  // Runs for `seconds`; a sensor hook may corrupt the readings.
+  void Run(double seconds, bool poison = false) {
+    const int ticks = static_cast<int>(std::lround(seconds / plant.control_period()));
+    for (int i = 0; i < ticks; ++i) {
+      plant.ReadSensors(&sensors);
+      if (poison) sensors.joints.q(3) = std::numeric_limits<double>::quiet_NaN();
+      controller.Compute(sensors, &command);
+      plant.WriteCommand(command);
+      ASSERT_TRUE(plant.Advance());
+    }
+  }
+};
+
+TEST(HectorControllerTest, StandsUpFromACrouchIntoBalance) {
+  Loop loop("crouch");
+  const double z0 = loop.plant.ground_truth().p_WB.z();
+  loop.Run(0.01);
+  EXPECT_EQ(loop.controller.state(), FsmState::kStandUp);
+  loop.Run(3.0);
+  EXPECT_EQ(loop.controller.state(), FsmState::kBalance);
+  const double z1 = loop.plant.ground_truth().p_WB.z();
+  EXPECT_GT(z1, z0 + 0.1) << "the trunk rose from the crouch";
+  EXPECT_NEAR(z1, test::Humanoid().nominal_trunk_height, 0.03);
+  EXPECT_FALSE(loop.plant.ground_truth().body_touches_ground);
+}
+
+TEST(HectorControllerTest, WalksOnCommandAndReturnsToBalance) {
+  Loop loop("stand");
+  loop.Run(1.5);
+  ASSERT_EQ(loop.controller.state(), FsmState::kBalance);
+  OperatorCommand walk;
+  walk.vx = 0.4;
+  walk.gait = gait::GaitId::kWalk;
+  loop.controller.SetCommand(walk);
+  loop.Run(3.0);
+  EXPECT_EQ(loop.controller.state(), FsmState::kWalk);
+  EXPECT_GT(loop.plant.ground_truth().p_WC.x(), 0.6) << "it walked forward";
+  loop.controller.SetCommand(OperatorCommand{});
+  loop.Run(2.0);
+  EXPECT_EQ(loop.controller.state(), FsmState::kBalance);
+  EXPECT_GT(loop.plant.ground_truth().p_WB.z(), 0.45);
+}
+
+TEST(HectorControllerTest, FallEntersLatchedDamping) {
+  Loop loop("stand");
+  loop.Run(1.5);
+  ASSERT_EQ(loop.controller.state(), FsmState::kBalance);
+  // a shove no stance can resist: 200 N sideways for 0.4 s
+  sim::Disturbance shove;
+  shove.start = loop.plant.time();
+  shove.duration = 0.4;
+  shove.force_W = Vec3(0, 200, 0);
+  loop.plant.SetDisturbances({shove});
+  loop.Run(1.5);
+  EXPECT_EQ(loop.controller.state(), FsmState::kDamping);
+  // damping: no feed-forward torque, only joint damping
+  EXPECT_EQ(loop.command.tau_ff.norm(), 0.0);
+  EXPECT_GT(loop.command.kd(3), 0.0);
+  loop.Run(0.5);
+  EXPECT_EQ(loop.controller.state(), FsmState::kDamping) << "latched";
+}
+
+TEST(HectorControllerTest, NonFiniteSensorsEnterDamping) {
+  Loop loop("stand");
+  loop.Run(1.2);
+  ASSERT_EQ(loop.controller.state(), FsmState::kBalance);
+  loop.Run(0.002, /*poison=*/true);
+  EXPECT_EQ(loop.controller.state(), FsmState::kDamping);
+  EXPECT_TRUE(loop.command.tau_ff.allFinite());
+  EXPECT_TRUE(loop.command.kd.allFinite());
+}
+
+TEST(HectorControllerTest, ControlTickDoesNotAllocate) {
+  Loop loop("stand");
+  OperatorCommand walk;
+  walk.vx = 0.3;
+  walk.yaw_rate = 0.3;
+  walk.gait = gait::GaitId::kWalk;
+  loop.Run(1.2);
+  loop.controller.SetCommand(walk);
+  loop.Run(2.0);  // warm-up: every QP shape of the gait has been met (MPC shape cache)
+  ASSERT_EQ(loop.controller.state(), FsmState::kWalk);
+  std::int64_t allocations = 0;
+  for (int i = 0; i < 2000; ++i) {
+    loop.plant.ReadSensors(&loop.sensors);
+    {
+      hector::test::AllocCounter counter;
+      loop.controller.Compute(loop.sensors, &loop.command);
+      allocations += counter.count();
+    }
+    loop.plant.WriteCommand(loop.command);
+    ASSERT_TRUE(loop.plant.Advance());
+  }
+  EXPECT_EQ(allocations, 0) << "heap allocations in 2000 control ticks while walking";
+}
+
+}  // namespace
+}  // namespace hector::control
