@@ -15,7 +15,7 @@ contains() {  # contains NAME FILE TEXT
 }
 
 # --help everywhere
-for sub in "" run suite config "qp solve"; do
+for sub in "" run suite config drive "qp solve"; do
   $hector $sub --help > "$tmp/help.txt" 2>&1; check "help $sub" 0 $?
 done
 
@@ -67,6 +67,11 @@ contains "bad --set message" "$tmp/set.txt" "horizn"
 
 $hector run "$tmp/does_not_exist.yaml" > "$tmp/missing.txt" 2>&1
 check "missing file" 2 $?
+
+# keyboard driving without a terminal: keys from a pipe, then the time limit ends it
+printf 'www' | $hector drive --max-time 1.5 --speed 100 > "$tmp/drive.txt" 2>&1
+check "drive from a pipe" 0 $?
+contains "drive state line" "$tmp/drive.txt" "cmd vx +0.30"
 
 # QP solve: JSON lines with the documented keys; a failed solve exits non-zero
 if [ -d "$qpdata/hector" ]; then

@@ -1,7 +1,7 @@
 # The `hector` CLI. Subcommand files are compiled when present.
 set(HECTOR_APP_SOURCES main.cc exit_code.cc)
 set(HECTOR_APP_DEPS hector_common CLI11::CLI11)
-foreach(cmd run qp suite view plot bench config)
+foreach(cmd run qp suite view plot bench config drive)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${cmd}_command.cc)
     list(APPEND HECTOR_APP_SOURCES ${cmd}_command.cc)
   endif()

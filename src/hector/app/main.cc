@@ -6,6 +6,7 @@
 #include <exception>
 
 #include "hector/app/config_command.h"
+#include "hector/app/drive_command.h"
 #include "hector/app/exit_code.h"
 #include "hector/common/error.h"
 
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   hector::app::AddQpCommand(&app);
   hector::app::AddSuiteCommand(&app);
   hector::app::AddConfigCommand(&app);
+  hector::app::AddDriveCommand(&app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -201,28 +201,22 @@ RunConfig LoadRunConfig(const std::string& scenario_path, const LoadOptions& opt
   return config;
 }
 
-RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
+ClosedLoop BuildClosedLoop(const RunConfig& config) {
   const ScenarioConfig& sc = config.scenario;
-  RunResult result;
-  const fs::path out = options.out_dir.empty() ? fs::path("out") / sc.name : fs::path(options.out_dir);
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) throw ConfigError(out.string(), 0, "--out", "cannot create folder: " + ec.message());
-  result.log_path = (out / "log.csv").string();
-  result.metrics_path = (out / "metrics.json").string();
-  io::SaveYamlFile((out / "config.yaml").string(), config);
-
+  ClosedLoop loop;
   // plant: robot form + terrain scene; the scenario seed drives noise when it is set
   sim::SimConfig sim_config = config.sim;
   if (sc.seed != 0) sim_config.seed = sc.seed;
   const std::string robot_file =
       sc.model_file.empty() ? "hector_" + sc.robot + ".xml" : sc.model_file;
-  sim::MujocoPlant plant(sim::BuildScene(sc.terrain, robot_file), sim_config);
+  loop.plant = std::make_unique<sim::MujocoPlant>(sim::BuildScene(sc.terrain, robot_file),
+                                                  sim_config);
+  sim::MujocoPlant& plant = *loop.plant;
   // the controller's model comes from the robot MJCF itself (the scene adds terrain only)
   const std::string robot_path = fs::path(robot_file).is_absolute()
                                      ? robot_file
                                      : sim::ModelPath(robot_file);
-  const model::RobotModel robot = sim::LoadRobotModel(robot_path);
+  loop.robot = sim::LoadRobotModel(robot_path);
   plant.SetDisturbances(ToPlantDisturbances(sc.disturbances));
 
   // initial state: keyframe, then the offset and heading
@@ -234,24 +228,14 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
     const Quat q = q_yaw * q0;
     plant.Reset(plant.true_q(), t0.p_WB + sc.initial.position, Vec4(q.w(), q.x(), q.y(), q.z()));
   }
-  const int nj = plant.num_joints();
-  JointVector peak_torque = JointVector::Ones();
-  for (int j = 0; j < nj; ++j) peak_torque(j) = model::JointLimitsOf(robot, j).tau_max;
-
-  control::StandPdFixture fixture(robot.q_nominal, nj, config.fixture);
-  control::ControllerConfig controller_config = config.controller;
-  controller_config.state_source = sc.control.state_source;
-  auto controller = std::make_unique<control::HectorController>();
+  loop.fixture = std::make_unique<control::StandPdFixture>(loop.robot.q_nominal,
+                                                           plant.num_joints(), config.fixture);
   if (!config.use_fixture) {
-    controller->Setup(robot, controller_config, config.mpc, config.gains, config.gaits,
-                      plant.control_period());
-    if (!options.dump_qp_dir.empty()) {
-      fs::create_directories(options.dump_qp_dir, ec);
-      if (ec) {
-        throw ConfigError(options.dump_qp_dir, 0, "--dump-qp", "cannot create: " + ec.message());
-      }
-      controller->SetQpDumpFolder(options.dump_qp_dir);
-    }
+    control::ControllerConfig controller_config = config.controller;
+    controller_config.state_source = sc.control.state_source;
+    loop.controller = std::make_unique<control::HectorController>();
+    loop.controller->Setup(loop.robot, controller_config, config.mpc, config.gains,
+                           config.gaits, plant.control_period());
     if (!sc.payloads.empty()) {
       const PayloadConfig& p = sc.payloads.front();
       control::PayloadState payload;
@@ -259,9 +243,38 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
       payload.schedule.drop_time = p.t_drop;
       payload.schedule.mass = p.mass;
       payload.r_o_B = p.r_o;
-      controller->SetPayload(payload);
+      loop.controller->SetPayload(payload);
     }
   }
+  return loop;
+}
+
+RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
+  const ScenarioConfig& sc = config.scenario;
+  RunResult result;
+  const fs::path out = options.out_dir.empty() ? fs::path("out") / sc.name : fs::path(options.out_dir);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw ConfigError(out.string(), 0, "--out", "cannot create folder: " + ec.message());
+  result.log_path = (out / "log.csv").string();
+  result.metrics_path = (out / "metrics.json").string();
+  io::SaveYamlFile((out / "config.yaml").string(), config);
+
+  ClosedLoop loop = BuildClosedLoop(config);
+  sim::MujocoPlant& plant = *loop.plant;
+  const model::RobotModel& robot = loop.robot;
+  control::StandPdFixture& fixture = *loop.fixture;
+  control::HectorController* controller = loop.controller.get();
+  if (controller != nullptr && !options.dump_qp_dir.empty()) {
+    fs::create_directories(options.dump_qp_dir, ec);
+    if (ec) {
+      throw ConfigError(options.dump_qp_dir, 0, "--dump-qp", "cannot create: " + ec.message());
+    }
+    controller->SetQpDumpFolder(options.dump_qp_dir);
+  }
+  const int nj = plant.num_joints();
+  JointVector peak_torque = JointVector::Ones();
+  for (int j = 0; j < nj; ++j) peak_torque(j) = model::JointLimitsOf(robot, j).tau_max;
 
   const double dt = plant.control_period();
   const auto ticks = static_cast<std::int64_t>(std::llround(sc.duration_s / dt));

@@ -4,9 +4,14 @@
 // and SIGINT/SIGTERM.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "hector/control/fixtures/stand_pd.h"
+#include "hector/control/hector_controller.h"
+#include "hector/model/robot_model.h"
+#include "hector/sim/mujoco_plant.h"
 #include "hector/scenario/metrics.h"
 #include "hector/scenario/run_config.h"
 
@@ -21,6 +26,19 @@ struct LoadOptions {
 /// Loads defaults from config_dir, the scenario file on top, then the overrides.
 /// Throws ConfigError (file, line, key, reason) on bad input.
 RunConfig LoadRunConfig(const std::string& scenario_path, const LoadOptions& options);
+
+/// The plant at the scenario's initial state, the controller's robot model (from the robot
+/// MJCF) and the controller (the MPC controller, or only the PD fixture with use_fixture).
+struct ClosedLoop {
+  std::unique_ptr<sim::MujocoPlant> plant;
+  model::RobotModel robot;
+  std::unique_ptr<control::StandPdFixture> fixture;
+  std::unique_ptr<control::HectorController> controller;  // null with use_fixture
+};
+
+/// Builds plant and controller for a run (terrain, disturbances, initial state, payload).
+/// Throws ConfigError on bad input.
+ClosedLoop BuildClosedLoop(const RunConfig& config);
 
 struct RunOptions {
   std::string out_dir;      // created if missing; log.csv, metrics.json, config.yaml
