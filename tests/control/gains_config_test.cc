@@ -6,31 +6,14 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "common/config_test_util.h"
 #include "hector/io/config_io.h"
 #include "hector/io/yaml_util.h"
 
 namespace hector::control {
 namespace {
 
-// every leaf key of the struct is written in the file (dotted paths of io::ListKeys)
-template <typename T>
-void ExpectEveryKeyPresent(const T& root, const std::string& path) {
-  const YAML::Node file = io::ParseYamlFile(path);
-  for (const io::KeyInfo& info : io::ListKeys(root)) {
-    if (info.type == "mapping") continue;
-    YAML::Node node = YAML::Clone(file);
-    std::string rest = info.key;
-    bool found = true;
-    while (found && !rest.empty()) {
-      const std::size_t dot = rest.find('.');
-      const std::string part = rest.substr(0, dot);
-      rest = dot == std::string::npos ? "" : rest.substr(dot + 1);
-      node = node[part];
-      found = node.IsDefined();
-    }
-    EXPECT_TRUE(found) << path << " misses key " << info.key;
-  }
-}
+using hector::test::ExpectEveryKeyPresent;
 
 // config/gains.yaml lists every key with the struct defaults (SPEC section 7 released values)
 TEST(GainsConfigTest, YamlFileHasEveryKeyWithTheDefaults) {

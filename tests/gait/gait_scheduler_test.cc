@@ -9,6 +9,7 @@
 
 #include "common/alloc_counter.h"
 #include "hector/common/error.h"
+#include "common/config_test_util.h"
 #include "hector/io/config_io.h"
 #include "hector/io/yaml_util.h"
 
@@ -17,25 +18,7 @@ namespace {
 
 constexpr double kDt = 1e-3;
 
-// every leaf key of the struct is written in the file (dotted paths of io::ListKeys)
-template <typename T>
-void ExpectEveryKeyPresent(const T& root, const std::string& path) {
-  const YAML::Node file = io::ParseYamlFile(path);
-  for (const io::KeyInfo& info : io::ListKeys(root)) {
-    if (info.type == "mapping") continue;
-    YAML::Node node = YAML::Clone(file);
-    std::string rest = info.key;
-    bool found = true;
-    while (found && !rest.empty()) {
-      const std::size_t dot = rest.find('.');
-      const std::string part = rest.substr(0, dot);
-      rest = dot == std::string::npos ? "" : rest.substr(dot + 1);
-      node = node[part];
-      found = node.IsDefined();
-    }
-    EXPECT_TRUE(found) << path << " misses key " << info.key;
-  }
-}
+using hector::test::ExpectEveryKeyPresent;
 
 TEST(GaitLibraryTest, NamesRoundTrip) {
   for (GaitId id : {GaitId::kStanding, GaitId::kWalk, GaitId::kStepInPlace}) {

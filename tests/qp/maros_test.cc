@@ -42,26 +42,6 @@ constexpr char kMissing[] = "data_missing";
 
 fs::path DataDir() { return fs::path(HECTOR_QP_DATA_DIR); }
 
-// rows of a problems.tsv ('#' comments, one header line), as column -> value
-std::vector<std::map<std::string, std::string>> ReadTable(const fs::path& path) {
-  std::vector<std::map<std::string, std::string>> rows;
-  std::ifstream in(path);
-  std::vector<std::string> header;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, '\t');) cells.push_back(cell);
-    if (header.empty()) {
-      header = cells;
-      continue;
-    }
-    std::map<std::string, std::string> row;
-    for (std::size_t k = 0; k < header.size() && k < cells.size(); ++k) row[header[k]] = cells[k];
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 struct Reference {
   std::string name;

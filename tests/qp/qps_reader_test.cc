@@ -10,6 +10,8 @@
 
 #include "hector/common/error.h"
 
+#include "qp/solver_test_util.h"
+
 namespace hector::qp {
 namespace {
 
@@ -260,25 +262,7 @@ TEST(QpsReaderTest, MissingFileIsConfigError) {
 
 // every file of data/qp/maros and data/qp/mpc against the sizes, nonzeros and c0 in its
 // problems.tsv
-std::vector<std::map<std::string, std::string>> ReadTable(const std::filesystem::path& path) {
-  std::vector<std::map<std::string, std::string>> rows;
-  std::ifstream in(path);
-  std::vector<std::string> header;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, '\t');) cells.push_back(cell);
-    if (header.empty()) {
-      header = cells;
-      continue;
-    }
-    std::map<std::string, std::string> row;
-    for (std::size_t k = 0; k < header.size() && k < cells.size(); ++k) row[header[k]] = cells[k];
-    rows.push_back(row);
-  }
-  return rows;
-}
+using test::ReadTable;
 
 int CountNonzeros(const Eigen::MatrixXd& M) { return static_cast<int>((M.array() != 0).count()); }
 

@@ -5,6 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
 #include <memory>
 #include <string>
 
@@ -12,6 +17,28 @@
 #include "hector/qp/registry.h"
 
 namespace hector::qp::test {
+
+/// Rows of a problems.tsv ('#' comments, one header line), as column -> value.
+inline std::vector<std::map<std::string, std::string>> ReadTable(
+    const std::filesystem::path& path) {
+  std::vector<std::map<std::string, std::string>> rows;
+  std::ifstream in(path);
+  std::vector<std::string> header;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, '\t');) cells.push_back(cell);
+    if (header.empty()) {
+      header = cells;
+      continue;
+    }
+    std::map<std::string, std::string> row;
+    for (std::size_t k = 0; k < header.size() && k < cells.size(); ++k) row[header[k]] = cells[k];
+    rows.push_back(row);
+  }
+  return rows;
+}
 
 /// Owns one registered solver; sets it up again whenever the problem size changes.
 class SolverHarness {
