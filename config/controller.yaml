@@ -24,3 +24,15 @@ max_touchdown_delay: 0.08     # s, a late foot counts as down after this long
 speed_integral_gain: 1.0      # 1/s
 speed_integral_limit: 0.2     # m/s
 stance_com_offset_x: 0.0      # m, balance CoM set point ahead of the feet's midpoint
+# external-wrench observer (control/wrench_observer.h): a momentum observer estimates the
+# external force on the robot from the commanded stance wrenches; the MPC predicts with it and
+# the balance set point leans into sustained horizontal pushes (static CoP-centring shift)
+external_wrench:
+  use: balance                # off | balance (double-stance balance) | always (also walking)
+  force_bandwidth: 10.0       # rad/s
+  moment_bandwidth: 0.0       # rad/s, 0 = moment not estimated
+  max_force: 60.0             # N per axis
+  max_moment: 10.0            # N m per axis
+  lean_gain: 1.0              # fraction of the static lean -h f_xy / (m g)
+  lean_max: 0.06              # m
+  lean_margin: 0.03           # m, the leaned CoM stays this far inside the support

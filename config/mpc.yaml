@@ -14,7 +14,8 @@ q_weights: [500, 500, 500, 150, 150, 300, 1, 1, 3, 1, 1, 5, 0]
 r_weights: [1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 5.0e-4, 5.0e-4, 5.0e-4, 5.0e-4, 5.0e-4, 5.0e-4]
 input_reference: gravity    # gravity: R weighs u - static weight split; zero: the paper's ||u||_R
 mu: 0.6                     # friction coefficient; the QP uses mu / sqrt(2). Slopes: >= 0.7
-f_min: 1.0                  # minimum stance normal force [N]
+f_min: 5.0                  # minimum stance normal force [N]; 1 N let an unloaded stance foot
+                            # slide and pivot 0.5-1 cm under 40 N lateral pushes (scenarios/push)
 f_max: 250.0                # maximum stance normal force [N]
 toe_length: 0.0             # l_t override [m] (0 = robot model, 0.09)
 heel_length: 0.0            # l_h override [m] (0 = robot model, 0.05)

@@ -4,8 +4,12 @@
 <mujoco>
   <compiler angle="radian" inertiafromgeom="false"/>
   <!-- 1 kHz control: two physics steps per tick; implicit-in-velocity integration keeps the
-       joint damping and armature stable. -->
-  <option timestep="0.0005" integrator="implicit" gravity="0 0 -9.81"/>
+       joint damping and armature stable. Elliptic friction cones with impratio 10: with the
+       default pyramidal cone and impratio 1 the soft friction constraint lets a stance foot
+       creep (0.5 cm in 1 s under a 5 N tangential load at 79 N normal, far inside the friction
+       cone), which is a solver artefact, not slip; impratio 10 makes friction 10x stiffer
+       than the normal direction, as MuJoCo recommends for robots that must not slide. -->
+  <option timestep="0.0005" integrator="implicit" gravity="0 0 -9.81" cone="elliptic" impratio="10"/>
 
   <default>
     <default class="hector">

@@ -73,14 +73,21 @@ TEST(RobotModelTest, NominalStanceHeights) {
   EXPECT_LE(h.robot.nominal_trunk_height, 0.60);
   EXPECT_GE(h.robot.nominal_com_height, 0.45);
   EXPECT_LE(h.robot.nominal_com_height, 0.47);
-  // knee bent about 1.2 rad, sole level, CoM over the feet
+  // knee bent about 1.2 rad, the foot line level and pointing forward (the hip roll splays the
+  // feet, so the line foot is rolled about its own axis by the hip roll), CoM over the feet,
+  // feet 1.5-4 cm outside the hip-width line (models/hector_humanoid.xml keyframe comment)
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const Vec5 q = LegJointsOf(h.robot.q_nominal, leg);
     EXPECT_NEAR(q(kKnee), -1.2, 0.1);
     LegKinematics kin;
     ComputeLegKinematics(h.robot, leg, q, &kin);
-    EXPECT_NEAR((kin.R_BE - Mat3::Identity()).norm(), 0.0, 1e-9);
+    EXPECT_NEAR((kin.R_BE.col(0) - Vec3::UnitX()).norm(), 0.0, 1e-9);
+    const double roll = std::atan2(kin.R_BE(2, 1), kin.R_BE(2, 2));
+    EXPECT_NEAR(roll, q(kHipRoll), 1e-9);
     EXPECT_NEAR(kin.p_BE.x(), h.robot.p_BC_nominal.x(), 1e-3);
+    const double side = leg == kLeft ? 1.0 : -1.0;
+    EXPECT_GT(side * kin.p_BE.y(), 0.081 + 0.015);
+    EXPECT_LT(side * kin.p_BE.y(), 0.081 + 0.04);
   }
 }
 
@@ -234,6 +241,7 @@ TEST(RobotModelTest, CrouchKeyframeHasBothFeetFlatOnTheGround) {
   for (bool humanoid : {true, false}) {
     LoadedModel m(humanoid);
     sim::DataPtr d(mj_makeData(m.mj.get()));
+    double stand_foot_y = 0.0;
     for (const char* key : {"stand", "crouch"}) {
       mj_resetDataKeyframe(m.mj.get(), d.get(), mj_name2id(m.mj.get(), mjOBJ_KEY, key));
       mj_forward(m.mj.get(), d.get());
@@ -248,12 +256,22 @@ TEST(RobotModelTest, CrouchKeyframeHasBothFeetFlatOnTheGround) {
         ++foot_contacts;
       }
       EXPECT_EQ(foot_contacts, 4) << key;
-      // the soles (foot sites) are level and at most 0.2 mm into the floor
+      // the soles (foot sites) are at most 0.2 mm into the floor and the foot lines level (the
+      // foot's x axis horizontal; the line foot may be rolled about it by the hip roll)
       for (const char* site : {"left_foot", "right_foot"}) {
         const int s = mj_name2id(m.mj.get(), mjOBJ_SITE, site);
         EXPECT_LE(d->site_xpos[3 * s + 2], 0.0) << key << " " << site;
         EXPECT_GT(d->site_xpos[3 * s + 2], -2e-4) << key << " " << site;
-        EXPECT_NEAR(d->site_xmat[9 * s + 8], 1.0, 1e-8) << key << " " << site;
+        EXPECT_NEAR(d->site_xmat[9 * s + 6], 0.0, 1e-8) << key << " " << site;
+      }
+      // the crouch keeps the feet where the stance has them (stand-up does not drag them)
+      if (std::string(key) == "crouch") {
+        for (const char* site : {"left_foot", "right_foot"}) {
+          const int s = mj_name2id(m.mj.get(), mjOBJ_SITE, site);
+          EXPECT_NEAR(std::abs(d->site_xpos[3 * s + 1]), stand_foot_y, 1e-3) << site;
+        }
+      } else {
+        stand_foot_y = std::abs(d->site_xpos[3 * mj_name2id(m.mj.get(), mjOBJ_SITE, "left_foot") + 1]);
       }
     }
   }

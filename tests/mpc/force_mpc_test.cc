@@ -155,6 +155,59 @@ TEST(ForceMpcTest, PayloadInFrontShiftsForcesForward) {
   ExpectConstraintsHold(mpc);
 }
 
+// A known external force at the CoM (the observer's estimate) is balanced: the stance forces
+// sum to m g e_z - f_ext and their moment about the CoM cancels the external moment, for
+// every direction of a sustained push, with both solvers. The plan is an equilibrium: the
+// CoM stays at the set point over the horizon. The input weights are scaled down 1000x: with
+// the configured R the optimum trades part of the moment balance (a lateral push on line feet
+// needs a 35 N per-foot shift of F_z) against a few cm of predicted drift over the horizon,
+// which the closed loop's re-planning and the balance lean then correct (scenarios/push*).
+TEST(ForceMpcTest, ExternalWrenchIsBalanced) {
+  for (const char* solver : {"dense", "riccati"}) {
+    for (const Vec3& f_ext : {Vec3(0.0, 15.0, 0.0), Vec3(0.0, -15.0, 0.0), Vec3(20.0, 0.0, 0.0),
+                              Vec3(-10.0, 0.0, 0.0), Vec3(8.0, -8.0, -10.0)}) {
+      for (const Vec3& m_ext : {Vec3(0.0, 0.0, 0.0), Vec3(1.0, -1.5, 0.5)}) {
+        Scenario sc(10, 0.04, false);
+        sc.config.r_weights *= 1e-3;
+        sc.input.f_ext_W = f_ext;
+        sc.input.m_ext_W = m_ext;
+        ForceMpc mpc;
+        mpc.Setup(WithSolver(sc.config, solver), sc.params);
+        ASSERT_EQ(mpc.Update(sc.input), MpcStatus::kSolved) << solver;
+        const WrenchVector& w = mpc.plan().wrench_W;
+        const Vec3 total = w.segment<3>(0) + w.segment<3>(3);
+        const Vec3 expected = Vec3(0.0, 0.0, sc.params.mass * kGravity) - f_ext;
+        EXPECT_NEAR((total - expected).norm(), 0.0, 0.02 * sc.params.mass * kGravity)
+            << solver << " f_ext " << f_ext.transpose() << " m_ext " << m_ext.transpose();
+        Vec3 moment = m_ext;
+        for (int leg = 0; leg < kNumLegs; ++leg)
+          moment += mpc.horizon().steps[0].r_foot[leg].cross(Vec3(w.segment<3>(3 * leg))) +
+                    w.segment<3>(6 + 3 * leg);
+        EXPECT_NEAR(moment.norm(), 0.0, 0.05) << solver << " f_ext " << f_ext.transpose();
+        const Eigen::MatrixXd& X = mpc.plan().states;
+        for (int k = 0; k <= mpc.config().horizon; ++k) {
+          EXPECT_NEAR((X.col(k).segment<3>(kPx) - sc.input.setpoint.p_W).norm(), 0.0, 2e-3)
+              << solver << " k " << k;
+        }
+        ExpectConstraintsHold(mpc);
+      }
+    }
+  }
+}
+
+// Without the estimate the same plan ignores the push: the model's prediction then differs
+// from the pushed dynamics by f_ext / m per unit time (what the observer closes).
+TEST(ForceMpcTest, ExternalForceEntersTheDynamicsAffineTerm) {
+  Scenario sc(10, 0.04, false);
+  sc.input.f_ext_W = Vec3(3.0, -4.0, 5.0);
+  ForceMpc mpc;
+  mpc.Setup(sc.config, sc.params);
+  ASSERT_EQ(mpc.Update(sc.input), MpcStatus::kSolved);
+  const SrbdStep& st = mpc.horizon().steps[0];
+  const Vec3 expected = sc.input.f_ext_W / sc.params.mass - Vec3(0.0, 0.0, kGravity);
+  EXPECT_NEAR((st.accel_affine - expected).norm(), 0.0, 1e-12);
+}
+
 // A pick-up scheduled inside the horizon raises the planned vertical force before the pick.
 TEST(ForceMpcTest, ScheduledPickUpRaisesForceBeforePick) {
   Scenario sc(10, 0.04, false);

@@ -20,3 +20,6 @@ hector_scenario_test(turn turn.yaml 16.0)
 hector_scenario_test(biped_walk biped_walk.yaml 15.0)
 hector_scenario_test(biped_turn biped_turn.yaml 16.0)
 hector_scenario_test(demo demo.yaml 12.0)
+# pushes in balance (SPEC section 10), full length: every impulse and sustained push
+hector_scenario_test(push push.yaml 22.0)
+hector_scenario_test(push_sustained push_sustained.yaml 14.0)

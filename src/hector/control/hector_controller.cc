@@ -108,7 +108,39 @@ void HectorController::EnterBalance() {
   setpoint_.p_W = Vec3(mid.x() + std::cos(yaw) * config_.stance_com_offset_x,
                        mid.y() + std::sin(yaw) * config_.stance_com_offset_x, mid.z() + height);
   setpoint_.rpy = Vec3(0.0, 0.0, rpy_.z());
+  balance_p_W_ = setpoint_.p_W;
   for (int leg = 0; leg < kNumLegs; ++leg) swing_[leg]->Reset();
+  // the observer starts (again) at the current momentum with a zero estimate
+  const Mat3 inertia_W = base_.R_WB * mpc_->params().inertia_B * base_.R_WB.transpose();
+  observer_.Reset(mpc_->params().mass, v_WC_, inertia_W, base_.w_W);
+}
+
+bool HectorController::UseExternalWrench() const {
+  const std::string& use = config_.external_wrench.use;
+  if (use == "off" || !observer_.active()) return false;
+  if (use == "always") return state_ == FsmState::kBalance || state_ == FsmState::kWalk;
+  return state_ == FsmState::kBalance;
+}
+
+void HectorController::UpdateObserver(double t) {
+  // the known wrench on the SRBD this tick: the commanded stance wrenches, gravity and the
+  // payload's weight (the same terms as the MPC's model, SPEC section 4)
+  const mpc::SrbdParams& params = mpc_->params();
+  const bool held = has_payload_ && payload_.schedule.Held(t);
+  const double m_o = held ? payload_.schedule.mass : 0.0;
+  Vec3 force = Vec3(0.0, 0.0, -(params.mass + m_o) * kGravity);
+  Vec3 moment = Vec3::Zero();
+  if (held) moment += (base_.R_WB * payload_.r_o_B).cross(Vec3(0.0, 0.0, -m_o * kGravity));
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (!stance_[leg]) continue;
+    const Vec3 F = telemetry_.wrench_W.segment<3>(3 * leg);
+    const Vec3 M = telemetry_.wrench_W.segment<3>(6 + 3 * leg);
+    force += F;
+    moment += (legs_[leg].p_WE - p_WC_).cross(F) + M;
+  }
+  const Mat3 inertia_W = base_.R_WB * params.inertia_B * base_.R_WB.transpose();
+  observer_.Update(config_.external_wrench, control_period_, v_WC_, inertia_W, base_.w_W, force,
+                   moment);
 }
 
 bool HectorController::UpdateContacts(double t) {
@@ -226,6 +258,51 @@ void HectorController::UpdateMpc(double t) {
                               : (stance_[kLeft] ? p_now[kLeft].z() : p_now[kRight].z());
     setpoint_.p_W.z() = ground + height;
   }
+  const bool use_ext = UseExternalWrench();
+  if (use_ext) {
+    in.f_ext_W = observer_.force_W();
+    in.m_ext_W = observer_.moment_W();
+  }
+  if (state_ == FsmState::kBalance) {
+    // lean into a sustained horizontal push: the static CoM shift -h f_xy / (m g) that keeps
+    // the centre of pressure where it was without the push
+    Vec2 lean = Vec2::Zero();
+    const ExternalWrenchConfig& ew = config_.external_wrench;
+    if (use_ext && ew.lean_gain > 0.0) {
+      const double h_com = setpoint_.p_W.z() - 0.5 * (p_now[kLeft].z() + p_now[kRight].z());
+      lean = -ew.lean_gain * h_com / (mpc_->params().mass * kGravity) *
+             observer_.force_W().head<2>();
+      const double n = lean.norm();
+      if (n > ew.lean_max) lean *= ew.lean_max / n;
+      // keep the leaned CoM inside the feet's support (yaw frame: from the heel to the toe of
+      // the feet, between the two foot lines) shrunk by lean_margin, so that it can still come
+      // back when the push stops
+      const double c = std::cos(yaw), sn = std::sin(yaw);
+      auto to_yaw = [&](const Vec3& p) { return Vec2(c * p.x() + sn * p.y(), -sn * p.x() + c * p.y()); };
+      const Vec2 f0 = to_yaw(p_now[kLeft]), f1 = to_yaw(p_now[kRight]);
+      const Vec2 sp = to_yaw(balance_p_W_);
+      const Vec2 lean_Y = Vec2(c * lean.x() + sn * lean.y(), -sn * lean.x() + c * lean.y());
+      const mpc::SrbdParams& pr = mpc_->params();
+      const Vec2 lo(std::min(f0.x(), f1.x()) - pr.heel_length + ew.lean_margin,
+                    std::min(f0.y(), f1.y()) + ew.lean_margin);
+      const Vec2 hi(std::max(f0.x(), f1.x()) + pr.toe_length - ew.lean_margin,
+                    std::max(f0.y(), f1.y()) - ew.lean_margin);
+      Vec2 target = sp + lean_Y;
+      for (int i = 0; i < 2; ++i) {
+        // no lean along an axis whose shrunk support is empty or excludes the set point
+        if (lo[i] > hi[i] || sp[i] < lo[i] || sp[i] > hi[i]) {
+          target[i] = sp[i];
+        } else {
+          target[i] = std::clamp(target[i], lo[i], hi[i]);
+        }
+      }
+      const Vec2 d = target - sp;
+      lean = Vec2(c * d.x() - sn * d.y(), sn * d.x() + c * d.y());
+    }
+    setpoint_.p_W.x() = balance_p_W_.x() + lean.x();
+    setpoint_.p_W.y() = balance_p_W_.y() + lean.y();
+  }
+  telemetry_.f_ext_used = use_ext;
   in.setpoint = setpoint_;
   in.schedule = &schedule_;
   in.feet = &foot_plan_;
@@ -402,6 +479,7 @@ void HectorController::Compute(const robot::Sensors& sensors, robot::JointComman
       if (tick_ % mpc_every_ == 0 || contacts_changed || !mpc_->plan().valid) UpdateMpc(t);
       JointVector tau = JointVector::Zero();
       CommandLegs(t, &tau);
+      UpdateObserver(t);
       CommandArms(t, &tau);
       limiter_->Apply(q_, qd_, &tau, &telemetry_.limits);
       cmd->tau_ff = tau;
@@ -411,6 +489,9 @@ void HectorController::Compute(const robot::Sensors& sensors, robot::JointComman
       for (int j = 0; j < num_joints_; ++j) cmd->kd(j) = config_.damping_kd;
       break;
   }
+  if (state_ != FsmState::kBalance && state_ != FsmState::kWalk) observer_.Deactivate();
+  telemetry_.f_ext_W = observer_.force_W();
+  telemetry_.m_ext_W = observer_.moment_W();
   telemetry_.p_WC = p_WC_;
   telemetry_.v_WC = v_WC_;
   telemetry_.rpy = rpy_;

@@ -18,6 +18,7 @@
 #include "hector/control/gains_config.h"
 #include "hector/control/joint_limits.h"
 #include "hector/control/swing_leg.h"
+#include "hector/control/wrench_observer.h"
 #include "hector/gait/gait_scheduler.h"
 #include "hector/model/kinematics.h"
 #include "hector/model/robot_model.h"
@@ -57,6 +58,8 @@ struct ControllerConfig {
   // balance: CoM set point ahead of the feet's midpoint (yaw frame). The support of a line
   // foot is [-l_h, l_t] = [-0.05, 0.09] m about the ankle (0 keeps the CoM above the feet)
   double stance_com_offset_x = 0.0;  // m
+  // external-wrench observer (sustained pushes): estimate, MPC use and balance lean
+  ExternalWrenchConfig external_wrench;
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -93,6 +96,8 @@ struct ControllerConfig {
              "largest walking speed correction [m/s]", Range{0, 2});
     a->Visit("stance_com_offset_x", &stance_com_offset_x,
              "balance CoM set point ahead of the feet's midpoint [m]", Range{-0.2, 0.2});
+    a->Visit("external_wrench", &external_wrench,
+             "external-wrench observer: estimate, use in the MPC, lean into pushes");
   }
 };
 
@@ -126,6 +131,9 @@ struct ControllerTelemetry {
   std::array<bool, kNumLegs> stance{true, true};
   std::array<Vec3, kNumLegs> foothold_W{Vec3::Zero(), Vec3::Zero()};
   std::array<Vec3, kNumLegs> p_WF{Vec3::Zero(), Vec3::Zero()};
+  Vec3 f_ext_W = Vec3::Zero();    // observer's external force estimate [N] (0 when off)
+  Vec3 m_ext_W = Vec3::Zero();    // observer's external moment estimate [N m]
+  bool f_ext_used = false;        // the estimate entered this tick's MPC
   double mpc_solve_s = 0.0;       // total time of the last MPC update
   int mpc_status = 0;             // mpc::MpcStatus of the last update
   std::int64_t mpc_failures = 0;
@@ -166,6 +174,10 @@ class HectorController {
   void CommandLegs(double t, JointVector* tau);
   void CommandArms(double t, JointVector* tau);
   void EnterBalance();
+  /// Whether the external-wrench estimate enters the MPC in the current state.
+  bool UseExternalWrench() const;
+  /// Feeds the observer the wrench commanded this tick (after CommandLegs).
+  void UpdateObserver(double t);
 
   model::RobotModel model_;
   ControllerConfig config_;
@@ -191,6 +203,8 @@ class HectorController {
   PayloadState payload_;
   bool has_payload_ = false;
   mpc::StanceSetpoint setpoint_;
+  Vec3 balance_p_W_ = Vec3::Zero();  // balance CoM set point before the lean into pushes
+  WrenchObserver observer_;
 
   // estimated state of this tick
   BaseState base_;

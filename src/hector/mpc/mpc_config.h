@@ -33,7 +33,8 @@ struct MpcConfig {
   Eigen::Matrix<double, 12, 1> r_weights =
       (Eigen::Matrix<double, 12, 1>() << 1, 1, 1, 1, 1, 1, 5, 5, 5, 5, 5, 5).finished() * 1e-3;
   double mu = 0.6;                  // ground friction coefficient; the QP uses mu' = mu / sqrt(2)
-  double f_min = 1.0;               // N, smallest normal force of a stance foot (> 0)
+  double f_min = 1.0;               // N, smallest normal force of a stance foot (> 0);
+                                    // config/mpc.yaml sets 5 N for the robot (see there)
   double f_max = 250.0;             // N, largest normal force of a stance foot
   double toe_length = 0.0;          // m, l_t override (0 = from the robot model)
   double heel_length = 0.0;         // m, l_h override (0 = from the robot model)

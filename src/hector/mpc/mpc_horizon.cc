@@ -78,11 +78,14 @@ void BuildHorizon(const SrbdParams& params, const MpcConfig& config, const MpcIn
     si.payload_mass = in.payload_mass;
     // the payload is held in the hands: it turns with the predicted yaw
     si.r_payload = RotZ(yaw_k) * r_payload_Y;
+    si.f_ext_W = in.f_ext_W;
+    si.m_ext_W = in.m_ext_W;
     LinearizeSrbdStep(params, si, config.dt, &hz->steps[k]);
     const int n_stance = hz->steps[k].num_stance;
     hz->nominal_fz[k] =
         (config.input_reference == "gravity" && n_stance > 0)
-            ? (params.mass + (in.schedule->sigma_o[0] ? in.payload_mass : 0.0)) * kGravity /
+            ? ((params.mass + (in.schedule->sigma_o[0] ? in.payload_mass : 0.0)) * kGravity -
+               in.f_ext_W.z()) /
                   n_stance
             : 0.0;
   }

@@ -23,6 +23,10 @@ struct MpcInput {
   const FootPlan* feet = nullptr;                   // p_WF, R_WF per leg and step
   double payload_mass = 0.0;                        // m_o [kg], used where sigma_o = 1
   Vec3 r_payload_W = Vec3::Zero();                  // p_payload - p_c now, in W [m]
+  // estimated external wrench on the robot (force at the CoM, moment about it), in W, held
+  // constant over the horizon (control/wrench_observer.h; zero when not estimated)
+  Vec3 f_ext_W = Vec3::Zero();                      // N
+  Vec3 m_ext_W = Vec3::Zero();                      // N m
   const Eigen::MatrixXd* x_ref = nullptr;           // optional 13 x (h+1) reference override
 };
 
@@ -36,8 +40,8 @@ struct MpcHorizon {
   StateVector q = StateVector::Zero();  // Q diagonal
   std::array<FootInputVector, kNumLegs> r{};  // R diagonal per leg over [F_W; M_y; M_z]
   /// u_nom of step k: F_W,z of every stance foot in the R term ||u - u_nom||^2_R [N]
-  /// ((m + sigma_o[0] m_o) g / n_stance(k): the load held now, so that a pick-up or drop
-  /// inside the horizon is anticipated; 0 with input_reference "zero"); other inputs 0.
+  /// ((m + sigma_o[0] m_o) g - f_ext,z) / n_stance(k): the load held now, so that a pick-up
+  /// or drop inside the horizon is anticipated; 0 with input_reference "zero"); other inputs 0.
   std::vector<double> nominal_fz;
   ContactLimits limits;
   int rows_per_foot = kFootRowsFlat;    // 10 (flat feet, F_z by bounds) or 11

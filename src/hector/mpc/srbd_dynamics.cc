@@ -16,10 +16,13 @@ void LinearizeSrbdStep(const SrbdParams& params, const SrbdStepInput& in, double
   step->inertia_W_inv = inertia_W.inverse();
   // SPEC section 4: m dv/dt = sum F - (m + sigma_o m_o) g e_z (the payload pulls down)
   const double m_o = in.payload_held ? in.payload_mass : 0.0;
-  step->accel_affine = Vec3(0.0, 0.0, -(params.mass + m_o) * kGravity / params.mass);
-  // sigma_o r_o x (-m_o g e_z); the payload's own inertia is ignored (external-force model)
+  // plus the estimated external force at the CoM
+  step->accel_affine =
+      Vec3(0.0, 0.0, -(params.mass + m_o) * kGravity / params.mass) + in.f_ext_W / params.mass;
+  // sigma_o r_o x (-m_o g e_z) + m_ext; the payload's own inertia is ignored (external-force
+  // model)
   step->angular_affine =
-      step->inertia_W_inv * in.r_payload.cross(Vec3(0.0, 0.0, -m_o * kGravity));
+      step->inertia_W_inv * (in.r_payload.cross(Vec3(0.0, 0.0, -m_o * kGravity)) + in.m_ext_W);
   step->velocity_gain = dt / params.mass;
   int s = 0;
   for (int leg = 0; leg < kNumLegs; ++leg) {

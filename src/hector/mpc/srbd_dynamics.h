@@ -10,12 +10,13 @@
 // predicted yaw):
 //   dp/dt     = v
 //   dTheta/dt = E^-1(Theta_lin) omega_W        exact Z-Y-X map, frozen at Theta_lin[k]
-//   m dv/dt   = sum_m sigma_m F_m - (m + sigma_o m_o) g e_z        (payload pulls DOWN)
-//   I_W domega/dt = sum_m sigma_m (r_m x F_m + M_m) + sigma_o r_o x (-m_o g e_z)
+//   m dv/dt   = sum_m sigma_m F_m - (m + sigma_o m_o) g e_z + f_ext     (payload pulls DOWN)
+//   I_W domega/dt = sum_m sigma_m (r_m x F_m + M_m) + sigma_o r_o x (-m_o g e_z) + m_ext
 // with I_W = R I_B R^T, R = R(Theta_lin[k]), r_m = p_foot,m - p_c, r_o = p_payload - p_c.
 // omega x I omega is dropped (small angular velocity). The payload is an external force
 // (P "External Force Model"): its own inertia is ignored (8 kg at 0.2 m would add about
-// 0.3 kg m^2 to I_yy).
+// 0.3 kg m^2 to I_yy). f_ext, m_ext: an estimated external wrench at the CoM (a sustained
+// push, an unmodelled load; control/wrench_observer.h), held constant over the horizon.
 // Discretization (forward Euler): A_k = I + A_c,k dt, B_k = B_c,k dt.
 #pragma once
 
@@ -59,6 +60,8 @@ struct SrbdStepInput {
   bool payload_held = false;          // sigma_o
   double payload_mass = 0.0;          // m_o [kg]
   Vec3 r_payload = Vec3::Zero();      // r_o = p_payload - p_c [m]
+  Vec3 f_ext_W = Vec3::Zero();        // external force on the robot at the CoM [N]
+  Vec3 m_ext_W = Vec3::Zero();        // external moment about the CoM [N m]
 };
 
 /// Linearized, discretized dynamics of one horizon step in structured form.
@@ -67,8 +70,8 @@ struct SrbdStepInput {
 struct SrbdStep {
   double dt = 0.0;                 // s
   Mat3 euler_rate_map = Mat3::Identity();  // T = E^-1(Theta_lin): Theta_dot = T omega_W
-  Vec3 accel_affine = Vec3::Zero();        // a_v = -(m + sigma_o m_o) g / m e_z [m/s^2]
-  Vec3 angular_affine = Vec3::Zero();      // a_w = I_W^-1 sigma_o r_o x (-m_o g e_z) [rad/s^2]
+  Vec3 accel_affine = Vec3::Zero();        // a_v = f_ext / m - (m + sigma_o m_o) g / m e_z [m/s^2]
+  Vec3 angular_affine = Vec3::Zero();      // a_w = I_W^-1 (sigma_o r_o x (-m_o g e_z) + m_ext)
   Mat3 inertia_W_inv = Mat3::Identity();   // I_W^-1
   int num_stance = 0;                      // stance feet (0, 1, 2)
   std::array<int, kNumLegs> stance_leg{};  // leg of stance slot s (left before right)

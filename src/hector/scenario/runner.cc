@@ -85,7 +85,7 @@ struct LogColumns {
   int t, com, com_v, trunk, rpy, w_B, foot[kNumLegs], contact[kNumLegs], grf[kNumLegs], cmd;
   int q, qd, tau_cmd, tau;
   int com_ref, com_ref_v, yaw_ref, yaw_rate_W, mpc_F[kNumLegs], mpc_M[kNumLegs], mpc_us, fsm,
-      stance[kNumLegs], saturated;
+      stance[kNumLegs], saturated, f_ext, m_ext, f_ext_used;
 };
 
 LogColumns DeclareColumns(io::CsvLog* log, int num_joints) {
@@ -116,6 +116,9 @@ LogColumns DeclareColumns(io::CsvLog* log, int num_joints) {
   c.mpc_us = log->AddColumn("mpc_solve_us");
   c.fsm = log->AddColumn("fsm_state");
   c.saturated = log->AddColumn("saturated_joints");
+  c.f_ext = log->AddColumns({"ext_fx_W_N", "ext_fy_W_N", "ext_fz_W_N"});
+  c.m_ext = log->AddColumns({"ext_mx_W_Nm", "ext_my_W_Nm", "ext_mz_W_Nm"});
+  c.f_ext_used = log->AddColumn("ext_wrench_used");
   std::vector<std::string> names;
   for (int j = 0; j < num_joints; ++j) names.push_back(std::string("q_") + sim::kJointNames[j] + "_rad");
   c.q = log->AddColumns(names);
@@ -368,6 +371,9 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
           }
           row[col.mpc_us] = tm.mpc_solve_s * 1e6;
           row[col.fsm] = static_cast<double>(tm.state);
+          Put3(row, col.f_ext, tm.f_ext_W);
+          Put3(row, col.m_ext, tm.m_ext_W);
+          row[col.f_ext_used] = tm.f_ext_used ? 1.0 : 0.0;
         }
         row[col.yaw_rate_W] = s.yaw_rate_W;
         row[col.saturated] = torques.num_saturated();
