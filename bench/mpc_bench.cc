@@ -4,7 +4,9 @@
 // while walking). Each Update() is timed into a preallocated array; median and p99 are
 // reported as counters (microseconds), with the median build / condense / solve parts.
 // A solve that fails (including the iteration limit) is counted in `failures` and the
-// benchmark is marked with SkipWithError.
+// benchmark is marked with SkipWithError. `iterations` is the mean QP iteration count per
+// tick. The riccati rows run at riccati_tolerance = 1e-6, the value of config/mpc.yaml (the
+// other settings are MpcConfig's code defaults, as for the dense rows).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -80,6 +82,7 @@ void BM_MpcTick(benchmark::State& state) {
   config.horizon = h;
   config.dt = dt;
   config.solver = riccati ? "riccati" : "dense";
+  config.riccati_tolerance = 1e-6;  // config/mpc.yaml
   ForceMpc mpc;
   mpc.Setup(config, SrbdParams{});
   std::vector<Tick> ticks(kSequence);
@@ -94,6 +97,8 @@ void BM_MpcTick(benchmark::State& state) {
   condense.reserve(capacity);
   solve.reserve(capacity);
   int i = 0;
+  double iterations = 0.0;
+  std::int64_t num_ticks = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     mpc.Update(ticks[i].input);
@@ -104,6 +109,8 @@ void BM_MpcTick(benchmark::State& state) {
       condense.push_back(mpc.timings().condense_s * 1e6);
       solve.push_back(mpc.timings().solve_s * 1e6);
     }
+    iterations += mpc.qp_iterations();
+    ++num_ticks;
     i = (i + 1) % kSequence;
   }
   const std::int64_t failures = mpc.failures() - failures_before;
@@ -113,6 +120,8 @@ void BM_MpcTick(benchmark::State& state) {
   state.counters["condense_us"] = Percentile(&condense, 0.5);
   state.counters["solve_us"] = Percentile(&solve, 0.5);
   state.counters["failures"] = static_cast<double>(failures);
+  state.counters["iterations"] =
+      num_ticks > 0 ? iterations / static_cast<double>(num_ticks) : 0.0;
   state.counters["shapes"] = mpc.shape_allocations();
   state.SetLabel(std::string(riccati ? "riccati" : "dense") + (walking ? " walking" : " standing") +
                  " h" + std::to_string(h) + (pushed ? " pushed" : " nominal"));

@@ -32,9 +32,13 @@ void ForceMpc::Setup(const MpcConfig& config, const SrbdParams& model_params) {
   warnings_ = ResolveSrbdParams(model_params, config, &params_);
   use_riccati_ = config.solver == "riccati";
   qp_options_ = qp::QpOptions{};
-  qp_options_.primal_tolerance = config.qp_tolerance;
-  qp_options_.dual_tolerance = config.qp_tolerance;
-  qp_options_.complementarity_tolerance = config.qp_tolerance;
+  // the riccati solver may run at its own tolerance (config/mpc.yaml: riccati_tolerance)
+  const double tolerance = use_riccati_ && config.riccati_tolerance > 0.0
+                               ? config.riccati_tolerance
+                               : config.qp_tolerance;
+  qp_options_.primal_tolerance = tolerance;
+  qp_options_.dual_tolerance = tolerance;
+  qp_options_.complementarity_tolerance = tolerance;
   qp_options_.max_iterations = config.qp_max_iterations;
   qp_options_.warm_start = config.warm_start;
   const int h = config.horizon;

@@ -42,6 +42,8 @@ struct MpcConfig {
   Vec3 inertia_override = Vec3::Zero();  // kg m^2, diag I_B override (zeros = from the model)
   // solver settings
   double qp_tolerance = 1e-9;       // primal/dual/complementarity tolerance of the QP solver
+  // tolerance of the riccati solver (0 = qp_tolerance); config/mpc.yaml sets 1e-6 (why there)
+  double riccati_tolerance = 0.0;
   int qp_max_iterations = 0;        // 0 = solver default; a solve stopped here counts as failed
   bool warm_start = true;           // reuse the previous active set / iterate
   int dense_shape_cache = 4;        // condensed QP shapes (n, m) kept allocated
@@ -73,6 +75,8 @@ struct MpcConfig {
              "SRBD body inertia diagonal override [kg m^2] (zeros = robot model)",
              Range{0.0, 100.0});
     a->Visit("qp_tolerance", &qp_tolerance, "QP solver tolerance", Range{1e-14, 1e-2});
+    a->Visit("riccati_tolerance", &riccati_tolerance,
+             "tolerance of the riccati solver (0 = qp_tolerance)", Range{0.0, 1e-2});
     a->Visit("qp_max_iterations", &qp_max_iterations, "QP iteration limit (reaching it fails)",
              Range{0, 1000000});
     a->Visit("warm_start", &warm_start, "warm-start the QP solver across ticks");

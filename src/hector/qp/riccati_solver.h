@@ -44,10 +44,13 @@
 // Warm start (SolveOcp only; the dense Solve() always starts cold): interior points warm-start
 // poorly. A warm solve that does not reach kSolved is repeated cold. With warm_start (and a
 // previous solved call)
-// the previous primal iterate (z, pi, equality multipliers) is the starting point and slacks /
-// multipliers are re-centred around it (s = max(distance to bound, 1), lam = 1 / s), skipping
-// Mehrotra's start. It helps when the problem barely changed; on a shifted MPC problem it can
-// cost iterations, so time-critical callers should measure both.
+// the previous primal iterate (z, pi, equality multipliers) is the starting point, the slacks
+// are the new distances to the bounds and the multipliers the previous ones, both floored at
+// 1e-2 and scaled up together until lam s >= 0.1 (keeping the previous active set's
+// multiplier estimates), skipping Mehrotra's start. It helps when the problem barely changed
+// (MPC h = 50 pushed sequences: ~25 % fewer iterations than re-centring at lam s = 1, and
+// 2x fewer than cold starts); after a larger change (a stage's contact switch) it can cost
+// iterations, so time-critical callers should measure both.
 //
 // Memory: SetupOcp()/Setup() allocate every buffer; SolveOcp()/Solve() never touch the heap for
 // OCP stage sizes (for very large dense single-stage problems Eigen's GEMM may need blocking
@@ -111,7 +114,7 @@ class RiccatiSolver : public Solver {
     // factor [L_uu; L_xu] of the input block and the bottom-right nx x nx block holds the
     // cost-to-go Hessian P_k (full, symmetric; at k = 0 its Cholesky factor instead)
     Eigen::MatrixXd M;
-    Eigen::MatrixXd H;  // nv x nv stage Hessian [R S; S' Q] (full), assembled per solve
+    Eigen::VectorXd inv_l;  // reciprocals of the factor's pivots (first nu, or nv at k = 0)
     Eigen::MatrixXd W;  // ng x nv: sqrt(Sigma_g) G, scratch (dense_g only)
     Compressed ba;      // [B A] (nx1 x nv) by columns
     Compressed g;       // G = [D C] (ng x nv) by rows
@@ -130,7 +133,11 @@ class RiccatiSolver : public Solver {
                    bool homogeneous = false);
   // one step of iterative refinement of the current Newton step (rounding near mu = 0)
   void RefineNewton(const OcpQp& qp);
-  double MaxStep(double tau) const;
+  // largest step along the current Newton step that keeps slacks and multipliers
+  // nonnegative, recomputed from the step (SolveNewton leaves it in step_max_)
+  double StepBound() const;
+  // fraction-to-the-boundary step length min(1, tau step_max_)
+  double MaxStep(double tau) const { return std::min(1.0, tau * step_max_); }
   bool CheckDualInfeasible(const OcpQp& qp);
   bool IsRecessionDirection(const OcpQp& qp, const Eigen::VectorXd& dir,
                             const Eigen::VectorXd& dir_rows);
@@ -140,7 +147,9 @@ class RiccatiSolver : public Solver {
   // returns the number of regularized pivots
   // (only the first ncols columns are eliminated: the trailing block becomes the Schur
   // complement, lower triangle)
-  int Cholesky(Eigen::Ref<Eigen::MatrixXd> m, int ncols, Eigen::Ref<Eigen::VectorXd> diag_scratch);
+  // (inv_diag receives the reciprocals of the ncols factor pivots)
+  int Cholesky(Eigen::Ref<Eigen::MatrixXd> m, int ncols, Eigen::Ref<Eigen::VectorXd> diag_scratch,
+               double* inv_diag);
 
   QpOptions options_;
   OcpDims dims_;
@@ -178,6 +187,8 @@ class RiccatiSolver : public Solver {
   Eigen::VectorXd yvec_;     // scratch column of P_{k+1} [B A]
   Eigen::VectorXd y_;        // lam_u - lam_l
   double mu_ = 0.0;
+  double step_max_ = 0.0;     // StepBound() of the last Newton step
+  bool step_finite_ = true;   // the last Newton step has no NaN or inf
   int n_sides_ = 0;
   double bscale_ = 1.0;      // max(1, |finite bounds|, |b|)
   double dscale_ = 1.0;      // dual residual scale of the current iterate
