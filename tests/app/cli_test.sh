@@ -29,6 +29,14 @@ done
 contains "csv header" "$tmp/ok/log.csv" "t_s,com_x_m"
 contains "metrics verdict" "$tmp/ok/metrics.json" '"passed": true'
 
+# a run on the MPC reports its updates, failures and times (stdout and metrics.json)
+$hector run "$repo/scenarios/stand.yaml" --set duration_s=2.5 --no-plots \
+  --out "$tmp/mpc" > "$tmp/mpc.txt" 2>&1
+check "run mpc" 0 $?
+contains "mpc line" "$tmp/mpc.txt" "mpc:     dense h 10,"
+contains "mpc failures" "$tmp/mpc/metrics.json" '"failures": 0,'
+contains "ext wrench columns" "$tmp/mpc/log.csv" "ext_fx_W_N,ext_fy_W_N,ext_fz_W_N"
+
 # a failing run (impossible criterion) exits 1 and still writes its log and metrics
 $hector run "$repo/scenarios/fixtures/stand_pd.yaml" --set duration_s=0.5 --no-plots \
   --set pass.max_com_drift=0.0 --out "$tmp/fail" > "$tmp/fail.txt" 2>&1

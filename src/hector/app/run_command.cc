@@ -42,6 +42,13 @@ void Run(const RunArgs& args) {
   }
   std::printf("  simulated %.2f s in %.2f s wall (%.1fx real time)\n", r.metrics.duration,
               r.wall_time_s, r.realtime_factor);
+  if (r.mpc_updates > 0) {
+    std::printf("  mpc:     %s h %d, %lld updates, %lld failed, median %.0f us, p99 %.0f us, "
+                "max %.0f us\n",
+                config.mpc.solver.c_str(), config.mpc.horizon,
+                static_cast<long long>(r.mpc_updates), static_cast<long long>(r.mpc_failures),
+                r.mpc_median_us, r.mpc_p99_us, r.mpc_max_us);
+  }
   std::printf("  log:     %s\n  metrics: %s\n", r.log_path.c_str(), r.metrics_path.c_str());
   for (const std::string& p : r.plots) std::printf("  plot:    %s\n", p.c_str());
   SetExitCode(r.exit_code());

@@ -312,6 +312,7 @@ void HectorController::UpdateMpc(double t) {
   if (!dump_folder_.empty()) mpc_->DumpQp(dump_folder_, tick_);
   telemetry_.mpc_status = static_cast<int>(status);
   telemetry_.mpc_solve_s = mpc_->timings().total_s;
+  ++telemetry_.mpc_updates;
   telemetry_.mpc_failures = mpc_->failures();
   const Eigen::MatrixXd& xr = mpc_->horizon().x_ref;
   if (xr.cols() > 1) {

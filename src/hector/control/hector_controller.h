@@ -135,6 +135,7 @@ struct ControllerTelemetry {
   Vec3 m_ext_W = Vec3::Zero();    // observer's external moment estimate [N m]
   bool f_ext_used = false;        // the estimate entered this tick's MPC
   double mpc_solve_s = 0.0;       // total time of the last MPC update
+  std::int64_t mpc_updates = 0;   // MPC updates so far (one per solve attempt)
   int mpc_status = 0;             // mpc::MpcStatus of the last update
   std::int64_t mpc_failures = 0;
   LimitsReport limits;

@@ -180,6 +180,13 @@ void WriteMetricsJson(const RunConfig& config, const RunResult& r, const std::st
     json.EndObject();
   }
   json.EndArray();
+  json.Key("mpc").BeginObject();
+  json.Key("updates").Value(static_cast<double>(r.mpc_updates));
+  json.Key("failures").Value(static_cast<double>(r.mpc_failures));
+  json.Key("median_us").Value(r.mpc_median_us);
+  json.Key("p99_us").Value(r.mpc_p99_us);
+  json.Key("max_us").Value(r.mpc_max_us);
+  json.EndObject();
   json.Key("wall_time_s").Value(r.wall_time_s);
   json.Key("realtime_factor").Value(r.realtime_factor);
   json.Key("log").Value(r.log_path);
@@ -288,6 +295,10 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
 
   robot::Sensors sensors;
   robot::JointCommand command;
+  // MPC update times, one entry per update (at most one per tick)
+  std::vector<float> mpc_us;
+  if (controller != nullptr) mpc_us.reserve(static_cast<size_t>(ticks) + 1);
+  std::int64_t mpc_updates_seen = 0;
   const auto wall_start = std::chrono::steady_clock::now();
   SignalScope signals;
   std::int64_t fall_tick = -1;
@@ -313,6 +324,13 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
         }
         controller->SetCommand(op);
         controller->Compute(sensors, &command);
+        const control::ControllerTelemetry& tm = controller->telemetry();
+        if (tm.mpc_updates != mpc_updates_seen) {
+          mpc_updates_seen = tm.mpc_updates;
+          if (mpc_us.size() < mpc_us.capacity()) {
+            mpc_us.push_back(static_cast<float>(tm.mpc_solve_s * 1e6));
+          }
+        }
       }
       plant.WriteCommand(command);
       if (!plant.Advance()) throw std::runtime_error("the plant stopped (simulation error)");
@@ -403,6 +421,19 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
   result.wall_time_s = wall;
   result.realtime_factor = wall > 0 ? plant.time() / wall : 0.0;
   result.metrics = recorder.Finish();
+  if (controller != nullptr) {
+    result.mpc_updates = controller->telemetry().mpc_updates;
+    result.mpc_failures = controller->telemetry().mpc_failures;
+    if (!mpc_us.empty()) {
+      std::sort(mpc_us.begin(), mpc_us.end());
+      const auto at = [&](double q) {
+        return static_cast<double>(mpc_us[static_cast<size_t>(q * (mpc_us.size() - 1) + 0.5)]);
+      };
+      result.mpc_median_us = at(0.5);
+      result.mpc_p99_us = at(0.99);
+      result.mpc_max_us = mpc_us.back();
+    }
+  }
   result.verdict = Judge(result.metrics, sc.pass);
   result.passed = result.verdict.passed && !result.error && !result.interrupted;
   log.Close();

@@ -56,6 +56,13 @@ struct RunResult {
   Verdict verdict;
   double wall_time_s = 0.0;
   double realtime_factor = 0.0;  // simulated seconds per wall second
+  // the MPC over the run (product controller only): updates, failed solves (the controller
+  // held the shifted plan), and the time per update (build + condense + solve) [us]
+  std::int64_t mpc_updates = 0;
+  std::int64_t mpc_failures = 0;
+  double mpc_median_us = 0.0;
+  double mpc_p99_us = 0.0;
+  double mpc_max_us = 0.0;
   std::string log_path;
   std::string metrics_path;
   std::vector<std::string> plots;  // PNG files written
