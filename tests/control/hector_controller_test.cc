@@ -108,6 +108,36 @@ TEST(HectorControllerTest, FallEntersLatchedDamping) {
   EXPECT_EQ(loop.controller.state(), FsmState::kDamping) << "latched";
 }
 
+// A sustained push at the trunk in balance: the observer's estimate converges to the applied
+// force (ground truth from the plant) in every horizontal direction, the MPC uses it, and the
+// robot keeps balance with the CoM leaning into the push; after the push it comes back.
+TEST(HectorControllerTest, ObserverEstimatesASustainedPushAndTheRobotLeansIntoIt) {
+  for (const Vec3& push : {Vec3(0.0, 18.0, 0.0), Vec3(0.0, -18.0, 0.0), Vec3(15.0, 0.0, 0.0),
+                           Vec3(-8.0, 0.0, 0.0)}) {
+    Loop loop("stand");
+    sim::Disturbance d;
+    d.start = 1.5;
+    d.duration = 1.2;
+    d.force_W = push;
+    loop.plant.SetDisturbances({d});
+    loop.Run(1.5);
+    ASSERT_EQ(loop.controller.state(), FsmState::kBalance);
+    const Vec3 p_before = loop.controller.telemetry().p_WC;
+    loop.Run(1.0);  // 1 s into the push: 10 time constants of the 10 rad/s observer
+    const ControllerTelemetry& tm = loop.controller.telemetry();
+    EXPECT_TRUE(tm.f_ext_used);
+    EXPECT_NEAR((tm.f_ext_W.head<2>() - push.head<2>()).norm(), 0.0, 0.1 * push.norm())
+        << "push " << push.transpose() << " estimate " << tm.f_ext_W.transpose();
+    // leaning into the push: the CoM moved against the push direction
+    const Vec2 moved = (tm.p_WC - p_before).head<2>();
+    EXPECT_LT(moved.dot(push.head<2>().normalized()), -0.005) << push.transpose();
+    loop.Run(2.5);  // push over, 2.3 s to recover
+    EXPECT_EQ(loop.controller.state(), FsmState::kBalance);
+    EXPECT_LT((loop.controller.telemetry().p_WC - p_before).head<2>().norm(), 0.01);
+    EXPECT_LT(loop.controller.telemetry().f_ext_W.norm(), 0.1 * push.norm());
+  }
+}
+
 TEST(HectorControllerTest, NonFiniteSensorsEnterDamping) {
   Loop loop("stand");
   loop.Run(1.2);

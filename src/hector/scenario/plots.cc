@@ -316,6 +316,18 @@ Figure YawFigure(const ColumnSet& cols) {
   return figure;
 }
 
+// (f) external force: the applied push (ground truth) and the controller's observer estimate
+Figure ExternalForceFigure(const ColumnSet& cols) {
+  Figure figure{"external.png", "external force on the robot: applied push and estimate (W)", {}};
+  for (const std::string a : {"x", "y", "z"}) {
+    Panel panel{"F" + a, "F" + a + " [N]", {}};
+    AddColumnCurve(cols, "push_f" + a + "_W_N", "applied push", kStyleReference, &panel);
+    AddColumnCurve(cols, "ext_f" + a + "_W_N", "observer estimate", kStyleLeft, &panel);
+    AddPanel(std::move(panel), &figure);
+  }
+  return figure;
+}
+
 // (e) trunk roll and pitch
 Figure AttitudeFigure(const ColumnSet& cols) {
   Figure figure{"attitude.png", "trunk attitude", {}};
@@ -518,7 +530,7 @@ PlotScript BuildPlotScript(const std::vector<std::string>& columns, const std::s
        "uw_offset = uw_offset + (uw_step > pi ? -2*pi : (uw_step < -pi ? 2*pi : 0)), "
        "uw_prev = a, a + uw_offset)\n";
   const Figure figures[] = {ComFigure(cols), ForcesFigure(cols), TorquesFigure(cols, options),
-                            YawFigure(cols), AttitudeFigure(cols)};
+                            YawFigure(cols), AttitudeFigure(cols), ExternalForceFigure(cols)};
   for (const Figure& figure : figures) {
     if (figure.panels.empty()) continue;
     WriteFigure(figure, title, options, &s);

@@ -85,7 +85,7 @@ struct LogColumns {
   int t, com, com_v, trunk, rpy, w_B, foot[kNumLegs], contact[kNumLegs], grf[kNumLegs], cmd;
   int q, qd, tau_cmd, tau;
   int com_ref, com_ref_v, yaw_ref, yaw_rate_W, mpc_F[kNumLegs], mpc_M[kNumLegs], mpc_us, fsm,
-      stance[kNumLegs], saturated, f_ext, m_ext, f_ext_used;
+      stance[kNumLegs], saturated, f_ext, m_ext, f_ext_used, push;
 };
 
 LogColumns DeclareColumns(io::CsvLog* log, int num_joints) {
@@ -116,6 +116,7 @@ LogColumns DeclareColumns(io::CsvLog* log, int num_joints) {
   c.mpc_us = log->AddColumn("mpc_solve_us");
   c.fsm = log->AddColumn("fsm_state");
   c.saturated = log->AddColumn("saturated_joints");
+  c.push = log->AddColumns({"push_fx_W_N", "push_fy_W_N", "push_fz_W_N"});
   c.f_ext = log->AddColumns({"ext_fx_W_N", "ext_fy_W_N", "ext_fz_W_N"});
   c.m_ext = log->AddColumns({"ext_mx_W_Nm", "ext_my_W_Nm", "ext_mz_W_Nm"});
   c.f_ext_used = log->AddColumn("ext_wrench_used");
@@ -395,6 +396,7 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
         }
         row[col.yaw_rate_W] = s.yaw_rate_W;
         row[col.saturated] = torques.num_saturated();
+        Put3(row, col.push, plant.disturbance_force_W());
         const JointVector q = plant.true_q();
         const JointVector qd = plant.true_qd();
         for (int j = 0; j < nj; ++j) {

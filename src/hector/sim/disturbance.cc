@@ -53,4 +53,12 @@ Vec3 DisturbanceSet::ForceAt(int body_id, double t) const {
   return f;
 }
 
+Vec3 DisturbanceSet::TotalForceAt(double t) const {
+  Vec3 f = Vec3::Zero();
+  for (const Disturbance& dist : disturbances_) {
+    if (t >= dist.start && t < dist.start + dist.duration) f += dist.force_W;
+  }
+  return f;
+}
+
 }  // namespace hector::sim

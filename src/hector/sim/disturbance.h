@@ -42,6 +42,8 @@ class DisturbanceSet {
   void Clear(mjData* d) const;
   /// Total force [N] in W active at time t on body `body_id` (for tests and logs).
   Vec3 ForceAt(int body_id, double t) const;
+  /// Total force [N] in W of every disturbance active at time t (any body).
+  Vec3 TotalForceAt(double t) const;
   const std::vector<Disturbance>& disturbances() const { return disturbances_; }
 
  private:

@@ -95,6 +95,9 @@ class MujocoPlant : public robot::RobotInterface {
   bool is_humanoid() const { return num_joints_ == kMaxJoints; }
   /// Simulated time [s] and control ticks since Reset.
   double time() const { return data_->time; }
+  /// Total external push force [N] in W active at time() (scenario disturbances; ground truth
+  /// for logs, never a sensor).
+  Vec3 disturbance_force_W() const { return disturbances_.TotalForceAt(data_->time); }
   std::int64_t tick() const { return tick_; }
   /// Physics substeps per control tick.
   int substeps() const { return substeps_; }
