@@ -5,7 +5,8 @@
 // reported as counters (microseconds), with the median build / condense / solve parts.
 // A solve that fails (including the iteration limit) is counted in `failures` and the
 // benchmark is marked with SkipWithError. `iterations` is the mean QP iteration count per
-// tick. The riccati rows run at riccati_tolerance = 1e-6, the value of config/mpc.yaml (the
+// tick; cpu_median_us / cpu_p99_us are the same quantiles of the thread CPU time per tick
+// (less sensitive to preemption on a shared machine). The riccati rows run at riccati_tolerance = 1e-6, the value of config/mpc.yaml (the
 // other settings are MpcConfig's code defaults, as for the dense rows).
 #include <benchmark/benchmark.h>
 
@@ -13,6 +14,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <vector>
 
 #include "hector/gait/contact_schedule.h"
@@ -65,6 +67,12 @@ void MakeTick(int i, int h, double dt, bool walking, double amp, Tick* t) {
   t->input.feet = &t->feet;
 }
 
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 double Percentile(std::vector<double>* v, double q) {
   std::sort(v->begin(), v->end());
   const size_t i = std::min(v->size() - 1, static_cast<size_t>(q * (v->size() - 1) + 0.5));
@@ -90,9 +98,10 @@ void BM_MpcTick(benchmark::State& state) {
   // warm-up: one pass allocates every QP shape of the sequence
   for (int i = 0; i < kSequence; ++i) mpc.Update(ticks[i].input);
   const std::int64_t failures_before = mpc.failures();
-  std::vector<double> total, build, condense, solve;
+  std::vector<double> total, cpu, build, condense, solve;
   const size_t capacity = 200000;
   total.reserve(capacity);
+  cpu.reserve(capacity);
   build.reserve(capacity);
   condense.reserve(capacity);
   solve.reserve(capacity);
@@ -100,11 +109,14 @@ void BM_MpcTick(benchmark::State& state) {
   double iterations = 0.0;
   std::int64_t num_ticks = 0;
   for (auto _ : state) {
+    const double c0 = ThreadCpuSeconds();
     const auto t0 = std::chrono::steady_clock::now();
     mpc.Update(ticks[i].input);
     const auto t1 = std::chrono::steady_clock::now();
+    const double c1 = ThreadCpuSeconds();
     if (total.size() < capacity) {
       total.push_back(std::chrono::duration<double>(t1 - t0).count() * 1e6);
+      cpu.push_back((c1 - c0) * 1e6);
       build.push_back(mpc.timings().build_s * 1e6);
       condense.push_back(mpc.timings().condense_s * 1e6);
       solve.push_back(mpc.timings().solve_s * 1e6);
@@ -116,6 +128,8 @@ void BM_MpcTick(benchmark::State& state) {
   const std::int64_t failures = mpc.failures() - failures_before;
   state.counters["median_us"] = Percentile(&total, 0.5);
   state.counters["p99_us"] = Percentile(&total, 0.99);
+  state.counters["cpu_median_us"] = Percentile(&cpu, 0.5);
+  state.counters["cpu_p99_us"] = Percentile(&cpu, 0.99);
   state.counters["build_us"] = Percentile(&build, 0.5);
   state.counters["condense_us"] = Percentile(&condense, 0.5);
   state.counters["solve_us"] = Percentile(&solve, 0.5);

@@ -163,6 +163,68 @@ inline void LowerTransposeSolve(int n, const double* __restrict L, int ld,
   }
 }
 
+// In-place right-looking lower Cholesky of the leading columns of the n x n column-major
+// matrix a (leading dimension n), blocked by panels of 4 columns: each panel is factorized
+// column by column, then the trailing columns get one rank-4 update. Only the first ncols
+// columns are eliminated, so the trailing block becomes their Schur complement (lower
+// triangle). Pivots below kPivotRel times the original diagonal are raised to
+// max(that floor, reg). inv_diag receives the ncols reciprocal pivots, diag is an n-vector
+// scratch. N, NC > 0 fix n and ncols at compile time (SRBD stage sizes). Returns the number of
+// regularized pivots.
+template <int N, int NC>
+int CholeskyKernel(double* __restrict a, int n_rt, int ncols_rt, double* __restrict diag,
+                   double* __restrict inv_diag, double reg) {
+  const int n = N > 0 ? N : n_rt;
+  const int ncols = NC >= 0 ? NC : ncols_rt;
+  const std::ptrdiff_t ld = n;
+  int regularized = 0;
+  for (int j = 0; j < n; ++j) diag[j] = a[j * ld + j];
+  for (int jb = 0; jb < ncols; jb += 4) {
+    const int je = std::min(jb + 4, ncols);
+    for (int j = jb; j < je; ++j) {
+      double* __restrict cj = a + j * ld;
+      double d = cj[j];
+      const double floor = kPivotRel * std::max(diag[j], 1e-300);
+      if (!(d > floor)) {  // zero, negative or NaN pivot: regularize
+        d = std::max(floor, reg);
+        ++regularized;
+      }
+      const double ljj = std::sqrt(d);
+      cj[j] = ljj;
+      const double inv = 1.0 / ljj;
+      inv_diag[j] = inv;
+      for (int i = j + 1; i < n; ++i) cj[i] *= inv;
+      for (int c = j + 1; c < je; ++c) {
+        const double f = cj[c];
+        double* __restrict cc = a + c * ld;
+        for (int i = c; i < n; ++i) cc[i] -= cj[i] * f;
+      }
+    }
+    if (je - jb == 4) {
+      const double* __restrict l0 = a + jb * ld;
+      const double* __restrict l1 = l0 + ld;
+      const double* __restrict l2 = l1 + ld;
+      const double* __restrict l3 = l2 + ld;
+      for (int c = je; c < n; ++c) {
+        const double f0 = l0[c], f1 = l1[c], f2 = l2[c], f3 = l3[c];
+        double* __restrict cc = a + c * ld;
+        for (int i = c; i < n; ++i) cc[i] -= l0[i] * f0 + l1[i] * f1 + l2[i] * f2 + l3[i] * f3;
+      }
+    } else {
+      for (int c = je; c < n; ++c) {
+        double* __restrict cc = a + c * ld;
+        for (int t = jb; t < je; ++t) {
+          const double* __restrict lt = a + t * ld;
+          const double f = lt[c];
+          if (f == 0.0) continue;
+          for (int i = c; i < n; ++i) cc[i] -= lt[i] * f;
+        }
+      }
+    }
+  }
+  return regularized;
+}
+
 // warm start of one side at distance dist from its bound with the previous multiplier *lam
 // (0 when the side was not finite before): slack and multiplier at least kWarmFloor, their
 // product at least kWarmMinProduct (both scaled up by the same factor)
@@ -241,6 +303,9 @@ void RiccatiSolver::SetupOcp(const OcpDims& d, const QpOptions& options) {
     v->setZero(nc_);
   }
   pvec_.setZero(nxs_);
+  side_l_.setZero(nc_);
+  side_u_.setZero(nc_);
+  side_e_.setZero(nc_);
   hvec_.setZero(max_nv);
   diag_.setZero(max_nv);
   wvec_.setZero(max_nx);
@@ -301,62 +366,6 @@ QpStatus RiccatiSolver::Solve(const QpProblem& p, bool warm_start, QpSolution* s
 
 // ---------------------------------------------------------------------------------------------
 // factorization kernels
-
-int RiccatiSolver::Cholesky(Eigen::Ref<Eigen::MatrixXd> m, int ncols,
-                            Eigen::Ref<Eigen::VectorXd> diag, double* inv_diag) {
-  // right-looking lower Cholesky, blocked by panels of 4 columns: the panel is factorized
-  // column by column, then the trailing columns get one rank-4 update (4 multiply-adds per
-  // load and store); columns are contiguous (column-major)
-  const int n = static_cast<int>(m.rows());
-  const std::ptrdiff_t ld = m.outerStride();
-  double* a = m.data();
-  int regularized = 0;
-  for (int j = 0; j < n; ++j) diag(j) = a[j * ld + j];
-  for (int jb = 0; jb < ncols; jb += 4) {
-    const int je = std::min(jb + 4, ncols);
-    for (int j = jb; j < je; ++j) {
-      double* __restrict cj = a + j * ld;
-      double d = cj[j];
-      const double floor = kPivotRel * std::max(diag(j), 1e-300);
-      if (!(d > floor)) {  // zero, negative or NaN pivot: regularize
-        d = std::max(floor, reg_);
-        ++regularized;
-      }
-      const double ljj = std::sqrt(d);
-      cj[j] = ljj;
-      const double inv = 1.0 / ljj;
-      inv_diag[j] = inv;
-      for (int i = j + 1; i < n; ++i) cj[i] *= inv;
-      for (int c = j + 1; c < je; ++c) {
-        const double f = cj[c];
-        double* __restrict cc = a + c * ld;
-        for (int i = c; i < n; ++i) cc[i] -= cj[i] * f;
-      }
-    }
-    if (je - jb == 4) {
-      const double* __restrict l0 = a + jb * ld;
-      const double* __restrict l1 = l0 + ld;
-      const double* __restrict l2 = l1 + ld;
-      const double* __restrict l3 = l2 + ld;
-      for (int c = je; c < n; ++c) {
-        const double f0 = l0[c], f1 = l1[c], f2 = l2[c], f3 = l3[c];
-        double* __restrict cc = a + c * ld;
-        for (int i = c; i < n; ++i) cc[i] -= l0[i] * f0 + l1[i] * f1 + l2[i] * f2 + l3[i] * f3;
-      }
-    } else {
-      for (int c = je; c < n; ++c) {
-        double* __restrict cc = a + c * ld;
-        for (int t = jb; t < je; ++t) {
-          const double* __restrict lt = a + t * ld;
-          const double f = lt[c];
-          if (f == 0.0) continue;
-          for (int i = c; i < n; ++i) cc[i] -= lt[i] * f;
-        }
-      }
-    }
-  }
-  return regularized;
-}
 
 void RiccatiSolver::PrepareStages(const OcpQp& qp) {
   // stage Hessians and compressed [B A], G = [D C], H (the zero pattern may change per solve)
@@ -461,6 +470,17 @@ void RiccatiSolver::InitIterate(const OcpQp& qp, bool warm) {
     if (fu) bscale_ = std::max(bscale_, std::abs(ub_(i)));
     else ub_(i) = 0.0;
     n_sides_ += static_cast<int>(mask_l_(i) + mask_u_(i));
+  }
+  // compact lists of the finite sides (the Newton step loops run over these only); the step
+  // entries of infinite sides stay zero
+  n_l_ = n_u_ = n_e_ = 0;
+  for (int i = 0; i < nc_; ++i) {
+    if (mask_l_(i) > 0.0) side_l_[n_l_++] = i;
+    if (mask_u_(i) > 0.0) side_u_[n_u_++] = i;
+    if (mask_e_(i) > 0.0) side_e_[n_e_++] = i;
+  }
+  for (Eigen::VectorXd* v : {&ds_l_, &ds_u_, &dlam_l_, &dlam_u_, &dy_eq_, &rho_, &sigma_}) {
+    v->setZero();
   }
   reg_ = kRegRel * hscale;
   sigma_eq_ = kSigmaEqRel * hscale;
@@ -645,30 +665,21 @@ void RiccatiSolver::ComputeResiduals(const OcpQp& qp) {
 // ---------------------------------------------------------------------------------------------
 // Newton system: square-root Riccati recursion
 
-bool RiccatiSolver::Factorize(const OcpQp& qp) {
-  // slack reciprocals, reused by both Newton sweeps of this iteration
-  {
-    const double* __restrict sl = s_l_.data();
-    const double* __restrict su = s_u_.data();
-    const double* __restrict ll = lam_l_.data();
-    const double* __restrict lu = lam_u_.data();
-    const double* __restrict me = mask_e_.data();
-    double* __restrict isl = inv_sl_.data();
-    double* __restrict isu = inv_su_.data();
-    double* __restrict sg = sigma_.data();
-    for (int i = 0; i < nc_; ++i) {
-      const double il = 1.0 / sl[i], iu = 1.0 / su[i];
-      isl[i] = il;
-      isu[i] = iu;
-      sg[i] = ll[i] * il + lu[i] * iu + sigma_eq_ * me[i];
-    }
-  }
+template <int NU, int NX, int NX1>
+int RiccatiSolver::FactorizeStage(const OcpQp& qp, int k) {
+  // stage Riccati step: M = H + Sigma + G' Sigma G + [B A]' P_{k+1} [B A], then the inputs
+  // are eliminated (Cholesky of the nu leading columns); the Schur complement is P_k
+  Stage& s = st_[k];
+  const OcpStage& d = qp.stages[k];
+  auto& M = s.M;
+  // compile-time sizes where given (negative: runtime)
+  const int nu = NU >= 0 ? NU : s.nu;
+  const int nx = NX >= 0 ? NX : s.nx;
+  const int nx1_c = NX1 >= 0 ? NX1 : s.nx1;
+  const int nv = nu + nx;
+  const int ng = s.ng;
   int regularized = 0;
-  for (int k = dims_.N; k >= 0; --k) {
-    Stage& s = st_[k];
-    const OcpStage& d = qp.stages[k];
-    auto& M = s.M;
-    const int nv = s.nv;
+  {
     // stage Hessian + box barrier + proximal term (only the lower triangle is used and set;
     // the Hessian comes from its compressed form, so the dense stage data is not re-read)
     for (int j = 0; j < nv; ++j) {
@@ -680,17 +691,17 @@ bool RiccatiSolver::Factorize(const OcpQp& qp) {
       mj[j] += sigma_(s.oc + j) + reg_;
     }
     // general rows: G' Sigma G
-    if (s.ng > 0 && s.dense_g) {
+    if (ng > 0 && s.dense_g) {
       const auto sg = sigma_.segment(s.oc + s.nv, s.ng).cwiseSqrt();
       s.W.leftCols(s.nu).noalias() = sg.asDiagonal() * d.D;
       if (s.nx > 0) s.W.rightCols(s.nx).noalias() = sg.asDiagonal() * d.C;
       M.selfadjointView<Eigen::Lower>().rankUpdate(s.W.transpose());
-    } else if (s.ng > 0) {
+    } else if (ng > 0) {
       const int* ptr = s.g.ptr.data();
       const int* idx = s.g.idx.data();
       const double* val = s.g.val.data();
       const double* sg = sigma_.data() + s.oc + s.nv;
-      for (int r = 0; r < s.ng; ++r) {
+      for (int r = 0; r < ng; ++r) {
         for (int a = ptr[r]; a < ptr[r + 1]; ++a) {
           const double va = sg[r] * val[a];
           double* col = M.data() + static_cast<std::ptrdiff_t>(idx[a]) * nv;
@@ -699,20 +710,17 @@ bool RiccatiSolver::Factorize(const OcpQp& qp) {
       }
     }
     // cost-to-go of the next stage: [B A]' P_{k+1} [B A], with Y = P_{k+1} [B A]
-    if (k < dims_.N && s.nx1 > 0) {
+    if (k < dims_.N && nx1_c > 0) {
       const Stage& n = st_[k + 1];
-      const int nx1 = s.nx1;
+      const int nx1 = nx1_c;
       const double* P1 = n.M.data() + static_cast<std::ptrdiff_t>(n.nu) * n.nv + n.nu;
       const int* ptr = s.ba.ptr.data();
       const int* idx = s.ba.idx.data();
       const double* val = s.ba.val.data();
       // Y' = [B A]' P_{k+1} (nv x nx1, column-major): row i of Y' is column i of Y
       double* __restrict yt = ytmp_.data();
-      if (nx1 == kFixedNx) {
-        SparseTransposeTimesDense<kFixedNx>(nv, nx1, ptr, idx, val, P1, n.nv, yvec_.data(), yt);
-      } else {
-        SparseTransposeTimesDense<0>(nv, nx1, ptr, idx, val, P1, n.nv, yvec_.data(), yt);
-      }
+      SparseTransposeTimesDense<(NX1 > 0 ? NX1 : 0)>(nv, nx1, ptr, idx, val, P1, n.nv,
+                                                      yvec_.data(), yt);
       // lower part of [B A]' Y: column j gets sum over the nonzeros (l, j) of [B A] of
       // [B A](l, j) Y'(j:nv, l), contiguous axpys
       for (int j = 0; j < nv; ++j) {
@@ -731,15 +739,68 @@ bool RiccatiSolver::Factorize(const OcpQp& qp) {
         }
       }
     }
-    if (k > 0 || s.nx == 0) {
+    if (k > 0 || nx == 0) {
       // eliminate the inputs; the Schur complement is P_k: store it full (symmetric)
-      regularized += Cholesky(M, s.nu, diag_.head(nv), s.inv_l.data());
-      for (int j = s.nu; j < nv; ++j) {
+      regularized += CholeskyKernel<(NU >= 0 && NX >= 0 ? NU + NX : -1), NU>(
+          M.data(), nv, nu, diag_.data(), s.inv_l.data(), reg_);
+      for (int j = nu; j < nv; ++j) {
         for (int i = j + 1; i < nv; ++i) M(j, i) = M(i, j);
       }
     } else {
       // P_0 factor for the initial state
-      regularized += Cholesky(M, nv, diag_.head(nv), s.inv_l.data());
+      regularized += CholeskyKernel<(NU >= 0 && NX >= 0 ? NU + NX : -1),
+                                    (NU >= 0 && NX >= 0 ? NU + NX : -1)>(
+          M.data(), nv, nv, diag_.data(), s.inv_l.data(), reg_);
+    }
+  }
+  return regularized;
+}
+
+bool RiccatiSolver::Factorize(const OcpQp& qp) {
+  // slack reciprocals, reused by both Newton sweeps of this iteration
+  {
+    const double* __restrict sl = s_l_.data();
+    const double* __restrict su = s_u_.data();
+    const double* __restrict ll = lam_l_.data();
+    const double* __restrict lu = lam_u_.data();
+    double* __restrict isl = inv_sl_.data();
+    double* __restrict isu = inv_su_.data();
+    double* __restrict sg = sigma_.data();
+    const double* __restrict ml = mask_l_.data();
+    // over the finite sides only (sigma stays 0 on rows without one)
+    for (int t = 0; t < n_l_; ++t) {
+      const int i = side_l_[t];
+      const double il = 1.0 / sl[i];
+      isl[i] = il;
+      sg[i] = ll[i] * il;
+    }
+    for (int t = 0; t < n_u_; ++t) {
+      const int i = side_u_[t];
+      const double iu = 1.0 / su[i];
+      isu[i] = iu;
+      sg[i] = ml[i] * sg[i] + lu[i] * iu;
+    }
+    for (int t = 0; t < n_e_; ++t) sg[side_e_[t]] = sigma_eq_;
+  }
+  int regularized = 0;
+  for (int k = dims_.N; k >= 0; --k) {
+    const Stage& s = st_[k];
+    // SRBD stage sizes get fixed-size kernels (nx = 12; nu = 0, 5, 10 for 0, 1, 2 stance
+    // feet): the short loops are then fully unrolled; other sizes take the generic code
+    const bool mid = s.nx == kFixedNx && s.nx1 == kFixedNx && !s.dense_g;
+    const bool first = s.nx == 0 && s.nx1 == kFixedNx && !s.dense_g;
+    if (mid && s.nu == 10) {
+      regularized += FactorizeStage<10, kFixedNx, kFixedNx>(qp, k);
+    } else if (mid && s.nu == 5) {
+      regularized += FactorizeStage<5, kFixedNx, kFixedNx>(qp, k);
+    } else if (mid && s.nu == 0) {
+      regularized += FactorizeStage<0, kFixedNx, kFixedNx>(qp, k);
+    } else if (first && s.nu == 10) {
+      regularized += FactorizeStage<10, 0, kFixedNx>(qp, k);
+    } else if (first && s.nu == 5) {
+      regularized += FactorizeStage<5, 0, kFixedNx>(qp, k);
+    } else {
+      regularized += FactorizeStage<-1, -1, -1>(qp, k);
     }
   }
   (void)regularized;
@@ -755,9 +816,23 @@ void RiccatiSolver::SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl,
   const Eigen::VectorXd& ru = homogeneous ? zero_nc_ : ru_;
   const double eq_res = homogeneous ? 0.0 : 1.0;
   // rho: dlam_u - dlam_l = Sigma G dz + rho
-  rho_ = mask_u_.cwiseProduct((-rcu - lam_u_.cwiseProduct(ru)).cwiseProduct(inv_su_)) +
-         mask_l_.cwiseProduct((rcl + lam_l_.cwiseProduct(rl)).cwiseProduct(inv_sl_)) +
-         (eq_res * sigma_eq_) * mask_e_.cwiseProduct(v_ - lb_);
+  // (over the finite sides only; rho stays 0 on rows without one)
+  {
+    double* __restrict rho = rho_.data();
+    const double* __restrict ml = mask_l_.data();
+    for (int t = 0; t < n_l_; ++t) {
+      const int i = side_l_[t];
+      rho[i] = (rcl[i] + lam_l_[i] * rl[i]) * inv_sl_[i];
+    }
+    for (int t = 0; t < n_u_; ++t) {
+      const int i = side_u_[t];
+      rho[i] = ml[i] * rho[i] + (-rcu[i] - lam_u_[i] * ru[i]) * inv_su_[i];
+    }
+    for (int t = 0; t < n_e_; ++t) {
+      const int i = side_e_[t];
+      rho[i] = eq_res * sigma_eq_ * (v_[i] - lb_[i]);
+    }
+  }
   // backward sweep: gradients p_k of the cost-to-go
   for (int k = dims_.N; k >= 0; --k) {
     const Stage& s = st_[k];
@@ -832,9 +907,6 @@ void RiccatiSolver::SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl,
   // keeps slacks and multipliers nonnegative and a finiteness check (NaN and inf propagate
   // into the sum)
   {
-    const double* __restrict ml = mask_l_.data();
-    const double* __restrict mu = mask_u_.data();
-    const double* __restrict me = mask_e_.data();
     const double* __restrict dv = dv_.data();
     const double* __restrict rlp = rl.data();
     const double* __restrict rup = ru.data();
@@ -854,26 +926,36 @@ void RiccatiSolver::SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl,
     double* __restrict dlu = dlam_u_.data();
     double* __restrict dye = dy_eq_.data();
     double amax = kInf;
-    bool bad = !(check - check == 0.0);
-    for (int i = 0; i < nc_; ++i) {
-      const double a = ml[i] * (dv[i] + rlp[i]);
-      const double b = mu[i] * (rup[i] - dv[i]);
-      const double c = ml[i] * ((-rclp[i] - ll[i] * a) * isl[i]);
-      const double d = mu[i] * ((-rcup[i] - lu[i] * b) * isu[i]);
-      // equality rows: a' dz - dy / sigma_eq = -(v - lb)
-      const double e = sigma_eq_ * me[i] * (dv[i] + eq_res * (v[i] - lb[i]));
+    double sum = check + dz_.sum();  // the primal step too (rows without sides are skipped)
+    // over the finite sides only (the entries of infinite sides stay 0)
+    for (int t = 0; t < n_l_; ++t) {
+      const int i = side_l_[t];
+      const double a = dv[i] + rlp[i];
+      const double c = (-rclp[i] - ll[i] * a) * isl[i];
       dsl[i] = a;
-      dsu[i] = b;
       dll[i] = c;
-      dlu[i] = d;
-      dye[i] = e;
-      const double t = a + b + c + d + e;
-      bad |= !(t - t == 0.0);
+      sum += a + c;
       if (a < 0.0) amax = std::min(amax, -sl[i] / a);
-      if (b < 0.0) amax = std::min(amax, -su[i] / b);
       if (c < 0.0) amax = std::min(amax, -ll[i] / c);
+    }
+    for (int t = 0; t < n_u_; ++t) {
+      const int i = side_u_[t];
+      const double b = rup[i] - dv[i];
+      const double d = (-rcup[i] - lu[i] * b) * isu[i];
+      dsu[i] = b;
+      dlu[i] = d;
+      sum += b + d;
+      if (b < 0.0) amax = std::min(amax, -su[i] / b);
       if (d < 0.0) amax = std::min(amax, -lu[i] / d);
     }
+    // equality rows: a' dz - dy / sigma_eq = -(v - lb)
+    for (int t = 0; t < n_e_; ++t) {
+      const int i = side_e_[t];
+      const double e = sigma_eq_ * (dv[i] + eq_res * (v[i] - lb[i]));
+      dye[i] = e;
+      sum += e;
+    }
+    const bool bad = !(sum - sum == 0.0);
     step_max_ = amax;
     step_finite_ = !bad;
   }

@@ -17,8 +17,14 @@
 // Hessian P_k (no nx x nx factorization except at stage 0 when nx[0] > 0). [B A], G = [D C]
 // and the stage Hessian are compressed (exact zeros dropped) once per solve, so the products
 // follow the data's sparsity (SRBD: A = I + dt Ac, most of B and D zero); everything runs in
-// hand-written loops on memory sized at setup. Cost per iteration is linear in N. Predictor
-// and corrector reuse the factorization (two cheap vector sweeps).
+// hand-written loops on memory sized at setup. The stage step of the factorization
+// (FactorizeStage) is compiled for the SRBD sizes (nx = 12 with nu = 0, 5, 10, and the first
+// stage nx = 0 with nu = 5, 10), so its short loops and the Cholesky panel updates have
+// compile-time trip counts; other sizes use the same code with runtime sizes. The per-side
+// work (barrier weights Sigma, the right-hand side rho, slack / multiplier steps and the
+// fraction-to-the-boundary step) runs over compact lists of the finite sides, built once per
+// solve (the MPC's stages have 42 row slots but about 24 finite sides). Cost per iteration is
+// linear in N. Predictor and corrector reuse the factorization (two cheap vector sweeps).
 //
 // Multiplier conventions of OcpSolution (same as QpSolution):
 //   y > 0 at an upper bound, y < 0 at a lower bound, and the Lagrangian is
@@ -143,13 +149,11 @@ class RiccatiSolver : public Solver {
                             const Eigen::VectorXd& dir_rows);
   bool CheckPrimalInfeasible(const OcpQp& qp);
   void WriteSolution(QpStatus status, int iterations, OcpSolution* sol);
-  // in-place lower Cholesky of the leading n x n block of m with pivot regularization;
-  // returns the number of regularized pivots
-  // (only the first ncols columns are eliminated: the trailing block becomes the Schur
-  // complement, lower triangle)
-  // (inv_diag receives the reciprocals of the ncols factor pivots)
-  int Cholesky(Eigen::Ref<Eigen::MatrixXd> m, int ncols, Eigen::Ref<Eigen::VectorXd> diag_scratch,
-               double* inv_diag);
+  // Riccati step of stage k (Factorize's backward loop body); NU, NX, NX1 >= 0 fix the
+  // stage sizes at compile time (SRBD stages), -1 reads them from the stage; returns the
+  // number of regularized pivots
+  template <int NU, int NX, int NX1>
+  int FactorizeStage(const OcpQp& qp, int k);
 
   QpOptions options_;
   OcpDims dims_;
@@ -162,6 +166,9 @@ class RiccatiSolver : public Solver {
   Eigen::VectorXd z_, pi_, lam_l_, lam_u_, s_l_, s_u_;
   // bounds (cleaned) and side masks (1 finite, 0 infinite)
   Eigen::VectorXd lb_, ub_, mask_l_, mask_u_, mask_e_;  // mask_e_: equality rows
+  // row indices of the finite lower, upper and equality sides (first n_l_, n_u_, n_e_)
+  Eigen::VectorXi side_l_, side_u_, side_e_;
+  int n_l_ = 0, n_u_ = 0, n_e_ = 0;
   Eigen::VectorXd y_eq_, dy_eq_;  // free multipliers of equality rows and their step
   double sigma_eq_ = 0.0;         // barrier-free weight of equality rows
   // residuals and derived quantities
