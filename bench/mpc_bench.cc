@@ -5,9 +5,10 @@
 // reported as counters (microseconds), with the median build / condense / solve parts.
 // A solve that fails (including the iteration limit) is counted in `failures` and the
 // benchmark is marked with SkipWithError. `iterations` is the mean QP iteration count per
-// tick; cpu_median_us / cpu_p99_us are the same quantiles of the thread CPU time per tick
-// (less sensitive to preemption on a shared machine). The riccati rows run at riccati_tolerance = 1e-6, the value of config/mpc.yaml (the
-// other settings are MpcConfig's code defaults, as for the dense rows).
+// tick and `max_iterations` the largest count of one tick; cpu_median_us / cpu_p99_us are the
+// same quantiles of the thread CPU time per tick (less sensitive to preemption on a shared
+// machine). The riccati rows run at riccati_tolerance = 1e-6, the value of config/mpc.yaml
+// (the other settings are MpcConfig's code defaults, as for the dense rows).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -107,6 +108,7 @@ void BM_MpcTick(benchmark::State& state) {
   solve.reserve(capacity);
   int i = 0;
   double iterations = 0.0;
+  int max_iterations = 0;
   std::int64_t num_ticks = 0;
   for (auto _ : state) {
     const double c0 = ThreadCpuSeconds();
@@ -122,6 +124,7 @@ void BM_MpcTick(benchmark::State& state) {
       solve.push_back(mpc.timings().solve_s * 1e6);
     }
     iterations += mpc.qp_iterations();
+    max_iterations = std::max(max_iterations, mpc.qp_iterations());
     ++num_ticks;
     i = (i + 1) % kSequence;
   }
@@ -136,6 +139,7 @@ void BM_MpcTick(benchmark::State& state) {
   state.counters["failures"] = static_cast<double>(failures);
   state.counters["iterations"] =
       num_ticks > 0 ? iterations / static_cast<double>(num_ticks) : 0.0;
+  state.counters["max_iterations"] = max_iterations;
   state.counters["shapes"] = mpc.shape_allocations();
   state.SetLabel(std::string(riccati ? "riccati" : "dense") + (walking ? " walking" : " standing") +
                  " h" + std::to_string(h) + (pushed ? " pushed" : " nominal"));

@@ -4,7 +4,9 @@
 // (amplitude 10), solve every tick with kSolved and warm starts; the reported status is honest
 // (the KKT residuals of the equivalent sparse dense QP, computed here independently of the
 // solver, meet the tolerance); and the first wrench agrees with the dense (condensed) solver's
-// to the accuracy that tolerance implies.
+// to the accuracy that tolerance implies. The warm start across stance patterns
+// (OcpWarmStart): the foot-indexed mapping, and on the walking sequence fewer iterations on
+// the ticks where a stance boundary moves than the per-pattern iterate ForceMpc used before.
 #include "hector/mpc/sparse_qp.h"
 
 #include <gtest/gtest.h>
@@ -15,6 +17,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "common/alloc_counter.h"
 #include "hector/gait/contact_schedule.h"
 #include "hector/mpc/force_mpc.h"
 #include "hector/mpc/mpc_horizon.h"
@@ -232,6 +235,214 @@ TEST_P(PushedSequence, RiccatiFirstWrenchMatchesDense) {
   }
   std::printf("%s pushed h50: worst first-wrench difference %.2e (relative)\n",
               walking ? "walking" : "standing", worst);
+}
+
+// Walking pushed h = 50 sequence solved twice along the ticks: "own" warm-starts one solver
+// from its own last iterate (the sequence is all single stance, so every tick has the same
+// stage sizes and one solver: ForceMpc's behaviour before OcpWarmStart, feet swapped at the
+// steps whose stance leg changed), "mapped" seeds every solve with the previous tick's solution
+// mapped foot by foot (MapWarmStart + SetWarmStart). On the ticks where a stance boundary
+// moves (layout changed, step 0 unchanged) the mapped start needs fewer iterations. Observed:
+// 38 switch ticks, own 573 iterations (max 23), mapped 364 (max 15).
+TEST(SparseWarmStartTest, MappedStartBeatsStaleIterateOnContactSwitches) {
+  const MpcConfig config = SequenceConfig("riccati");
+  SrbdParams params;
+  ResolveSrbdParams(SrbdParams{}, config, &params);
+  MpcHorizon hz;
+  hz.Allocate(kHorizon);
+  qp::OcpDims dims;
+  dims.nx.assign(kHorizon + 1, 0);
+  dims.nu.assign(kHorizon + 1, 0);
+  dims.ng.assign(kHorizon + 1, 0);
+  qp::QpOptions options;
+  options.primal_tolerance = options.dual_tolerance = options.complementarity_tolerance =
+      kRiccatiTolerance;
+  qp::RiccatiSolver own, mapped;
+  OcpWarmStart ws;
+  ws.Allocate(kHorizon);
+  int switches = 0, own_sum = 0, mapped_sum = 0, own_max = 0, mapped_max = 0;
+  Tick tick;
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int i = 0; i < kSequence; ++i) {
+      MakeTick(i, true, 10.0, &tick);
+      BuildHorizon(params, config, tick.input, &hz);
+      FillOcpDims(hz, &dims);
+      if (pass == 0 && i == 0) {
+        own.SetupOcp(dims, options);
+        mapped.SetupOcp(dims, options);
+      }
+      ASSERT_EQ(dims, own.ocp_dims()) << "the walking sequence changed the stage sizes";
+      qp::OcpQp ocp(dims);
+      BuildOcpQp(hz, &ocp);
+      const bool first = pass == 0 && i == 0;
+      const bool changed = !first && !SameStanceLayout(hz, ws);
+      const bool touchdown = !first && !SameFirstStance(hz, ws);
+      qp::OcpSolution sol_own(dims), sol_mapped(dims);
+      own.options().warm_start = !first;
+      ASSERT_EQ(own.SolveOcp(ocp, &sol_own), qp::QpStatus::kSolved) << "own tick " << i;
+      if (!first) {
+        MapWarmStart(hz, ws, &sol_mapped);
+        mapped.SetWarmStart(sol_mapped);
+      }
+      mapped.options().warm_start = !first;
+      ASSERT_EQ(mapped.SolveOcp(ocp, &sol_mapped), qp::QpStatus::kSolved)
+          << "mapped tick " << i;
+      StoreWarmStart(hz, sol_mapped, &ws);
+      EXPECT_NEAR(sol_own.info.objective, sol_mapped.info.objective,
+                  1e-4 * std::max(1.0, std::abs(sol_own.info.objective)))
+          << "tick " << i;
+      if (pass == 1 && changed && !touchdown) {
+        ++switches;
+        own_sum += sol_own.info.iterations;
+        mapped_sum += sol_mapped.info.iterations;
+        own_max = std::max(own_max, sol_own.info.iterations);
+        mapped_max = std::max(mapped_max, sol_mapped.info.iterations);
+      }
+    }
+  }
+  std::printf("walking pushed h50: %d switch ticks, iterations own %d (max %d), mapped %d "
+              "(max %d)\n",
+              switches, own_sum, own_max, mapped_sum, mapped_max);
+  EXPECT_GE(switches, kSequence / 4);
+  EXPECT_LT(mapped_sum, 0.75 * own_sum);
+  EXPECT_LT(mapped_max, own_max);
+}
+
+// The mapping onto a new layout: same leg in stance keeps its inputs and multipliers, a leg
+// newly in stance takes its own neighbouring step's values (else the nominal split with zero
+// multipliers), states and costates are copied; Store + Map on the same layout is the
+// identity.
+TEST(SparseWarmStartTest, MapsByFoot) {
+  constexpr int h = 4;
+  MpcHorizon hz;
+  hz.Allocate(h);
+  hz.horizon = h;
+  hz.rows_per_foot = kFootRowsFlat;
+  // previous layout: step 0 L, 1 L, 2 R, 3 both
+  const std::array<std::array<int, 2>, h> before{{{1, 0}, {1, 0}, {0, 1}, {1, 1}}};
+  // new layout: step 0 L (kept), 1 R (new, R in stance at step 2 before), 2 both (R kept, L
+  // new: in stance at step 3 before, preferred over step 1), 3 L (kept, R dropped)
+  const std::array<std::array<int, 2>, h> after{{{1, 0}, {0, 1}, {1, 1}, {1, 0}}};
+  auto set_layout = [&](const std::array<std::array<int, 2>, h>& lay) {
+    for (int k = 0; k < h; ++k) {
+      SrbdStep& st = hz.steps[k];
+      st.num_stance = 0;
+      for (int leg = 0; leg < kNumLegs; ++leg)
+        if (lay[k][leg]) st.stance_leg[st.num_stance++] = leg;
+      hz.nominal_fz[k] = 100.0 * (k + 1);
+    }
+  };
+  auto make_dims = [&]() {
+    qp::OcpDims d;
+    d.nx.assign(h + 1, 0);
+    d.nu.assign(h + 1, 0);
+    d.ng.assign(h + 1, 0);
+    FillOcpDims(hz, &d);
+    return d;
+  };
+  set_layout(before);
+  const qp::OcpDims d0 = make_dims();
+  qp::OcpSolution prev(d0);
+  // value code: 1000 k + 100 leg + entry (+ 50 for y_u, + 500 for y_g)
+  for (int k = 0; k < h; ++k) {
+    const SrbdStep& st = hz.steps[k];
+    for (int s = 0; s < st.num_stance; ++s) {
+      const int leg = st.stance_leg[s];
+      for (int j = 0; j < kFootInputs; ++j) {
+        prev.u[k][kFootInputs * s + j] = 1000 * k + 100 * leg + j;
+        prev.y_u[k][kFootInputs * s + j] = 1000 * k + 100 * leg + j + 50;
+      }
+      for (int j = 0; j < kFootRowsFlat; ++j)
+        prev.y_g[k][kFootRowsFlat * s + j] = -(1000 * k + 100 * leg + j + 500);
+    }
+    prev.pi[k].setConstant(-k - 0.5);
+  }
+  for (int k = 1; k <= h; ++k) prev.x[k].setConstant(k + 0.25);
+  OcpWarmStart ws;
+  ws.Allocate(h);
+  EXPECT_FALSE(ws.valid);
+  StoreWarmStart(hz, prev, &ws);
+  ASSERT_TRUE(ws.valid);
+  EXPECT_TRUE(SameStanceLayout(hz, ws));
+  EXPECT_TRUE(SameFirstStance(hz, ws));
+  // identity on the same layout
+  qp::OcpSolution same(d0);
+  MapWarmStart(hz, ws, &same);
+  for (int k = 0; k <= h; ++k) {
+    EXPECT_EQ(same.u[k], prev.u[k]) << k;
+    EXPECT_EQ(same.y_u[k], prev.y_u[k]) << k;
+    EXPECT_EQ(same.y_g[k], prev.y_g[k]) << k;
+    EXPECT_EQ(same.x[k], prev.x[k]) << k;
+    if (k < h) {
+      EXPECT_EQ(same.pi[k], prev.pi[k]) << k;
+    }
+  }
+  // new layout
+  set_layout(after);
+  EXPECT_FALSE(SameStanceLayout(hz, ws));
+  EXPECT_TRUE(SameFirstStance(hz, ws));
+  const qp::OcpDims d1 = make_dims();
+  qp::OcpSolution guess(d1);
+  MapWarmStart(hz, ws, &guess);
+  auto expect_foot = [&](int k, int s, int from_k, int leg) {
+    for (int j = 0; j < kFootInputs; ++j) {
+      EXPECT_EQ(guess.u[k][kFootInputs * s + j], 1000 * from_k + 100 * leg + j) << k << s;
+      EXPECT_EQ(guess.y_u[k][kFootInputs * s + j], 1000 * from_k + 100 * leg + j + 50);
+    }
+    for (int j = 0; j < kFootRowsFlat; ++j)
+      EXPECT_EQ(guess.y_g[k][kFootRowsFlat * s + j], -(1000 * from_k + 100 * leg + j + 500));
+  };
+  expect_foot(0, 0, 0, 0);  // L stays
+  expect_foot(1, 0, 2, 1);  // R newly in stance at 1, in stance at 2 before
+  expect_foot(2, 1, 2, 1);  // R stays (slot 1: L is slot 0)
+  expect_foot(3, 0, 3, 0);  // L stays, R dropped
+  expect_foot(2, 0, 3, 0);  // L newly in stance at 2: the k + 1 neighbour first
+  for (int k = 0; k < h; ++k) EXPECT_EQ(guess.pi[k], prev.pi[k]) << k;
+  for (int k = 1; k <= h; ++k) EXPECT_EQ(guess.x[k], prev.x[k]) << k;
+
+  // no neighbour in stance: nominal split, zero multipliers
+  const std::array<std::array<int, 2>, h> far{{{1, 1}, {1, 0}, {0, 1}, {1, 1}}};
+  set_layout(far);
+  EXPECT_FALSE(SameFirstStance(hz, ws));
+  const qp::OcpDims d2 = make_dims();
+  qp::OcpSolution nominal(d2);
+  nominal.u[0].setConstant(7.0);
+  nominal.y_u[0].setConstant(7.0);
+  nominal.y_g[0].setConstant(7.0);
+  MapWarmStart(hz, ws, &nominal);
+  // step 0: R newly in stance, not in stance at step 1 before -> nominal (slot 1)
+  for (int j = 0; j < kFootInputs; ++j) {
+    EXPECT_EQ(nominal.u[0][kFootInputs + j], j == kFz ? hz.nominal_fz[0] : 0.0) << j;
+    EXPECT_EQ(nominal.y_u[0][kFootInputs + j], 0.0) << j;
+  }
+  EXPECT_TRUE(nominal.y_g[0].tail(kFootRowsFlat).isZero());
+  EXPECT_EQ(nominal.u[0][0], 0.0);  // L at step 0 copied (value 1000 * 0 + 0 + 0)
+}
+
+// ForceMpc on the walking pushed h = 50 sequence: every tick kSolved, and once every pattern has
+// been seen, no heap allocation although the warm start is mapped across patterns.
+TEST(SparseWarmStartTest, ForceMpcWalkingSolvesEveryTickWithoutAllocation) {
+  ForceMpc mpc;
+  mpc.Setup(SequenceConfig("riccati"), SrbdParams{});
+  std::vector<Tick> ticks(kSequence);
+  for (int i = 0; i < kSequence; ++i) MakeTick(i, true, 10.0, &ticks[i]);
+  for (int i = 0; i < kSequence; ++i)
+    ASSERT_EQ(mpc.Update(ticks[i].input), MpcStatus::kSolved) << "tick " << i;
+  std::int64_t count = 0;
+  int max_iterations = 0;
+  {
+    hector::test::AllocCounter counter;
+    for (int i = 0; i < kSequence; ++i) {
+      if (mpc.Update(ticks[i].input) != MpcStatus::kSolved) break;
+      max_iterations = std::max(max_iterations, mpc.qp_iterations());
+    }
+    count = counter.count();
+  }
+  EXPECT_EQ(mpc.status(), MpcStatus::kSolved) << qp::StatusName(mpc.qp_status());
+  EXPECT_EQ(mpc.failures(), 0);
+  EXPECT_EQ(count, 0);
+  std::printf("ForceMpc walking pushed h50: max iterations per tick %d\n", max_iterations);
+  EXPECT_LE(max_iterations, 18);  // observed 15 (cold starts at touchdown); before: 22
 }
 
 INSTANTIATE_TEST_SUITE_P(StandingWalking, PushedSequence, ::testing::Bool(),

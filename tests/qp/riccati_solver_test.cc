@@ -343,6 +343,54 @@ TEST(RiccatiSolver, ZeroPatternChangesBetweenSolves) {
   }
 }
 
+// SetWarmStart: a fresh solver seeded with another instance's solution (the MPC carries the
+// last solution across its per-pattern solvers this way) solves a perturbed problem with
+// kSolved, in fewer iterations than a cold start; equality rows keep their signed multiplier;
+// without options().warm_start the seed is ignored (the solve equals a cold one).
+TEST(RiccatiSolver, ExternalWarmStart) {
+  for (const int num_equalities : {0, 1}) {
+    RandomOcpSpec spec;
+    spec.N = 20;
+    spec.nx = 6;
+    spec.nu = 3;
+    spec.ng = 4;
+    spec.num_equalities = num_equalities;
+    spec.active_fraction = 0.4;
+    spec.seed = 11 + num_equalities;
+    const OcpQp qp = RandomOcp(spec);
+    OcpQp perturbed = qp;
+    for (int k = 0; k <= spec.N; ++k) {  // a changed cost keeps the problem feasible
+      perturbed.stages[k].q *= 1.05;
+      perturbed.stages[k].r *= 1.05;
+    }
+    const OcpRun first = SolveOcpOnce(qp);
+    ASSERT_EQ(first.status, QpStatus::kSolved);
+    const OcpRun cold = SolveOcpOnce(perturbed);
+    ASSERT_EQ(cold.status, QpStatus::kSolved);
+
+    RiccatiSolver solver;
+    solver.SetupOcp(qp.dims, QpOptions{});
+    solver.SetWarmStart(first.sol);
+    solver.options().warm_start = true;
+    OcpSolution sol(qp.dims);
+    ASSERT_EQ(solver.SolveOcp(perturbed, &sol), QpStatus::kSolved) << num_equalities;
+    const DenseOcp dq = ToDense(perturbed);
+    ExpectKkt(dq.p, ToDenseSolution(dq, perturbed, sol), 1e-8, "external warm start");
+    EXPECT_LT(sol.info.iterations, cold.sol.info.iterations) << num_equalities;
+    EXPECT_NEAR(sol.info.objective, cold.sol.info.objective,
+                1e-7 * std::max(1.0, std::abs(cold.sol.info.objective)));
+
+    RiccatiSolver ignored;
+    ignored.SetupOcp(qp.dims, QpOptions{});
+    ignored.SetWarmStart(first.sol);
+    ignored.options().warm_start = false;
+    OcpSolution sol_cold(qp.dims);
+    ASSERT_EQ(ignored.SolveOcp(perturbed, &sol_cold), QpStatus::kSolved);
+    EXPECT_EQ(sol_cold.info.iterations, cold.sol.info.iterations);
+    EXPECT_EQ(sol_cold.info.objective, cold.sol.info.objective);
+  }
+}
+
 // A dense single-stage QP large enough for the blocked rank update of dense rows, with an
 // allocation-free solve.
 TEST(RiccatiSolver, DenseRowsLargeSingleStage) {
@@ -691,6 +739,7 @@ TEST(RiccatiSolver, SolveDoesNotAllocate) {
     for (int r = 0; r < 5; ++r) {
       qp.stages[0].b(7) += 0.1;  // data changes every tick
       solver.options().warm_start = (r % 2) == 1;
+      if (r == 3) solver.SetWarmStart(sol);  // external seed (here its own last solution)
       solver.SolveOcp(qp, &sol);
     }
     count = counter.count();

@@ -48,6 +48,8 @@ void ForceMpc::Setup(const MpcConfig& config, const SrbdParams& model_params) {
   sparse_slots_.clear();
   dense_slots_.reserve(config.dense_shape_cache);
   sparse_slots_.reserve(config.sparse_shape_cache);
+  sparse_warm_.Allocate(h);
+  last_sparse_ = nullptr;
   ocp_dims_.N = h;
   ocp_dims_.nx.assign(h + 1, 0);
   ocp_dims_.nu.assign(h + 1, 0);
@@ -105,6 +107,7 @@ ForceMpc::SparseSlot* ForceMpc::FindSparseSlot() {
   slot->solution = std::make_unique<qp::OcpSolution>(ocp_dims_);
   slot->solver->SetupOcp(ocp_dims_, qp_options_);
   slot->has_solution = false;
+  if (slot == last_sparse_) last_sparse_ = nullptr;
   ++shape_allocations_;
   return slot;
 }
@@ -137,7 +140,23 @@ qp::QpStatus ForceMpc::SolveSparse(double* condense_s, double* solve_s) {
   slot->last_used = ++use_counter_;
   BuildOcpQp(horizon_, slot->problem.get());
   const Clock::time_point t1 = Clock::now();
-  slot->solver->options().warm_start = config_.warm_start && slot->has_solution;
+  if (!config_.warm_start || !sparse_warm_.valid) {
+    slot->solver->options().warm_start = config_.warm_start && slot->has_solution;
+  } else if (!SameFirstStance(horizon_, sparse_warm_)) {
+    // a touchdown or liftoff at step 0: the foot plan of the whole horizon moves with it and
+    // a cold start converges faster than any warm start (h = 50 walking: 12-16 iterations
+    // against 17-22 from the mapped or the stale iterate)
+    slot->solver->options().warm_start = false;
+  } else if (slot != last_sparse_ || !SameStanceLayout(horizon_, sparse_warm_)) {
+    // the stance legs changed since last tick (another pattern, or the same sizes with other
+    // legs): the last solution mapped foot by foot onto this layout is a better start than
+    // this solver's own iterate (from a gait period ago, or with the feet swapped)
+    MapWarmStart(horizon_, sparse_warm_, slot->solution.get());
+    slot->solver->SetWarmStart(*slot->solution);
+    slot->solver->options().warm_start = true;
+  } else {
+    slot->solver->options().warm_start = config_.warm_start && slot->has_solution;
+  }
   const qp::QpStatus status = slot->solver->SolveOcp(*slot->problem, slot->solution.get());
   const Clock::time_point t2 = Clock::now();
   *condense_s = Seconds(t0, t1);
@@ -145,10 +164,14 @@ qp::QpStatus ForceMpc::SolveSparse(double* condense_s, double* solve_s) {
   qp_iterations_ = slot->solution->info.iterations;
   if (status == qp::QpStatus::kSolved) {
     slot->has_solution = true;
+    last_sparse_ = slot;
+    if (config_.warm_start) StoreWarmStart(horizon_, *slot->solution, &sparse_warm_);
     for (int k = 0; k < horizon_.horizon; ++k)
       inputs_.segment(horizon_.input_offset[k], slot->solution->u[k].size()) =
           slot->solution->u[k];
     plan_.objective = HorizonCost(horizon_, inputs_);
+  } else {
+    last_sparse_ = nullptr;
   }
   return status;
 }

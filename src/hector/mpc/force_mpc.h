@@ -15,6 +15,15 @@
 // problem, solver and warm start in a small LRU cache (dense_shape_cache / sparse_shape_cache
 // entries). The first tick that meets a new shape allocates it; afterwards Update() does not
 // touch the heap (standing has one shape, a periodic gait a fixed set of shapes).
+//
+// Warm start (config warm_start): "dense" warm-starts each shape's solver from that shape's
+// last solution. "riccati" seeds every solve with the last successful solution: when the
+// stance legs of every step are those of that solve (and the same cached solver solved it),
+// the solver's own iterate; otherwise that solution stored foot-indexed and mapped onto the new
+// layout (OcpWarmStart, sparse_qp.h), so a stance boundary moving inside the horizon does not
+// restart from a stale iterate of a gait period ago (or, when the sizes did not change, with
+// the feet swapped). When the stance set of step 0 changed (touchdown or liftoff) the solve
+// starts cold, which is faster there. A failed warm solve is repeated cold (RiccatiSolver).
 #pragma once
 
 #include <cstdint>
@@ -26,6 +35,7 @@
 #include "hector/mpc/condensed_qp.h"
 #include "hector/mpc/mpc_config.h"
 #include "hector/mpc/mpc_horizon.h"
+#include "hector/mpc/sparse_qp.h"
 #include "hector/qp/dense_solver.h"
 #include "hector/qp/ocp_qp.h"
 #include "hector/qp/qp_types.h"
@@ -130,6 +140,8 @@ class ForceMpc {
   CondensedQpBuilder condenser_;
   std::vector<DenseSlot> dense_slots_;
   std::vector<SparseSlot> sparse_slots_;
+  OcpWarmStart sparse_warm_;             // last riccati solution, foot-indexed
+  const SparseSlot* last_sparse_ = nullptr;  // slot of the last successful riccati solve
   qp::OcpDims ocp_dims_;       // shape of the current tick (sized at setup)
   Eigen::VectorXd inputs_;     // U of the current solve (5-input layout, max size)
   MpcPlan plan_;

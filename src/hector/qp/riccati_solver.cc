@@ -504,6 +504,7 @@ void RiccatiSolver::InitIterate(const OcpQp& qp, bool warm) {
     // active in the previous solution keep their multiplier estimate (re-centring them at
     // lam s = 1 throws that information away and costs iterations after a shift)
     for (int i = 0; i < nc_; ++i) {
+      if (mask_e_(i) == 0.0) y_eq_(i) = 0.0;
       if (mask_l_(i) > 0.0) {
         WarmSide(v_(i) - lb_(i), &s_l_(i), &lam_l_(i));
       } else {
@@ -1211,6 +1212,38 @@ double RiccatiSolver::Merit() const {
                    res_dual_ / std::max(options_.dual_tolerance, 1e-300), res_compl_ / ct,
                    res_gap_ / (kGapFactor * ct),
                    res_side_ / std::max(kGapFactor * ct, kSideFloor)});
+}
+
+void RiccatiSolver::SetWarmStart(const OcpSolution& guess) {
+  HECTOR_DEMAND(is_setup_);
+  HECTOR_DEMAND(static_cast<int>(guess.u.size()) == dims_.N + 1 &&
+                static_cast<int>(guess.x.size()) == dims_.N + 1);
+  for (int k = 0; k <= dims_.N; ++k) {
+    const Stage& s = st_[k];
+    HECTOR_DEMAND(guess.u[k].size() == s.nu && guess.x[k].size() == s.nx &&
+                  guess.y_u[k].size() == s.nu && guess.y_x[k].size() == s.nx &&
+                  guess.y_g[k].size() == s.ng);
+    z_.segment(s.oz, s.nu) = guess.u[k];
+    z_.segment(s.oz + s.nu, s.nx) = guess.x[k];
+    if (k < dims_.N) {
+      HECTOR_DEMAND(guess.pi[k].size() == s.nx1);
+      pi_.segment(s.op, s.nx1) = guess.pi[k];
+    }
+    y_.segment(s.oc, s.nu) = guess.y_u[k];
+    y_.segment(s.oc + s.nu, s.nx) = guess.y_x[k];
+    y_.segment(s.oc + s.nv, s.ng) = guess.y_g[k];
+  }
+  // split the signed multipliers into the two sides; equality rows (known only once the
+  // bounds are read) keep the signed value in y_eq_ (InitIterate clears it elsewhere)
+  for (int i = 0; i < nc_; ++i) {
+    const double y = std::isfinite(y_(i)) ? y_(i) : 0.0;
+    lam_u_(i) = std::max(y, 0.0);
+    lam_l_(i) = std::max(-y, 0.0);
+    y_eq_(i) = y;
+  }
+  if (!z_.allFinite()) z_.setZero();
+  if (!pi_.allFinite()) pi_.setZero();
+  have_previous_ = true;
 }
 
 QpStatus RiccatiSolver::SolveOcp(const OcpQp& qp, OcpSolution* sol) {

@@ -49,7 +49,8 @@
 //
 // Warm start (SolveOcp only; the dense Solve() always starts cold): interior points warm-start
 // poorly. A warm solve that does not reach kSolved is repeated cold. With warm_start (and a
-// previous solved call)
+// previous solved call, or an external iterate given by SetWarmStart(), which a caller with
+// several solver instances uses to carry the last solution across shapes)
 // the previous primal iterate (z, pi, equality multipliers) is the starting point, the slacks
 // are the new distances to the bounds and the multipliers the previous ones, both floored at
 // 1e-2 and scaled up together until lam s >= 0.1 (keeping the previous active set's
@@ -92,6 +93,13 @@ class RiccatiSolver : public Solver {
   /// Solves qp (dims must equal SetupOcp's), fills solution (constructed with the same dims).
   /// Uses options.warm_start to decide whether the previous iterate seeds this solve.
   QpStatus SolveOcp(const OcpQp& qp, OcpSolution* solution);
+  /// Seeds the next SolveOcp() (when options().warm_start is set) with an external iterate in
+  /// place of the previous solution: x, u, pi and the signed row multipliers y_x, y_u, y_g
+  /// (OcpSolution convention: y > 0 upper side, y < 0 lower side), all with this solver's
+  /// dims. The warm start then works as after a solved call: slacks from the new bounds, the
+  /// multipliers (|y| on the signalled side, 0 on the other) floored and scaled, and a warm
+  /// solve that fails is repeated cold. No heap allocation.
+  void SetWarmStart(const OcpSolution& guess);
 
   /// Options given at setup (they may be changed between solves).
   QpOptions& options() { return options_; }
