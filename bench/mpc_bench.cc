@@ -7,7 +7,7 @@
 // benchmark is marked with SkipWithError. `iterations` is the mean QP iteration count per
 // tick and `max_iterations` the largest count of one tick; cpu_median_us / cpu_p99_us are the
 // same quantiles of the thread CPU time per tick (less sensitive to preemption on a shared
-// machine). The riccati rows run at riccati_tolerance = 1e-6, the value of config/mpc.yaml
+// machine). The riccati rows run at riccati_tolerance = 1e-5, the value of config/mpc.yaml
 // (the other settings are MpcConfig's code defaults, as for the dense rows).
 #include <benchmark/benchmark.h>
 
@@ -91,7 +91,7 @@ void BM_MpcTick(benchmark::State& state) {
   config.horizon = h;
   config.dt = dt;
   config.solver = riccati ? "riccati" : "dense";
-  config.riccati_tolerance = 1e-6;  // config/mpc.yaml
+  config.riccati_tolerance = 1e-5;  // config/mpc.yaml
   ForceMpc mpc;
   mpc.Setup(config, SrbdParams{});
   std::vector<Tick> ticks(kSequence);

@@ -28,15 +28,17 @@ mass_override: 0.0          # SRBD mass override [kg] (0 = robot model total mas
 # all three entries: Ixx, Iyy are the humanoid's model values (biped: 0.479, 0.457, 8 % less).
 inertia_override: [0.52, 0.49, 0.4]  # SRBD I_B diagonal override [kg m^2] (zeros = model)
 qp_tolerance: 1.0e-9        # QP solver tolerance
-# riccati (interior point) at 1e-6: the first wrench then stays within 0.02 N (1.2e-4 of
-# the largest entry) of the dense solver's at 1e-9 on the pushed h = 50 sequences, far below
-# what the force MPC needs; the status stays honest (kSolved only when the scaled primal,
-# dual and complementarity residuals, the relative duality gap (<= 1e-5) and every side's
-# complementarity (<= 1e-5) meet it). At 1e-9 the IPM needs 1-2 more iterations per tick,
+# riccati (interior point) at 1e-5: the first wrench then stays within 0.06 N (3.6e-4 of
+# the largest entry; 1e-6: 0.02 N, 1.2e-4) of the dense solver's at 1e-9 on the pushed
+# h = 50 sequences, far below what the force MPC needs (joint torque tracking alone is worse
+# than 1 % of the weight), and 1e-5 saves one IPM iteration in six on pushed states
+# (tests/mpc/sparse_qp_test.cc); the status stays honest (kSolved only when the scaled primal,
+# dual and complementarity residuals, the relative duality gap (<= 1e-4) and every side's
+# complementarity (<= 1e-4) meet it). At 1e-9 the IPM needs 1-2 more iterations per tick,
 # and on pushed states near mu ~ 1e-12 the Newton steps' rounding stalls the dual residual
 # (kNumericalError on 3 (old warm start) to 8 (new) of 120 standing pushed h = 50 ticks,
 # docs/benchmarks.md). tests/mpc/sparse_qp_test.cc checks both at this tolerance.
-riccati_tolerance: 1.0e-6   # riccati solver tolerance (0 = qp_tolerance)
+riccati_tolerance: 1.0e-5   # riccati solver tolerance (0 = qp_tolerance)
 qp_max_iterations: 0        # 0 = solver default; reaching the limit counts as a failed solve
 warm_start: true
 dense_shape_cache: 4        # condensed QP shapes kept allocated

@@ -1,5 +1,5 @@
 // Tests of the stage-wise MPC QP (src/hector/mpc/sparse_qp.cc) solved by the Riccati
-// interior-point solver at the MPC's riccati_tolerance (config/mpc.yaml: 1e-6), SPEC sections
+// interior-point solver at the MPC's riccati_tolerance (config/mpc.yaml: 1e-5), SPEC sections
 // 6 and 11: the h = 50 (dt 0.03 s) standing and walking sequences of bench/mpc_bench.cc, pushed
 // (amplitude 10), solve every tick with kSolved and warm starts; the reported status is honest
 // (the KKT residuals of the equivalent sparse dense QP, computed here independently of the
@@ -31,7 +31,7 @@ namespace {
 constexpr int kSequence = 120;  // ticks (0.4 s at 300 Hz), as bench/mpc_bench.cc
 constexpr int kHorizon = 50;
 constexpr double kDt = 0.03;
-constexpr double kRiccatiTolerance = 1e-6;  // config/mpc.yaml riccati_tolerance
+constexpr double kRiccatiTolerance = 1e-5;  // config/mpc.yaml riccati_tolerance
 
 struct Tick {
   gait::HorizonSchedule schedule;
@@ -209,10 +209,11 @@ TEST_P(PushedSequence, RiccatiSolvesEveryTickWithinTolerance) {
 
 // ForceMpc with riccati at riccati_tolerance and with the dense solver at qp_tolerance (1e-9)
 // give the same first wrench along the pushed sequence (every 10th tick compared, both warm
-// started). Observed: 1.2e-4 (standing, tick 70: F_z 140.456 against 140.473 N) and 6.9e-6
-// (walking) of the largest entry; the bound is 1e-3 (0.15 N on a 150 N force), the one
-// force_mpc_test.cc uses for pushed states: scaled KKT residuals of 1e-6 leave the weakly
-// weighted input directions (R ~ 1e-3) free by that much.
+// started). Observed at 1e-5: 3.6e-4 standing and 4.7e-4 walking of the largest entry (at
+// 1e-6: 1.2e-4, standing tick 70: F_z 140.456 against 140.473 N, and 6.9e-6); the bound is
+// 1e-3 (0.15 N on a 150 N force), the one force_mpc_test.cc uses for pushed states: scaled
+// KKT residuals of 1e-5 leave the weakly weighted input directions (R ~ 1e-3) free by that
+// much.
 TEST_P(PushedSequence, RiccatiFirstWrenchMatchesDense) {
   const bool walking = GetParam();
   ForceMpc dense, riccati;
