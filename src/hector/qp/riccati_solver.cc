@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <type_traits>
 
 #include "hector/common/error.h"
 
@@ -44,9 +45,12 @@ constexpr double kWarmMinProduct = 1e-1;
 // rows of a CSR matrix); nonzero p of outer index o sits at inner index idx[p].
 //   SpScatter: y[idx[p]] += val[p] x[o]   (CSC: y += S x,  CSR: y += S' x)
 //   SpGather:  y[o] += sum val[p] x[idx[p]] (CSC: y += S' x, CSR: y += S x)
-inline void SpScatter(int nouter, const int* __restrict ptr, const int* __restrict idx,
+// NO >= 0 fixes nouter at compile time (SRBD stage sizes), -1 reads it from nouter_rt.
+template <int NO = -1>
+inline void SpScatter(int nouter_rt, const int* __restrict ptr, const int* __restrict idx,
                       const double* __restrict val, const double* __restrict x,
                       double* __restrict y) {
+  const int nouter = NO >= 0 ? NO : nouter_rt;
   for (int o = 0; o < nouter; ++o) {
     const double xo = x[o];
     if (xo == 0.0) continue;
@@ -54,9 +58,11 @@ inline void SpScatter(int nouter, const int* __restrict ptr, const int* __restri
   }
 }
 
-inline void SpGather(int nouter, const int* __restrict ptr, const int* __restrict idx,
+template <int NO = -1>
+inline void SpGather(int nouter_rt, const int* __restrict ptr, const int* __restrict idx,
                      const double* __restrict val, const double* __restrict x,
                      double* __restrict y) {
+  const int nouter = NO >= 0 ? NO : nouter_rt;
   for (int o = 0; o < nouter; ++o) {
     double acc = 0.0;
     for (int p = ptr[o]; p < ptr[o + 1]; ++p) acc += val[p] * x[idx[p]];
@@ -130,7 +136,10 @@ void SparseTransposeTimesDense(int nv, int n_rt, const int* __restrict ptr,
 
 // a' b over n entries with four partial sums (short dot products are otherwise bound by the
 // latency of one chain of additions)
-inline double Dot(int n, const double* __restrict a, const double* __restrict b) {
+// (N >= 0 fixes n at compile time, -1 reads n_rt)
+template <int N = -1>
+inline double Dot(int n_rt, const double* __restrict a, const double* __restrict b) {
+  const int n = N >= 0 ? N : n_rt;
   double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
   int i = 0;
   for (; i + 4 <= n; i += 4) {
@@ -144,9 +153,11 @@ inline double Dot(int n, const double* __restrict a, const double* __restrict b)
 }
 
 // x <- L^-1 x and x <- L^-T x for the lower n x n factor L at L (leading dimension ld) with
-// the reciprocals of its diagonal in inv (no division on the critical path)
-inline void LowerSolve(int n, const double* __restrict L, int ld, const double* __restrict inv,
-                       double* __restrict x) {
+// the reciprocals of its diagonal in inv (no division on the critical path); N >= 0 fixes n
+template <int N = -1>
+inline void LowerSolve(int n_rt, const double* __restrict L, int ld,
+                       const double* __restrict inv, double* __restrict x) {
+  const int n = N >= 0 ? N : n_rt;
   for (int j = 0; j < n; ++j) {
     const double* col = L + static_cast<std::ptrdiff_t>(j) * ld;
     const double xj = x[j] * inv[j];
@@ -155,8 +166,10 @@ inline void LowerSolve(int n, const double* __restrict L, int ld, const double* 
   }
 }
 
-inline void LowerTransposeSolve(int n, const double* __restrict L, int ld,
+template <int N = -1>
+inline void LowerTransposeSolve(int n_rt, const double* __restrict L, int ld,
                                 const double* __restrict inv, double* __restrict x) {
+  const int n = N >= 0 ? N : n_rt;
   for (int j = n - 1; j >= 0; --j) {
     const double* col = L + static_cast<std::ptrdiff_t>(j) * ld;
     x[j] = (x[j] - Dot(n - j - 1, col + j + 1, x + j + 1)) * inv[j];
@@ -808,6 +821,119 @@ bool RiccatiSolver::Factorize(const OcpQp& qp) {
   return true;
 }
 
+template <class F>
+void RiccatiSolver::DispatchStage(int k, F&& f) const {
+  using C10 = std::integral_constant<int, 10>;
+  using C5 = std::integral_constant<int, 5>;
+  using C0 = std::integral_constant<int, 0>;
+  using CX = std::integral_constant<int, kFixedNx>;
+  using CR = std::integral_constant<int, -1>;
+  const Stage& s = st_[k];
+  // the same SRBD sizes as Factorize (nx = 12; nu = 0, 5, 10; first stage nx = 0)
+  const bool mid = s.nx == kFixedNx && s.nx1 == kFixedNx && !s.dense_g;
+  const bool first = s.nx == 0 && s.nx1 == kFixedNx && !s.dense_g;
+  if (mid && s.nu == 10) {
+    f(C10{}, CX{}, CX{});
+  } else if (mid && s.nu == 5) {
+    f(C5{}, CX{}, CX{});
+  } else if (mid && s.nu == 0) {
+    f(C0{}, CX{}, CX{});
+  } else if (first && s.nu == 10) {
+    f(C10{}, C0{}, CX{});
+  } else if (first && s.nu == 5) {
+    f(C5{}, C0{}, CX{});
+  } else {
+    f(CR{}, CR{}, CR{});
+  }
+}
+
+template <int NU, int NX, int NX1>
+void RiccatiSolver::BackwardStage(int k, const double* grad, const double* rdv) {
+  const Stage& s = st_[k];
+  const int nu = NU >= 0 ? NU : s.nu;
+  const int nx = NX >= 0 ? NX : s.nx;
+  const int nx1 = NX1 >= 0 ? NX1 : s.nx1;
+  constexpr int kNv = NU >= 0 && NX >= 0 ? NU + NX : -1;
+  const int nv = nu + nx;
+  double* __restrict h = hvec_.data();
+  {
+    const double* __restrict gk = grad + s.oz;
+    const double* __restrict rk = rho_.data() + s.oc;
+    for (int i = 0; i < nv; ++i) h[i] = gk[i] + rk[i];
+  }
+  if (s.ng > 0) {
+    SpScatter(s.ng, s.g.ptr.data(), s.g.idx.data(), s.g.val.data(), rho_.data() + s.oc + nv, h);
+  }
+  if (k < dims_.N && nx1 > 0) {
+    const Stage& n = st_[k + 1];
+    const double* P1 = n.M.data() + static_cast<std::ptrdiff_t>(n.nu) * n.nv + n.nu;
+    double* __restrict w = wvec_.data();
+    const double* __restrict pn = pvec_.data() + n.ox;
+    for (int i = 0; i < nx1; ++i) w[i] = pn[i];
+    if constexpr (NX1 > 0) {
+      DenseMulAddN<NX1>(nx1, P1, n.nv, rdv + s.op, w);
+    } else {
+      DenseMulAdd(nx1, P1, n.nv, rdv + s.op, w);
+    }
+    SpGather<kNv>(nv, s.ba.ptr.data(), s.ba.idx.data(), s.ba.val.data(), w, h);
+  }
+  double* __restrict lu = lu_.data() + s.oz;
+  for (int i = 0; i < nu; ++i) lu[i] = h[i];
+  LowerSolve<NU>(nu, s.M.data(), nv, s.inv_l.data(), lu);
+  double* __restrict p = pvec_.data() + s.ox;
+  for (int i = 0; i < nx; ++i) p[i] = h[nu + i];
+  for (int j = 0; j < nu; ++j) {
+    const double* __restrict col = s.M.data() + static_cast<std::ptrdiff_t>(j) * nv + nu;
+    const double lj = lu[j];
+    for (int i = 0; i < nx; ++i) p[i] -= col[i] * lj;
+  }
+}
+
+template <int NU, int NX, int NX1>
+void RiccatiSolver::ForwardStage(int k, const double* rdv, double* check) {
+  const Stage& s = st_[k];
+  const int nu = NU >= 0 ? NU : s.nu;
+  const int nx = NX >= 0 ? NX : s.nx;
+  const int nx1 = NX1 >= 0 ? NX1 : s.nx1;
+  constexpr int kNv = NU >= 0 && NX >= 0 ? NU + NX : -1;
+  const int nv = nu + nx;
+  double* __restrict du = dz_.data() + s.oz;
+  const double* __restrict dx = du + nu;
+  const double* __restrict lu = lu_.data() + s.oz;
+  for (int j = 0; j < nu; ++j) {
+    const double* __restrict col = s.M.data() + static_cast<std::ptrdiff_t>(j) * nv + nu;
+    du[j] = -lu[j] - Dot<NX>(nx, col, dx);
+  }
+  LowerTransposeSolve<NU>(nu, s.M.data(), nv, s.inv_l.data(), du);
+  if (k < dims_.N) {
+    const Stage& n = st_[k + 1];
+    double* __restrict dx1 = dz_.data() + n.oz + n.nu;
+    for (int i = 0; i < nx1; ++i) dx1[i] = rdv[s.op + i];
+    SpScatter<kNv>(nv, s.ba.ptr.data(), s.ba.idx.data(), s.ba.val.data(), du, dx1);
+    // pi_k = P_{k+1} dx_{k+1} + p_{k+1}
+    const double* P1 = n.M.data() + static_cast<std::ptrdiff_t>(n.nu) * n.nv + n.nu;
+    double* __restrict pik = pi_new_.data() + s.op;
+    const double* __restrict pn = pvec_.data() + n.ox;
+    for (int i = 0; i < nx1; ++i) pik[i] = pn[i];
+    if constexpr (NX1 > 0) {
+      DenseMulAddN<NX1>(nx1, P1, n.nv, dx1, pik);
+    } else {
+      DenseMulAdd(nx1, P1, n.nv, dx1, pik);
+    }
+    double c = *check;
+    for (int i = 0; i < nx1; ++i) c += pik[i];
+    *check = c;
+  }
+  // row steps
+  double* __restrict dv = dv_.data() + s.oc;
+  for (int i = 0; i < nv; ++i) dv[i] = du[i];
+  if (s.ng > 0) {
+    double* __restrict dvg = dv + nv;
+    for (int i = 0; i < s.ng; ++i) dvg[i] = 0.0;
+    SpGather(s.ng, s.g.ptr.data(), s.g.idx.data(), s.g.val.data(), du, dvg);
+  }
+}
+
 void RiccatiSolver::SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl,
                                 const Eigen::VectorXd& rcu, bool homogeneous) {
   (void)qp;
@@ -836,32 +962,10 @@ void RiccatiSolver::SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl,
   }
   // backward sweep: gradients p_k of the cost-to-go
   for (int k = dims_.N; k >= 0; --k) {
-    const Stage& s = st_[k];
-    const int nu = s.nu, nv = s.nv;
-    auto h = hvec_.head(nv);
-    h = grad.segment(s.oz, nv) + rho_.segment(s.oc, nv);
-    if (s.ng > 0) {
-      SpScatter(s.ng, s.g.ptr.data(), s.g.idx.data(), s.g.val.data(),
-                rho_.data() + s.oc + nv, h.data());
-    }
-    if (k < dims_.N && s.nx1 > 0) {
-      const Stage& n = st_[k + 1];
-      const double* P1 = n.M.data() + static_cast<std::ptrdiff_t>(n.nu) * n.nv + n.nu;
-      auto w = wvec_.head(s.nx1);
-      w = pvec_.segment(n.ox, s.nx1);
-      DenseMulAdd(s.nx1, P1, n.nv, rdv.data() + s.op, w.data());
-      SpGather(nv, s.ba.ptr.data(), s.ba.idx.data(), s.ba.val.data(), w.data(), h.data());
-    }
-    double* lu = lu_.data() + s.oz;
-    for (int i = 0; i < nu; ++i) lu[i] = h(i);
-    LowerSolve(nu, s.M.data(), nv, s.inv_l.data(), lu);
-    double* p = pvec_.data() + s.ox;
-    for (int i = 0; i < s.nx; ++i) p[i] = h(nu + i);
-    for (int j = 0; j < nu; ++j) {
-      const double* col = s.M.data() + static_cast<std::ptrdiff_t>(j) * nv + nu;
-      const double lj = lu[j];
-      for (int i = 0; i < s.nx; ++i) p[i] -= col[i] * lj;
-    }
+    DispatchStage(k, [&](auto nu_c, auto nx_c, auto nx1_c) {
+      BackwardStage<decltype(nu_c)::value, decltype(nx_c)::value, decltype(nx1_c)::value>(
+          k, grad.data(), rdv.data());
+    });
   }
   // forward sweep
   double check = 0.0;  // sum of the step's entries: finite iff every entry is
@@ -874,35 +978,10 @@ void RiccatiSolver::SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl,
     LowerTransposeSolve(s.nx, Lxx, s.nv, s.inv_l.data() + s.nu, dx);
   }
   for (int k = 0; k <= dims_.N; ++k) {
-    const Stage& s = st_[k];
-    const int nu = s.nu, nv = s.nv;
-    double* du = dz_.data() + s.oz;
-    const double* dx = du + nu;
-    const double* lu = lu_.data() + s.oz;
-    for (int j = 0; j < nu; ++j) {
-      const double* col = s.M.data() + static_cast<std::ptrdiff_t>(j) * nv + nu;
-      du[j] = -lu[j] - Dot(s.nx, col, dx);
-    }
-    LowerTransposeSolve(nu, s.M.data(), nv, s.inv_l.data(), du);
-    if (k < dims_.N) {
-      const Stage& n = st_[k + 1];
-      double* dx1 = dz_.data() + n.oz + n.nu;
-      for (int i = 0; i < s.nx1; ++i) dx1[i] = rdv(s.op + i);
-      SpScatter(nv, s.ba.ptr.data(), s.ba.idx.data(), s.ba.val.data(), du, dx1);
-      // pi_k = P_{k+1} dx_{k+1} + p_{k+1}
-      const double* P1 = n.M.data() + static_cast<std::ptrdiff_t>(n.nu) * n.nv + n.nu;
-      double* pik = pi_new_.data() + s.op;
-      for (int i = 0; i < s.nx1; ++i) pik[i] = pvec_(n.ox + i);
-      DenseMulAdd(s.nx1, P1, n.nv, dx1, pik);
-      for (int i = 0; i < s.nx1; ++i) check += pik[i];
-    }
-    // row steps
-    dv_.segment(s.oc, nv) = dz_.segment(s.oz, nv);
-    if (s.ng > 0) {
-      double* dvg = dv_.data() + s.oc + nv;
-      for (int i = 0; i < s.ng; ++i) dvg[i] = 0.0;
-      SpGather(s.ng, s.g.ptr.data(), s.g.idx.data(), s.g.val.data(), du, dvg);
-    }
+    DispatchStage(k, [&](auto nu_c, auto nx_c, auto nx1_c) {
+      ForwardStage<decltype(nu_c)::value, decltype(nx_c)::value, decltype(nx1_c)::value>(
+          k, rdv.data(), &check);
+    });
   }
   // slack, multiplier and equality-multiplier steps in one pass, with the largest step that
   // keeps slacks and multipliers nonnegative and a finiteness check (NaN and inf propagate

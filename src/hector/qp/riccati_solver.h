@@ -18,9 +18,10 @@
 // and the stage Hessian are compressed (exact zeros dropped) once per solve, so the products
 // follow the data's sparsity (SRBD: A = I + dt Ac, most of B and D zero); everything runs in
 // hand-written loops on memory sized at setup. The stage step of the factorization
-// (FactorizeStage) is compiled for the SRBD sizes (nx = 12 with nu = 0, 5, 10, and the first
-// stage nx = 0 with nu = 5, 10), so its short loops and the Cholesky panel updates have
-// compile-time trip counts; other sizes use the same code with runtime sizes. The per-side
+// (FactorizeStage) and of the Newton sweeps (BackwardStage / ForwardStage) are compiled for the
+// SRBD sizes (nx = 12 with nu = 0, 5, 10, and the first stage nx = 0 with nu = 5, 10), so
+// their short loops, triangular solves and the Cholesky panel updates have compile-time trip
+// counts; other sizes use the same code with runtime sizes. The per-side
 // work (barrier weights Sigma, the right-hand side rho, slack / multiplier steps and the
 // fraction-to-the-boundary step) runs over compact lists of the finite sides, built once per
 // solve (the MPC's stages have 42 row slots but about 24 finite sides). Cost per iteration is
@@ -162,6 +163,17 @@ class RiccatiSolver : public Solver {
   // number of regularized pivots
   template <int NU, int NX, int NX1>
   int FactorizeStage(const OcpQp& qp, int k);
+  // SolveNewton's backward (gradient p_k, input term l_u) and forward (step, pi_k, row steps)
+  // sweep bodies of stage k, sized like FactorizeStage; the forward step adds the sum of
+  // pi_k's entries to *check
+  template <int NU, int NX, int NX1>
+  void BackwardStage(int k, const double* grad, const double* rdv);
+  template <int NU, int NX, int NX1>
+  void ForwardStage(int k, const double* rdv, double* check);
+  // calls f(nu, nx, nx1) with std::integral_constant sizes for the SRBD stage sizes of
+  // stage k (as Factorize dispatches), with -1 (runtime sizes) otherwise
+  template <class F>
+  void DispatchStage(int k, F&& f) const;
 
   QpOptions options_;
   OcpDims dims_;
