@@ -20,53 +20,14 @@
 
 #include "hector/gait/contact_schedule.h"
 #include "hector/mpc/force_mpc.h"
+#include "mpc/mpc_test_util.h"
 
 namespace hector::mpc {
 namespace {
 
 constexpr int kSequence = 120;  // ticks in the state sequence (0.4 s at 300 Hz)
 
-struct Tick {
-  gait::HorizonSchedule schedule;
-  FootPlan feet;
-  MpcInput input;
-};
-
-// Builds tick i of a sequence: the state drifts slowly, the gait phase advances at 300 Hz.
-void MakeTick(int i, int h, double dt, bool walking, double amp, Tick* t) {
-  const double time = i / 300.0;
-  gait::GaitConfig g;
-  g.standing = !walking;
-  const gait::ContactSchedule cs(g, 0.0);
-  cs.FillHorizon(time, dt, h, &t->schedule);
-  const std::array<Vec3, kNumLegs> p{Vec3(0.0, 0.1, 0.0), Vec3(0.0, -0.1, 0.0)};
-  const std::array<Mat3, kNumLegs> R{Mat3::Identity(), Mat3::Identity()};
-  if (walking) {
-    const std::array<Vec3, kNumLegs> next{Vec3(0.12, 0.1, 0.0), Vec3(0.12, -0.1, 0.0)};
-    FillFootPlan(cs, time, dt, h, p, R, next, {0.0, 0.0}, Vec3(0.24, 0.0, 0.0), 0.0, &t->feet);
-    t->input.command.walking = true;
-    t->input.command.vx = 0.3;
-  } else {
-    t->feet.SetFixed(p, R, h);
-  }
-  const double s = std::sin(2.0 * M_PI * i / kSequence), c = std::cos(2.0 * M_PI * i / kSequence);
-  StateVector& x = t->input.x0;
-  x.setZero();
-  x[kPx] = 0.01 * amp * s;
-  x[kPy] = -0.008 * amp * c;
-  x[kPz] = 0.46 - 0.005 * amp * s;
-  x[kRoll] = 0.03 * amp * c;
-  x[kPitch] = -0.04 * amp * s;
-  x[kYaw] = 0.05 * amp * c;
-  x[kVx] = 0.05 * amp * c + (walking ? 0.3 : 0.0);
-  x[kVy] = -0.04 * amp * s;
-  x[kWx] = 0.05 * amp * s;
-  x[kWy] = -0.03 * amp * c;
-  x[kOne] = 1.0;
-  t->input.setpoint.p_W = Vec3(0.0, 0.0, 0.46);
-  t->input.schedule = &t->schedule;
-  t->input.feet = &t->feet;
-}
+using Tick = test::SequenceTick;
 
 double ThreadCpuSeconds() {
   timespec ts{};
@@ -95,7 +56,7 @@ void BM_MpcTick(benchmark::State& state) {
   ForceMpc mpc;
   mpc.Setup(config, SrbdParams{});
   std::vector<Tick> ticks(kSequence);
-  for (int i = 0; i < kSequence; ++i) MakeTick(i, h, dt, walking, pushed ? 10.0 : 1.0, &ticks[i]);
+  for (int i = 0; i < kSequence; ++i) test::MakeSequenceTick(i, kSequence, h, dt, walking, pushed ? 10.0 : 1.0, &ticks[i]);
   // warm-up: one pass allocates every QP shape of the sequence
   for (int i = 0; i < kSequence; ++i) mpc.Update(ticks[i].input);
   const std::int64_t failures_before = mpc.failures();

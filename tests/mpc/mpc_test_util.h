@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <random>
 
 #include "hector/common/rotation.h"
@@ -62,5 +63,53 @@ struct Scenario {
     input.x0[kWy] -= 0.03 * amp;
   }
 };
+
+/// One tick of the benchmark / test sequence (bench/mpc_bench.cc, tests/mpc/sparse_qp_test.cc)
+/// with storage for its schedule and foot plan.
+struct SequenceTick {
+  gait::HorizonSchedule schedule;
+  FootPlan feet;
+  MpcInput input;
+};
+
+/// Tick i of a sequence of `length` ticks: standing or alternating single support (period
+/// 0.4 s, feet at y = +-0.1 m), the gait phase advancing at 300 Hz, the state drifting along a
+/// circle of amplitude amp (amp 1: 1 cm, 0.03-0.05 rad, 0.05 m/s) around the set point 0.46 m
+/// above the feet. H and A change every tick, as in the real loop.
+inline void MakeSequenceTick(int i, int length, int h, double dt, bool walking, double amp,
+                             SequenceTick* t) {
+  const double time = i / 300.0;
+  gait::GaitConfig g;
+  g.standing = !walking;
+  const gait::ContactSchedule cs(g, 0.0);
+  cs.FillHorizon(time, dt, h, &t->schedule);
+  const std::array<Vec3, kNumLegs> p{Vec3(0.0, 0.1, 0.0), Vec3(0.0, -0.1, 0.0)};
+  const std::array<Mat3, kNumLegs> R{Mat3::Identity(), Mat3::Identity()};
+  if (walking) {
+    const std::array<Vec3, kNumLegs> next{Vec3(0.12, 0.1, 0.0), Vec3(0.12, -0.1, 0.0)};
+    FillFootPlan(cs, time, dt, h, p, R, next, {0.0, 0.0}, Vec3(0.24, 0.0, 0.0), 0.0, &t->feet);
+    t->input.command.walking = true;
+    t->input.command.vx = 0.3;
+  } else {
+    t->feet.SetFixed(p, R, h);
+  }
+  const double s = std::sin(2.0 * M_PI * i / length), c = std::cos(2.0 * M_PI * i / length);
+  StateVector& x = t->input.x0;
+  x.setZero();
+  x[kPx] = 0.01 * amp * s;
+  x[kPy] = -0.008 * amp * c;
+  x[kPz] = 0.46 - 0.005 * amp * s;
+  x[kRoll] = 0.03 * amp * c;
+  x[kPitch] = -0.04 * amp * s;
+  x[kYaw] = 0.05 * amp * c;
+  x[kVx] = 0.05 * amp * c + (walking ? 0.3 : 0.0);
+  x[kVy] = -0.04 * amp * s;
+  x[kWx] = 0.05 * amp * s;
+  x[kWy] = -0.03 * amp * c;
+  x[kOne] = 1.0;
+  t->input.setpoint.p_W = Vec3(0.0, 0.0, 0.46);
+  t->input.schedule = &t->schedule;
+  t->input.feet = &t->feet;
+}
 
 }  // namespace hector::mpc::test

@@ -24,6 +24,7 @@
 #include "hector/qp/ocp_qp.h"
 #include "hector/qp/qp_types.h"
 #include "hector/qp/riccati_solver.h"
+#include "mpc/mpc_test_util.h"
 
 namespace hector::mpc {
 namespace {
@@ -33,48 +34,11 @@ constexpr int kHorizon = 50;
 constexpr double kDt = 0.03;
 constexpr double kRiccatiTolerance = 1e-5;  // config/mpc.yaml riccati_tolerance
 
-struct Tick {
-  gait::HorizonSchedule schedule;
-  FootPlan feet;
-  MpcInput input;
-};
+using Tick = test::SequenceTick;
 
-// Tick i of bench/mpc_bench.cc's sequence (MakeTick there): the state drifts along a circle of
-// amplitude amp, the gait phase advances at 300 Hz.
+// Tick i of bench/mpc_bench.cc's sequence (test::MakeSequenceTick).
 void MakeTick(int i, bool walking, double amp, Tick* t) {
-  const double time = i / 300.0;
-  gait::GaitConfig g;
-  g.standing = !walking;
-  const gait::ContactSchedule cs(g, 0.0);
-  cs.FillHorizon(time, kDt, kHorizon, &t->schedule);
-  const std::array<Vec3, kNumLegs> p{Vec3(0.0, 0.1, 0.0), Vec3(0.0, -0.1, 0.0)};
-  const std::array<Mat3, kNumLegs> R{Mat3::Identity(), Mat3::Identity()};
-  if (walking) {
-    const std::array<Vec3, kNumLegs> next{Vec3(0.12, 0.1, 0.0), Vec3(0.12, -0.1, 0.0)};
-    FillFootPlan(cs, time, kDt, kHorizon, p, R, next, {0.0, 0.0}, Vec3(0.24, 0.0, 0.0), 0.0,
-                 &t->feet);
-    t->input.command.walking = true;
-    t->input.command.vx = 0.3;
-  } else {
-    t->feet.SetFixed(p, R, kHorizon);
-  }
-  const double s = std::sin(2.0 * M_PI * i / kSequence), c = std::cos(2.0 * M_PI * i / kSequence);
-  StateVector& x = t->input.x0;
-  x.setZero();
-  x[kPx] = 0.01 * amp * s;
-  x[kPy] = -0.008 * amp * c;
-  x[kPz] = 0.46 - 0.005 * amp * s;
-  x[kRoll] = 0.03 * amp * c;
-  x[kPitch] = -0.04 * amp * s;
-  x[kYaw] = 0.05 * amp * c;
-  x[kVx] = 0.05 * amp * c + (walking ? 0.3 : 0.0);
-  x[kVy] = -0.04 * amp * s;
-  x[kWx] = 0.05 * amp * s;
-  x[kWy] = -0.03 * amp * c;
-  x[kOne] = 1.0;
-  t->input.setpoint.p_W = Vec3(0.0, 0.0, 0.46);
-  t->input.schedule = &t->schedule;
-  t->input.feet = &t->feet;
+  test::MakeSequenceTick(i, kSequence, kHorizon, kDt, walking, amp, t);
 }
 
 MpcConfig SequenceConfig(const char* solver) {
