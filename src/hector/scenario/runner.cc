@@ -197,6 +197,30 @@ void WriteMetricsJson(const RunConfig& config, const RunResult& r, const std::st
 
 }  // namespace
 
+MetricsSample GroundTruthSample(const sim::MujocoPlant& plant, const JointVector& peak_torque) {
+  const robot::GroundTruth& truth = plant.ground_truth();
+  const sim::TorqueRecord& torques = plant.torque_record();
+  const Mat3 R_WB = RotationFromQuat(truth.quat_WB(0), truth.quat_WB(1), truth.quat_WB(2),
+                                     truth.quat_WB(3));
+  const Vec3 rpy = EulerZyxFromRotation(R_WB);
+  MetricsSample s;
+  s.t = plant.time();
+  s.p_WC = truth.p_WC;
+  s.p_WB = truth.p_WB;
+  s.roll = rpy.x();
+  s.pitch = rpy.y();
+  s.yaw = rpy.z();
+  s.yaw_rate_W = (R_WB * truth.w_B).z();
+  s.p_WF = truth.p_WF;
+  s.contact = truth.foot_contact;
+  for (int j = 0; j < plant.num_joints(); ++j) {
+    s.max_torque_fraction =
+        std::max(s.max_torque_fraction, torques.commanded_max_abs(j) / peak_torque(j));
+  }
+  s.saturated = torques.num_saturated() > 0;
+  return s;
+}
+
 RunConfig LoadRunConfig(const std::string& scenario_path, const LoadOptions& options) {
   RunConfig config;
   const fs::path dir = options.config_dir.empty() ? DefaultConfigDir() : options.config_dir;
@@ -339,24 +363,8 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
       // judge the state reached at the end of this tick, on ground truth
       const robot::GroundTruth& truth = plant.ground_truth();
       const sim::TorqueRecord& torques = plant.torque_record();
-      const Mat3 R_WB = RotationFromQuat(truth.quat_WB(0), truth.quat_WB(1), truth.quat_WB(2),
-                                         truth.quat_WB(3));
-      const Vec3 rpy = EulerZyxFromRotation(R_WB);
-      MetricsSample s;
-      s.t = plant.time();
-      s.p_WC = truth.p_WC;
-      s.p_WB = truth.p_WB;
-      s.roll = rpy.x();
-      s.pitch = rpy.y();
-      s.yaw = rpy.z();
-      s.yaw_rate_W = (R_WB * truth.w_B).z();
-      s.p_WF = truth.p_WF;
-      s.contact = truth.foot_contact;
-      for (int j = 0; j < nj; ++j) {
-        s.max_torque_fraction =
-            std::max(s.max_torque_fraction, torques.commanded_max_abs(j) / peak_torque(j));
-      }
-      s.saturated = torques.num_saturated() > 0;
+      MetricsSample s = GroundTruthSample(plant, peak_torque);
+      const Vec3 rpy(s.roll, s.pitch, s.yaw);
       s.cmd_vx = cmd.vx;
       s.cmd_vy = cmd.vy;
       s.cmd_yaw_rate = cmd.yaw_rate;

@@ -70,6 +70,12 @@ struct RunResult {
   int exit_code() const { return passed ? 0 : 1; }
 };
 
+/// The metrics sample of the plant's state after Advance() (ground truth; SPEC section 10):
+/// CoM, trunk pose and yaw rate, feet and contacts, the largest commanded torque as a
+/// fraction of peak_torque (per joint, N m) and whether a joint saturated. Command fields
+/// (cmd_*) are left for the caller.
+MetricsSample GroundTruthSample(const sim::MujocoPlant& plant, const JointVector& peak_torque);
+
 /// Runs the scenario. Setup errors (bad model, bad names) throw ConfigError before anything
 /// runs; errors during the run are caught, the log is flushed, and the result says so.
 RunResult RunScenario(const RunConfig& config, const RunOptions& options);
