@@ -35,6 +35,10 @@ constexpr double kSideFloor = 1e-7;
 // kNumericalError: near mu = 0 the Newton steps lose accuracy and the iterate only drifts
 constexpr int kStallIterations = 10;
 constexpr double kRefineMerit = 10.0;  // merit below which Newton steps get one refinement
+// ... when the dual or complementarity tolerance is below this (the Newton steps' rounding,
+// about 1e-10 relative, only limits tighter tolerances; the MPC's 1e-5 solves take the same
+// iterations without refinement, mpc_bench)
+constexpr double kRefineTolerance = 1e-7;
 // warm start: floor of slacks and multipliers, and of their product (MPC sequences: the
 // previous multipliers kept with these floors need about 25 % fewer iterations than
 // re-centring every side at lam s = 1, tests/qp/riccati_solver_test.cc and mpc_bench)
@@ -319,6 +323,7 @@ void RiccatiSolver::SetupOcp(const OcpDims& d, const QpOptions& options) {
   side_l_.setZero(nc_);
   side_u_.setZero(nc_);
   side_e_.setZero(nc_);
+  side_any_.setZero(nc_);
   hvec_.setZero(max_nv);
   diag_.setZero(max_nv);
   wvec_.setZero(max_nx);
@@ -381,22 +386,63 @@ QpStatus RiccatiSolver::Solve(const QpProblem& p, bool warm_start, QpSolution* s
 // factorization kernels
 
 void RiccatiSolver::PrepareStages(const OcpQp& qp) {
-  // stage Hessians and compressed [B A], G = [D C], H (the zero pattern may change per solve)
+  // stage Hessians and compressed [B A], G = [D C], H (the zero pattern may change per solve);
+  // every block is read once, column by column (contiguous in the column-major stage data)
   for (int k = 0; k <= dims_.N; ++k) {
     Stage& s = st_[k];
     const OcpStage& d = qp.stages[k];
-    const int nu = s.nu;
-    // H = [R S; S' Q] by columns, straight from the stage blocks (the data is read once)
-    Compress(s.nv, s.nv,
-             [&](int j, int i) {
-               return j < nu ? (i < nu ? d.R(i, j) : d.S(j, i - nu))
-                             : (i < nu ? d.S(i, j - nu) : d.Q(i - nu, j - nu));
-             },
-             s.h.ptr.data(), s.h.idx.data(), s.h.val.data());
+    const int nu = s.nu, nx = s.nx, nv = s.nv;
+    // H = [R S; S' Q] by columns: column j < nu is [R(:, j); S'(:, j)] = [R(:, j); S(j, :)'],
+    // column nu + c is [S(:, c); Q(:, c)]
+    {
+      int* __restrict ptr = s.h.ptr.data();
+      int* __restrict idx = s.h.idx.data();
+      double* __restrict val = s.h.val.data();
+      int n = 0;
+      ptr[0] = 0;
+      auto put = [&](int i, double v) {
+        if (v != 0.0) {
+          idx[n] = i;
+          val[n] = v;
+          ++n;
+        }
+      };
+      for (int j = 0; j < nu; ++j) {
+        const double* __restrict rj = d.R.data() + static_cast<std::ptrdiff_t>(j) * nu;
+        for (int i = 0; i < nu; ++i) put(i, rj[i]);
+        for (int c = 0; c < nx; ++c) put(nu + c, d.S(j, c));
+        ptr[j + 1] = n;
+      }
+      for (int c = 0; c < nx; ++c) {
+        const double* __restrict sc = d.S.data() + static_cast<std::ptrdiff_t>(c) * nu;
+        const double* __restrict qc = d.Q.data() + static_cast<std::ptrdiff_t>(c) * nx;
+        for (int i = 0; i < nu; ++i) put(i, sc[i]);
+        for (int i = 0; i < nx; ++i) put(nu + i, qc[i]);
+        ptr[nu + c + 1] = n;
+      }
+    }
     if (k < dims_.N) {
-      Compress(s.nv, s.nx1,
-               [&](int j, int i) { return j < nu ? d.B(i, j) : d.A(i, j - nu); },
-               s.ba.ptr.data(), s.ba.idx.data(), s.ba.val.data());
+      // [B A] by columns
+      const int nx1 = s.nx1;
+      int* __restrict ptr = s.ba.ptr.data();
+      int* __restrict idx = s.ba.idx.data();
+      double* __restrict val = s.ba.val.data();
+      int n = 0;
+      ptr[0] = 0;
+      for (int j = 0; j < nv; ++j) {
+        const double* __restrict col =
+            j < nu ? d.B.data() + static_cast<std::ptrdiff_t>(j) * nx1
+                   : d.A.data() + static_cast<std::ptrdiff_t>(j - nu) * nx1;
+        for (int i = 0; i < nx1; ++i) {
+          const double v = col[i];
+          if (v != 0.0) {
+            idx[n] = i;
+            val[n] = v;
+            ++n;
+          }
+        }
+        ptr[j + 1] = n;
+      }
     }
     Compress(s.ng, s.nv, [&](int r, int j) { return j < nu ? d.D(r, j) : d.C(r, j - nu); },
              s.g.ptr.data(), s.g.idx.data(), s.g.val.data());
@@ -486,11 +532,17 @@ void RiccatiSolver::InitIterate(const OcpQp& qp, bool warm) {
   }
   // compact lists of the finite sides (the Newton step loops run over these only); the step
   // entries of infinite sides stay zero
-  n_l_ = n_u_ = n_e_ = 0;
-  for (int i = 0; i < nc_; ++i) {
-    if (mask_l_(i) > 0.0) side_l_[n_l_++] = i;
-    if (mask_u_(i) > 0.0) side_u_[n_u_++] = i;
-    if (mask_e_(i) > 0.0) side_e_[n_e_++] = i;
+  n_l_ = n_u_ = n_e_ = n_any_ = 0;
+  for (int k = 0; k <= dims_.N; ++k) {
+    Stage& s = st_[k];
+    s.any_begin = n_any_;
+    for (int i = s.oc; i < s.oc + s.nc; ++i) {
+      if (mask_l_(i) > 0.0) side_l_[n_l_++] = i;
+      if (mask_u_(i) > 0.0) side_u_[n_u_++] = i;
+      if (mask_e_(i) > 0.0) side_e_[n_e_++] = i;
+      if (mask_l_(i) + mask_u_(i) + mask_e_(i) > 0.0) side_any_[n_any_++] = i;
+    }
+    s.any_end = n_any_;
   }
   for (Eigen::VectorXd* v : {&ds_l_, &ds_u_, &dlam_l_, &dlam_u_, &dy_eq_, &rho_, &sigma_}) {
     v->setZero();
@@ -553,123 +605,128 @@ void RiccatiSolver::InitIterate(const OcpQp& qp, bool warm) {
 }
 
 void RiccatiSolver::ComputeResiduals(const OcpQp& qp) {
+  // one pass over the stages; the sums (gap, duality gap, objective) keep the order of the
+  // plain row-by-row evaluation (rows without a finite side add exact zeros and are skipped),
+  // so the iterates do not depend on the skipping
   y_ = lam_u_ - lam_l_ + y_eq_;
   double dyn_viol = 0.0, compl_dyn = 0.0, hz_n = 0.0, g_n = 0.0, aty_n = 0.0, stat_n = 0.0;
-  for (int k = 0; k <= dims_.N; ++k) {
-    const Stage& s = st_[k];
-    const OcpStage& d = qp.stages[k];
-    const double* zk = z_.data() + s.oz;
-    // row values and G' y_g
-    v_.segment(s.oc, s.nv) = z_.segment(s.oz, s.nv);
-    auto aty = aty_.segment(s.oz, s.nv);
-    aty.setZero();
-    if (s.ng > 0) {
-      v_.segment(s.oc + s.nv, s.ng).setZero();
-      SpGather(s.ng, s.g.ptr.data(), s.g.idx.data(), s.g.val.data(), zk,
-               v_.data() + s.oc + s.nv);
-      SpScatter(s.ng, s.g.ptr.data(), s.g.idx.data(), s.g.val.data(),
-                y_.data() + s.oc + s.nv, aty.data());
-    }
-    // H z
-    auto hzk = hz_.segment(s.oz, s.nv);
-    hzk.setZero();
-    SpScatter(s.nv, s.h.ptr.data(), s.h.idx.data(), s.h.val.data(), zk, hzk.data());
-    // gradient without the dynamics term: H z + g + G' y
-    auto gt = gt_.segment(s.oz, s.nv);
-    gt = hzk + aty + y_.segment(s.oc, s.nv);
-    gt.head(s.nu) += d.r;
-    gt.tail(s.nx) += d.q;
-    g_n = std::max({g_n, InfNorm(d.r), InfNorm(d.q)});
-    // dynamics: residual and multiplier terms
-    if (k < dims_.N) {
-      const auto pik = pi_.segment(s.op, s.nx1);
-      auto rd = rd_.segment(s.op, s.nx1);
-      rd = d.b - z_.segment(st_[k + 1].oz + st_[k + 1].nu, s.nx1);
-      SpScatter(s.nv, s.ba.ptr.data(), s.ba.idx.data(), s.ba.val.data(), zk, rd.data());
-      SpGather(s.nv, s.ba.ptr.data(), s.ba.idx.data(), s.ba.val.data(), pik.data(), aty.data());
-      dyn_viol = std::max(dyn_viol, InfNorm(rd));
-      if (s.nx1 > 0) {
-        compl_dyn = std::max(compl_dyn, pik.cwiseAbs().cwiseProduct(rd.cwiseAbs()).maxCoeff());
-      }
-    }
-    if (k > 0) aty.tail(s.nx) -= pi_.segment(st_[k - 1].op, s.nx);
-    hz_n = std::max(hz_n, InfNorm(hz_.segment(s.oz, s.nv)));
-    aty_n = std::max(aty_n, InfNorm(aty));
-    // full stationarity: gt + dynamics terms
-    for (int i = 0; i < s.nv; ++i) {
-      double r = hz_(s.oz + i) + aty(i) + y_(s.oc + i);
-      r += i < s.nu ? d.r(i) : d.q(i - s.nu);
-      stat_n = std::max(stat_n, std::abs(r));
-    }
-  }
-  // slack residuals and complementarity
-  rl_ = mask_l_.cwiseProduct(v_ - lb_ - s_l_);
-  ru_ = mask_u_.cwiseProduct(ub_ - v_ - s_u_);
-  double viol = dyn_viol, compl_rows = 0.0, ax_n = 0.0, ybox_n = 0.0, gap = 0.0;
+  double viol = 0.0, compl_rows = 0.0, ax_n = 0.0, ybox_n = 0.0, gap = 0.0;
   // duality gap f_primal - f_dual, with f_dual = -1/2 z'Hz + pi'b + lam_l'lb - lam_u'ub - y_eq'lb
-  // (exact at a stationary point), and the magnitude of its terms for a round-off floor
-  double dgap = 0.0, dgap_mag = 0.0, side = 0.0;
+  // (exact at a stationary point), the magnitude of its terms for a round-off floor, the worst
+  // per-side complementarity and the primal objective
+  double dgap = 0.0, dgap_mag = 0.0, side = 0.0, pobj = 0.0;
   for (int k = 0; k <= dims_.N; ++k) {
     const Stage& s = st_[k];
     const OcpStage& d = qp.stages[k];
-    const double zhz = z_.segment(s.oz, s.nv).dot(hz_.segment(s.oz, s.nv));
-    const double gz = d.r.dot(z_.segment(s.oz, s.nu)) + d.q.dot(z_.segment(s.oz + s.nu, s.nx));
+    const int nu = s.nu, nv = s.nv, ng = s.ng;
+    const double* __restrict zk = z_.data() + s.oz;
+    const double* __restrict yk = y_.data() + s.oc;
+    double* __restrict vk = v_.data() + s.oc;
+    double* __restrict aty = aty_.data() + s.oz;
+    double* __restrict hzk = hz_.data() + s.oz;
+    double* __restrict gt = gt_.data() + s.oz;
+    // row values (boxes: z itself; general rows: G z) and G' y_g
+    for (int i = 0; i < nv; ++i) {
+      vk[i] = zk[i];
+      aty[i] = 0.0;
+      hzk[i] = 0.0;
+      ybox_n = std::max(ybox_n, std::abs(yk[i]));
+    }
+    if (ng > 0) {
+      double* __restrict vg = vk + nv;
+      for (int r = 0; r < ng; ++r) vg[r] = 0.0;
+      SpGather(ng, s.g.ptr.data(), s.g.idx.data(), s.g.val.data(), zk, vg);
+      SpScatter(ng, s.g.ptr.data(), s.g.idx.data(), s.g.val.data(), yk + nv, aty);
+      for (int r = 0; r < ng; ++r) ax_n = std::max(ax_n, std::abs(vg[r]));
+    }
+    // H z and the gradient without the dynamics term: H z + g + G' y
+    SpScatter(nv, s.h.ptr.data(), s.h.idx.data(), s.h.val.data(), zk, hzk);
+    for (int i = 0; i < nv; ++i) {
+      const double gi = i < nu ? d.r[i] : d.q[i - nu];
+      gt[i] = hzk[i] + aty[i] + yk[i] + gi;
+      g_n = std::max(g_n, std::abs(gi));
+      hz_n = std::max(hz_n, std::abs(hzk[i]));
+    }
+    const double zhz = z_.segment(s.oz, nv).dot(hz_.segment(s.oz, nv));
+    const double ru = d.r.dot(z_.segment(s.oz, nu));
+    const double qx = d.q.dot(z_.segment(s.oz + nu, s.nx));
+    pobj += 0.5 * zhz + ru + qx;
+    const double gz = ru + qx;
     dgap += zhz + gz;
     dgap_mag += std::abs(zhz) + std::abs(gz);
+    // dynamics: residual and multiplier terms
     if (k < dims_.N && s.nx1 > 0) {
+      const double* __restrict pik = pi_.data() + s.op;
+      double* __restrict rd = rd_.data() + s.op;
+      const double* __restrict x1 = z_.data() + st_[k + 1].oz + st_[k + 1].nu;
+      const double* __restrict b = d.b.data();
+      for (int i = 0; i < s.nx1; ++i) rd[i] = b[i] - x1[i];
+      SpScatter(nv, s.ba.ptr.data(), s.ba.idx.data(), s.ba.val.data(), zk, rd);
+      SpGather(nv, s.ba.ptr.data(), s.ba.idx.data(), s.ba.val.data(), pik, aty);
+      for (int i = 0; i < s.nx1; ++i) {
+        dyn_viol = std::max(dyn_viol, std::abs(rd[i]));
+        compl_dyn = std::max(compl_dyn, std::abs(pik[i]) * std::abs(rd[i]));
+      }
       const double pb = pi_.segment(s.op, s.nx1).dot(d.b);
       dgap -= pb;
       dgap_mag += std::abs(pb);
     }
-    for (int i = s.oc; i < s.oc + s.nc; ++i) {
-      const double v = v_(i), y = y_(i);
-      if (mask_l_(i) > 0.0) {
-        viol = std::max(viol, lb_(i) - v);
-        const double t = lam_l_(i) * lb_(i);
-        dgap -= t;
-        dgap_mag += std::abs(t);
-        side = std::max(side, lam_l_(i) * std::abs(v - lb_(i)) /
-                                  (std::max(1.0, lam_l_(i)) * std::max(1.0, std::abs(lb_(i)))));
+    if (k > 0) {
+      const double* __restrict pim = pi_.data() + st_[k - 1].op;
+      for (int i = 0; i < s.nx; ++i) aty[nu + i] -= pim[i];
+    }
+    // full stationarity: gt + dynamics terms (aty now holds G' y_g + dynamics' pi)
+    for (int i = 0; i < nv; ++i) {
+      aty_n = std::max(aty_n, std::abs(aty[i]));
+      const double gi = i < nu ? d.r[i] : d.q[i - nu];
+      stat_n = std::max(stat_n, std::abs(hzk[i] + aty[i] + yk[i] + gi));
+    }
+    // this stage's rows with a finite side or an equality
+    for (int t = s.any_begin; t < s.any_end; ++t) {
+      const int i = side_any_[t];
+      const double v = v_[i], y = y_[i];
+      if (mask_l_[i] > 0.0) {
+        const double lb = lb_[i], lam = lam_l_[i];
+        viol = std::max(viol, lb - v);
+        const double tl = lam * lb;
+        dgap -= tl;
+        dgap_mag += std::abs(tl);
+        side = std::max(side, lam * std::abs(v - lb) /
+                                  (std::max(1.0, lam) * std::max(1.0, std::abs(lb))));
       }
-      if (mask_u_(i) > 0.0) {
-        viol = std::max(viol, v - ub_(i));
-        const double t = lam_u_(i) * ub_(i);
-        dgap += t;
-        dgap_mag += std::abs(t);
-        side = std::max(side, lam_u_(i) * std::abs(ub_(i) - v) /
-                                  (std::max(1.0, lam_u_(i)) * std::max(1.0, std::abs(ub_(i)))));
+      if (mask_u_[i] > 0.0) {
+        const double ub = ub_[i], lam = lam_u_[i];
+        viol = std::max(viol, v - ub);
+        const double tu = lam * ub;
+        dgap += tu;
+        dgap_mag += std::abs(tu);
+        side = std::max(side, lam * std::abs(ub - v) /
+                                  (std::max(1.0, lam) * std::max(1.0, std::abs(ub))));
       }
-      if (mask_e_(i) > 0.0) {
-        viol = std::max(viol, std::abs(v - lb_(i)));
-        const double t = y_eq_(i) * lb_(i);
-        dgap += t;
-        dgap_mag += std::abs(t);
+      if (mask_e_[i] > 0.0) {
+        viol = std::max(viol, std::abs(v - lb_[i]));
+        const double te = y_eq_[i] * lb_[i];
+        dgap += te;
+        dgap_mag += std::abs(te);
       }
-      if (y < 0.0) compl_rows = std::max(compl_rows, -y * std::abs(v - lb_(i)));
-      else if (y > 0.0) compl_rows = std::max(compl_rows, y * std::abs(ub_(i) - v));
-      if (i >= s.oc + s.nv) ax_n = std::max(ax_n, std::abs(v));
-      else ybox_n = std::max(ybox_n, std::abs(y));
-      gap += lam_l_(i) * s_l_(i) + lam_u_(i) * s_u_(i);
+      if (y < 0.0) compl_rows = std::max(compl_rows, -y * std::abs(v - lb_[i]));
+      else if (y > 0.0) compl_rows = std::max(compl_rows, y * std::abs(ub_[i] - v));
+      gap += lam_l_[i] * s_l_[i] + lam_u_[i] * s_u_[i];
     }
   }
+  viol = std::max(viol, dyn_viol);
+  // slack residuals (0 on infinite sides)
+  rl_ = mask_l_.cwiseProduct(v_ - lb_ - s_l_);
+  ru_ = mask_u_.cwiseProduct(ub_ - v_ - s_u_);
   mu_ = n_sides_ > 0 ? gap / n_sides_ : 0.0;
   const double pscale = std::max({bscale_, ax_n, InfNorm(z_)});
   const double dscale = std::max({1.0, hz_n, g_n, aty_n, ybox_n});
   res_primal_ = viol / pscale;
   res_dual_ = stat_n / dscale;
   res_compl_ = std::max(compl_rows, compl_dyn) / (pscale * dscale);
-  {
-    double pobj = 0.0;
-    for (int k = 0; k <= dims_.N; ++k) {
-      const Stage& s = st_[k];
-      const OcpStage& d = qp.stages[k];
-      pobj += 0.5 * z_.segment(s.oz, s.nv).dot(hz_.segment(s.oz, s.nv)) +
-              d.r.dot(z_.segment(s.oz, s.nu)) + d.q.dot(z_.segment(s.oz + s.nu, s.nx));
-    }
-    // below the round-off of its terms the gap carries no information
-    const double floor = 1e-14 * dgap_mag;
-    res_gap_ = std::max(0.0, std::abs(dgap) - floor) / std::max(1.0, std::abs(pobj));
-  }
+  // below the round-off of its terms the gap carries no information
+  const double floor = 1e-14 * dgap_mag;
+  res_gap_ = std::max(0.0, std::abs(dgap) - floor) / std::max(1.0, std::abs(pobj));
   res_side_ = side;
   dscale_ = dscale;
   hz_norm_ = hz_n;
@@ -693,14 +750,68 @@ int RiccatiSolver::FactorizeStage(const OcpQp& qp, int k) {
   const int nv = nu + nx;
   const int ng = s.ng;
   int regularized = 0;
+  constexpr int kNv = NU >= 0 && NX >= 0 ? NU + NX : -1;
   {
-    // stage Hessian + box barrier + proximal term (only the lower triangle is used and set;
-    // the Hessian comes from its compressed form, so the dense stage data is not re-read)
+    // cost-to-go of the next stage first: M = [B A]' P_{k+1} [B A] with Y = P_{k+1} [B A],
+    // written as whole columns (the product is symmetric; only the lower triangle is read
+    // later, and full columns of compile-time length vectorize), else M = 0
+    if (k < dims_.N && nx1_c > 0) {
+      const Stage& n = st_[k + 1];
+      const int nx1 = nx1_c;
+      const double* P1 = n.M.data() + static_cast<std::ptrdiff_t>(n.nu) * n.nv + n.nu;
+      const int* ptr = s.ba.ptr.data();
+      const int* idx = s.ba.idx.data();
+      const double* val = s.ba.val.data();
+      // Y' = [B A]' P_{k+1} (nv x nx1, column-major): row i of Y' is column i of Y
+      double* __restrict yt = ytmp_.data();
+      SparseTransposeTimesDense<(NX1 > 0 ? NX1 : 0)>(nv, nx1, ptr, idx, val, P1, n.nv,
+                                                      yvec_.data(), yt);
+      // column j of [B A]' Y: sum over the nonzeros (l, j) of [B A] of [B A](l, j) Y'(:, l)
+      const int len = kNv >= 0 ? kNv : nv;
+      for (int j = 0; j < nv; ++j) {
+        double* __restrict mj = M.data() + static_cast<std::ptrdiff_t>(j) * nv;
+        int p = ptr[j];
+        const int e = ptr[j + 1];
+        if (p == e) {
+          for (int i = 0; i < len; ++i) mj[i] = 0.0;
+          continue;
+        }
+        if (p + 1 < e) {
+          const double v0 = val[p], v1 = val[p + 1];
+          const double* __restrict y0 = yt + static_cast<std::ptrdiff_t>(idx[p]) * nv;
+          const double* __restrict y1 = yt + static_cast<std::ptrdiff_t>(idx[p + 1]) * nv;
+          for (int i = 0; i < len; ++i) mj[i] = v0 * y0[i] + v1 * y1[i];
+          p += 2;
+        } else {
+          const double v = val[p];
+          const double* __restrict yl = yt + static_cast<std::ptrdiff_t>(idx[p]) * nv;
+          for (int i = 0; i < len; ++i) mj[i] = v * yl[i];
+          ++p;
+        }
+        for (; p + 1 < e; p += 2) {
+          const double v0 = val[p], v1 = val[p + 1];
+          const double* __restrict y0 = yt + static_cast<std::ptrdiff_t>(idx[p]) * nv;
+          const double* __restrict y1 = yt + static_cast<std::ptrdiff_t>(idx[p + 1]) * nv;
+          for (int i = 0; i < len; ++i) mj[i] += v0 * y0[i] + v1 * y1[i];
+        }
+        if (p < e) {
+          const double v = val[p];
+          const double* __restrict yl = yt + static_cast<std::ptrdiff_t>(idx[p]) * nv;
+          for (int i = 0; i < len; ++i) mj[i] += v * yl[i];
+        }
+      }
+    } else {
+      for (int j = 0; j < nv; ++j) {
+        double* __restrict mj = M.data() + static_cast<std::ptrdiff_t>(j) * nv;
+        for (int i = j; i < nv; ++i) mj[i] = 0.0;
+      }
+    }
+    // + stage Hessian + box barrier + proximal term (lower triangle; the Hessian comes from
+    // its compressed form, so the dense stage data is not re-read)
     for (int j = 0; j < nv; ++j) {
       double* __restrict mj = M.data() + static_cast<std::ptrdiff_t>(j) * nv;
-      for (int i = j; i < nv; ++i) mj[i] = 0.0;
       for (int p = s.h.ptr[j]; p < s.h.ptr[j + 1]; ++p) {
-        if (s.h.idx[p] >= j) mj[s.h.idx[p]] = s.h.val[p];
+        if (s.h.idx[p] >= j) mj[s.h.idx[p]] += s.h.val[p];
       }
       mj[j] += sigma_(s.oc + j) + reg_;
     }
@@ -720,36 +831,6 @@ int RiccatiSolver::FactorizeStage(const OcpQp& qp, int k) {
           const double va = sg[r] * val[a];
           double* col = M.data() + static_cast<std::ptrdiff_t>(idx[a]) * nv;
           for (int b = a; b < ptr[r + 1]; ++b) col[idx[b]] += va * val[b];
-        }
-      }
-    }
-    // cost-to-go of the next stage: [B A]' P_{k+1} [B A], with Y = P_{k+1} [B A]
-    if (k < dims_.N && nx1_c > 0) {
-      const Stage& n = st_[k + 1];
-      const int nx1 = nx1_c;
-      const double* P1 = n.M.data() + static_cast<std::ptrdiff_t>(n.nu) * n.nv + n.nu;
-      const int* ptr = s.ba.ptr.data();
-      const int* idx = s.ba.idx.data();
-      const double* val = s.ba.val.data();
-      // Y' = [B A]' P_{k+1} (nv x nx1, column-major): row i of Y' is column i of Y
-      double* __restrict yt = ytmp_.data();
-      SparseTransposeTimesDense<(NX1 > 0 ? NX1 : 0)>(nv, nx1, ptr, idx, val, P1, n.nv,
-                                                      yvec_.data(), yt);
-      // lower part of [B A]' Y: column j gets sum over the nonzeros (l, j) of [B A] of
-      // [B A](l, j) Y'(j:nv, l), contiguous axpys
-      for (int j = 0; j < nv; ++j) {
-        double* __restrict mj = M.data() + static_cast<std::ptrdiff_t>(j) * nv;
-        int p = ptr[j];
-        for (; p + 1 < ptr[j + 1]; p += 2) {
-          const double v0 = val[p], v1 = val[p + 1];
-          const double* __restrict y0 = yt + static_cast<std::ptrdiff_t>(idx[p]) * nv;
-          const double* __restrict y1 = yt + static_cast<std::ptrdiff_t>(idx[p + 1]) * nv;
-          for (int i = j; i < nv; ++i) mj[i] += v0 * y0[i] + v1 * y1[i];
-        }
-        if (p < ptr[j + 1]) {
-          const double v = val[p];
-          const double* __restrict yl = yt + static_cast<std::ptrdiff_t>(idx[p]) * nv;
-          for (int i = j; i < nv; ++i) mj[i] += v * yl[i];
         }
       }
     }
@@ -1088,11 +1169,15 @@ void RiccatiSolver::RefineNewton(const OcpQp& qp) {
 
 double RiccatiSolver::StepBound() const {
   double alpha = kInf;
-  for (int i = 0; i < nc_; ++i) {
-    if (ds_l_(i) < 0.0) alpha = std::min(alpha, -s_l_(i) / ds_l_(i));
-    if (ds_u_(i) < 0.0) alpha = std::min(alpha, -s_u_(i) / ds_u_(i));
-    if (dlam_l_(i) < 0.0) alpha = std::min(alpha, -lam_l_(i) / dlam_l_(i));
-    if (dlam_u_(i) < 0.0) alpha = std::min(alpha, -lam_u_(i) / dlam_u_(i));
+  for (int t = 0; t < n_l_; ++t) {
+    const int i = side_l_[t];
+    if (ds_l_[i] < 0.0) alpha = std::min(alpha, -s_l_[i] / ds_l_[i]);
+    if (dlam_l_[i] < 0.0) alpha = std::min(alpha, -lam_l_[i] / dlam_l_[i]);
+  }
+  for (int t = 0; t < n_u_; ++t) {
+    const int i = side_u_[t];
+    if (ds_u_[i] < 0.0) alpha = std::min(alpha, -s_u_[i] / ds_u_[i]);
+    if (dlam_u_[i] < 0.0) alpha = std::min(alpha, -lam_u_[i] / dlam_u_[i]);
   }
   return alpha;
 }
@@ -1429,23 +1514,33 @@ QpStatus RiccatiSolver::SolveOcpOnce(const OcpQp& qp, OcpSolution* sol, bool war
     const double alpha_aff = MaxStep(1.0);
     double sigma = 0.0;
     if (n_sides_ > 0 && mu_ > 0.0) {
+      // (rows without a finite side add exact zeros: s = 1, lam = 0 and zero steps there)
       double gap = 0.0;
-      for (int i = 0; i < nc_; ++i) {
-        gap += (s_l_(i) + alpha_aff * ds_l_(i)) * (lam_l_(i) + alpha_aff * dlam_l_(i)) +
-               (s_u_(i) + alpha_aff * ds_u_(i)) * (lam_u_(i) + alpha_aff * dlam_u_(i));
+      for (int t = 0; t < n_any_; ++t) {
+        const int i = side_any_[t];
+        gap += (s_l_[i] + alpha_aff * ds_l_[i]) * (lam_l_[i] + alpha_aff * dlam_l_[i]) +
+               (s_u_[i] + alpha_aff * ds_u_[i]) * (lam_u_[i] + alpha_aff * dlam_u_[i]);
       }
       const double mu_aff = std::max(0.0, gap / n_sides_);
       sigma = std::min(1.0, std::pow(mu_aff / mu_, 3));
       // corrector: second-order term and centring
       const double smu = sigma * mu_;
-      for (int i = 0; i < nc_; ++i) {
-        rcl_(i) = mask_l_(i) * (rcl_(i) + ds_l_(i) * dlam_l_(i) - smu);
-        rcu_(i) = mask_u_(i) * (rcu_(i) + ds_u_(i) * dlam_u_(i) - smu);
+      // (finite sides only: SolveNewton reads rcl_, rcu_ there only)
+      for (int t = 0; t < n_l_; ++t) {
+        const int i = side_l_[t];
+        rcl_[i] = rcl_[i] + ds_l_[i] * dlam_l_[i] - smu;
+      }
+      for (int t = 0; t < n_u_; ++t) {
+        const int i = side_u_[t];
+        rcu_[i] = rcu_[i] + ds_u_[i] * dlam_u_[i] - smu;
       }
       SolveNewton(qp, rcl_, rcu_);
     }
     // near convergence the Newton step's rounding limits the attainable dual accuracy
-    if (merit < kRefineMerit) RefineNewton(qp);
+    if (merit < kRefineMerit &&
+        std::min(options_.dual_tolerance, options_.complementarity_tolerance) < kRefineTolerance) {
+      RefineNewton(qp);
+    }
     const double alpha = MaxStep(kTau);
     if (options_.verbose) {
       std::printf("riccati it %2d  mu %.2e  res p %.2e d %.2e c %.2e gap %.2e side %.2e a_aff %.3f  sigma %.2e  a %.3f\n",
@@ -1457,13 +1552,20 @@ QpStatus RiccatiSolver::SolveOcpOnce(const OcpQp& qp, OcpSolution* sol, bool war
     }
     z_ += alpha * dz_;
     pi_ += alpha * (pi_new_ - pi_);
-    for (int i = 0; i < nc_; ++i) {
-      // (the floor keeps masked sides neutral)
-      s_l_(i) = std::max(s_l_(i) + alpha * ds_l_(i), 1e-300);
-      s_u_(i) = std::max(s_u_(i) + alpha * ds_u_(i), 1e-300);
-      lam_l_(i) += alpha * dlam_l_(i);
-      lam_u_(i) += alpha * dlam_u_(i);
-      y_eq_(i) += alpha * dy_eq_(i);
+    // finite sides only (the steps of infinite sides are 0: s = 1, lam = 0 stay)
+    for (int t = 0; t < n_l_; ++t) {
+      const int i = side_l_[t];
+      s_l_[i] = std::max(s_l_[i] + alpha * ds_l_[i], 1e-300);
+      lam_l_[i] += alpha * dlam_l_[i];
+    }
+    for (int t = 0; t < n_u_; ++t) {
+      const int i = side_u_[t];
+      s_u_[i] = std::max(s_u_[i] + alpha * ds_u_[i], 1e-300);
+      lam_u_[i] += alpha * dlam_u_[i];
+    }
+    for (int t = 0; t < n_e_; ++t) {
+      const int i = side_e_[t];
+      y_eq_[i] += alpha * dy_eq_[i];
     }
   }
   objective_lin_ = 0.0;

@@ -23,8 +23,10 @@
 // their short loops, triangular solves and the Cholesky panel updates have compile-time trip
 // counts; other sizes use the same code with runtime sizes. The per-side
 // work (barrier weights Sigma, the right-hand side rho, slack / multiplier steps and the
-// fraction-to-the-boundary step) runs over compact lists of the finite sides, built once per
-// solve (the MPC's stages have 42 row slots but about 24 finite sides). Cost per iteration is
+// fraction-to-the-boundary step, the residuals and the iterate update) runs over compact
+// lists of the finite sides, built once per solve (the MPC's stages have 42 row slots but
+// about 24 finite sides); sums over them keep the row order, so the iterates are those of
+// the plain row-by-row loops. Cost per iteration is
 // linear in N. Predictor and corrector reuse the factorization (two cheap vector sweeps).
 //
 // Multiplier conventions of OcpSolution (same as QpSolution):
@@ -38,8 +40,10 @@
 // QP) meet QpOptions and, stricter (ComputeKkt's complementarity scaling is loose with large
 // bounds), the relative duality gap |f_primal - f_dual| / max(1, |f|) <= 10 x the
 // complementarity tolerance and every side's lam_i dist_i / (max(1, lam_i) max(1, |bound_i|))
-// <= max(10 x tolerance, 1e-7); near convergence each Newton step gets one step of iterative
-// refinement (the conditioning near mu = 0 otherwise limits the dual residual);
+// <= max(10 x tolerance, 1e-7); near convergence, when the dual or complementarity tolerance
+// is below 1e-7, each Newton step gets one step of iterative refinement (the conditioning near
+// mu = 0 otherwise limits the dual residual; looser tolerances, like the MPC's 1e-5, take the
+// same iterations without it);
 // kNumericalError when the iteration stalls short of those tolerances (no better merit for 10
 // iterations at mu below the tolerance, or for 50 iterations) or the steps break down;
 // infeasibility certificates are only accepted while the iterate is not primal (resp. dual)
@@ -125,6 +129,7 @@ class RiccatiSolver : public Solver {
     int op = 0;   // offset of pi_k (nx1) in pi
     int ox = 0;   // offset of p_k (nx) in the cost-to-go gradient
     bool dense_g = false;  // large dense general rows: G' Sigma G by Eigen's rank update
+    int any_begin = 0, any_end = 0;  // this stage's range in side_any_
     // Riccati matrix (nv x nv, lower): after Factorize() the top nu columns hold the Cholesky
     // factor [L_uu; L_xu] of the input block and the bottom-right nx x nx block holds the
     // cost-to-go Hessian P_k (full, symmetric; at k = 0 its Cholesky factor instead)
@@ -189,6 +194,9 @@ class RiccatiSolver : public Solver {
   // row indices of the finite lower, upper and equality sides (first n_l_, n_u_, n_e_)
   Eigen::VectorXi side_l_, side_u_, side_e_;
   int n_l_ = 0, n_u_ = 0, n_e_ = 0;
+  // rows with at least one finite side or an equality, in row order (first n_any_)
+  Eigen::VectorXi side_any_;
+  int n_any_ = 0;
   Eigen::VectorXd y_eq_, dy_eq_;  // free multipliers of equality rows and their step
   double sigma_eq_ = 0.0;         // barrier-free weight of equality rows
   // residuals and derived quantities
