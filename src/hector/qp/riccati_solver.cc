@@ -633,11 +633,22 @@ void RiccatiSolver::ComputeResiduals(const OcpQp& qp) {
       ybox_n = std::max(ybox_n, std::abs(yk[i]));
     }
     if (ng > 0) {
+      // one pass over G's rows: v_g = G z and G' y_g
       double* __restrict vg = vk + nv;
-      for (int r = 0; r < ng; ++r) vg[r] = 0.0;
-      SpGather(ng, s.g.ptr.data(), s.g.idx.data(), s.g.val.data(), zk, vg);
-      SpScatter(ng, s.g.ptr.data(), s.g.idx.data(), s.g.val.data(), yk + nv, aty);
-      for (int r = 0; r < ng; ++r) ax_n = std::max(ax_n, std::abs(vg[r]));
+      const double* __restrict yg = yk + nv;
+      const int* __restrict ptr = s.g.ptr.data();
+      const int* __restrict idx = s.g.idx.data();
+      const double* __restrict val = s.g.val.data();
+      for (int r = 0; r < ng; ++r) {
+        double acc = 0.0;
+        const double yr = yg[r];
+        for (int p = ptr[r]; p < ptr[r + 1]; ++p) {
+          acc += val[p] * zk[idx[p]];
+          if (yr != 0.0) aty[idx[p]] += val[p] * yr;
+        }
+        vg[r] = acc;
+        ax_n = std::max(ax_n, std::abs(acc));
+      }
     }
     // H z and the gradient without the dynamics term: H z + g + G' y
     SpScatter(nv, s.h.ptr.data(), s.h.idx.data(), s.h.val.data(), zk, hzk);
@@ -661,8 +672,19 @@ void RiccatiSolver::ComputeResiduals(const OcpQp& qp) {
       const double* __restrict x1 = z_.data() + st_[k + 1].oz + st_[k + 1].nu;
       const double* __restrict b = d.b.data();
       for (int i = 0; i < s.nx1; ++i) rd[i] = b[i] - x1[i];
-      SpScatter(nv, s.ba.ptr.data(), s.ba.idx.data(), s.ba.val.data(), zk, rd);
-      SpGather(nv, s.ba.ptr.data(), s.ba.idx.data(), s.ba.val.data(), pik, aty);
+      // one pass over [B A]'s columns: rd += [B A] z and aty += [B A]' pi
+      const int* __restrict ptr = s.ba.ptr.data();
+      const int* __restrict idx = s.ba.idx.data();
+      const double* __restrict val = s.ba.val.data();
+      for (int o = 0; o < nv; ++o) {
+        const double zo = zk[o];
+        double acc = 0.0;
+        for (int p = ptr[o]; p < ptr[o + 1]; ++p) {
+          if (zo != 0.0) rd[idx[p]] += val[p] * zo;
+          acc += val[p] * pik[idx[p]];
+        }
+        aty[o] += acc;
+      }
       for (int i = 0; i < s.nx1; ++i) {
         dyn_viol = std::max(dyn_viol, std::abs(rd[i]));
         compl_dyn = std::max(compl_dyn, std::abs(pik[i]) * std::abs(rd[i]));
