@@ -972,10 +972,16 @@ void RiccatiSolver::BackwardStage(int k, const double* grad, const double* rdv) 
     const double* P1 = n.M.data() + static_cast<std::ptrdiff_t>(n.nu) * n.nv + n.nu;
     double* __restrict w = wvec_.data();
     const double* __restrict pn = pvec_.data() + n.ox;
-    for (int i = 0; i < nx1; ++i) w[i] = pn[i];
     if constexpr (NX1 > 0) {
-      DenseMulAddN<NX1>(nx1, P1, n.nv, rdv + s.op, w);
+      // fixed-size products through Eigen maps (vectorized)
+      Eigen::Map<Eigen::Matrix<double, NX1, 1>> w_m(w);
+      w_m =
+          Eigen::Map<const Eigen::Matrix<double, NX1, 1>>(pn) +
+          Eigen::Map<const Eigen::Matrix<double, NX1, NX1>, 0, Eigen::OuterStride<>>(
+              P1, Eigen::OuterStride<>(n.nv))
+              .lazyProduct(Eigen::Map<const Eigen::Matrix<double, NX1, 1>>(rdv + s.op));
     } else {
+      for (int i = 0; i < nx1; ++i) w[i] = pn[i];
       DenseMulAdd(nx1, P1, n.nv, rdv + s.op, w);
     }
     SpGather<kNv>(nv, s.ba.ptr.data(), s.ba.idx.data(), s.ba.val.data(), w, h);
@@ -984,11 +990,21 @@ void RiccatiSolver::BackwardStage(int k, const double* grad, const double* rdv) 
   for (int i = 0; i < nu; ++i) lu[i] = h[i];
   LowerSolve<NU>(nu, s.M.data(), nv, s.inv_l.data(), lu);
   double* __restrict p = pvec_.data() + s.ox;
-  for (int i = 0; i < nx; ++i) p[i] = h[nu + i];
-  for (int j = 0; j < nu; ++j) {
-    const double* __restrict col = s.M.data() + static_cast<std::ptrdiff_t>(j) * nv + nu;
-    const double lj = lu[j];
-    for (int i = 0; i < nx; ++i) p[i] -= col[i] * lj;
+  if constexpr (NU > 0 && NX > 0) {
+    // p = h_x - L_xu l_u
+    Eigen::Map<Eigen::Matrix<double, NX, 1>> p_m(p);
+    p_m =
+        Eigen::Map<const Eigen::Matrix<double, NX, 1>>(h + nu) -
+        Eigen::Map<const Eigen::Matrix<double, NX, NU>, 0, Eigen::OuterStride<>>(
+            s.M.data() + nu, Eigen::OuterStride<>(nv))
+            .lazyProduct(Eigen::Map<const Eigen::Matrix<double, NU, 1>>(lu));
+  } else {
+    for (int i = 0; i < nx; ++i) p[i] = h[nu + i];
+    for (int j = 0; j < nu; ++j) {
+      const double* __restrict col = s.M.data() + static_cast<std::ptrdiff_t>(j) * nv + nu;
+      const double lj = lu[j];
+      for (int i = 0; i < nx; ++i) p[i] -= col[i] * lj;
+    }
   }
 }
 
@@ -1003,9 +1019,20 @@ void RiccatiSolver::ForwardStage(int k, const double* rdv, double* check) {
   double* __restrict du = dz_.data() + s.oz;
   const double* __restrict dx = du + nu;
   const double* __restrict lu = lu_.data() + s.oz;
-  for (int j = 0; j < nu; ++j) {
-    const double* __restrict col = s.M.data() + static_cast<std::ptrdiff_t>(j) * nv + nu;
-    du[j] = -lu[j] - Dot<NX>(nx, col, dx);
+  if constexpr (NU > 0 && NX > 0) {
+    // du = -l_u - L_xu' dx
+    Eigen::Map<Eigen::Matrix<double, NU, 1>> du_m(du);
+    du_m =
+        -Eigen::Map<const Eigen::Matrix<double, NU, 1>>(lu) -
+        Eigen::Map<const Eigen::Matrix<double, NX, NU>, 0, Eigen::OuterStride<>>(
+            s.M.data() + nu, Eigen::OuterStride<>(nv))
+            .transpose()
+            .lazyProduct(Eigen::Map<const Eigen::Matrix<double, NX, 1>>(dx));
+  } else {
+    for (int j = 0; j < nu; ++j) {
+      const double* __restrict col = s.M.data() + static_cast<std::ptrdiff_t>(j) * nv + nu;
+      du[j] = -lu[j] - Dot<NX>(nx, col, dx);
+    }
   }
   LowerTransposeSolve<NU>(nu, s.M.data(), nv, s.inv_l.data(), du);
   if (k < dims_.N) {
@@ -1017,10 +1044,15 @@ void RiccatiSolver::ForwardStage(int k, const double* rdv, double* check) {
     const double* P1 = n.M.data() + static_cast<std::ptrdiff_t>(n.nu) * n.nv + n.nu;
     double* __restrict pik = pi_new_.data() + s.op;
     const double* __restrict pn = pvec_.data() + n.ox;
-    for (int i = 0; i < nx1; ++i) pik[i] = pn[i];
     if constexpr (NX1 > 0) {
-      DenseMulAddN<NX1>(nx1, P1, n.nv, dx1, pik);
+      Eigen::Map<Eigen::Matrix<double, NX1, 1>> pik_m(pik);
+      pik_m =
+          Eigen::Map<const Eigen::Matrix<double, NX1, 1>>(pn) +
+          Eigen::Map<const Eigen::Matrix<double, NX1, NX1>, 0, Eigen::OuterStride<>>(
+              P1, Eigen::OuterStride<>(n.nv))
+              .lazyProduct(Eigen::Map<const Eigen::Matrix<double, NX1, 1>>(dx1));
     } else {
+      for (int i = 0; i < nx1; ++i) pik[i] = pn[i];
       DenseMulAdd(nx1, P1, n.nv, dx1, pik);
     }
     double c = *check;
