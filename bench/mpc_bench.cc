@@ -9,6 +9,11 @@
 // same quantiles of the thread CPU time per tick (less sensitive to preemption on a shared
 // machine). The riccati rows run at riccati_tolerance = 1e-5, the value of config/mpc.yaml
 // (the other settings are MpcConfig's code defaults, as for the dense rows).
+// BM_MpcTick's sequence is 120 ticks at 300 Hz (the paper's fastest MPC rate: the gait phase
+// advances 3.3 ms per tick, the state makes one turn of its circle in 0.4 s). BM_MpcTick1kHz
+// runs the riccati h = 50 cases as the target states them, a 1.5 s horizon solved at 1 kHz:
+// 400 ticks of 1 ms (one gait period, one turn of the state circle), so consecutive QPs differ
+// as they do between 1 kHz control ticks.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -25,7 +30,8 @@
 namespace hector::mpc {
 namespace {
 
-constexpr int kSequence = 120;  // ticks in the state sequence (0.4 s at 300 Hz)
+constexpr int kSequence = 120;      // ticks in the state sequence (0.4 s at 300 Hz)
+constexpr int kSequence1kHz = 400;  // ... of BM_MpcTick1kHz (0.4 s at 1 kHz)
 
 using Tick = test::SequenceTick;
 
@@ -41,12 +47,10 @@ double Percentile(std::vector<double>* v, double q) {
   return (*v)[i];
 }
 
-// args: solver (0 dense, 1 riccati), walking, horizon, pushed
-void BM_MpcTick(benchmark::State& state) {
-  const bool riccati = state.range(0) == 1;
-  const bool walking = state.range(1) == 1;
-  const int h = static_cast<int>(state.range(2));
-  const bool pushed = state.range(3) == 1;
+// one benchmark row: solver (dense or riccati), standing or walking, horizon h, nominal or
+// pushed, along a sequence of `length` ticks at rate_hz
+void RunMpcTicks(benchmark::State& state, bool riccati, bool walking, int h, bool pushed,
+                 int length, double rate_hz) {
   const double dt = h == 10 ? 0.04 : 0.03;
   MpcConfig config;
   config.horizon = h;
@@ -55,10 +59,12 @@ void BM_MpcTick(benchmark::State& state) {
   config.riccati_tolerance = 1e-5;  // config/mpc.yaml
   ForceMpc mpc;
   mpc.Setup(config, SrbdParams{});
-  std::vector<Tick> ticks(kSequence);
-  for (int i = 0; i < kSequence; ++i) test::MakeSequenceTick(i, kSequence, h, dt, walking, pushed ? 10.0 : 1.0, &ticks[i]);
+  std::vector<Tick> ticks(length);
+  for (int i = 0; i < length; ++i) {
+    test::MakeSequenceTick(i, length, h, dt, walking, pushed ? 10.0 : 1.0, &ticks[i], rate_hz);
+  }
   // warm-up: one pass allocates every QP shape of the sequence
-  for (int i = 0; i < kSequence; ++i) mpc.Update(ticks[i].input);
+  for (int i = 0; i < length; ++i) mpc.Update(ticks[i].input);
   const std::int64_t failures_before = mpc.failures();
   std::vector<double> total, cpu, build, condense, solve;
   const size_t capacity = 200000;
@@ -87,7 +93,7 @@ void BM_MpcTick(benchmark::State& state) {
     iterations += mpc.qp_iterations();
     max_iterations = std::max(max_iterations, mpc.qp_iterations());
     ++num_ticks;
-    i = (i + 1) % kSequence;
+    i = (i + 1) % length;
   }
   const std::int64_t failures = mpc.failures() - failures_before;
   state.counters["median_us"] = Percentile(&total, 0.5);
@@ -103,8 +109,20 @@ void BM_MpcTick(benchmark::State& state) {
   state.counters["max_iterations"] = max_iterations;
   state.counters["shapes"] = mpc.shape_allocations();
   state.SetLabel(std::string(riccati ? "riccati" : "dense") + (walking ? " walking" : " standing") +
-                 " h" + std::to_string(h) + (pushed ? " pushed" : " nominal"));
+                 " h" + std::to_string(h) + (pushed ? " pushed" : " nominal") + " " +
+                 std::to_string(static_cast<int>(rate_hz)) + " Hz");
   if (failures > 0) state.SkipWithError("MPC solves failed (iteration limit or solver error)");
+}
+
+// args: solver (0 dense, 1 riccati), walking, horizon, pushed
+void BM_MpcTick(benchmark::State& state) {
+  RunMpcTicks(state, state.range(0) == 1, state.range(1) == 1, static_cast<int>(state.range(2)),
+              state.range(3) == 1, kSequence, 300.0);
+}
+
+// args: walking, pushed (riccati, h = 50)
+void BM_MpcTick1kHz(benchmark::State& state) {
+  RunMpcTicks(state, true, state.range(0) == 1, 50, state.range(1) == 1, kSequence1kHz, 1000.0);
 }
 
 BENCHMARK(BM_MpcTick)
@@ -112,6 +130,12 @@ BENCHMARK(BM_MpcTick)
     ->ArgsProduct({{0, 1}, {0, 1}, {10, 50}, {0, 1}})
     ->Unit(benchmark::kMicrosecond)
     ->MinTime(0.5);
+
+BENCHMARK(BM_MpcTick1kHz)
+    ->ArgNames({"walking", "pushed"})
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->Unit(benchmark::kMicrosecond)
+    ->MinTime(1.0);
 
 }  // namespace
 }  // namespace hector::mpc

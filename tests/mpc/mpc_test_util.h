@@ -73,12 +73,13 @@ struct SequenceTick {
 };
 
 /// Tick i of a sequence of `length` ticks: standing or alternating single support (period
-/// 0.4 s, feet at y = +-0.1 m), the gait phase advancing at 300 Hz, the state drifting along a
-/// circle of amplitude amp (amp 1: 1 cm, 0.03-0.05 rad, 0.05 m/s) around the set point 0.46 m
-/// above the feet. H and A change every tick, as in the real loop.
+/// 0.4 s, feet at y = +-0.1 m), the gait phase advancing at rate_hz (MPC ticks per second),
+/// the state drifting along a circle of amplitude amp (amp 1: 1 cm, 0.03-0.05 rad, 0.05 m/s)
+/// around the set point 0.46 m above the feet, one turn per sequence. H and A change every
+/// tick, as in the real loop.
 inline void MakeSequenceTick(int i, int length, int h, double dt, bool walking, double amp,
-                             SequenceTick* t) {
-  const double time = i / 300.0;
+                             SequenceTick* t, double rate_hz = 300.0) {
+  const double time = i / rate_hz;
   gait::GaitConfig g;
   g.standing = !walking;
   const gait::ContactSchedule cs(g, 0.0);
