@@ -17,6 +17,9 @@
 // - BM_ControlTick: HectorController::Compute() alone, in the same closed loop (the plant is
 //   stepped but not timed; manual time = the sum of the Compute() calls). Ticks are split into
 //   those where the MPC solved (ForceMpc::timings() changed) and those that held the plan.
+// - BM_ClosedLoopMpc1kHz: the MPC alone (ForceMpc::Update() per tick, timed by the MPC) with
+//   the h = 50 riccati MPC solved at 1 kHz in the walking loop (SPEC section 11's "1.5 s
+//   horizon at 1 kHz"); manual time = the sum of the MPC times.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -154,13 +157,15 @@ struct RunLog {
 struct TickResult {
   double control_s = 0.0;   // HectorController::Compute()
   bool mpc_solved = false;  // the MPC ran an Update() in this tick
+  double mpc_s = 0.0;       // ForceMpc::Update() of this tick (when mpc_solved)
 };
 
 // One closed loop of a walk scenario, stepped tick by tick like RunScenario.
 class WalkLoop {
  public:
-  WalkLoop(const std::string& scenario_path, bool logging)
-      : config_(LoadRunConfig(scenario_path, LoadOptions{})), logging_(logging) {
+  WalkLoop(const std::string& scenario_path, bool logging,
+           const std::vector<std::string>& overrides = {})
+      : config_(LoadRunConfig(scenario_path, LoadOptions{"", overrides})), logging_(logging) {
     // end of the command script's last ramp
     for (const CommandEntry& e : config_.scenario.control.commands) {
       walk_from_ = std::max(walk_from_, e.t + e.ramp_s + kSettleS);
@@ -227,6 +232,7 @@ class WalkLoop {
     const mpc::MpcTimings& after = controller.mpc().timings();
     r.control_s = std::chrono::duration<double>(t1 - t0).count();
     r.mpc_solved = after.total_s != before.total_s || after.build_s != before.build_s;
+    r.mpc_s = after.total_s;
     plant.WriteCommand(command_);
     stopped_ = stopped_ || !plant.Advance();
     if (log_ != nullptr) Record(cmd);
@@ -243,6 +249,7 @@ class WalkLoop {
   double time() const { return loop_.plant->time(); }
   const robot::GroundTruth& truth() const { return loop_.plant->ground_truth(); }
   const RunConfig& config() const { return config_; }
+  std::int64_t mpc_failures() const { return loop_.controller->mpc().failures(); }
 
  private:
   // runner.cc, after Advance(): metrics sample on ground truth, CSV row, flush when half full
@@ -339,9 +346,10 @@ bool PrepareSegment(benchmark::State& state, WalkLoop* loop) {
 }
 
 // The loop of a walk scenario, or nullptr (benchmark skipped) if its config does not load.
-std::unique_ptr<WalkLoop> MakeLoop(benchmark::State& state, bool biped, bool logging) {
+std::unique_ptr<WalkLoop> MakeLoop(benchmark::State& state, bool biped, bool logging,
+                                   const std::vector<std::string>& overrides = {}) {
   try {
-    return std::make_unique<WalkLoop>(ScenarioPath(biped), logging);
+    return std::make_unique<WalkLoop>(ScenarioPath(biped), logging, overrides);
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());
     return nullptr;
@@ -428,6 +436,52 @@ void BM_ControlTick(benchmark::State& state) {
 
 BENCHMARK(BM_ControlTick)->ArgName("biped")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
     ->UseManualTime();
+
+// args: biped. The walk scenario with the MPC of SPEC section 11's h = 50 target: riccati,
+// h = 50 at dt 0.03 (1.5 s), solved every 1 kHz control tick; ForceMpc::Update() timed
+// inside the controller (total_s: build + stage assembly + solve) on every tick, in the closed
+// loop (the state, the contact schedule and the foot plan come from the walking robot).
+// Counters: median / p99 / max of the MPC time per tick, failed solves over the timed ticks.
+void BM_ClosedLoopMpc1kHz(benchmark::State& state) {
+  const bool biped = state.range(0) == 1;
+  const std::unique_ptr<WalkLoop> owned =
+      MakeLoop(state, biped, false,
+               {"mpc.solver=riccati", "mpc.horizon=50", "mpc.dt=0.03",
+                "controller.mpc_rate_hz=1000"});
+  if (owned == nullptr) return;
+  WalkLoop& loop = *owned;
+  TickSamples mpc_us;
+  std::int64_t not_walking = 0, failures = 0;
+  for (auto _ : state) {
+    if (!PrepareSegment(state, &loop)) return;
+    const std::int64_t segment_ticks = loop.SegmentTicks();
+    const std::int64_t failures_before = loop.mpc_failures();
+    double mpc_s = 0.0;
+    for (std::int64_t i = 0; i < segment_ticks; ++i) {
+      const TickResult r = loop.Step();
+      if (r.mpc_solved) {
+        mpc_us.Add(r.mpc_s * 1e6);
+        mpc_s += r.mpc_s;
+      }
+      not_walking += loop.walking() ? 0 : 1;
+    }
+    failures += loop.mpc_failures() - failures_before;
+    state.SetIterationTime(mpc_s);
+  }
+  const double n = static_cast<double>(mpc_us.size());
+  state.counters["mpc_solves"] = n;
+  state.counters["mpc_us_median"] = mpc_us.Percentile(0.5);
+  state.counters["mpc_us_p99"] = mpc_us.Percentile(0.99);
+  state.counters["mpc_us_max"] = mpc_us.Percentile(1.0);
+  state.counters["failures"] = static_cast<double>(failures);
+  state.SetLabel(Label(loop));
+  if (not_walking > 0) state.SkipWithError("the robot left the walk state (fell?)");
+  if (failures > 0) state.SkipWithError("MPC solves failed");
+}
+
+BENCHMARK(BM_ClosedLoopMpc1kHz)->ArgName("biped")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
+    ->UseManualTime()
+    ->MinTime(2.0);
 
 }  // namespace
 }  // namespace hector::scenario
