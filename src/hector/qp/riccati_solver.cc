@@ -311,7 +311,7 @@ void RiccatiSolver::SetupOcp(const OcpDims& d, const QpOptions& options) {
   for (Eigen::VectorXd* v : {&z_, &dz_, &dz_aff_, &lu_, &gt_, &hz_, &aty_, &ref_e_, &sv_dz_}) {
     v->setZero(nz_);
   }
-  for (Eigen::VectorXd* v : {&pi_, &pi_new_, &rd_, &zero_pi_, &sv_pi_}) v->setZero(npi_);
+  for (Eigen::VectorXd* v : {&pi_, &pi_new_, &rd_, &zero_pi_, &sv_pi_, &prd_}) v->setZero(npi_);
   for (Eigen::VectorXd* v :
        {&lam_l_, &lam_u_, &s_l_, &s_u_, &lb_, &ub_, &mask_l_, &mask_u_, &v_, &rl_, &ru_, &sigma_,
         &rho_, &dv_, &ds_l_, &ds_u_, &dlam_l_, &dlam_u_, &ds_l_aff_, &ds_u_aff_, &dlam_l_aff_,
@@ -874,6 +874,7 @@ int RiccatiSolver::FactorizeStage(const OcpQp& qp, int k) {
 }
 
 bool RiccatiSolver::Factorize(const OcpQp& qp) {
+  prd_valid_ = false;  // P_{k+1} changes (and the residuals were recomputed before)
   // slack reciprocals, reused by both Newton sweeps of this iteration
   {
     const double* __restrict sl = s_l_.data();
@@ -951,7 +952,7 @@ void RiccatiSolver::DispatchStage(int k, F&& f) const {
 }
 
 template <int NU, int NX, int NX1>
-void RiccatiSolver::BackwardStage(int k, const double* grad, const double* rdv) {
+void RiccatiSolver::BackwardStage(int k, const double* grad, const double* rdv, PrdMode prd) {
   const Stage& s = st_[k];
   const int nu = NU >= 0 ? NU : s.nu;
   const int nx = NX >= 0 ? NX : s.nx;
@@ -972,17 +973,24 @@ void RiccatiSolver::BackwardStage(int k, const double* grad, const double* rdv) 
     const double* P1 = n.M.data() + static_cast<std::ptrdiff_t>(n.nu) * n.nv + n.nu;
     double* __restrict w = wvec_.data();
     const double* __restrict pn = pvec_.data() + n.ox;
-    if constexpr (NX1 > 0) {
-      // fixed-size products through Eigen maps (vectorized)
-      Eigen::Map<Eigen::Matrix<double, NX1, 1>> w_m(w);
-      w_m =
-          Eigen::Map<const Eigen::Matrix<double, NX1, 1>>(pn) +
-          Eigen::Map<const Eigen::Matrix<double, NX1, NX1>, 0, Eigen::OuterStride<>>(
-              P1, Eigen::OuterStride<>(n.nv))
-              .lazyProduct(Eigen::Map<const Eigen::Matrix<double, NX1, 1>>(rdv + s.op));
-    } else {
+    // w = p_{k+1} + P_{k+1} rd_k
+    double* __restrict q = prd_.data() + s.op;
+    if (prd == kPrdZero) {
       for (int i = 0; i < nx1; ++i) w[i] = pn[i];
-      DenseMulAdd(nx1, P1, n.nv, rdv + s.op, w);
+    } else if (prd == kPrdReuse) {
+      for (int i = 0; i < nx1; ++i) w[i] = pn[i] + q[i];
+    } else {
+      if constexpr (NX1 > 0) {
+        // fixed-size product through Eigen maps (vectorized)
+        Eigen::Map<Eigen::Matrix<double, NX1, 1>> q_m(q);
+        q_m = Eigen::Map<const Eigen::Matrix<double, NX1, NX1>, 0, Eigen::OuterStride<>>(
+                  P1, Eigen::OuterStride<>(n.nv))
+                  .lazyProduct(Eigen::Map<const Eigen::Matrix<double, NX1, 1>>(rdv + s.op));
+      } else {
+        for (int i = 0; i < nx1; ++i) q[i] = 0.0;
+        DenseMulAdd(nx1, P1, n.nv, rdv + s.op, q);
+      }
+      for (int i = 0; i < nx1; ++i) w[i] = pn[i] + q[i];
     }
     SpGather<kNv>(nv, s.ba.ptr.data(), s.ba.idx.data(), s.ba.val.data(), w, h);
   }
@@ -1009,7 +1017,7 @@ void RiccatiSolver::BackwardStage(int k, const double* grad, const double* rdv) 
 }
 
 template <int NU, int NX, int NX1>
-void RiccatiSolver::ForwardStage(int k, const double* rdv, double* check) {
+void RiccatiSolver::ForwardStage(int k, const double* rdv, double* check, bool need_pi) {
   const Stage& s = st_[k];
   const int nu = NU >= 0 ? NU : s.nu;
   const int nx = NX >= 0 ? NX : s.nx;
@@ -1040,6 +1048,10 @@ void RiccatiSolver::ForwardStage(int k, const double* rdv, double* check) {
     double* __restrict dx1 = dz_.data() + n.oz + n.nu;
     for (int i = 0; i < nx1; ++i) dx1[i] = rdv[s.op + i];
     SpScatter<kNv>(nv, s.ba.ptr.data(), s.ba.idx.data(), s.ba.val.data(), du, dx1);
+  }
+  if (k < dims_.N && need_pi) {
+    const Stage& n = st_[k + 1];
+    const double* __restrict dx1 = dz_.data() + n.oz + n.nu;
     // pi_k = P_{k+1} dx_{k+1} + p_{k+1}
     const double* P1 = n.M.data() + static_cast<std::ptrdiff_t>(n.nu) * n.nv + n.nu;
     double* __restrict pik = pi_new_.data() + s.op;
@@ -1070,7 +1082,7 @@ void RiccatiSolver::ForwardStage(int k, const double* rdv, double* check) {
 }
 
 void RiccatiSolver::SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl,
-                                const Eigen::VectorXd& rcu, bool homogeneous) {
+                                const Eigen::VectorXd& rcu, bool homogeneous, bool need_pi) {
   (void)qp;
   const Eigen::VectorXd& grad = homogeneous ? ref_e_ : gt_;
   const Eigen::VectorXd& rdv = homogeneous ? zero_pi_ : rd_;
@@ -1095,13 +1107,15 @@ void RiccatiSolver::SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl,
       rho[i] = eq_res * sigma_eq_ * (v_[i] - lb_[i]);
     }
   }
-  // backward sweep: gradients p_k of the cost-to-go
+  // backward sweep: gradients p_k of the cost-to-go (P_{k+1} rd_k once per factorization)
+  const PrdMode prd = homogeneous ? kPrdZero : prd_valid_ ? kPrdReuse : kPrdStore;
   for (int k = dims_.N; k >= 0; --k) {
     DispatchStage(k, [&](auto nu_c, auto nx_c, auto nx1_c) {
       BackwardStage<decltype(nu_c)::value, decltype(nx_c)::value, decltype(nx1_c)::value>(
-          k, grad.data(), rdv.data());
+          k, grad.data(), rdv.data(), prd);
     });
   }
+  if (prd == kPrdStore) prd_valid_ = true;
   // forward sweep
   double check = 0.0;  // sum of the step's entries: finite iff every entry is
   {
@@ -1115,7 +1129,7 @@ void RiccatiSolver::SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl,
   for (int k = 0; k <= dims_.N; ++k) {
     DispatchStage(k, [&](auto nu_c, auto nx_c, auto nx1_c) {
       ForwardStage<decltype(nu_c)::value, decltype(nx_c)::value, decltype(nx1_c)::value>(
-          k, rdv.data(), &check);
+          k, rdv.data(), &check, need_pi);
     });
   }
   // slack, multiplier and equality-multiplier steps in one pass, with the largest step that
@@ -1550,16 +1564,18 @@ QpStatus RiccatiSolver::SolveOcpOnce(const OcpQp& qp, OcpSolution* sol, bool war
       break;
     }
     Factorize(qp);
-    // predictor (affine scaling) step
+    // predictor (affine scaling) step; its costate step is only needed when no corrector
+    // follows
+    const bool corrector = n_sides_ > 0 && mu_ > 0.0;
     rcl_ = lam_l_.cwiseProduct(s_l_);
     rcu_ = lam_u_.cwiseProduct(s_u_);
-    SolveNewton(qp, rcl_, rcu_);
+    SolveNewton(qp, rcl_, rcu_, false, !corrector);
     // breakdown of the factorization (near-singular Newton system close to mu = 0): retry
     // with a stronger proximal regularization
     for (int retry = 0; retry < 3 && !step_finite_; ++retry) {
       reg_ *= 1e3;
       Factorize(qp);
-      SolveNewton(qp, rcl_, rcu_);
+      SolveNewton(qp, rcl_, rcu_, false, !corrector);
     }
     if (CheckDualInfeasible(qp)) {
       status = QpStatus::kDualInfeasible;
@@ -1567,7 +1583,7 @@ QpStatus RiccatiSolver::SolveOcpOnce(const OcpQp& qp, OcpSolution* sol, bool war
     }
     const double alpha_aff = MaxStep(1.0);
     double sigma = 0.0;
-    if (n_sides_ > 0 && mu_ > 0.0) {
+    if (corrector) {
       // (rows without a finite side add exact zeros: s = 1, lam = 0 and zero steps there)
       double gap = 0.0;
       for (int t = 0; t < n_any_; ++t) {

@@ -148,9 +148,10 @@ class RiccatiSolver : public Solver {
   void MehrotraStart(const OcpQp& qp);
   void ComputeResiduals(const OcpQp& qp);
   bool Factorize(const OcpQp& qp);
-  // homogeneous: residual-free system with gradient ref_e_ (iterative refinement correction)
+  // homogeneous: residual-free system with gradient ref_e_ (iterative refinement correction);
+  // need_pi = false skips the costate step pi_new_ (the predictor's, when a corrector follows)
   void SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl, const Eigen::VectorXd& rcu,
-                   bool homogeneous = false);
+                   bool homogeneous = false, bool need_pi = true);
   // one step of iterative refinement of the current Newton step (rounding near mu = 0)
   void RefineNewton(const OcpQp& qp);
   // largest step along the current Newton step that keeps slacks and multipliers
@@ -170,11 +171,14 @@ class RiccatiSolver : public Solver {
   int FactorizeStage(const OcpQp& qp, int k);
   // SolveNewton's backward (gradient p_k, input term l_u) and forward (step, pi_k, row steps)
   // sweep bodies of stage k, sized like FactorizeStage; the forward step adds the sum of
-  // pi_k's entries to *check
+  // pi_k's entries to *check (need_pi) or skips pi_k. The backward step's P_{k+1} rd_k term is
+  // computed (kPrdCompute), computed and kept in prd_ (kPrdStore), taken from prd_ (kPrdReuse:
+  // the corrector of the same factorization and residuals) or zero (kPrdZero: rd = 0)
+  enum PrdMode { kPrdCompute, kPrdStore, kPrdReuse, kPrdZero };
   template <int NU, int NX, int NX1>
-  void BackwardStage(int k, const double* grad, const double* rdv);
+  void BackwardStage(int k, const double* grad, const double* rdv, PrdMode prd);
   template <int NU, int NX, int NX1>
-  void ForwardStage(int k, const double* rdv, double* check);
+  void ForwardStage(int k, const double* rdv, double* check, bool need_pi);
   // calls f(nu, nx, nx1) with std::integral_constant sizes for the SRBD stage sizes of
   // stage k (as Factorize dispatches), with -1 (runtime sizes) otherwise
   template <class F>
@@ -216,6 +220,8 @@ class RiccatiSolver : public Solver {
   Eigen::VectorXd ref_e_, zero_nc_, zero_pi_;
   Eigen::VectorXd sv_dz_, sv_pi_, sv_dv_, sv_dsl_, sv_dsu_, sv_dll_, sv_dlu_, sv_dye_;
   Eigen::VectorXd pvec_, lu_, hvec_, wvec_, tvec_;  // Riccati vectors
+  Eigen::VectorXd prd_;      // P_{k+1} rd_k per stage (kPrdStore / kPrdReuse)
+  bool prd_valid_ = false;   // prd_ belongs to the current factorization and residuals
   Eigen::VectorXd diag_;     // scratch for Cholesky
   Eigen::MatrixXd hcheck_;   // scratch for the convexity check (max nv square)
   Eigen::MatrixXd ytmp_;     // scratch [B A]' P_{k+1} (max nv x max nx1)
