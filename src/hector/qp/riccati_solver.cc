@@ -227,6 +227,14 @@ int CholeskyKernel(double* __restrict a, int n_rt, int ncols_rt, double* __restr
         double* __restrict cc = a + c * ld;
         for (int i = c; i < n; ++i) cc[i] -= l0[i] * f0 + l1[i] * f1 + l2[i] * f2 + l3[i] * f3;
       }
+    } else if (je - jb == 2) {
+      const double* __restrict l0 = a + jb * ld;
+      const double* __restrict l1 = l0 + ld;
+      for (int c = je; c < n; ++c) {
+        const double f0 = l0[c], f1 = l1[c];
+        double* __restrict cc = a + c * ld;
+        for (int i = c; i < n; ++i) cc[i] -= l0[i] * f0 + l1[i] * f1;
+      }
     } else {
       for (int c = je; c < n; ++c) {
         double* __restrict cc = a + c * ld;
