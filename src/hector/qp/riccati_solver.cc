@@ -1083,9 +1083,16 @@ void RiccatiSolver::ForwardStage(int k, const double* rdv, double* check, bool n
   double* __restrict dv = dv_.data() + s.oc;
   for (int i = 0; i < nv; ++i) dv[i] = du[i];
   if (s.ng > 0) {
+    // dv_g = G dz (assigned row by row)
     double* __restrict dvg = dv + nv;
-    for (int i = 0; i < s.ng; ++i) dvg[i] = 0.0;
-    SpGather(s.ng, s.g.ptr.data(), s.g.idx.data(), s.g.val.data(), du, dvg);
+    const int* __restrict ptr = s.g.ptr.data();
+    const int* __restrict idx = s.g.idx.data();
+    const double* __restrict val = s.g.val.data();
+    for (int r = 0; r < s.ng; ++r) {
+      double acc = 0.0;
+      for (int p = ptr[r]; p < ptr[r + 1]; ++p) acc += val[p] * du[idx[p]];
+      dvg[r] = acc;
+    }
   }
 }
 
