@@ -119,6 +119,17 @@ inline void DenseMulAdd(int n, const double* __restrict P, int ld, const double*
   }
 }
 
+// y = P x for a compile-time N x N column-major P with leading dimension ld (fixed-size
+// product through Eigen maps: vectorized)
+template <int N>
+inline void FixedMul(const double* __restrict P, int ld, const double* __restrict x,
+                     double* __restrict y) {
+  Eigen::Map<Eigen::Matrix<double, N, 1>> y_m(y);
+  y_m = Eigen::Map<const Eigen::Matrix<double, N, N>, 0, Eigen::OuterStride<>>(
+            P, Eigen::OuterStride<>(ld))
+            .lazyProduct(Eigen::Map<const Eigen::Matrix<double, N, 1>>(x));
+}
+
 // Y' = S' P (nv x n, column-major, leading dimension nv) for S (n x nv) compressed by
 // columns and P (n x n, symmetric, leading dimension ldp); y is an n-vector scratch
 template <int N>
@@ -989,11 +1000,7 @@ void RiccatiSolver::BackwardStage(int k, const double* grad, const double* rdv, 
       for (int i = 0; i < nx1; ++i) w[i] = pn[i] + q[i];
     } else {
       if constexpr (NX1 > 0) {
-        // fixed-size product through Eigen maps (vectorized)
-        Eigen::Map<Eigen::Matrix<double, NX1, 1>> q_m(q);
-        q_m = Eigen::Map<const Eigen::Matrix<double, NX1, NX1>, 0, Eigen::OuterStride<>>(
-                  P1, Eigen::OuterStride<>(n.nv))
-                  .lazyProduct(Eigen::Map<const Eigen::Matrix<double, NX1, 1>>(rdv + s.op));
+        FixedMul<NX1>(P1, n.nv, rdv + s.op, q);
       } else {
         for (int i = 0; i < nx1; ++i) q[i] = 0.0;
         DenseMulAdd(nx1, P1, n.nv, rdv + s.op, q);
@@ -1065,12 +1072,8 @@ void RiccatiSolver::ForwardStage(int k, const double* rdv, double* check, bool n
     double* __restrict pik = pi_new_.data() + s.op;
     const double* __restrict pn = pvec_.data() + n.ox;
     if constexpr (NX1 > 0) {
-      Eigen::Map<Eigen::Matrix<double, NX1, 1>> pik_m(pik);
-      pik_m =
-          Eigen::Map<const Eigen::Matrix<double, NX1, 1>>(pn) +
-          Eigen::Map<const Eigen::Matrix<double, NX1, NX1>, 0, Eigen::OuterStride<>>(
-              P1, Eigen::OuterStride<>(n.nv))
-              .lazyProduct(Eigen::Map<const Eigen::Matrix<double, NX1, 1>>(dx1));
+      FixedMul<NX1>(P1, n.nv, dx1, pik);
+      for (int i = 0; i < NX1; ++i) pik[i] += pn[i];
     } else {
       for (int i = 0; i < nx1; ++i) pik[i] = pn[i];
       DenseMulAdd(nx1, P1, n.nv, dx1, pik);
