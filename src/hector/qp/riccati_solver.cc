@@ -9,6 +9,21 @@
 
 #include "hector/common/error.h"
 
+// The iteration's member functions are compiled twice, for x86-64-v3 (256-bit AVX2 vectors)
+// and for baseline x86-64, and the loader picks the clone the CPU supports (GCC function
+// multiversioning), so the default build still runs on any x86-64 (SPEC section 6) and uses
+// AVX2 where there is one. The file is compiled without FMA contraction (CMakeLists.txt), so
+// both clones round alike: the iterates do not depend on the CPU.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__AVX2__) && \
+    !defined(HECTOR_NO_SIMD_CLONES)
+#define HECTOR_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define HECTOR_SIMD_CLONES
+#endif
+// the loop kernels are inlined into each clone (GCC does not inline a function of another
+// target into a clone unless it is always_inline)
+#define HECTOR_KERNEL [[gnu::always_inline]]
+
 namespace hector::qp {
 
 namespace {
@@ -51,6 +66,7 @@ constexpr double kWarmMinProduct = 1e-1;
 //   SpGather:  y[o] += sum val[p] x[idx[p]] (CSC: y += S' x, CSR: y += S x)
 // NO >= 0 fixes nouter at compile time (SRBD stage sizes), -1 reads it from nouter_rt.
 template <int NO = -1>
+HECTOR_KERNEL
 inline void SpScatter(int nouter_rt, const int* __restrict ptr, const int* __restrict idx,
                       const double* __restrict val, const double* __restrict x,
                       double* __restrict y) {
@@ -63,6 +79,7 @@ inline void SpScatter(int nouter_rt, const int* __restrict ptr, const int* __res
 }
 
 template <int NO = -1>
+HECTOR_KERNEL
 inline void SpGather(int nouter_rt, const int* __restrict ptr, const int* __restrict idx,
                      const double* __restrict val, const double* __restrict x,
                      double* __restrict y) {
@@ -76,6 +93,7 @@ inline void SpGather(int nouter_rt, const int* __restrict ptr, const int* __rest
 
 // Compresses the nouter x ninner entries at(o, i) (exact zeros dropped).
 template <class At>
+HECTOR_KERNEL
 void Compress(int nouter, int ninner, const At& at, int* __restrict ptr, int* __restrict idx,
               double* __restrict val) {
   int n = 0;
@@ -100,6 +118,7 @@ constexpr int kFixedNx = 12;
 
 // y += P x for a full column-major n x n matrix with leading dimension ld
 template <int N>
+HECTOR_KERNEL
 inline void DenseMulAddN(int n_rt, const double* __restrict P, int ld,
                          const double* __restrict x, double* __restrict y) {
   const int n = N > 0 ? N : n_rt;
@@ -110,6 +129,7 @@ inline void DenseMulAddN(int n_rt, const double* __restrict P, int ld,
   }
 }
 
+HECTOR_KERNEL
 inline void DenseMulAdd(int n, const double* __restrict P, int ld, const double* __restrict x,
                         double* __restrict y) {
   if (n == kFixedNx) {
@@ -119,20 +139,27 @@ inline void DenseMulAdd(int n, const double* __restrict P, int ld, const double*
   }
 }
 
-// y = P x for a compile-time N x N column-major P with leading dimension ld (fixed-size
-// product through Eigen maps: vectorized)
+// y = P x for a compile-time N x N column-major P with leading dimension ld, by columns
+// (y = P(:, 0) x_0, then y += P(:, l) x_l: the order of Eigen's lazy fixed-size product)
 template <int N>
+HECTOR_KERNEL
 inline void FixedMul(const double* __restrict P, int ld, const double* __restrict x,
                      double* __restrict y) {
-  Eigen::Map<Eigen::Matrix<double, N, 1>> y_m(y);
-  y_m = Eigen::Map<const Eigen::Matrix<double, N, N>, 0, Eigen::OuterStride<>>(
-            P, Eigen::OuterStride<>(ld))
-            .lazyProduct(Eigen::Map<const Eigen::Matrix<double, N, 1>>(x));
+  {
+    const double x0 = x[0];
+    for (int r = 0; r < N; ++r) y[r] = P[r] * x0;
+  }
+  for (int l = 1; l < N; ++l) {
+    const double xl = x[l];
+    const double* __restrict col = P + static_cast<std::ptrdiff_t>(l) * ld;
+    for (int r = 0; r < N; ++r) y[r] += col[r] * xl;
+  }
 }
 
 // Y' = S' P (nv x n, column-major, leading dimension nv) for S (n x nv) compressed by
 // columns and P (n x n, symmetric, leading dimension ldp); y is an n-vector scratch
 template <int N>
+HECTOR_KERNEL
 void SparseTransposeTimesDense(int nv, int n_rt, const int* __restrict ptr,
                                const int* __restrict idx, const double* __restrict val,
                                const double* __restrict P, int ldp, double* __restrict y,
@@ -153,6 +180,7 @@ void SparseTransposeTimesDense(int nv, int n_rt, const int* __restrict ptr,
 // latency of one chain of additions)
 // (N >= 0 fixes n at compile time, -1 reads n_rt)
 template <int N = -1>
+HECTOR_KERNEL
 inline double Dot(int n_rt, const double* __restrict a, const double* __restrict b) {
   const int n = N >= 0 ? N : n_rt;
   double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
@@ -170,6 +198,7 @@ inline double Dot(int n_rt, const double* __restrict a, const double* __restrict
 // x <- L^-1 x and x <- L^-T x for the lower n x n factor L at L (leading dimension ld) with
 // the reciprocals of its diagonal in inv (no division on the critical path); N >= 0 fixes n
 template <int N = -1>
+HECTOR_KERNEL
 inline void LowerSolve(int n_rt, const double* __restrict L, int ld,
                        const double* __restrict inv, double* __restrict x) {
   const int n = N >= 0 ? N : n_rt;
@@ -182,6 +211,7 @@ inline void LowerSolve(int n_rt, const double* __restrict L, int ld,
 }
 
 template <int N = -1>
+HECTOR_KERNEL
 inline void LowerTransposeSolve(int n_rt, const double* __restrict L, int ld,
                                 const double* __restrict inv, double* __restrict x) {
   const int n = N >= 0 ? N : n_rt;
@@ -200,6 +230,7 @@ inline void LowerTransposeSolve(int n_rt, const double* __restrict L, int ld,
 // scratch. N, NC > 0 fix n and ncols at compile time (SRBD stage sizes). Returns the number of
 // regularized pivots.
 template <int N, int NC>
+HECTOR_KERNEL
 int CholeskyKernel(double* __restrict a, int n_rt, int ncols_rt, double* __restrict diag,
                    double* __restrict inv_diag, double reg) {
   const int n = N > 0 ? N : n_rt;
@@ -228,6 +259,7 @@ int CholeskyKernel(double* __restrict a, int n_rt, int ncols_rt, double* __restr
         for (int i = c; i < n; ++i) cc[i] -= cj[i] * f;
       }
     }
+    if (je >= n) break;  // no trailing columns (full factorization)
     if (je - jb == 4) {
       const double* __restrict l0 = a + jb * ld;
       const double* __restrict l1 = l0 + ld;
@@ -264,6 +296,7 @@ int CholeskyKernel(double* __restrict a, int n_rt, int ncols_rt, double* __restr
 // warm start of one side at distance dist from its bound with the previous multiplier *lam
 // (0 when the side was not finite before): slack and multiplier at least kWarmFloor, their
 // product at least kWarmMinProduct (both scaled up by the same factor)
+HECTOR_KERNEL
 void WarmSide(double dist, double* s, double* lam) {
   double sv = std::max(dist, kWarmFloor), lv = std::max(*lam, kWarmFloor);
   const double prod = sv * lv;
@@ -276,6 +309,7 @@ void WarmSide(double dist, double* s, double* lam) {
   *lam = lv;
 }
 
+HECTOR_KERNEL
 double InfNorm(const Eigen::Ref<const Eigen::VectorXd>& v) {
   return v.size() > 0 ? v.lpNorm<Eigen::Infinity>() : 0.0;
 }
@@ -335,7 +369,7 @@ void RiccatiSolver::SetupOcp(const OcpDims& d, const QpOptions& options) {
        {&lam_l_, &lam_u_, &s_l_, &s_u_, &lb_, &ub_, &mask_l_, &mask_u_, &v_, &rl_, &ru_, &sigma_,
         &rho_, &dv_, &ds_l_, &ds_u_, &dlam_l_, &dlam_u_, &ds_l_aff_, &ds_u_aff_, &dlam_l_aff_,
         &dlam_u_aff_, &rcl_, &rcu_, &y_, &mask_e_, &y_eq_, &dy_eq_, &inv_sl_, &inv_su_,
-        &zero_nc_, &sv_dv_, &sv_dsl_, &sv_dsu_, &sv_dll_, &sv_dlu_, &sv_dye_}) {
+        &inv_bl_, &inv_bu_, &zero_nc_, &sv_dv_, &sv_dsl_, &sv_dsu_, &sv_dll_, &sv_dlu_, &sv_dye_}) {
     v->setZero(nc_);
   }
   pvec_.setZero(nxs_);
@@ -404,6 +438,7 @@ QpStatus RiccatiSolver::Solve(const QpProblem& p, bool warm_start, QpSolution* s
 // ---------------------------------------------------------------------------------------------
 // factorization kernels
 
+HECTOR_SIMD_CLONES
 void RiccatiSolver::PrepareStages(const OcpQp& qp) {
   // stage Hessians and compressed [B A], G = [D C], H (the zero pattern may change per solve);
   // every block is read once, column by column (contiguous in the column-major stage data)
@@ -469,6 +504,7 @@ void RiccatiSolver::PrepareStages(const OcpQp& qp) {
   }
 }
 
+HECTOR_SIMD_CLONES
 bool RiccatiSolver::CheckConvexity(const OcpQp& qp) {
   // SPEC 6: the Hessian is block diagonal over stages; each [R S; S' Q] must be PSD
   for (int k = 0; k <= dims_.N; ++k) {
@@ -518,6 +554,7 @@ bool RiccatiSolver::CheckConvexity(const OcpQp& qp) {
 // ---------------------------------------------------------------------------------------------
 // iterate initialization and residuals
 
+HECTOR_SIMD_CLONES
 void RiccatiSolver::InitIterate(const OcpQp& qp, bool warm) {
   double hscale = 1.0;
   bscale_ = 1.0;
@@ -547,6 +584,8 @@ void RiccatiSolver::InitIterate(const OcpQp& qp, bool warm) {
     else lb_(i) = 0.0;
     if (fu) bscale_ = std::max(bscale_, std::abs(ub_(i)));
     else ub_(i) = 0.0;
+    inv_bl_(i) = 1.0 / std::max(1.0, std::abs(lb_(i)));
+    inv_bu_(i) = 1.0 / std::max(1.0, std::abs(ub_(i)));
     n_sides_ += static_cast<int>(mask_l_(i) + mask_u_(i));
   }
   // compact lists of the finite sides (the Newton step loops run over these only); the step
@@ -623,6 +662,7 @@ void RiccatiSolver::InitIterate(const OcpQp& qp, bool warm) {
   }
 }
 
+HECTOR_SIMD_CLONES
 void RiccatiSolver::ComputeResiduals(const OcpQp& qp) {
   // one pass over the stages; the sums (gap, duality gap, objective) keep the order of the
   // plain row-by-row evaluation (rows without a finite side add exact zeros and are skipped),
@@ -732,8 +772,8 @@ void RiccatiSolver::ComputeResiduals(const OcpQp& qp) {
         const double tl = lam * lb;
         dgap -= tl;
         dgap_mag += std::abs(tl);
-        side = std::max(side, lam * std::abs(v - lb) /
-                                  (std::max(1.0, lam) * std::max(1.0, std::abs(lb))));
+        // lam / max(1, lam) = min(lam, 1)
+        side = std::max(side, std::min(lam, 1.0) * std::abs(v - lb) * inv_bl_[i]);
       }
       if (mask_u_[i] > 0.0) {
         const double ub = ub_[i], lam = lam_u_[i];
@@ -741,8 +781,7 @@ void RiccatiSolver::ComputeResiduals(const OcpQp& qp) {
         const double tu = lam * ub;
         dgap += tu;
         dgap_mag += std::abs(tu);
-        side = std::max(side, lam * std::abs(ub - v) /
-                                  (std::max(1.0, lam) * std::max(1.0, std::abs(ub))));
+        side = std::max(side, std::min(lam, 1.0) * std::abs(ub - v) * inv_bu_[i]);
       }
       if (mask_e_[i] > 0.0) {
         viol = std::max(viol, std::abs(v - lb_[i]));
@@ -778,6 +817,7 @@ void RiccatiSolver::ComputeResiduals(const OcpQp& qp) {
 // Newton system: square-root Riccati recursion
 
 template <int NU, int NX, int NX1>
+HECTOR_SIMD_CLONES
 int RiccatiSolver::FactorizeStage(const OcpQp& qp, int k) {
   // stage Riccati step: M = H + Sigma + G' Sigma G + [B A]' P_{k+1} [B A], then the inputs
   // are eliminated (Cholesky of the nu leading columns); the Schur complement is P_k
@@ -892,6 +932,7 @@ int RiccatiSolver::FactorizeStage(const OcpQp& qp, int k) {
   return regularized;
 }
 
+HECTOR_SIMD_CLONES
 bool RiccatiSolver::Factorize(const OcpQp& qp) {
   prd_valid_ = false;  // P_{k+1} changes (and the residuals were recomputed before)
   // slack reciprocals, reused by both Newton sweeps of this iteration
@@ -971,6 +1012,7 @@ void RiccatiSolver::DispatchStage(int k, F&& f) const {
 }
 
 template <int NU, int NX, int NX1>
+HECTOR_SIMD_CLONES
 void RiccatiSolver::BackwardStage(int k, const double* grad, const double* rdv, PrdMode prd) {
   const Stage& s = st_[k];
   const int nu = NU >= 0 ? NU : s.nu;
@@ -1032,6 +1074,7 @@ void RiccatiSolver::BackwardStage(int k, const double* grad, const double* rdv, 
 }
 
 template <int NU, int NX, int NX1>
+HECTOR_SIMD_CLONES
 void RiccatiSolver::ForwardStage(int k, const double* rdv, double* check, bool need_pi) {
   const Stage& s = st_[k];
   const int nu = NU >= 0 ? NU : s.nu;
@@ -1099,6 +1142,7 @@ void RiccatiSolver::ForwardStage(int k, const double* rdv, double* check, bool n
   }
 }
 
+HECTOR_SIMD_CLONES
 void RiccatiSolver::SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl,
                                 const Eigen::VectorXd& rcu, bool homogeneous, bool need_pi) {
   (void)qp;
@@ -1208,6 +1252,7 @@ void RiccatiSolver::SolveNewton(const OcpQp& qp, const Eigen::VectorXd& rcl,
   }
 }
 
+HECTOR_SIMD_CLONES
 void RiccatiSolver::RefineNewton(const OcpQp& qp) {
   // residual of the stationarity row of the Newton system at the computed step,
   //   e = H dz + G'(dlam_u - dlam_l + dy_eq) + E'pi_new + (H z + g + G'y),
@@ -1253,6 +1298,7 @@ void RiccatiSolver::RefineNewton(const OcpQp& qp) {
   step_max_ = StepBound();
 }
 
+HECTOR_SIMD_CLONES
 double RiccatiSolver::StepBound() const {
   double alpha = kInf;
   for (int t = 0; t < n_l_; ++t) {
@@ -1268,6 +1314,7 @@ double RiccatiSolver::StepBound() const {
   return alpha;
 }
 
+HECTOR_SIMD_CLONES
 void RiccatiSolver::MehrotraStart(const OcpQp& qp) {
   // Mehrotra's starting point: a full affine step from s = lam = 1 gives primal values and
   // multiplier estimates; slacks and multipliers are then shifted to be positive and balanced
@@ -1513,6 +1560,7 @@ QpStatus RiccatiSolver::SolveOcp(const OcpQp& qp, OcpSolution* sol) {
   return status;
 }
 
+HECTOR_SIMD_CLONES
 QpStatus RiccatiSolver::SolveOcpOnce(const OcpQp& qp, OcpSolution* sol, bool warm) {
   const auto t0 = std::chrono::steady_clock::now();
   auto finish = [&](QpStatus status, int iterations) {

@@ -212,6 +212,7 @@ class RiccatiSolver : public Solver {
   Eigen::VectorXd rl_, ru_;  // v - lb - s_l, ub - v - s_u (0 where masked)
   Eigen::VectorXd sigma_, rho_;
   Eigen::VectorXd inv_sl_, inv_su_;  // 1 / s_l, 1 / s_u of the current factorization
+  Eigen::VectorXd inv_bl_, inv_bu_;  // 1 / max(1, |lb|), 1 / max(1, |ub|) (per-side test)
   // Newton step
   Eigen::VectorXd dz_, pi_new_, dv_, ds_l_, ds_u_, dlam_l_, dlam_u_;
   Eigen::VectorXd ds_l_aff_, ds_u_aff_, dlam_l_aff_, dlam_u_aff_, dz_aff_;
