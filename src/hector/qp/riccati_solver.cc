@@ -22,7 +22,7 @@
 #endif
 // the loop kernels are inlined into each clone (GCC does not inline a function of another
 // target into a clone unless it is always_inline)
-#define HECTOR_KERNEL [[gnu::always_inline]]
+#define HECTOR_KERNEL [[gnu::always_inline]] inline
 
 namespace hector::qp {
 
@@ -67,9 +67,9 @@ constexpr double kWarmMinProduct = 1e-1;
 // NO >= 0 fixes nouter at compile time (SRBD stage sizes), -1 reads it from nouter_rt.
 template <int NO = -1>
 HECTOR_KERNEL
-inline void SpScatter(int nouter_rt, const int* __restrict ptr, const int* __restrict idx,
-                      const double* __restrict val, const double* __restrict x,
-                      double* __restrict y) {
+void SpScatter(int nouter_rt, const int* __restrict ptr, const int* __restrict idx,
+               const double* __restrict val, const double* __restrict x,
+               double* __restrict y) {
   const int nouter = NO >= 0 ? NO : nouter_rt;
   for (int o = 0; o < nouter; ++o) {
     const double xo = x[o];
@@ -80,9 +80,9 @@ inline void SpScatter(int nouter_rt, const int* __restrict ptr, const int* __res
 
 template <int NO = -1>
 HECTOR_KERNEL
-inline void SpGather(int nouter_rt, const int* __restrict ptr, const int* __restrict idx,
-                     const double* __restrict val, const double* __restrict x,
-                     double* __restrict y) {
+void SpGather(int nouter_rt, const int* __restrict ptr, const int* __restrict idx,
+              const double* __restrict val, const double* __restrict x,
+              double* __restrict y) {
   const int nouter = NO >= 0 ? NO : nouter_rt;
   for (int o = 0; o < nouter; ++o) {
     double acc = 0.0;
@@ -119,8 +119,8 @@ constexpr int kFixedNx = 12;
 // y += P x for a full column-major n x n matrix with leading dimension ld
 template <int N>
 HECTOR_KERNEL
-inline void DenseMulAddN(int n_rt, const double* __restrict P, int ld,
-                         const double* __restrict x, double* __restrict y) {
+void DenseMulAddN(int n_rt, const double* __restrict P, int ld,
+                  const double* __restrict x, double* __restrict y) {
   const int n = N > 0 ? N : n_rt;
   for (int l = 0; l < n; ++l) {
     const double xl = x[l];
@@ -130,8 +130,8 @@ inline void DenseMulAddN(int n_rt, const double* __restrict P, int ld,
 }
 
 HECTOR_KERNEL
-inline void DenseMulAdd(int n, const double* __restrict P, int ld, const double* __restrict x,
-                        double* __restrict y) {
+void DenseMulAdd(int n, const double* __restrict P, int ld, const double* __restrict x,
+                 double* __restrict y) {
   if (n == kFixedNx) {
     DenseMulAddN<kFixedNx>(n, P, ld, x, y);
   } else {
@@ -143,8 +143,8 @@ inline void DenseMulAdd(int n, const double* __restrict P, int ld, const double*
 // (y = P(:, 0) x_0, then y += P(:, l) x_l: the order of Eigen's lazy fixed-size product)
 template <int N>
 HECTOR_KERNEL
-inline void FixedMul(const double* __restrict P, int ld, const double* __restrict x,
-                     double* __restrict y) {
+void FixedMul(const double* __restrict P, int ld, const double* __restrict x,
+              double* __restrict y) {
   {
     const double x0 = x[0];
     for (int r = 0; r < N; ++r) y[r] = P[r] * x0;
@@ -181,7 +181,7 @@ void SparseTransposeTimesDense(int nv, int n_rt, const int* __restrict ptr,
 // (N >= 0 fixes n at compile time, -1 reads n_rt)
 template <int N = -1>
 HECTOR_KERNEL
-inline double Dot(int n_rt, const double* __restrict a, const double* __restrict b) {
+double Dot(int n_rt, const double* __restrict a, const double* __restrict b) {
   const int n = N >= 0 ? N : n_rt;
   double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
   int i = 0;
@@ -199,8 +199,8 @@ inline double Dot(int n_rt, const double* __restrict a, const double* __restrict
 // the reciprocals of its diagonal in inv (no division on the critical path); N >= 0 fixes n
 template <int N = -1>
 HECTOR_KERNEL
-inline void LowerSolve(int n_rt, const double* __restrict L, int ld,
-                       const double* __restrict inv, double* __restrict x) {
+void LowerSolve(int n_rt, const double* __restrict L, int ld,
+                const double* __restrict inv, double* __restrict x) {
   const int n = N >= 0 ? N : n_rt;
   for (int j = 0; j < n; ++j) {
     const double* col = L + static_cast<std::ptrdiff_t>(j) * ld;
@@ -212,8 +212,8 @@ inline void LowerSolve(int n_rt, const double* __restrict L, int ld,
 
 template <int N = -1>
 HECTOR_KERNEL
-inline void LowerTransposeSolve(int n_rt, const double* __restrict L, int ld,
-                                const double* __restrict inv, double* __restrict x) {
+void LowerTransposeSolve(int n_rt, const double* __restrict L, int ld,
+                         const double* __restrict inv, double* __restrict x) {
   const int n = N >= 0 ? N : n_rt;
   for (int j = n - 1; j >= 0; --j) {
     const double* col = L + static_cast<std::ptrdiff_t>(j) * ld;
