@@ -221,6 +221,19 @@ void LowerTransposeSolve(int n_rt, const double* __restrict L, int ld,
   }
 }
 
+// M += sigma g g' on the lower triangle for one sparse row g of K nonzeros (ascending indices
+// idx, values val) of a column-major M with leading dimension ld
+template <int K>
+HECTOR_KERNEL
+void RowPairUpdate(const int* __restrict idx, const double* __restrict val, double sigma,
+                   double* __restrict m, int ld) {
+  for (int a = 0; a < K; ++a) {
+    const double va = sigma * val[a];
+    double* col = m + static_cast<std::ptrdiff_t>(idx[a]) * ld;
+    for (int b = a; b < K; ++b) col[idx[b]] += va * val[b];
+  }
+}
+
 // In-place right-looking lower Cholesky of the leading columns of the n x n column-major
 // matrix a (leading dimension n), blocked by panels of 4 columns: each panel is factorized
 // column by column, then the trailing columns get one rank-4 update. Only the first ncols
@@ -907,11 +920,25 @@ int RiccatiSolver::FactorizeStage(const OcpQp& qp, int k) {
       const int* idx = s.g.idx.data();
       const double* val = s.g.val.data();
       const double* sg = sigma_.data() + s.oc + s.nv;
+      double* __restrict m = M.data();
+      // rows of 2 to 6 nonzeros (the SRBD's friction, no-lift and line-foot rows) with
+      // compile-time counts (every pair of nonzeros updates another entry, so the order within
+      // a row does not matter; the rows keep their order)
       for (int r = 0; r < ng; ++r) {
-        for (int a = ptr[r]; a < ptr[r + 1]; ++a) {
-          const double va = sg[r] * val[a];
-          double* col = M.data() + static_cast<std::ptrdiff_t>(idx[a]) * nv;
-          for (int b = a; b < ptr[r + 1]; ++b) col[idx[b]] += va * val[b];
+        const int p0 = ptr[r], e = ptr[r + 1];
+        const double sr = sg[r];
+        switch (e - p0) {
+          case 2: RowPairUpdate<2>(idx + p0, val + p0, sr, m, nv); continue;
+          case 3: RowPairUpdate<3>(idx + p0, val + p0, sr, m, nv); continue;
+          case 4: RowPairUpdate<4>(idx + p0, val + p0, sr, m, nv); continue;
+          case 5: RowPairUpdate<5>(idx + p0, val + p0, sr, m, nv); continue;
+          case 6: RowPairUpdate<6>(idx + p0, val + p0, sr, m, nv); continue;
+          default: break;
+        }
+        for (int a = p0; a < e; ++a) {
+          const double va = sr * val[a];
+          double* col = m + static_cast<std::ptrdiff_t>(idx[a]) * nv;
+          for (int b = a; b < e; ++b) col[idx[b]] += va * val[b];
         }
       }
     }
