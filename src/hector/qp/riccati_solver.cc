@@ -221,6 +221,54 @@ void LowerTransposeSolve(int n_rt, const double* __restrict L, int ld,
   }
 }
 
+// g' x for one sparse row g of K nonzeros (indices idx, values val), summed in index order
+// from 0 (the order of the runtime-length loop)
+template <int K>
+HECTOR_KERNEL
+double RowDot(const int* __restrict idx, const double* __restrict val,
+              const double* __restrict x) {
+  double acc = 0.0;
+  for (int p = 0; p < K; ++p) acc += val[p] * x[idx[p]];
+  return acc;
+}
+
+// y += a g for one sparse row g of K nonzeros
+template <int K>
+HECTOR_KERNEL
+void RowAxpy(const int* __restrict idx, const double* __restrict val, double a,
+             double* __restrict y) {
+  for (int p = 0; p < K; ++p) y[idx[p]] += val[p] * a;
+}
+
+// g' x for one sparse row g of K nonzeros, and y += a g (skipped for a = 0)
+template <int K>
+HECTOR_KERNEL
+double RowDotAxpy(const int* __restrict idx, const double* __restrict val,
+                  const double* __restrict x, double a, double* __restrict y) {
+  if (a != 0.0) RowAxpy<K>(idx, val, a, y);
+  return RowDot<K>(idx, val, x);
+}
+
+// y += G' x for G compressed by rows (SpScatter with rows of 2 to 5 nonzeros unrolled)
+HECTOR_KERNEL
+void SpScatterRows(int nrows, const int* __restrict ptr, const int* __restrict idx,
+                   const double* __restrict val, const double* __restrict x,
+                   double* __restrict y) {
+  for (int r = 0; r < nrows; ++r) {
+    const double xr = x[r];
+    if (xr == 0.0) continue;
+    const int p0 = ptr[r], e = ptr[r + 1];
+    switch (e - p0) {
+      case 2: RowAxpy<2>(idx + p0, val + p0, xr, y); continue;
+      case 3: RowAxpy<3>(idx + p0, val + p0, xr, y); continue;
+      case 4: RowAxpy<4>(idx + p0, val + p0, xr, y); continue;
+      case 5: RowAxpy<5>(idx + p0, val + p0, xr, y); continue;
+      default: break;
+    }
+    for (int p = p0; p < e; ++p) y[idx[p]] += val[p] * xr;
+  }
+}
+
 // M += sigma g g' on the lower triangle for one sparse row g of K nonzeros (ascending indices
 // idx, values val) of a column-major M with leading dimension ld
 template <int K>
@@ -712,11 +760,19 @@ void RiccatiSolver::ComputeResiduals(const OcpQp& qp) {
       const int* __restrict idx = s.g.idx.data();
       const double* __restrict val = s.g.val.data();
       for (int r = 0; r < ng; ++r) {
-        double acc = 0.0;
+        const int p0 = ptr[r], e = ptr[r + 1];
         const double yr = yg[r];
-        for (int p = ptr[r]; p < ptr[r + 1]; ++p) {
-          acc += val[p] * zk[idx[p]];
-          if (yr != 0.0) aty[idx[p]] += val[p] * yr;
+        double acc = 0.0;
+        switch (e - p0) {
+          case 2: acc = RowDotAxpy<2>(idx + p0, val + p0, zk, yr, aty); break;
+          case 3: acc = RowDotAxpy<3>(idx + p0, val + p0, zk, yr, aty); break;
+          case 4: acc = RowDotAxpy<4>(idx + p0, val + p0, zk, yr, aty); break;
+          case 5: acc = RowDotAxpy<5>(idx + p0, val + p0, zk, yr, aty); break;
+          default:
+            for (int p = p0; p < e; ++p) {
+              acc += val[p] * zk[idx[p]];
+              if (yr != 0.0) aty[idx[p]] += val[p] * yr;
+            }
         }
         vg[r] = acc;
         ax_n = std::max(ax_n, std::abs(acc));
@@ -1054,7 +1110,8 @@ void RiccatiSolver::BackwardStage(int k, const double* grad, const double* rdv, 
     for (int i = 0; i < nv; ++i) h[i] = gk[i] + rk[i];
   }
   if (s.ng > 0) {
-    SpScatter(s.ng, s.g.ptr.data(), s.g.idx.data(), s.g.val.data(), rho_.data() + s.oc + nv, h);
+    SpScatterRows(s.ng, s.g.ptr.data(), s.g.idx.data(), s.g.val.data(), rho_.data() + s.oc + nv,
+                  h);
   }
   if (k < dims_.N && nx1 > 0) {
     const Stage& n = st_[k + 1];
@@ -1162,8 +1219,16 @@ void RiccatiSolver::ForwardStage(int k, const double* rdv, double* check, bool n
     const int* __restrict idx = s.g.idx.data();
     const double* __restrict val = s.g.val.data();
     for (int r = 0; r < s.ng; ++r) {
+      const int p0 = ptr[r], e = ptr[r + 1];
+      switch (e - p0) {
+        case 2: dvg[r] = RowDot<2>(idx + p0, val + p0, du); continue;
+        case 3: dvg[r] = RowDot<3>(idx + p0, val + p0, du); continue;
+        case 4: dvg[r] = RowDot<4>(idx + p0, val + p0, du); continue;
+        case 5: dvg[r] = RowDot<5>(idx + p0, val + p0, du); continue;
+        default: break;
+      }
       double acc = 0.0;
-      for (int p = ptr[r]; p < ptr[r + 1]; ++p) acc += val[p] * du[idx[p]];
+      for (int p = p0; p < e; ++p) acc += val[p] * du[idx[p]];
       dvg[r] = acc;
     }
   }
