@@ -34,6 +34,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_context.h"
 #include "hector/common/rotation.h"
 #include "hector/control/hector_controller.h"
 #include "hector/gait/gait_scheduler.h"
@@ -486,4 +487,11 @@ BENCHMARK(BM_ClosedLoopMpc1kHz)->ArgName("biped")->Arg(0)->Arg(1)->Unit(benchmar
 }  // namespace
 }  // namespace hector::scenario
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  hector::bench::AddBuildContext();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -23,6 +23,7 @@
 #include <ctime>
 #include <vector>
 
+#include "bench_context.h"
 #include "hector/gait/contact_schedule.h"
 #include "hector/mpc/force_mpc.h"
 #include "mpc/mpc_test_util.h"
@@ -140,4 +141,11 @@ BENCHMARK(BM_MpcTick1kHz)
 }  // namespace
 }  // namespace hector::mpc
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  hector::bench::AddBuildContext();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

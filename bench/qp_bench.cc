@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_context.h"
 #include "hector/qp/qp_dump.h"
 #include "hector/qp/qp_types.h"
 #include "hector/qp/registry.h"
@@ -168,11 +169,7 @@ int main(int argc, char** argv) {
     for (const std::string& n : hector::qp::SolverNames()) s += (s.empty() ? "" : ",") + n;
     return s;
   }());
-#ifdef NDEBUG
-  benchmark::AddCustomContext("hector_build", "NDEBUG");
-#else
-  benchmark::AddCustomContext("hector_build", "debug (assertions on)");
-#endif
+  hector::bench::AddBuildContext();
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -19,6 +19,7 @@
 #include <ctime>
 #include <vector>
 
+#include "bench_context.h"
 #include "hector/mpc/mpc_horizon.h"
 #include "hector/mpc/sparse_qp.h"
 #include "hector/qp/ocp_qp.h"
@@ -117,6 +118,7 @@ void Register() {
 int main(int argc, char** argv) {
   hector::Register();
   benchmark::Initialize(&argc, argv);
+  hector::bench::AddBuildContext();
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

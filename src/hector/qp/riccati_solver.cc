@@ -380,6 +380,16 @@ double InfNorm(const Eigen::Ref<const Eigen::VectorXd>& v) {
 // ---------------------------------------------------------------------------------------------
 // setup
 
+std::string_view RiccatiSolver::SimdPath() {
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__AVX2__) && \
+    !defined(HECTOR_NO_SIMD_CLONES)
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("x86-64-v3") ? "x86-64-v3 (AVX2)" : "x86-64 baseline";
+#else
+  return "build flags";
+#endif
+}
+
 void RiccatiSolver::SetupOcp(const OcpDims& d, const QpOptions& options) {
   HECTOR_DEMAND(d.N >= 0);
   HECTOR_DEMAND(static_cast<int>(d.nx.size()) == d.N + 1);

@@ -106,6 +106,11 @@ class RiccatiSolver : public Solver {
   /// solve that fails is repeated cold. No heap allocation.
   void SetWarmStart(const OcpSolution& guess);
 
+  /// Which compiled version of the iteration runs on this CPU: "x86-64-v3 (AVX2)" or
+  /// "x86-64 baseline" (function multiversioning, picked at load time), or "build flags"
+  /// when the build already targets a newer CPU (HECTOR_NATIVE) or the compiler has no clones.
+  static std::string_view SimdPath();
+
   /// Options given at setup (they may be changed between solves).
   QpOptions& options() { return options_; }
   const OcpDims& ocp_dims() const { return dims_; }

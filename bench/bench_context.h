@@ -1,0 +1,26 @@
+// Build context every benchmark binary reports in its header (SPEC section 6: benchmarks say
+// which flags they used): the build type and compiler flags, and which compiled version of the
+// Riccati solver's iteration runs on this CPU.
+#pragma once
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "hector/qp/riccati_solver.h"
+
+namespace hector::bench {
+
+inline void AddBuildContext() {
+#ifdef HECTOR_BUILD_FLAGS
+  benchmark::AddCustomContext("hector_flags", HECTOR_BUILD_FLAGS);
+#endif
+#ifdef NDEBUG
+  benchmark::AddCustomContext("hector_build", "NDEBUG");
+#else
+  benchmark::AddCustomContext("hector_build", "debug (assertions on)");
+#endif
+  benchmark::AddCustomContext("riccati_simd", std::string(qp::RiccatiSolver::SimdPath()));
+}
+
+}  // namespace hector::bench
