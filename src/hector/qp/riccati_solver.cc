@@ -156,6 +156,23 @@ void FixedMul(const double* __restrict P, int ld, const double* __restrict x,
   }
 }
 
+// y = P x for a compile-time R x C column-major P with leading dimension ld, by columns
+// (y = P(:, 0) x_0, then y += P(:, l) x_l)
+template <int R, int C>
+HECTOR_KERNEL
+void FixedMulRect(const double* __restrict P, int ld, const double* __restrict x,
+                  double* __restrict y) {
+  {
+    const double x0 = x[0];
+    for (int r = 0; r < R; ++r) y[r] = P[r] * x0;
+  }
+  for (int l = 1; l < C; ++l) {
+    const double xl = x[l];
+    const double* __restrict col = P + static_cast<std::ptrdiff_t>(l) * ld;
+    for (int r = 0; r < R; ++r) y[r] += col[r] * xl;
+  }
+}
+
 // Y' = S' P (nv x n, column-major, leading dimension nv) for S (n x nv) compressed by
 // columns and P (n x n, symmetric, leading dimension ldp); y is an n-vector scratch
 template <int N>
@@ -1150,13 +1167,11 @@ void RiccatiSolver::BackwardStage(int k, const double* grad, const double* rdv, 
   LowerSolve<NU>(nu, s.M.data(), nv, s.inv_l.data(), lu);
   double* __restrict p = pvec_.data() + s.ox;
   if constexpr (NU > 0 && NX > 0) {
-    // p = h_x - L_xu l_u
-    Eigen::Map<Eigen::Matrix<double, NX, 1>> p_m(p);
-    p_m =
-        Eigen::Map<const Eigen::Matrix<double, NX, 1>>(h + nu) -
-        Eigen::Map<const Eigen::Matrix<double, NX, NU>, 0, Eigen::OuterStride<>>(
-            s.M.data() + nu, Eigen::OuterStride<>(nv))
-            .lazyProduct(Eigen::Map<const Eigen::Matrix<double, NU, 1>>(lu));
+    // p = h_x - L_xu l_u, the product by columns first (the order of Eigen's lazy product; a
+    // plain loop vectorizes in each clone, Eigen's packets are fixed by the file's flags)
+    double* __restrict t = tvec_.data();
+    FixedMulRect<NX, NU>(s.M.data() + nu, nv, lu, t);
+    for (int i = 0; i < NX; ++i) p[i] = h[nu + i] - t[i];
   } else {
     for (int i = 0; i < nx; ++i) p[i] = h[nu + i];
     for (int j = 0; j < nu; ++j) {
