@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -81,6 +82,35 @@ TEST_P(SolverSuite, NonConvexDetected) {
     QpSolution s;
     const QpStatus status = h.Solve(e.problem, false, &s);
     EXPECT_EQ(status, QpStatus::kNonConvex) << e.name << ": got " << StatusName(status);
+  }
+}
+
+TEST_P(SolverSuite, NonFiniteDataNotSolved) {
+  // a NaN or an infinity in H, g or A (one entry anywhere, the first or the last included) is
+  // never reported solved, and the output stays finite
+  RandomQpSpec spec;
+  spec.n = 13;
+  spec.m = 7;
+  const QpExample base = RandomFeasibleQp(spec);
+  const double bad_values[] = {std::nan(""), std::numeric_limits<double>::infinity(),
+                               -std::numeric_limits<double>::infinity()};
+  for (const double bad : bad_values) {
+    for (int where = 0; where < 6; ++where) {
+      QpProblem p = base.problem;
+      switch (where) {
+        case 0: p.H(0, 0) = bad; break;
+        case 1: p.H(12, 12) = bad; break;
+        case 2: p.H(5, 7) = p.H(7, 5) = bad; break;
+        case 3: p.g(12) = bad; break;
+        case 4: p.A(0, 0) = bad; break;
+        default: p.A(6, 12) = bad; break;
+      }
+      SolverHarness h(GetParam());
+      QpSolution s;
+      const QpStatus status = h.Solve(p, false, &s);
+      EXPECT_NE(status, QpStatus::kSolved) << "entry " << where << " = " << bad;
+      EXPECT_TRUE(s.x.allFinite()) << "entry " << where << " = " << bad;
+    }
   }
 }
 

@@ -15,6 +15,19 @@ using Eigen::VectorXd;
 
 bool IsFinite(double b) { return std::abs(b) < kInf; }
 
+// true when no entry of x[0, n) is infinite or NaN: x * 0 is +-0 for finite x and NaN
+// otherwise, summed in four independent lanes (vectorizes; Eigen's allFinite() compares and
+// branches per entry)
+bool AllFiniteEntries(const double* x, Eigen::Index n) {
+  double acc[4] = {0.0, 0.0, 0.0, 0.0};
+  Eigen::Index i = 0;
+  for (; i + 4 <= n; i += 4) {
+    for (int j = 0; j < 4; ++j) acc[j] += x[i + j] * 0.0;
+  }
+  for (; i < n; ++i) acc[0] += x[i] * 0.0;
+  return (acc[0] + acc[1]) + (acc[2] + acc[3]) == 0.0;
+}
+
 }  // namespace
 
 void DenseSolver::Setup(const QpDims& dims, const QpOptions& options) {
@@ -575,7 +588,8 @@ QpStatus DenseSolver::Solve(const QpProblem& p, bool warm_start, QpSolution* sol
     info.objective = p.objective_constant;
     return finish(st);
   };
-  if (!p.H.allFinite() || !p.g.allFinite() || !p.A.allFinite() || p.lb.hasNaN() ||
+  if (!AllFiniteEntries(p.H.data(), p.H.size()) || !p.g.allFinite() ||
+      !AllFiniteEntries(p.A.data(), p.A.size()) || p.lb.hasNaN() ||
       p.ub.hasNaN() || p.lbA.hasNaN() || p.ubA.hasNaN()) {
     return fail(QpStatus::kNumericalError);
   }
