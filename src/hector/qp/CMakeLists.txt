@@ -6,6 +6,8 @@ foreach(f dense_solver.cc riccati_solver.cc qp_dump.cc qps_reader.cc registry.cc
   endif()
 endforeach()
 hector_add_library(qp SOURCES ${HECTOR_QP_SOURCES} DEPS hector_common Eigen3::Eigen)
-# riccati_solver.cc compiles its iteration for x86-64-v3 beside baseline x86-64 (function
-# multiversioning); no FMA contraction, so both clones round alike and give the same iterates
-set_source_files_properties(riccati_solver.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# riccati_solver.cc and dense_solver.cc compile their hot loops for x86-64-v3 beside baseline
+# x86-64 (function multiversioning, hector/common/simd_clones.h); no FMA contraction, so both
+# clones round alike and give the same iterates
+set_source_files_properties(riccati_solver.cc dense_solver.cc PROPERTIES
+                            COMPILE_OPTIONS -ffp-contract=off)

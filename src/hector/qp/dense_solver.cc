@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "hector/common/simd_clones.h"
+
 namespace hector::qp {
 
 namespace {
@@ -67,20 +69,55 @@ void DenseSolver::Setup(const QpDims& dims, const QpOptions& options) {
 
 // Left-looking Cholesky H + shift I = L L' (lower triangle of H read). False if a pivot is not
 // above min_pivot (also when it is NaN).
+HECTOR_SIMD_CLONES
 bool DenseSolver::Factorize(const Eigen::MatrixXd& H, double shift, double min_pivot) {
+  // L = lower(H + shift I), then in place a right-looking Cholesky by panels of 4 columns:
+  // each panel column by column, then one rank-4 update of the trailing columns (plain loops:
+  // they vectorize in each clone, simd_clones.h). A pivot d at or below min_pivot fails.
   const int n = n_;
+  const std::ptrdiff_t ld = L_.outerStride();
+  double* __restrict a = L_.data();
   for (int j = 0; j < n; ++j) {
-    for (int k = 0; k < j; ++k) wn_(k) = L_(j, k);
-    const double d = H(j, j) + shift - wn_.head(j).squaredNorm();
-    if (!(d > min_pivot)) return false;
-    const double ljj = std::sqrt(d);
-    L_(j, j) = ljj;
-    const int r = n - j - 1;
-    if (r > 0) {
-      auto col = L_.col(j).segment(j + 1, r);
-      col = H.col(j).segment(j + 1, r);
-      if (j > 0) col.noalias() -= L_.block(j + 1, 0, r, j) * wn_.head(j);
-      col *= 1.0 / ljj;
+    const double* __restrict hj = H.data() + static_cast<std::ptrdiff_t>(j) * H.outerStride();
+    double* __restrict lj = a + j * ld;
+    for (int i = j; i < n; ++i) lj[i] = hj[i];
+    lj[j] += shift;
+  }
+  for (int jb = 0; jb < n; jb += 4) {
+    const int je = std::min(jb + 4, n);
+    for (int j = jb; j < je; ++j) {
+      double* __restrict cj = a + j * ld;
+      const double d = cj[j];
+      if (!(d > min_pivot)) return false;
+      const double ljj = std::sqrt(d);
+      cj[j] = ljj;
+      const double inv = 1.0 / ljj;
+      for (int i = j + 1; i < n; ++i) cj[i] *= inv;
+      for (int c = j + 1; c < je; ++c) {
+        const double f = cj[c];
+        double* __restrict cc = a + c * ld;
+        for (int i = c; i < n; ++i) cc[i] -= cj[i] * f;
+      }
+    }
+    if (je - jb == 4) {
+      const double* __restrict l0 = a + jb * ld;
+      const double* __restrict l1 = l0 + ld;
+      const double* __restrict l2 = l1 + ld;
+      const double* __restrict l3 = l2 + ld;
+      for (int c = je; c < n; ++c) {
+        const double f0 = l0[c], f1 = l1[c], f2 = l2[c], f3 = l3[c];
+        double* __restrict cc = a + c * ld;
+        for (int i = c; i < n; ++i) cc[i] -= l0[i] * f0 + l1[i] * f1 + l2[i] * f2 + l3[i] * f3;
+      }
+    } else {
+      for (int c = je; c < n; ++c) {
+        double* __restrict cc = a + c * ld;
+        for (int t = jb; t < je; ++t) {
+          const double* __restrict lt = a + t * ld;
+          const double f = lt[c];
+          for (int i = c; i < n; ++i) cc[i] -= lt[i] * f;
+        }
+      }
     }
   }
   return true;

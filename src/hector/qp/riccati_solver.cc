@@ -8,21 +8,10 @@
 #include <type_traits>
 
 #include "hector/common/error.h"
+#include "hector/common/simd_clones.h"
 
-// The iteration's member functions are compiled twice, for x86-64-v3 (256-bit AVX2 vectors)
-// and for baseline x86-64, and the loader picks the clone the CPU supports (GCC function
-// multiversioning), so the default build still runs on any x86-64 (SPEC section 6) and uses
-// AVX2 where there is one. The file is compiled without FMA contraction (CMakeLists.txt), so
-// both clones round alike: the iterates do not depend on the CPU.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__AVX2__) && \
-    !defined(HECTOR_NO_SIMD_CLONES)
-#define HECTOR_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
-#else
-#define HECTOR_SIMD_CLONES
-#endif
-// the loop kernels are inlined into each clone (GCC does not inline a function of another
-// target into a clone unless it is always_inline)
-#define HECTOR_KERNEL [[gnu::always_inline]] inline
+// The iteration's member functions carry HECTOR_SIMD_CLONES (an AVX2 clone beside baseline
+// x86-64, simd_clones.h); its loop kernels are HECTOR_KERNEL (inlined into each clone).
 
 namespace hector::qp {
 
@@ -398,8 +387,7 @@ double InfNorm(const Eigen::Ref<const Eigen::VectorXd>& v) {
 // setup
 
 std::string_view RiccatiSolver::SimdPath() {
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__AVX2__) && \
-    !defined(HECTOR_NO_SIMD_CLONES)
+#if HECTOR_HAS_SIMD_CLONES
   __builtin_cpu_init();
   return __builtin_cpu_supports("x86-64-v3") ? "x86-64-v3 (AVX2)" : "x86-64 baseline";
 #else
