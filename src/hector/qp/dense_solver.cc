@@ -123,11 +123,19 @@ bool DenseSolver::Factorize(const Eigen::MatrixXd& H, double shift, double min_p
   return true;
 }
 
+HECTOR_SIMD_CLONES
 void DenseSolver::ForwardSolve(int start, double* y) const {
-  const int r = n_ - start;
-  if (r <= 0) return;
-  Map<VectorXd> seg(y + start, r);
-  L_.bottomRightCorner(r, r).triangularView<Eigen::Lower>().solveInPlace(seg);
+  // column-oriented forward substitution (an axpy per column: vectorizes in each clone)
+  const int n = n_;
+  const std::ptrdiff_t ld = L_.outerStride();
+  const double* __restrict a = L_.data();
+  for (int j = start; j < n; ++j) {
+    const double* __restrict cj = a + j * ld;
+    const double yj = y[j] / cj[j];
+    y[j] = yj;
+    if (yj == 0.0) continue;  // exact: the column adds nothing
+    for (int i = j + 1; i < n; ++i) y[i] -= cj[i] * yj;
+  }
 }
 
 void DenseSolver::BackwardSolve(double* y) const {
