@@ -106,7 +106,8 @@ class RiccatiSolver : public Solver {
   /// solve that fails is repeated cold. No heap allocation.
   void SetWarmStart(const OcpSolution& guess);
 
-  /// Which compiled version of the iteration runs on this CPU: "x86-64-v3 (AVX2)" or
+  /// Which compiled version of the solvers' hot loops (this iteration and the dense solver's
+  /// factorization, hector/common/simd_clones.h) runs on this CPU: "x86-64-v3 (AVX2)" or
   /// "x86-64 baseline" (function multiversioning, picked at load time), or "build flags"
   /// when the build already targets a newer CPU (HECTOR_NATIVE) or the compiler has no clones.
   static std::string_view SimdPath();
