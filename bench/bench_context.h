@@ -24,3 +24,14 @@ inline void AddBuildContext() {
 }
 
 }  // namespace hector::bench
+
+// BENCHMARK_MAIN() with the build context in the header (for binaries without own setup)
+#define HECTOR_BENCHMARK_MAIN()                                       \
+  int main(int argc, char** argv) {                                   \
+    benchmark::Initialize(&argc, argv);                               \
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1; \
+    hector::bench::AddBuildContext();                                 \
+    benchmark::RunSpecifiedBenchmarks();                              \
+    benchmark::Shutdown();                                            \
+    return 0;                                                         \
+  }

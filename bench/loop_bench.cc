@@ -487,11 +487,4 @@ BENCHMARK(BM_ClosedLoopMpc1kHz)->ArgName("biped")->Arg(0)->Arg(1)->Unit(benchmar
 }  // namespace
 }  // namespace hector::scenario
 
-int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  hector::bench::AddBuildContext();
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+HECTOR_BENCHMARK_MAIN()

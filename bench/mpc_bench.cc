@@ -141,11 +141,4 @@ BENCHMARK(BM_MpcTick1kHz)
 }  // namespace
 }  // namespace hector::mpc
 
-int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  hector::bench::AddBuildContext();
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+HECTOR_BENCHMARK_MAIN()

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "hector/common/simd_clones.h"
+#include "hector/qp/cholesky_panel.h"
 
 namespace hector::qp {
 
@@ -72,8 +73,8 @@ void DenseSolver::Setup(const QpDims& dims, const QpOptions& options) {
 HECTOR_SIMD_CLONES
 bool DenseSolver::Factorize(const Eigen::MatrixXd& H, double shift, double min_pivot) {
   // L = lower(H + shift I), then in place a right-looking Cholesky by panels of 4 columns:
-  // each panel column by column, then one rank-4 update of the trailing columns (plain loops:
-  // they vectorize in each clone, simd_clones.h). A pivot d at or below min_pivot fails.
+  // each panel column by column, then one update of the trailing columns (cholesky_panel.h;
+  // plain loops that vectorize in each clone). A pivot d at or below min_pivot fails.
   const int n = n_;
   const std::ptrdiff_t ld = L_.outerStride();
   double* __restrict a = L_.data();
@@ -99,26 +100,7 @@ bool DenseSolver::Factorize(const Eigen::MatrixXd& H, double shift, double min_p
         for (int i = c; i < n; ++i) cc[i] -= cj[i] * f;
       }
     }
-    if (je - jb == 4) {
-      const double* __restrict l0 = a + jb * ld;
-      const double* __restrict l1 = l0 + ld;
-      const double* __restrict l2 = l1 + ld;
-      const double* __restrict l3 = l2 + ld;
-      for (int c = je; c < n; ++c) {
-        const double f0 = l0[c], f1 = l1[c], f2 = l2[c], f3 = l3[c];
-        double* __restrict cc = a + c * ld;
-        for (int i = c; i < n; ++i) cc[i] -= l0[i] * f0 + l1[i] * f1 + l2[i] * f2 + l3[i] * f3;
-      }
-    } else {
-      for (int c = je; c < n; ++c) {
-        double* __restrict cc = a + c * ld;
-        for (int t = jb; t < je; ++t) {
-          const double* __restrict lt = a + t * ld;
-          const double f = lt[c];
-          for (int i = c; i < n; ++i) cc[i] -= lt[i] * f;
-        }
-      }
-    }
+    internal::CholeskyPanelUpdate(a, ld, n, jb, je);
   }
   return true;
 }

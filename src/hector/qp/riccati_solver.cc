@@ -9,6 +9,7 @@
 
 #include "hector/common/error.h"
 #include "hector/common/simd_clones.h"
+#include "hector/qp/cholesky_panel.h"
 
 // The iteration's member functions carry HECTOR_SIMD_CLONES (an AVX2 clone beside baseline
 // x86-64, simd_clones.h); its loop kernels are HECTOR_KERNEL (inlined into each clone).
@@ -128,25 +129,8 @@ void DenseMulAdd(int n, const double* __restrict P, int ld, const double* __rest
   }
 }
 
-// y = P x for a compile-time N x N column-major P with leading dimension ld, by columns
-// (y = P(:, 0) x_0, then y += P(:, l) x_l: the order of Eigen's lazy fixed-size product)
-template <int N>
-HECTOR_KERNEL
-void FixedMul(const double* __restrict P, int ld, const double* __restrict x,
-              double* __restrict y) {
-  {
-    const double x0 = x[0];
-    for (int r = 0; r < N; ++r) y[r] = P[r] * x0;
-  }
-  for (int l = 1; l < N; ++l) {
-    const double xl = x[l];
-    const double* __restrict col = P + static_cast<std::ptrdiff_t>(l) * ld;
-    for (int r = 0; r < N; ++r) y[r] += col[r] * xl;
-  }
-}
-
 // y = P x for a compile-time R x C column-major P with leading dimension ld, by columns
-// (y = P(:, 0) x_0, then y += P(:, l) x_l)
+// (y = P(:, 0) x_0, then y += P(:, l) x_l: the order of Eigen's lazy fixed-size product)
 template <int R, int C>
 HECTOR_KERNEL
 void FixedMulRect(const double* __restrict P, int ld, const double* __restrict x,
@@ -327,35 +311,7 @@ int CholeskyKernel(double* __restrict a, int n_rt, int ncols_rt, double* __restr
       }
     }
     if (je >= n) break;  // no trailing columns (full factorization)
-    if (je - jb == 4) {
-      const double* __restrict l0 = a + jb * ld;
-      const double* __restrict l1 = l0 + ld;
-      const double* __restrict l2 = l1 + ld;
-      const double* __restrict l3 = l2 + ld;
-      for (int c = je; c < n; ++c) {
-        const double f0 = l0[c], f1 = l1[c], f2 = l2[c], f3 = l3[c];
-        double* __restrict cc = a + c * ld;
-        for (int i = c; i < n; ++i) cc[i] -= l0[i] * f0 + l1[i] * f1 + l2[i] * f2 + l3[i] * f3;
-      }
-    } else if (je - jb == 2) {
-      const double* __restrict l0 = a + jb * ld;
-      const double* __restrict l1 = l0 + ld;
-      for (int c = je; c < n; ++c) {
-        const double f0 = l0[c], f1 = l1[c];
-        double* __restrict cc = a + c * ld;
-        for (int i = c; i < n; ++i) cc[i] -= l0[i] * f0 + l1[i] * f1;
-      }
-    } else {
-      for (int c = je; c < n; ++c) {
-        double* __restrict cc = a + c * ld;
-        for (int t = jb; t < je; ++t) {
-          const double* __restrict lt = a + t * ld;
-          const double f = lt[c];
-          if (f == 0.0) continue;
-          for (int i = c; i < n; ++i) cc[i] -= lt[i] * f;
-        }
-      }
-    }
+    internal::CholeskyPanelUpdate<N>(a, ld, n, jb, je);
   }
   return regularized;
 }
@@ -1141,7 +1097,7 @@ void RiccatiSolver::BackwardStage(int k, const double* grad, const double* rdv, 
       for (int i = 0; i < nx1; ++i) w[i] = pn[i] + q[i];
     } else {
       if constexpr (NX1 > 0) {
-        FixedMul<NX1>(P1, n.nv, rdv + s.op, q);
+        FixedMulRect<NX1, NX1>(P1, n.nv, rdv + s.op, q);
       } else {
         for (int i = 0; i < nx1; ++i) q[i] = 0.0;
         DenseMulAdd(nx1, P1, n.nv, rdv + s.op, q);
@@ -1212,7 +1168,7 @@ void RiccatiSolver::ForwardStage(int k, const double* rdv, double* check, bool n
     double* __restrict pik = pi_new_.data() + s.op;
     const double* __restrict pn = pvec_.data() + n.ox;
     if constexpr (NX1 > 0) {
-      FixedMul<NX1>(P1, n.nv, dx1, pik);
+      FixedMulRect<NX1, NX1>(P1, n.nv, dx1, pik);
       for (int i = 0; i < NX1; ++i) pik[i] += pn[i];
     } else {
       for (int i = 0; i < nx1; ++i) pik[i] = pn[i];
