@@ -6,8 +6,12 @@ swing:
   # at the scheduled touchdown (late touchdown under a full-weight stance command)
   kp: [1500.0, 1500.0, 1500.0]  # N/m, foot position gain per yaw-frame axis (x, y, z)
   kd: [40.0, 40.0, 40.0]        # N s/m
-  kp_orientation: 20.0          # N m/rad, foot pitch and yaw (roll is not controllable)
-  kd_orientation: 0.5           # N m s/rad
+  # foot pitch and yaw (roll is not controllable). Turning at 2 rad/s the swing foot yaws
+  # about 1 rad in a 0.2 s swing; the MPC predicts the legs' momentum from that plan
+  # (control/leg_momentum_plan.h), so the foot must follow it: 20 / 0.5 lagged it by 30-40 ms
+  # and the predicted reaction then excited the yaw rate (turn RMSE 1.05 rad/s)
+  kp_orientation: 500.0         # N m/rad
+  kd_orientation: 10.0          # N m s/rad
   apex_height: 0.08             # m, above the higher of liftoff and touchdown
   k_c: 0.05                     # s, Raibert feedback k_c (v_c - v_cmd)
   hip_extra_width: 0.0          # m, outward, added to the hip's lateral offset
@@ -24,6 +28,7 @@ swing:
   max_step_width: 0.40          # m
   lip_velocity_gain: 0.0        # s, lateral velocity gain; 0 = deadbeat coth(omega T) / omega
   late_descent_speed: 0.3       # m/s, swing target descent after a missed touchdown
+  inertia_feedforward: true     # tau += M_leg(q) qdd_des of the planned swing
 stance:
   joint_damping: 0.0            # N m s/rad, tau -= d qd
   gravity_compensation: true    # hold the stance leg's links against gravity

@@ -8,9 +8,8 @@ solver: dense               # dense (condensed QP, dual active set) | riccati (s
 # sideways needs unequal F_z, which that R prices above the y error, and the closed loop
 # drifts sideways and falls after ~18 s of standing (scenarios/stand.yaml). 10x smaller R
 # restores it (tests/mpc/force_mpc_test.cc: LateralOffsetIsRestored).
-# Q departs from the paper on yaw (150 -> 300) and yaw rate (1 -> 5): turning in place at
-# 2 rad/s tracked the rate with a per-step oscillation of +-1 rad/s (scenarios/turn.yaml).
-q_weights: [500, 500, 500, 150, 150, 300, 1, 1, 3, 1, 1, 5, 0]
+# Q is the paper's.
+q_weights: [500, 500, 500, 150, 150, 150, 1, 1, 3, 1, 1, 1, 0]
 r_weights: [1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 5.0e-4, 5.0e-4, 5.0e-4, 5.0e-4, 5.0e-4, 5.0e-4]
 input_reference: gravity    # gravity: R weighs u - static weight split; zero: the paper's ||u||_R
 mu: 0.6                     # friction coefficient; the QP uses mu / sqrt(2). Slopes: >= 0.7
@@ -20,13 +19,14 @@ f_max: 250.0                # maximum stance normal force [N]
 toe_length: 0.0             # l_t override [m] (0 = robot model, 0.09)
 heel_length: 0.0            # l_h override [m] (0 = robot model, 0.05)
 mass_override: 0.0          # SRBD mass override [kg] (0 = robot model total mass)
-# Izz: the composite model value (0.078 humanoid, 0.070 biped) makes the yaw loop too
-# aggressive: the real trunk turns against the stance leg's hip yaw and the swing leg's yaw
-# reaction, which the SRBD does not see, and the yaw rate oscillates by +-1 rad/s per step
-# when turning at 2 rad/s. A larger model Izz (0.4) softens the yaw control: RMSE 0.70 ->
-# 0.22 rad/s (with the Q change above and the 0.5 s step_in_place gait). The override takes
-# all three entries: Ixx, Iyy are the humanoid's model values (biped: 0.479, 0.457, 8 % less).
-inertia_override: [0.52, 0.49, 0.4]  # SRBD I_B diagonal override [kg m^2] (zeros = model)
+# The inertia is the model's: the whole robot's composite inertia about the CoM at the
+# current pose (humanoid at the stand pose 0.519 / 0.486 / 0.082 kg m^2), with the legs'
+# joint motion as a known moment (leg_momentum). The override is for experiments only.
+inertia_override: [0.0, 0.0, 0.0]  # SRBD I_B diagonal override [kg m^2] (zeros = model)
+# the legs' joint motion (control/leg_momentum_plan.h): about 4.1 kg below each hip yaw
+# joint; turning in place at 2 rad/s the stance leg counter-rotates under the trunk and the
+# swing leg yaws ~1 rad in 0.2 s, whose reaction the welded-legs SRBD does not see
+leg_momentum: yaw           # off | yaw | full
 qp_tolerance: 1.0e-9        # QP solver tolerance
 # riccati (interior point) at 1e-5: the first wrench then stays within 0.06 N (3.6e-4 of
 # the largest entry; 1e-6: 0.02 N, 1.2e-4) of the dense solver's at 1e-9 on the pushed

@@ -8,6 +8,7 @@
 #include "hector/common/error.h"
 #include "hector/common/rotation.h"
 #include "hector/control/stance_leg.h"
+#include "hector/model/leg_motion.h"
 #include "hector/model/srbd_params.h"
 #include "hector/mpc/reference.h"
 
@@ -55,6 +56,19 @@ void HectorController::Setup(const model::RobotModel& model, const ControllerCon
   }
   mpc_ = std::make_unique<mpc::ForceMpc>();
   mpc_->Setup(mpc_config, params);
+  x_ref_ = Eigen::MatrixXd::Zero(mpc::kStateSize, mpc_config.horizon + 1);
+  // MPC latency in whole control ticks, rounded up
+  latency_ticks_ = static_cast<int>(std::ceil(config.mpc_latency_s / control_period - 1e-9));
+  if (latency_ticks_ > kMaxLatencyTicks) {
+    throw ConfigError("", 0, "controller.mpc_latency_s",
+                      "more than " + std::to_string(kMaxLatencyTicks) + " control ticks");
+  }
+  pending_count_ = 0;
+  have_wrench_ = false;
+  // which axes the legs' momentum covers (the SRBD inertia leaves the legs out there)
+  leg_plan_ = mpc::LegMomentumPlan{};
+  if (mpc_config.leg_momentum == "yaw") leg_plan_.axes = Vec3(0.0, 0.0, 1.0);
+  if (mpc_config.leg_momentum == "full") leg_plan_.axes = Vec3::Ones();
 
   gait_.Setup(gaits, 0.0);
   for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -94,6 +108,10 @@ void HectorController::EstimateState(const robot::Sensors& s) {
   }
   // CoM from the joint angles and the base pose (legs' own motion neglected in v_WC)
   const model::MassProperties mp = model::ComputeMassProperties(model_, q_);
+  p_BC_ = mp.p_BC;
+  // the MPC's inertia: the whole robot's composite inertia at this pose (the legs' motion
+  // relative to the trunk is the known term of leg_momentum_plan.h)
+  inertia_B_ = mp.inertia_B;
   const Vec3 r_W = base_.R_WB * mp.p_BC;
   p_WC_ = base_.p_WB + r_W;
   v_WC_ = base_.v_WB + base_.w_W.cross(r_W);
@@ -143,6 +161,24 @@ void HectorController::UpdateObserver(double t) {
                    moment);
 }
 
+Vec3 HectorController::MeasuredLegMomentum() const {
+  model::TrunkMotion trunk;
+  trunk.p_WB = base_.p_WB;
+  trunk.R_WB = base_.R_WB;
+  trunk.v_WB = base_.v_WB;
+  trunk.w_W = base_.w_W;
+  // the joint-rate part alone, as the plan (leg_momentum_plan.h): trunk and point at rest
+  trunk.v_WB.setZero();
+  trunk.w_W.setZero();
+  Vec3 L = Vec3::Zero();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    L += model::ComputeLegMomentum(model_, leg, model::LegJointsOf(q_, leg),
+                                   model::LegJointsOf(qd_, leg), trunk, p_WC_, Vec3::Zero())
+             .angular_W;
+  }
+  return L;
+}
+
 bool HectorController::UpdateContacts(double t) {
   std::array<bool, kNumLegs> next = stance_;
   for (int leg = 0; leg < kNumLegs; ++leg) phase_[leg] = gait_.PhaseOf(leg, t);
@@ -177,10 +213,86 @@ bool HectorController::UpdateContacts(double t) {
   return changed;
 }
 
-void HectorController::UpdateMpc(double t) {
+void HectorController::PredictOverLatency(double t, mpc::StateVector* x0) const {
+  x0->setZero();
+  x0->segment<3>(mpc::kPx) = p_WC_;
+  x0->segment<3>(mpc::kRoll) = rpy_;
+  x0->segment<3>(mpc::kVx) = v_WC_;
+  x0->segment<3>(mpc::kWx) = base_.w_W;
+  (*x0)(mpc::kOne) = 1.0;
+  if (!config_.mpc_latency_prediction || latency_ticks_ == 0 || !have_wrench_) return;
+  // the SRBD of the MPC over the delay, one control tick at a time, with the wrench applied
+  // at each tick (the one applied now, then the queued ones as they come due), the current
+  // contacts and feet, the payload and the external-wrench estimate as the MPC sees them
+  mpc::SrbdParams params = mpc_->params();
+  if (mpc_->config().inertia_override.isZero()) params.inertia_B = inertia_B_;
+  mpc::SrbdStepInput si;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    si.stance[leg] = stance_[leg];
+    si.R_WF[leg] = legs_[leg].R_WE;
+  }
+  si.payload_held = has_payload_ && payload_.schedule.Held(t);
+  si.payload_mass = payload_.schedule.mass;
+  si.r_payload = base_.R_WB * payload_.r_o_B;
+  if (UseExternalWrench()) {
+    si.f_ext_W = observer_.force_W();
+    si.m_ext_W = observer_.moment_W();
+  }
+  mpc::WrenchVector u = applied_wrench_W_;
+  int next = 0;  // next queued wrench
+  mpc::SrbdStep step;
+  for (int i = 0; i < latency_ticks_; ++i) {
+    while (next < pending_count_ &&
+           pending_[(pending_head_ + next) % pending_.size()].tick <= tick_ + i) {
+      u = pending_[(pending_head_ + next) % pending_.size()].wrench_W;
+      ++next;
+    }
+    si.rpy_lin = x0->segment<3>(mpc::kRoll);
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      si.r_foot[leg] = legs_[leg].p_WE - x0->segment<3>(mpc::kPx);
+    }
+    mpc::LinearizeSrbdStep(params, si, control_period_, &step);
+    *x0 += control_period_ * mpc::ContinuousDerivative(step, *x0, u);
+  }
+}
+
+void HectorController::QueueWrench(const mpc::WrenchVector& wrench) {
+  if (latency_ticks_ == 0 || !have_wrench_) {
+    // no latency, or nothing applied yet (the first plan of a stance): apply at once
+    pending_count_ = 0;
+    applied_wrench_W_ = wrench;
+    have_wrench_ = true;
+    return;
+  }
+  if (pending_count_ == static_cast<int>(pending_.size())) {
+    // cannot happen with at most one solve per tick; keep the newest
+    pending_head_ = (pending_head_ + 1) % pending_.size();
+    --pending_count_;
+  }
+  PendingWrench& p = pending_[(pending_head_ + pending_count_) % pending_.size()];
+  p.tick = tick_ + latency_ticks_;
+  p.wrench_W = wrench;
+  ++pending_count_;
+}
+
+void HectorController::ApplyDueWrench() {
+  while (pending_count_ > 0 && pending_[pending_head_].tick <= tick_) {
+    applied_wrench_W_ = pending_[pending_head_].wrench_W;
+    pending_head_ = (pending_head_ + 1) % pending_.size();
+    --pending_count_;
+  }
+}
+
+void HectorController::UpdateMpc(double t_now) {
   const mpc::MpcConfig& mc = mpc_->config();
   const int h = mc.horizon;
   const double dt = mc.dt;
+  // the MPC plans from the time its plan will be applied (with the latency prediction)
+  mpc::StateVector x0;
+  PredictOverLatency(t_now, &x0);
+  const double t = config_.mpc_latency_prediction && have_wrench_
+                       ? t_now + latency_ticks_ * control_period_
+                       : t_now;
   gait_.FillHorizon(t, dt, h, &schedule_);
   // the first step sees the actual contacts (late touchdown, delayed liftoff)
   for (int leg = 0; leg < kNumLegs; ++leg) schedule_.sigma[leg][0] = stance_[leg] ? 1 : 0;
@@ -219,12 +331,7 @@ void HectorController::UpdateMpc(double t) {
   mpc::FillFootPlan(cs, t, dt, h, p_now, R_now, next, td_yaw, step_W, step_yaw, &foot_plan_);
 
   mpc::MpcInput in;
-  in.x0.setZero();
-  in.x0.segment<3>(mpc::kPx) = p_WC_;
-  in.x0.segment<3>(mpc::kRoll) = rpy_;
-  in.x0.segment<3>(mpc::kVx) = v_WC_;
-  in.x0.segment<3>(mpc::kWx) = base_.w_W;
-  in.x0(mpc::kOne) = 1.0;
+  in.x0 = x0;
   in.command.walking = state_ == FsmState::kWalk;
   if (in.command.walking) {
     // speed integral in the yaw frame (only while a speed is commanded)
@@ -246,7 +353,18 @@ void HectorController::UpdateMpc(double t) {
   }
   in.command.vx = in.command.walking ? command_.vx + speed_correction_Y_.x() : 0.0;
   in.command.vy = in.command.walking ? command_.vy + speed_correction_Y_.y() : 0.0;
-  in.command.yaw_rate = in.command.walking ? command_.yaw_rate : 0.0;
+  // yaw-rate integral over the time since the last update (only while a turn is commanded)
+  const double since = last_mpc_time_ >= 0.0 ? std::clamp(t_now - last_mpc_time_, 0.0, 0.1) : 0.0;
+  last_mpc_time_ = t_now;
+  if (in.command.walking && std::abs(command_.yaw_rate) > 1e-3) {
+    yaw_rate_correction_ = std::clamp(
+        yaw_rate_correction_ + config_.yaw_rate_integral_gain * since *
+                                   (command_.yaw_rate - base_.w_W.z()),
+        -config_.yaw_rate_integral_limit, config_.yaw_rate_integral_limit);
+  } else {
+    yaw_rate_correction_ = 0.0;
+  }
+  in.command.yaw_rate = in.command.walking ? command_.yaw_rate + yaw_rate_correction_ : 0.0;
   if (in.command.walking) {
     // walking: the reference starts at the current state; keep height, roll and pitch
     setpoint_.p_W.x() = p_WC_.x();
@@ -306,14 +424,55 @@ void HectorController::UpdateMpc(double t) {
   in.setpoint = setpoint_;
   in.schedule = &schedule_;
   in.feet = &foot_plan_;
+  in.inertia_B = &inertia_B_;
+  // the reference, built here so that the legs' plan follows it (the MPC takes it as given)
+  mpc::BuildReference(in.x0, in.command, in.setpoint, dt, h, mc.hold_yaw_when_walking, x_ref_);
+  in.x_ref = &x_ref_;
+  if (!leg_plan_.axes.isZero()) {
+    LegMomentumPlanInput lp;
+    lp.schedule = &cs;
+    lp.t = t;
+    lp.dt = dt;
+    lp.steps = h;
+    lp.x_ref = &x_ref_;
+    lp.x0 = in.x0;
+    lp.p_BC = p_BC_;
+    lp.stance = stance_;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      lp.q[leg] = model::LegJointsOf(q_, leg);
+      lp.p_WF[leg] = legs_[leg].p_WE;
+      lp.R_WF[leg] = legs_[leg].R_WE;
+      // a swing in progress started where its controller says; one starting now, here
+      const bool swinging = !stance_[leg] && !liftoff_[leg] && swing_[leg]->active();
+      lp.liftoff_W[leg] = swinging ? swing_[leg]->liftoff_W() : legs_[leg].p_WE;
+      lp.liftoff_yaw[leg] = swinging ? swing_[leg]->liftoff_yaw() : YawOf(legs_[leg].R_WE);
+      lp.next_foothold_W[leg] = next[leg];
+      lp.touchdown_yaw[leg] = td_yaw[leg];
+    }
+    lp.step_W = step_W;
+    lp.step_yaw = step_yaw;
+    lp.apex_height = gains_.swing.apex_height;
+    lp.first_dt = mpc_every_ * control_period_;
+    PlanLegMomentum(model_, lp, &leg_plan_);
+    in.legs = &leg_plan_;
+    telemetry_.L_legs_plan_W = leg_plan_.L_W[0];
+  }
   in.payload_mass = holding ? payload_.schedule.mass : 0.0;
   in.r_payload_W = base_.R_WB * payload_.r_o_B;
   const mpc::MpcStatus status = mpc_->Update(in);
+  QueueWrench(mpc_->plan().valid ? mpc_->plan().wrench_W : mpc::WrenchVector::Zero());
   if (!dump_folder_.empty()) mpc_->DumpQp(dump_folder_, tick_);
   telemetry_.mpc_status = static_cast<int>(status);
   telemetry_.mpc_solve_s = mpc_->timings().total_s;
   ++telemetry_.mpc_updates;
   telemetry_.mpc_failures = mpc_->failures();
+  if (!leg_plan_.axes.isZero() && h > 0) {
+    telemetry_.m_legs_W =
+        -(leg_plan_.L_first_W - leg_plan_.L_W[0]).cwiseProduct(leg_plan_.axes) /
+        leg_plan_.first_dt;
+  } else {
+    telemetry_.m_legs_W.setZero();
+  }
   const Eigen::MatrixXd& xr = mpc_->horizon().x_ref;
   if (xr.cols() > 1) {
     telemetry_.p_ref_W = xr.col(1).segment<3>(mpc::kPx);
@@ -323,8 +482,7 @@ void HectorController::UpdateMpc(double t) {
 }
 
 void HectorController::CommandLegs(double t, JointVector* tau) {
-  const mpc::MpcPlan& plan = mpc_->plan();
-  const mpc::WrenchVector wrench = plan.valid ? plan.wrench_W : mpc::WrenchVector::Zero();
+  const mpc::WrenchVector wrench = applied_wrench_W_;
   telemetry_.wrench_W = wrench;
   const double yaw = rpy_.z();
   for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -342,7 +500,7 @@ void HectorController::CommandLegs(double t, JointVector* tau) {
       in.base = base_;
       in.v_com_W = v_WC_;
       in.v_cmd_Y = Vec2(command_.vx, command_.vy) + speed_correction_Y_;
-      in.yaw_rate_cmd = command_.yaw_rate;
+      in.yaw_rate_cmd = command_.yaw_rate + yaw_rate_correction_;
       in.q = model::LegJointsOf(q_, leg);
       in.qd = model::LegJointsOf(qd_, leg);
       in.swing_phase = late ? 1.0 : phase.swing_phase;
@@ -478,6 +636,7 @@ void HectorController::Compute(const robot::Sensors& sensors, robot::JointComman
     case FsmState::kWalk: {
       const bool contacts_changed = UpdateContacts(t);
       if (tick_ % mpc_every_ == 0 || contacts_changed || !mpc_->plan().valid) UpdateMpc(t);
+      ApplyDueWrench();
       JointVector tau = JointVector::Zero();
       CommandLegs(t, &tau);
       UpdateObserver(t);
@@ -490,11 +649,18 @@ void HectorController::Compute(const robot::Sensors& sensors, robot::JointComman
       for (int j = 0; j < num_joints_; ++j) cmd->kd(j) = config_.damping_kd;
       break;
   }
-  if (state_ != FsmState::kBalance && state_ != FsmState::kWalk) observer_.Deactivate();
+  if (state_ != FsmState::kBalance && state_ != FsmState::kWalk) {
+    observer_.Deactivate();
+    // a later stance starts with a fresh plan, applied at once
+    pending_count_ = 0;
+    have_wrench_ = false;
+    applied_wrench_W_.setZero();
+  }
   telemetry_.f_ext_W = observer_.force_W();
   telemetry_.m_ext_W = observer_.moment_W();
   telemetry_.p_WC = p_WC_;
   telemetry_.v_WC = v_WC_;
+  telemetry_.L_legs_W = MeasuredLegMomentum();
   telemetry_.rpy = rpy_;
   telemetry_.yaw_rate_W = base_.w_W.z();
   for (int leg = 0; leg < kNumLegs; ++leg) telemetry_.p_WF[leg] = legs_[leg].p_WE;

@@ -17,6 +17,7 @@
 #include "hector/control/fsm/fsm.h"
 #include "hector/control/gains_config.h"
 #include "hector/control/joint_limits.h"
+#include "hector/control/leg_momentum_plan.h"
 #include "hector/control/swing_leg.h"
 #include "hector/control/wrench_observer.h"
 #include "hector/gait/gait_scheduler.h"
@@ -32,6 +33,11 @@ namespace hector::control {
 struct ControllerConfig {
   std::string state_source = "ground_truth";  // "ground_truth" (cheater) | "estimator"
   double mpc_rate_hz = 200.0;      // MPC solves per second (100 to 1000), plan held between
+  // MPC compute latency (SPEC section 14): a plan solved at tick k is applied from the first
+  // tick at or after k + mpc_latency_s (whole ticks, rounded up); the MPC then predicts from
+  // the state expected at that time (SRBD over the delay with the wrenches applied meanwhile)
+  double mpc_latency_s = 0.001;    // s; 0.001 = one tick, the measured solve time rounded up
+  bool mpc_latency_prediction = true;  // predict the state over the latency
   double start_time = 0.0;         // s, passive until then, then stand up
   double stand_up_time = 1.0;      // s, joint blend to the nominal stance
   double stand_up_kp = 500.0;      // N m/rad, joint PD during the stand-up (legs)
@@ -55,6 +61,11 @@ struct ControllerConfig {
   // deficit of the MPC's small velocity weight
   double speed_integral_gain = 1.0;   // 1/s
   double speed_integral_limit = 0.2;  // m/s, largest speed correction
+  // the same for the yaw rate (W z): the MPC's yaw reference restarts at the measured yaw
+  // every update, so a steady yaw-rate deficit (8 % turning at 2 rad/s) is not corrected
+  // otherwise
+  double yaw_rate_integral_gain = 1.0;   // 1/s
+  double yaw_rate_integral_limit = 0.4;  // rad/s, largest yaw-rate correction
   // balance: CoM set point ahead of the feet's midpoint (yaw frame). The support of a line
   // foot is [-l_h, l_t] = [-0.05, 0.09] m about the ankle (0 keeps the CoM above the feet)
   double stance_com_offset_x = 0.0;  // m
@@ -66,6 +77,11 @@ struct ControllerConfig {
     a->Visit("state_source", &state_source, "state the controller uses",
              Choices{{"ground_truth", "estimator"}});
     a->Visit("mpc_rate_hz", &mpc_rate_hz, "MPC solve rate [Hz]", Range{10, 1000});
+    a->Visit("mpc_latency_s", &mpc_latency_s,
+             "MPC compute latency: a plan is applied this long after its solve [s]",
+             Range{0.0, 0.1});
+    a->Visit("mpc_latency_prediction", &mpc_latency_prediction,
+             "the MPC starts from the state predicted over the latency");
     a->Visit("start_time", &start_time, "passive until this time [s]", Range{0, 1e4});
     a->Visit("stand_up_time", &stand_up_time, "stand-up blend duration [s]", Range{0, 20});
     a->Visit("stand_up_kp", &stand_up_kp, "stand-up joint stiffness [N m/rad]", Range{0, 5000});
@@ -92,6 +108,10 @@ struct ControllerConfig {
              "a late foot counts as down after this long [s]", Range{0, 1});
     a->Visit("speed_integral_gain", &speed_integral_gain,
              "walking speed error integral gain [1/s]", Range{0, 100});
+    a->Visit("yaw_rate_integral_gain", &yaw_rate_integral_gain,
+             "walking yaw-rate error integral gain [1/s]", Range{0, 100});
+    a->Visit("yaw_rate_integral_limit", &yaw_rate_integral_limit,
+             "largest walking yaw-rate correction [rad/s]", Range{0, 5});
     a->Visit("speed_integral_limit", &speed_integral_limit,
              "largest walking speed correction [m/s]", Range{0, 2});
     a->Visit("stance_com_offset_x", &stance_com_offset_x,
@@ -131,6 +151,10 @@ struct ControllerTelemetry {
   std::array<bool, kNumLegs> stance{true, true};
   std::array<Vec3, kNumLegs> foothold_W{Vec3::Zero(), Vec3::Zero()};
   std::array<Vec3, kNumLegs> p_WF{Vec3::Zero(), Vec3::Zero()};
+  Vec3 L_legs_W = Vec3::Zero();   // legs' joint-motion angular momentum (leg_momentum_plan.h),
+                                  // measured [kg m^2/s]
+  Vec3 L_legs_plan_W = Vec3::Zero();  // the same, as planned for now by the last MPC update
+  Vec3 m_legs_W = Vec3::Zero();   // known leg moment of the last MPC's first step [N m]
   Vec3 f_ext_W = Vec3::Zero();    // observer's external force estimate [N] (0 when off)
   Vec3 m_ext_W = Vec3::Zero();    // observer's external moment estimate [N m]
   bool f_ext_used = false;        // the estimate entered this tick's MPC
@@ -179,6 +203,13 @@ class HectorController {
   bool UseExternalWrench() const;
   /// Feeds the observer the wrench commanded this tick (after CommandLegs).
   void UpdateObserver(double t);
+  /// The MPC's start state and time: now, or predicted over the latency.
+  void PredictOverLatency(double t, mpc::StateVector* x0) const;
+  /// Queues the MPC's new first wrench for tick tick_ + delay; applies what is due.
+  void QueueWrench(const mpc::WrenchVector& wrench);
+  void ApplyDueWrench();
+  /// The legs' measured joint-motion angular momentum about the CoM (telemetry).
+  Vec3 MeasuredLegMomentum() const;
 
   model::RobotModel model_;
   ControllerConfig config_;
@@ -193,6 +224,17 @@ class HectorController {
   std::array<Vec3, kNumArms> hand_target_B_{Vec3::Zero(), Vec3::Zero()};
   double control_period_ = 0.001;
   int mpc_every_ = 5;
+  // MPC latency: wrenches solved but not applied yet (ring buffer, oldest first)
+  static constexpr int kMaxLatencyTicks = 128;
+  struct PendingWrench {
+    std::int64_t tick = 0;  // first tick it applies
+    mpc::WrenchVector wrench_W = mpc::WrenchVector::Zero();
+  };
+  int latency_ticks_ = 1;
+  std::array<PendingWrench, kMaxLatencyTicks + 1> pending_{};
+  int pending_head_ = 0, pending_count_ = 0;
+  mpc::WrenchVector applied_wrench_W_ = mpc::WrenchVector::Zero();  // the one applied now
+  bool have_wrench_ = false;
   int num_joints_ = 0;
   std::int64_t tick_ = 0;
   std::string dump_folder_;
@@ -214,6 +256,10 @@ class HectorController {
   Vec3 p_WC_ = Vec3::Zero();
   Vec3 v_WC_ = Vec3::Zero();
   Vec3 rpy_ = Vec3::Zero();
+  Vec3 p_BC_ = Vec3::Zero();           // m, whole-robot CoM in B at the current pose
+  Mat3 inertia_B_ = Mat3::Identity();  // kg m^2, the MPC's SRBD inertia at the current pose
+  Eigen::MatrixXd x_ref_;              // 13 x (h + 1), this update's MPC reference
+  mpc::LegMomentumPlan leg_plan_;      // the legs' planned momentum over the horizon
   std::array<model::LegKinematics, kNumLegs> legs_{};
   std::array<bool, kNumLegs> stance_{true, true};
   std::array<Vec3, kNumLegs> foothold_W_{Vec3::Zero(), Vec3::Zero()};
@@ -223,6 +269,8 @@ class HectorController {
   std::array<double, kNumLegs> late_start_{-1.0, -1.0};  // s, time of the missed touchdown
   std::array<bool, kNumLegs> liftoff_{false, false};     // lifted off this tick
   Vec2 speed_correction_Y_ = Vec2::Zero();  // m/s, integral of the walking speed error
+  double yaw_rate_correction_ = 0.0;        // rad/s, integral of the walking yaw-rate error
+  double last_mpc_time_ = -1.0;             // s, time of the last MPC update
   double com_height_ = 0.46;
   ControllerTelemetry telemetry_;
 };

@@ -8,6 +8,7 @@
 #include "hector/common/error.h"
 #include "hector/common/rotation.h"
 #include "hector/control/chain_gravity.h"
+#include "hector/model/leg_motion.h"
 
 namespace hector::control {
 namespace {
@@ -31,6 +32,27 @@ double SwingBlend(double s) {
 double SwingBlendRate(double s) {
   s = std::clamp(s, 0.0, 1.0);
   return 30.0 * s * s * (1.0 - s) * (1.0 - s);
+}
+
+double SwingBlendAccel(double s) {
+  if (s <= 0.0 || s >= 1.0) return 0.0;
+  return 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s);
+}
+
+Vec3 EvaluateSwingAcceleration(const Vec3& p0, const Vec3& pf, double apex_height, double s,
+                               double duration) {
+  if (duration <= 1e-6 || s <= 0.0 || s >= 1.0) return Vec3::Zero();
+  const double rate2 = 1.0 / (duration * duration);  // (ds/dt)^2
+  Vec3 a;
+  a.head<2>() = (pf.head<2>() - p0.head<2>()) * SwingBlendAccel(s) * rate2;
+  const double z_apex = std::max(p0.z(), pf.z()) + apex_height;
+  // each half runs at twice the rate: d2/dt2 b(2s) = 4 b''(2s) (ds/dt)^2
+  if (s < 0.5) {
+    a.z() = (z_apex - p0.z()) * SwingBlendAccel(2.0 * s) * 4.0 * rate2;
+  } else {
+    a.z() = (pf.z() - z_apex) * SwingBlendAccel(2.0 * s - 1.0) * 4.0 * rate2;
+  }
+  return a;
 }
 
 void EvaluateSwingTrajectory(const Vec3& p0, const Vec3& pf, double apex_height, double s,
@@ -218,6 +240,18 @@ void SwingLeg::Compute(const SwingInput& in, SwingOutput* out) {
   out->tau.noalias() += kin_.J_W.bottomRows<3>().transpose() * M_W;
   if (config_.gravity_compensation) {
     out->tau += ChainGravityTorque(model_->legs[leg_], kin_, base.R_WB);
+  }
+  // the trajectory's acceleration through the leg's inertia (trunk held; its own
+  // acceleration and the velocity products are left to the PD)
+  if (config_.inertia_feedforward && in.late_s <= 0.0) {
+    const Mat3 R_BW = base.R_WB.transpose();
+    const Vec3 a_W = EvaluateSwingAcceleration(p0_W_, out->foothold_W, config_.apex_height, s,
+                                               duration);
+    const double yaw_accel =
+        duration > 1e-6 ? dyaw * SwingBlendAccel(s) / (duration * duration) : 0.0;
+    const Vec5 qdd = model::LegJointAccelerations(*model_, leg_, in.q, R_BW * a_W,
+                                                  R_BW * Vec3(0.0, 0.0, yaw_accel));
+    out->tau.noalias() += model::LegMassMatrix(*model_, leg_, in.q) * qdd;
   }
 }
 

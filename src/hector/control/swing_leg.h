@@ -63,6 +63,11 @@ struct SwingConfig {
   double max_step_width = 0.40;         // m
   double lip_velocity_gain = 0.0;       // s, K_v of the lateral feedback; 0 = deadbeat
   double late_descent_speed = 0.3;      // m/s, target descent after a missed touchdown
+  // feed-forward of the trajectory's acceleration through the leg's own inertia,
+  // tau += M_leg(q) qdd_des (model/leg_motion.h), so the foot follows the planned swing
+  // (position and yaw) without the PD's lag; the MPC predicts the legs' momentum from that
+  // plan (control/leg_momentum_plan.h)
+  bool inertia_feedforward = true;
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -96,6 +101,8 @@ struct SwingConfig {
              Range{0.0, 2.0});
     a->Visit("late_descent_speed", &late_descent_speed,
              "swing target descent speed after a missed touchdown [m/s]", Range{0.0, 5.0});
+    a->Visit("inertia_feedforward", &inertia_feedforward,
+             "feed the trajectory's acceleration forward through the leg's inertia");
   }
 };
 
@@ -138,14 +145,20 @@ Vec3 CaptureFoothold(const SwingConfig& config, int leg, const Vec2& hip_offset_
 double TouchdownYaw(double yaw, double yaw_rate_cmd, double time_to_touchdown,
                     double stance_duration);
 
-/// b(s) = 10 s^3 - 15 s^4 + 6 s^5 and its derivative db/ds; s clamped to [0, 1].
+/// b(s) = 10 s^3 - 15 s^4 + 6 s^5 and its derivatives db/ds, d2b/ds2; s clamped to [0, 1].
 double SwingBlend(double s);
 double SwingBlendRate(double s);
+double SwingBlendAccel(double s);
 
 /// Swing trajectory point at phase s in [0, 1] from liftoff p0 to touchdown pf (W) over a
 /// swing of `duration` seconds: position [m] and velocity [m/s] (dpf/dt not included).
 void EvaluateSwingTrajectory(const Vec3& p0, const Vec3& pf, double apex_height, double s,
                              double duration, Vec3* p, Vec3* v);
+
+/// Acceleration [m/s^2] of the swing trajectory at phase s (the second derivative of
+/// EvaluateSwingTrajectory's position in time; zero outside [0, 1]).
+Vec3 EvaluateSwingAcceleration(const Vec3& p0, const Vec3& pf, double apex_height, double s,
+                               double duration);
 
 /// One tick of a swing leg.
 struct SwingInput {
@@ -197,6 +210,10 @@ class SwingLeg {
   const SwingConfig& config() const { return config_; }
   /// Liftoff point of the current swing (W).
   const Vec3& liftoff_W() const { return p0_W_; }
+  /// Foot yaw at the liftoff of the current swing (rad, W).
+  double liftoff_yaw() const { return yaw0_; }
+  /// False until Compute() has started a swing after construction or Reset().
+  bool active() const { return active_; }
 
  private:
   const model::RobotModel* model_;

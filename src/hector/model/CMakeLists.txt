@@ -1,5 +1,5 @@
 set(HECTOR_MODEL_SOURCES "")
-foreach(f robot_model.cc kinematics.cc srbd_params.cc)
+foreach(f robot_model.cc kinematics.cc srbd_params.cc leg_motion.cc)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
     list(APPEND HECTOR_MODEL_SOURCES ${f})
   endif()

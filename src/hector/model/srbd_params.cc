@@ -32,7 +32,7 @@ bool InSrbd<kArmJoints>(int j) {
 template <typename Visitor>
 void VisitLinks(const RobotModel& model, const JointVector& q, LinkSet set, Visitor&& visit) {
   visit(PlaceLink(model.trunk, Vec3::Zero(), Mat3::Identity()));
-  for (int leg = 0; leg < kNumLegs; ++leg) {
+  for (int leg = 0; leg < kNumLegs && set != LinkSet::kUpperBody; ++leg) {
     LegKinematics kin;
     ComputeLegKinematics(model, leg, LegJointsOf(q, leg), &kin);
     for (int j = 0; j < kLegJoints; ++j) {
@@ -55,6 +55,10 @@ void VisitLinks(const RobotModel& model, const JointVector& q, LinkSet set, Visi
 
 Mat3 PointMassInertia(double mass, const Vec3& r) {
   return mass * (r.squaredNorm() * Mat3::Identity() - r * r.transpose());
+}
+
+Mat3 InertiaAbout(const MassProperties& mp, const Vec3& p_BO) {
+  return mp.inertia_B + PointMassInertia(mp.mass, mp.p_BC - p_BO);
 }
 
 MassProperties ComputeMassProperties(const RobotModel& model, const JointVector& q,
@@ -82,6 +86,7 @@ SrbdParameters ComputeSrbdParameters(const RobotModel& model) {
   out.p_BC = whole.p_BC;
   out.inertia_B = whole.inertia_B;
   out.srbd_only = ComputeMassProperties(model, model.q_nominal, LinkSet::kSrbdOnly);
+  out.upper_body = ComputeMassProperties(model, model.q_nominal, LinkSet::kUpperBody);
   return out;
 }
 

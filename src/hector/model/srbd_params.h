@@ -22,12 +22,18 @@ enum class LinkSet {
   /// The SRBD proper (SPEC section 3): trunk, shoulder (yaw) links, hip yaw and hip roll links
   /// and thighs with their motor housings; not calves, feet, upper arms and forearms.
   kSrbdOnly,
+  /// Everything but the legs: trunk and (humanoid) arms. With the legs' momentum modelled on
+  /// their own (leg_motion.h), this is the rigid body the MPC turns.
+  kUpperBody,
 };
 
 /// Composite mass properties of `links` in joint configuration q (joint order of
 /// robot_interface.h; arm entries ignored for the biped).
 MassProperties ComputeMassProperties(const RobotModel& model, const JointVector& q,
                                      LinkSet links = LinkSet::kWholeRobot);
+
+/// Rotational inertia of `mp` about the point p_BO (B), in B (parallel-axis theorem).
+Mat3 InertiaAbout(const MassProperties& mp, const Vec3& p_BO);
 
 /// The SRBD parameters the MPC uses (SPEC section 3): the total mass and the whole-robot
 /// composite inertia about the CoM at the nominal stance, plus the SRBD-only values for
@@ -37,6 +43,7 @@ struct SrbdParameters {
   Vec3 p_BC = Vec3::Zero();           // m, whole-robot CoM in B at the nominal stance
   Mat3 inertia_B = Mat3::Zero();      // kg m^2, whole robot about p_BC, in B
   MassProperties srbd_only;           // trunk + shoulders + hips + thighs alone
+  MassProperties upper_body;          // trunk + arms (everything above the hip yaw joints)
 };
 
 /// SRBD parameters at model.q_nominal.

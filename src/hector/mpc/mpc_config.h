@@ -55,6 +55,10 @@ struct MpcConfig {
   // which makes the first force of a standing robot at its set point about 12 % above its
   // weight at h = 10, dt = 0.04: the horizon's last inputs are nearly free to drop)
   std::string input_reference = "gravity";
+  // the legs' joint motion (issue #12, control/leg_momentum_plan.h): "off" treats the legs
+  // as welded to the trunk (the composite inertia alone); "yaw" adds the reaction of their
+  // planned joint-motion momentum about z as a known moment; "full" about all three axes
+  std::string leg_momentum = "yaw";
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -89,6 +93,9 @@ struct MpcConfig {
     a->Visit("input_reference", &input_reference,
              "R weighs u - u_nom with u_nom the static weight split ('gravity') or u ('zero')",
              Choices{{"gravity", "zero"}});
+    a->Visit("leg_momentum", &leg_momentum,
+             "legs' joint-motion momentum as a known moment (off: legs welded to the SRBD)",
+             Choices{{"off", "yaw", "full"}});
   }
 };
 

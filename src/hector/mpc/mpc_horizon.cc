@@ -29,8 +29,11 @@ void MpcHorizon::UpdateLayout() {
   num_rows = m;
 }
 
-void BuildHorizon(const SrbdParams& params, const MpcConfig& config, const MpcInput& in,
+void BuildHorizon(const SrbdParams& model_params, const MpcConfig& config, const MpcInput& in,
                   MpcHorizon* hz) {
+  // this tick's inertia (the model's at the current pose) unless the config overrides it
+  SrbdParams params = model_params;
+  if (in.inertia_B != nullptr && config.inertia_override.isZero()) params.inertia_B = *in.inertia_B;
   const int h = config.horizon;
   HECTOR_DEMAND(in.schedule != nullptr && in.feet != nullptr);
   HECTOR_DEMAND(h <= static_cast<int>(hz->steps.size()) && in.schedule->horizon >= h);
@@ -80,6 +83,14 @@ void BuildHorizon(const SrbdParams& params, const MpcConfig& config, const MpcIn
     si.r_payload = RotZ(yaw_k) * r_payload_Y;
     si.f_ext_W = in.f_ext_W;
     si.m_ext_W = in.m_ext_W;
+    si.m_legs_W.setZero();
+    if (in.legs != nullptr && k < in.legs->steps) {
+      const LegMomentumPlan& legs = *in.legs;
+      si.m_legs_W = k == 0 && legs.first_dt > 0.0
+                        ? Vec3(-(legs.L_first_W - legs.L_W[0]) / legs.first_dt)
+                        : Vec3(-(legs.L_W[k + 1] - legs.L_W[k]) / config.dt);
+      si.m_legs_W = si.m_legs_W.cwiseProduct(legs.axes);
+    }
     LinearizeSrbdStep(params, si, config.dt, &hz->steps[k]);
     const int n_stance = hz->steps[k].num_stance;
     hz->nominal_fz[k] =

@@ -14,6 +14,21 @@
 
 namespace hector::mpc {
 
+/// The legs' planned joint-motion angular momentum about the CoM over the horizon (issue
+/// #12), in W: L_W[k] at t + k dt for k = 0..steps (control/leg_momentum_plan.h fills it).
+/// Step k of the MPC then sees the known moment m_legs = -(L_W[k + 1] - L_W[k]) / dt on the
+/// SRBD (whose inertia is the whole robot's composite one), masked by `axes` (1 = modelled).
+/// The first step's moment is taken over the time its input is actually applied before the
+/// next solve (first_dt, the MPC's update period): -(L_first_W - L_W[0]) / first_dt, so that
+/// the first input answers the legs' reaction now, not its average over a whole MPC step.
+struct LegMomentumPlan {
+  int steps = 0;                                  // valid entries: L_W[0..steps]
+  Vec3 axes = Vec3::Zero();                       // per W axis, 1 modelled / 0 not
+  std::array<Vec3, gait::kMaxHorizon + 1> L_W{};  // kg m^2/s
+  double first_dt = 0.0;                          // s, 0: step 0 like the others
+  Vec3 L_first_W = Vec3::Zero();                  // kg m^2/s, at t + first_dt
+};
+
 /// Everything one MPC tick needs (SPEC section 2). All pointers must stay valid for the call.
 struct MpcInput {
   StateVector x0 = StateVector::Unit(kOne);  // measured state, x0[kOne] = 1
@@ -28,6 +43,10 @@ struct MpcInput {
   Vec3 f_ext_W = Vec3::Zero();                      // N
   Vec3 m_ext_W = Vec3::Zero();                      // N m
   const Eigen::MatrixXd* x_ref = nullptr;           // optional 13 x (h+1) reference override
+  const LegMomentumPlan* legs = nullptr;            // optional legs' momentum (else m_legs = 0)
+  // optional SRBD inertia about the CoM in B for this tick (the model's at the current pose;
+  // ignored when the config overrides the inertia); else the SrbdParams one
+  const Mat3* inertia_B = nullptr;                  // kg m^2
 };
 
 /// Linearized problem over the horizon. Allocate(h_max) once; Build...() reuses memory.

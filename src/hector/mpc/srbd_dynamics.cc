@@ -19,10 +19,11 @@ void LinearizeSrbdStep(const SrbdParams& params, const SrbdStepInput& in, double
   // plus the estimated external force at the CoM
   step->accel_affine =
       Vec3(0.0, 0.0, -(params.mass + m_o) * kGravity / params.mass) + in.f_ext_W / params.mass;
-  // sigma_o r_o x (-m_o g e_z) + m_ext; the payload's own inertia is ignored (external-force
-  // model)
+  // sigma_o r_o x (-m_o g e_z) + m_ext + m_legs; the payload's own inertia is ignored
+  // (external-force model)
   step->angular_affine =
-      step->inertia_W_inv * (in.r_payload.cross(Vec3(0.0, 0.0, -m_o * kGravity)) + in.m_ext_W);
+      step->inertia_W_inv *
+      (in.r_payload.cross(Vec3(0.0, 0.0, -m_o * kGravity)) + in.m_ext_W + in.m_legs_W);
   step->velocity_gain = dt / params.mass;
   int s = 0;
   for (int leg = 0; leg < kNumLegs; ++leg) {

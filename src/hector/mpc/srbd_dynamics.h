@@ -12,7 +12,11 @@
 //   dTheta/dt = E^-1(Theta_lin) omega_W        exact Z-Y-X map, frozen at Theta_lin[k]
 //   m dv/dt   = sum_m sigma_m F_m - (m + sigma_o m_o) g e_z + f_ext     (payload pulls DOWN)
 //   I_W domega/dt = sum_m sigma_m (r_m x F_m + M_m) + sigma_o r_o x (-m_o g e_z) + m_ext
+//                   + m_legs
 // with I_W = R I_B R^T, R = R(Theta_lin[k]), r_m = p_foot,m - p_c, r_o = p_payload - p_c.
+// m_legs = -dL_q/dt is the reaction of the legs' joint motion (issue #12): the centroidal
+// momentum is I_C omega + L_q, with L_q the legs' angular momentum from their joint rates
+// alone (control/leg_momentum_plan.h plans it, a known term per step; 0 when not modelled).
 // omega x I omega is dropped (small angular velocity). The payload is an external force
 // (P "External Force Model"): its own inertia is ignored (8 kg at 0.2 m would add about
 // 0.3 kg m^2 to I_yy). f_ext, m_ext: an estimated external wrench at the CoM (a sustained
@@ -62,6 +66,7 @@ struct SrbdStepInput {
   Vec3 r_payload = Vec3::Zero();      // r_o = p_payload - p_c [m]
   Vec3 f_ext_W = Vec3::Zero();        // external force on the robot at the CoM [N]
   Vec3 m_ext_W = Vec3::Zero();        // external moment about the CoM [N m]
+  Vec3 m_legs_W = Vec3::Zero();       // -dL_q/dt over the step, about the CoM [N m]
 };
 
 /// Linearized, discretized dynamics of one horizon step in structured form.
@@ -71,7 +76,8 @@ struct SrbdStep {
   double dt = 0.0;                 // s
   Mat3 euler_rate_map = Mat3::Identity();  // T = E^-1(Theta_lin): Theta_dot = T omega_W
   Vec3 accel_affine = Vec3::Zero();        // a_v = f_ext / m - (m + sigma_o m_o) g / m e_z [m/s^2]
-  Vec3 angular_affine = Vec3::Zero();      // a_w = I_W^-1 (sigma_o r_o x (-m_o g e_z) + m_ext)
+  Vec3 angular_affine = Vec3::Zero();      // a_w = I_W^-1 (sigma_o r_o x (-m_o g e_z) + m_ext
+                                           //                + m_legs)
   Mat3 inertia_W_inv = Mat3::Identity();   // I_W^-1
   int num_stance = 0;                      // stance feet (0, 1, 2)
   std::array<int, kNumLegs> stance_leg{};  // leg of stance slot s (left before right)

@@ -85,7 +85,7 @@ struct LogColumns {
   int t, com, com_v, trunk, rpy, w_B, foot[kNumLegs], contact[kNumLegs], grf[kNumLegs], cmd;
   int q, qd, tau_cmd, tau;
   int com_ref, com_ref_v, yaw_ref, yaw_rate_W, mpc_F[kNumLegs], mpc_M[kNumLegs], mpc_us, fsm,
-      stance[kNumLegs], saturated, f_ext, m_ext, f_ext_used, push;
+      stance[kNumLegs], saturated, f_ext, m_ext, f_ext_used, push, L_legs, L_plan, m_legs;
 };
 
 LogColumns DeclareColumns(io::CsvLog* log, int num_joints) {
@@ -120,6 +120,9 @@ LogColumns DeclareColumns(io::CsvLog* log, int num_joints) {
   c.f_ext = log->AddColumns({"ext_fx_W_N", "ext_fy_W_N", "ext_fz_W_N"});
   c.m_ext = log->AddColumns({"ext_mx_W_Nm", "ext_my_W_Nm", "ext_mz_W_Nm"});
   c.f_ext_used = log->AddColumn("ext_wrench_used");
+  c.L_legs = log->AddColumns({"legs_Lx_W_Nms", "legs_Ly_W_Nms", "legs_Lz_W_Nms"});
+  c.L_plan = log->AddColumns({"legs_plan_Lx_W_Nms", "legs_plan_Ly_W_Nms", "legs_plan_Lz_W_Nms"});
+  c.m_legs = log->AddColumns({"legs_mx_W_Nm", "legs_my_W_Nm", "legs_mz_W_Nm"});
   std::vector<std::string> names;
   for (int j = 0; j < num_joints; ++j) names.push_back(std::string("q_") + sim::kJointNames[j] + "_rad");
   c.q = log->AddColumns(names);
@@ -401,6 +404,9 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
           Put3(row, col.f_ext, tm.f_ext_W);
           Put3(row, col.m_ext, tm.m_ext_W);
           row[col.f_ext_used] = tm.f_ext_used ? 1.0 : 0.0;
+          Put3(row, col.L_legs, tm.L_legs_W);
+          Put3(row, col.L_plan, tm.L_legs_plan_W);
+          Put3(row, col.m_legs, tm.m_legs_W);
         }
         row[col.yaw_rate_W] = s.yaw_rate_W;
         row[col.saturated] = torques.num_saturated();
