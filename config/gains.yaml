@@ -9,9 +9,11 @@ swing:
   # foot pitch and yaw (roll is not controllable). Turning at 2 rad/s the swing foot yaws
   # about 1 rad in a 0.2 s swing; the MPC predicts the legs' momentum from that plan
   # (control/leg_momentum_plan.h), so the foot must follow it: 20 / 0.5 lagged it by 30-40 ms
-  # and the predicted reaction then excited the yaw rate (turn RMSE 1.05 rad/s)
-  kp_orientation: 500.0         # N m/rad
-  kd_orientation: 10.0          # N m s/rad
+  # and the predicted reaction then excited the yaw rate. With the inertia feed-forward below,
+  # 300 / 4 follows it; 500 / 10 made the hip yaw torque ring at ~140 Hz (the leg's yaw
+  # inertia about its hip axis is ~0.007 kg m^2: kd dt / I must stay well below 1 at 1 kHz)
+  kp_orientation: 300.0         # N m/rad
+  kd_orientation: 4.0           # N m s/rad
   apex_height: 0.08             # m, above the higher of liftoff and touchdown
   k_c: 0.05                     # s, Raibert feedback k_c (v_c - v_cmd)
   hip_extra_width: 0.0          # m, outward, added to the hip's lateral offset

@@ -1,6 +1,11 @@
 # Force-and-moment MPC (SPEC sections 4-6). Every key is listed in src/hector/mpc/mpc_config.h.
-horizon: 10                 # prediction steps h (up to 100; h = 50 at dt = 0.03 is 1.5 s)
-dt: 0.04                    # MPC step [s]
+# h = 20 at 0.02 s: the same 0.4 s (one gait period) as SPEC's h = 10 at 0.04 s, at half
+# the step. On the model's own inertia the MPC's moments are cheap against the yaw error
+# (deadbeat-like plans), so its yaw-rate feedback is about as fast as one MPC step allows:
+# stepping in place, the trunk's yaw rate varies by sd 0.21 rad/s at dt 0.04 and 0.14 at
+# dt 0.02 (turn RMSE 0.25 -> 0.19 rad/s, biped 0.28 -> 0.21; docs/mpc_model.md)
+horizon: 20                 # prediction steps h (up to 100; h = 50 at dt = 0.03 is 1.5 s)
+dt: 0.02                    # MPC step [s]
 solver: dense               # dense (condensed QP, dual active set) | riccati (stage-wise, IPM)
 # Q over [p (3); Theta (3); v (3); omega (3); 1], R over [F1; F2; M1; M2].
 # Q is the paper's. R: the paper's R = 1e-3 (forces), 5e-3 (moments) (the code default in
