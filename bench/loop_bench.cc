@@ -220,10 +220,7 @@ class WalkLoop {
     op.vy = cmd.vy;
     op.yaw_rate = cmd.yaw_rate;
     op.height = cmd.height;
-    if (cmd.gait != nullptr) {
-      const std::optional<gait::GaitId> id = gait::GaitIdFromName(*cmd.gait);
-      if (id) op.gait = *id;
-    }
+    if (cmd.gait) op.gait = *cmd.gait;
     controller.SetCommand(op);
     // the MPC solved this tick if its timings changed (no solve counter in the API)
     const mpc::MpcTimings before = controller.mpc().timings();
@@ -325,7 +322,7 @@ class WalkLoop {
 std::string Label(const WalkLoop& loop) {
   const RunConfig& c = loop.config();
   return c.scenario.name + " mpc " + std::to_string(std::lround(c.controller.mpc_rate_hz)) +
-         " Hz " + c.mpc.solver + " h" + std::to_string(c.mpc.horizon);
+         " Hz " + std::string(EnumToName(c.mpc.solver)) + " h" + std::to_string(c.mpc.horizon);
 }
 
 // Steps the loop through one benchmark iteration's segment; rebuilds it (untimed) first when

@@ -56,7 +56,7 @@ void RunMpcTicks(benchmark::State& state, bool riccati, bool walking, int h, boo
   MpcConfig config;
   config.horizon = h;
   config.dt = dt;
-  config.solver = riccati ? "riccati" : "dense";
+  config.solver = riccati ? MpcSolver::kRiccati : MpcSolver::kDense;
   config.riccati_tolerance = 1e-5;  // config/mpc.yaml
   ForceMpc mpc;
   mpc.Setup(config, SrbdParams{});

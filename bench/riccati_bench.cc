@@ -46,7 +46,7 @@ double Quantile(std::vector<double>* v, double q) {
 void BM_Riccati(benchmark::State& state, int horizon, bool walking, double push) {
   const double dt = horizon <= 10 ? 0.04 : 0.03;
   mpc::test::Scenario sc(horizon, dt, walking, push);
-  sc.config.solver = "riccati";
+  sc.config.solver = mpc::MpcSolver::kRiccati;
   mpc::MpcHorizon hz;
   hz.Allocate(horizon);
   mpc::BuildHorizon(sc.params, sc.config, sc.input, &hz);

@@ -26,9 +26,17 @@ TEST(KeyListTest, ListsEveryKeyWithTypeDefaultRangeAndDoc) {
   EXPECT_EQ(horizon->allowed, "[1, 100]");
   EXPECT_EQ(horizon->doc, "prediction steps");
 
+  // a choice: its enum's names are the allowed values, the default is a name
   const KeyInfo* solver = Find(keys, "mpc.solver");
   ASSERT_NE(solver, nullptr);
+  EXPECT_EQ(solver->type, "choice");
+  EXPECT_EQ(solver->default_text, "riccati");
   EXPECT_EQ(solver->allowed, "dense | riccati");
+  const KeyInfo* fallbacks = Find(keys, "fallbacks");
+  ASSERT_NE(fallbacks, nullptr);
+  EXPECT_EQ(fallbacks->type, "list of choice");
+  EXPECT_EQ(fallbacks->default_text, "[riccati]");
+  EXPECT_EQ(fallbacks->allowed, "dense | riccati");
 
   const KeyInfo* q = Find(keys, "mpc.weights.q");
   ASSERT_NE(q, nullptr);
@@ -47,7 +55,11 @@ TEST(KeyListTest, ListsEveryKeyWithTypeDefaultRangeAndDoc) {
   const KeyInfo* step_t = Find(keys, "steps[].t");
   ASSERT_NE(step_t, nullptr);
   EXPECT_TRUE(step_t->required);
-  EXPECT_NE(Find(keys, "steps[].gait"), nullptr);
+  const KeyInfo* gait = Find(keys, "steps[].gait");
+  ASSERT_NE(gait, nullptr);
+  EXPECT_EQ(gait->type, "choice or none");
+  EXPECT_EQ(gait->default_text, "none");
+  EXPECT_EQ(gait->allowed, "stand | walk | off");
 
   const KeyInfo* limit = Find(keys, "limit");
   ASSERT_NE(limit, nullptr);
@@ -69,7 +81,8 @@ TEST(KeyListTest, PrefixAndFormatting) {
   EXPECT_THAT(table, HasSubstr("{[1, 100]} prediction steps"));
   const std::string markdown = FormatKeyMarkdown(keys);
   EXPECT_THAT(markdown, HasSubstr("| `mpc.horizon` | int | `10` | [1, 100] | prediction steps |"));
-  EXPECT_THAT(markdown, HasSubstr("dense \\| riccati"));
+  EXPECT_THAT(markdown, HasSubstr("| `mpc.solver` | choice | `riccati` | dense \\| riccati | QP solver |"));
+  EXPECT_THAT(table, HasSubstr("{dense | riccati} QP solver"));
 }
 
 }  // namespace

@@ -9,6 +9,7 @@ namespace hector::io {
 namespace {
 
 using ::testing::HasSubstr;
+using test::Gait;
 using test::Plain;
 using test::Root;
 
@@ -30,7 +31,25 @@ TEST(OverrideTest, SetsNestedScalar) {
   ApplyOverride("mpc.weights.r = 0.5", &plain);
   EXPECT_EQ(plain.mpc.weights.r, 0.5);
   ApplyOverride("mpc.solver=dense", &plain);
-  EXPECT_EQ(plain.mpc.solver, "dense");
+  EXPECT_EQ(plain.mpc.solver, test::Solver::kDense);
+}
+
+TEST(OverrideTest, SetsChoicesByName) {
+  Plain plain;
+  ApplyOverride("steps=[{t: 0}]", &plain);
+  ApplyOverride("steps[0].gait=off", &plain);
+  EXPECT_EQ(plain.steps[0].gait, Gait::kOff);
+  ApplyOverride("steps[0].gait=\"walk\"", &plain);
+  EXPECT_EQ(plain.steps[0].gait, Gait::kWalk);
+  ApplyOverride("steps[0].gait=~", &plain);
+  EXPECT_FALSE(plain.steps[0].gait.has_value());
+  // a bad name leaves the field as it was
+  plain.mpc.solver = test::Solver::kRiccati;
+  const ConfigError e = OverrideError("mpc.solver=ricati");
+  EXPECT_EQ(e.key(), "mpc.solver");
+  EXPECT_EQ(e.reason(), "must be one of 'dense', 'riccati', got 'ricati' (did you mean 'riccati'?)");
+  EXPECT_THROW(ApplyOverride("mpc.solver=osqp", &plain), ConfigError);
+  EXPECT_EQ(plain.mpc.solver, test::Solver::kRiccati);
 }
 
 TEST(OverrideTest, SetsSequencesAndElements) {
@@ -44,7 +63,7 @@ TEST(OverrideTest, SetsSequencesAndElements) {
   ApplyOverride("steps[1].vx=0.3", &plain);
   ApplyOverride("steps.0.gait=walk", &plain);
   EXPECT_EQ(plain.steps[1].vx, 0.3);
-  EXPECT_EQ(plain.steps[0].gait, "walk");
+  EXPECT_EQ(plain.steps[0].gait, Gait::kWalk);
   // index == size appends a default element
   ApplyOverride("steps[2].t=5", &plain);
   ASSERT_EQ(plain.steps.size(), 3u);
@@ -131,7 +150,7 @@ TEST(OverrideTest, BadIndexAndSyntax) {
 
 TEST(OverrideTest, FailedOverrideLeavesListUnchanged) {
   Plain plain;
-  plain.steps = {test::Step{1.0, 0.0, "stand"}};
+  plain.steps = {test::Step{1.0, 0.0, Gait::kStand}};
   EXPECT_THROW(ApplyOverride("steps[1].vx=abc", &plain), ConfigError);
   EXPECT_EQ(plain.steps.size(), 1u);
 }

@@ -4,6 +4,7 @@
 #include <array>
 #include <limits>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,18 @@
 #include "hector/common/visit.h"
 
 namespace hector::io::test {
+
+/// A choice field: an enum with a name table (common/visit.h).
+enum class Solver { kDense, kRiccati };
+inline constexpr EnumName<Solver> kSolverNames[] = {{Solver::kDense, "dense"},
+                                                    {Solver::kRiccati, "riccati"}};
+constexpr std::span<const EnumName<Solver>> EnumNames(Solver) { return kSolverNames; }
+
+/// A choice with a name that YAML 1.1 reads as a bool ("off"): the writer quotes it.
+enum class Gait { kStand, kWalk, kOff };
+inline constexpr EnumName<Gait> kGaitNames[] = {
+    {Gait::kStand, "stand"}, {Gait::kWalk, "walk"}, {Gait::kOff, "off"}};
+constexpr std::span<const EnumName<Gait>> EnumNames(Gait) { return kGaitNames; }
 
 struct Weights {
   Vec3 q = Vec3(1.0, 2.0, 3.0);
@@ -25,13 +38,13 @@ struct Weights {
 struct Mpc {
   int horizon = 10;
   double dt = 0.04;
-  std::string solver = "riccati";
+  Solver solver = Solver::kRiccati;
   Weights weights;
   template <typename Archive>
   void Visit(Archive* a) {
     a->Visit("horizon", &horizon, "prediction steps", Range{1, 100});
     a->Visit("dt", &dt, "MPC step [s]", Range{1e-3, 0.2});
-    a->Visit("solver", &solver, "QP solver", Choices{{"dense", "riccati"}});
+    a->Visit("solver", &solver, "QP solver");
     a->Visit("weights", &weights, "cost weights");
   }
 };
@@ -39,7 +52,7 @@ struct Mpc {
 struct Step {
   double t = 0.0;
   double vx = 0.0;
-  std::string gait = "stand";
+  std::optional<Gait> gait;  // none: keep
   template <typename Archive>
   void Visit(Archive* a) {
     a->VisitRequired("t", &t, "start time [s]", Range{0.0, 1e6});
@@ -58,6 +71,7 @@ struct Root {
   std::optional<double> limit;
   Eigen::VectorXd free = Eigen::VectorXd::Zero(2);
   Mpc mpc;
+  std::vector<Solver> fallbacks = {Solver::kRiccati};
   std::vector<Step> steps;
   template <typename Archive>
   void Visit(Archive* a) {
@@ -70,6 +84,7 @@ struct Root {
     a->Visit("limit", &limit, "optional limit", Range{0.0, std::numeric_limits<double>::infinity()});
     a->Visit("free", &free, "free-length vector");
     a->Visit("mpc", &mpc, "MPC options");
+    a->Visit("fallbacks", &fallbacks, "solvers to try next");
     a->Visit("steps", &steps, "command steps");
   }
 };

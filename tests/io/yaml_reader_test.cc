@@ -13,7 +13,9 @@ namespace hector::io {
 namespace {
 
 using ::testing::HasSubstr;
+using test::Gait;
 using test::Root;
+using test::Solver;
 
 // Loads text and returns the ConfigError it throws (fails the test if none).
 ConfigError LoadError(const std::string& text, const std::string& file = "test.yaml") {
@@ -45,6 +47,7 @@ mpc:
   solver: dense
   weights:
     q: [10, 20, 30]
+fallbacks: [dense, riccati]
 steps:
   - {t: 0, vx: 0.1}
   - {t: 2.5, gait: walk}
@@ -62,14 +65,15 @@ steps:
   EXPECT_EQ(root.free.size(), 4);
   EXPECT_EQ(root.mpc.horizon, 50);
   EXPECT_EQ(root.mpc.dt, 0.04);  // absent: default kept
-  EXPECT_EQ(root.mpc.solver, "dense");
+  EXPECT_EQ(root.mpc.solver, Solver::kDense);
   EXPECT_EQ(root.mpc.weights.q, Vec3(10, 20, 30));
   EXPECT_EQ(root.mpc.weights.r, 1e-4);
   ASSERT_EQ(root.steps.size(), 2u);
   EXPECT_EQ(root.steps[0].vx, 0.1);
-  EXPECT_EQ(root.steps[0].gait, "stand");  // element default
+  EXPECT_EQ(root.fallbacks, (std::vector<Solver>{Solver::kDense, Solver::kRiccati}));
+  EXPECT_FALSE(root.steps[0].gait.has_value());  // element default: none
   EXPECT_EQ(root.steps[1].t, 2.5);
-  EXPECT_EQ(root.steps[1].gait, "walk");
+  EXPECT_EQ(root.steps[1].gait, Gait::kWalk);
 }
 
 TEST(YamlReaderTest, PartialLoadKeepsCurrentValues) {
@@ -187,10 +191,38 @@ TEST(YamlReaderTest, NanAndInfinity) {
 }
 
 TEST(YamlReaderTest, BadChoice) {
-  const ConfigError e = LoadError("duration_s: 1\nmpc:\n  solver: qpoases\n");
+  ConfigError e = LoadError("duration_s: 1\nmpc:\n  solver: qpoases\n");
   EXPECT_EQ(e.key(), "mpc.solver");
   EXPECT_EQ(e.line(), 3);
   EXPECT_EQ(e.reason(), "must be one of 'dense', 'riccati', got 'qpoases'");
+  // a near miss names the closest valid name
+  e = LoadError("duration_s: 1\nmpc: {solver: ricatti}\n");
+  EXPECT_EQ(e.reason(), "must be one of 'dense', 'riccati', got 'ricatti' (did you mean 'riccati'?)");
+  // names are case-sensitive, as keys are
+  e = LoadError("duration_s: 1\nmpc: {solver: Dense}\n");
+  EXPECT_THAT(e.reason(), HasSubstr("did you mean 'dense'"));
+  e = LoadError("duration_s: 1\nmpc: {solver: [dense]}\n");
+  EXPECT_EQ(e.reason(), "expected a name, got a sequence");
+  // inside lists and optionals
+  e = LoadError("duration_s: 1\nfallbacks: [dense, osqp]\n");
+  EXPECT_EQ(e.key(), "fallbacks[1]");
+  EXPECT_EQ(e.line(), 2);
+  e = LoadError("duration_s: 1\nsteps:\n  - {t: 0, gait: trot}\n");
+  EXPECT_EQ(e.key(), "steps[0].gait");
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.reason(), "must be one of 'stand', 'walk', 'off', got 'trot'");
+}
+
+TEST(YamlReaderTest, ChoiceNamesThatLookLikeOtherTypes) {
+  // "off" is a name here, not YAML 1.1's false; ~ clears an optional choice
+  Root root;
+  LoadYamlString("duration_s: 1\nsteps:\n  - {t: 0, gait: off}\n  - {t: 1, gait: ~}\n",
+                 &root);
+  ASSERT_EQ(root.steps.size(), 2u);
+  EXPECT_EQ(root.steps[0].gait, Gait::kOff);
+  EXPECT_FALSE(root.steps[1].gait.has_value());
+  LoadYamlString("duration_s: 1\nsteps: [{t: 0, gait: \"off\"}]\n", &root);
+  EXPECT_EQ(root.steps[0].gait, Gait::kOff);
 }
 
 TEST(YamlReaderTest, WrongVectorLength) {
@@ -203,6 +235,22 @@ TEST(YamlReaderTest, WrongVectorLength) {
   EXPECT_EQ(e.reason(), "expected a sequence of 2 elements, got 3");
   e = LoadError("duration_s: 1\npoints: [[1, 2]]\n");
   EXPECT_EQ(e.key(), "points[0]");
+}
+
+TEST(YamlReaderTest, UnknownKeyIsReportedBeforeAMissingRequiredOne) {
+  // a typo of a required key: the typo is the error, with the key it resembles
+  ConfigError e = LoadError("name: x\nduraton_s: 1\n");
+  EXPECT_EQ(e.key(), "duraton_s");
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_EQ(e.reason(), "unknown key (did you mean 'duration_s'?)");
+  // the same inside a list element
+  e = LoadError("duration_s: 1\nsteps:\n  - {tt: 0, vx: 1}\n");
+  EXPECT_EQ(e.key(), "steps[0].tt");
+  EXPECT_EQ(e.reason(), "unknown key (did you mean 't'?)");
+  // an unrelated unknown key also comes first
+  e = LoadError("name: x\nbogus_key: 1\n");
+  EXPECT_EQ(e.key(), "bogus_key");
+  EXPECT_EQ(e.reason(), "unknown key");
 }
 
 TEST(YamlReaderTest, MissingRequiredKey) {
@@ -287,6 +335,18 @@ TEST(YamlReaderTest, LoadsFileWithLineNumbers) {
     EXPECT_EQ(e.key(), "mpc.dt");
   }
   std::remove(path.c_str());
+}
+
+TEST(YamlUtilTest, ClosestName) {
+  const std::vector<std::string> keys = {"name", "duration_s", "standing", "step_in_place"};
+  EXPECT_EQ(detail::ClosestName("nmae", keys), "name");            // transposition
+  EXPECT_EQ(detail::ClosestName("duraton_s", keys), "duration_s");  // deletion
+  EXPECT_EQ(detail::ClosestName("stand", keys), "standing");        // prefix
+  EXPECT_EQ(detail::ClosestName("step", keys), "step_in_place");
+  EXPECT_EQ(detail::ClosestName("nam", keys), "name");
+  EXPECT_EQ(detail::ClosestName("st", keys), "");      // too short for a prefix match
+  EXPECT_EQ(detail::ClosestName("bogus", keys), "");
+  EXPECT_EQ(detail::ClosestName("x", {}), "");
 }
 
 TEST(YamlUtilTest, StrictNumberParsing) {

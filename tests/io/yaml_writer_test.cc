@@ -12,7 +12,9 @@ namespace hector::io {
 namespace {
 
 using ::testing::HasSubstr;
+using test::Gait;
 using test::Root;
+using test::Solver;
 
 bool SameRoot(const Root& a, const Root& b) {
   // compare through the writer: every visited field, exactly
@@ -30,9 +32,11 @@ Root Sample() {
   root.limit = std::numeric_limits<double>::infinity();
   root.free = Eigen::VectorXd::LinSpaced(3, 0.0, 1.0);
   root.mpc.horizon = 42;
-  root.mpc.solver = "dense";
+  root.mpc.solver = Solver::kDense;
+  root.fallbacks = {Solver::kDense, Solver::kRiccati};
   root.mpc.weights.q = Vec3(5e-7, 1.0, 123456.789);
-  root.steps = {test::Step{0.0, 0.5, "walk"}, test::Step{3.0, -0.25, ""}};
+  root.steps = {test::Step{0.0, 0.5, Gait::kWalk}, test::Step{3.0, -0.25, std::nullopt},
+                test::Step{4.0, 0.0, Gait::kOff}};
   return root;
 }
 
@@ -50,9 +54,13 @@ TEST(YamlWriterTest, RoundTripIsExact) {
   EXPECT_EQ(*loaded.limit, *original.limit);
   EXPECT_EQ(loaded.free, original.free);
   EXPECT_EQ(loaded.mpc.weights.q, original.mpc.weights.q);
-  ASSERT_EQ(loaded.steps.size(), 2u);
-  EXPECT_EQ(loaded.steps[1].gait, "");
+  EXPECT_EQ(loaded.mpc.solver, Solver::kDense);
+  EXPECT_EQ(loaded.fallbacks, original.fallbacks);
+  ASSERT_EQ(loaded.steps.size(), 3u);
+  EXPECT_EQ(loaded.steps[0].gait, Gait::kWalk);
+  EXPECT_FALSE(loaded.steps[1].gait.has_value());
   EXPECT_EQ(loaded.steps[1].vx, -0.25);
+  EXPECT_EQ(loaded.steps[2].gait, Gait::kOff);
 }
 
 TEST(YamlWriterTest, DefaultsRoundTrip) {
@@ -80,6 +88,11 @@ TEST(YamlWriterTest, ReadableLayout) {
   EXPECT_THAT(text, HasSubstr("q: [5.0e-07, 1, 123456.789]"));
   EXPECT_THAT(text, HasSubstr("duration_s: 0.30000000000000004"));
   EXPECT_THAT(text, HasSubstr("name: \"true\""));
+  // choices are written as their names; "off" quoted, as YAML 1.1 would read false
+  EXPECT_THAT(text, HasSubstr("  solver: dense\n"));
+  EXPECT_THAT(text, HasSubstr("fallbacks: [dense, riccati]"));
+  EXPECT_THAT(text, HasSubstr("gait: walk"));
+  EXPECT_THAT(text, HasSubstr("gait: \"off\""));
 }
 
 TEST(YamlWriterTest, CommentsCarryDocStrings) {

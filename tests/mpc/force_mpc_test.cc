@@ -17,7 +17,7 @@ namespace {
 using test::Scenario;
 
 MpcConfig WithSolver(MpcConfig c, const char* solver) {
-  c.solver = solver;
+  c.solver = *EnumFromName<MpcSolver>(solver);
   return c;
 }
 
@@ -115,7 +115,7 @@ TEST(ForceMpcTest, LateralOffsetIsRestored) {
     for (int axis : {kPx, kPy}) {
       for (double offset : {0.01, -0.02}) {
         Scenario s(10, 0.04, false);
-        s.config.solver = solver;
+        s.config.solver = *EnumFromName<MpcSolver>(solver);
         for (int i = 0; i < 6; ++i) s.config.r_weights(i) = 1e-4;
         for (int i = 6; i < 12; ++i) s.config.r_weights(i) = 5e-4;
         s.input.x0[axis] = offset;

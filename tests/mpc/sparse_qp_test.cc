@@ -45,7 +45,7 @@ MpcConfig SequenceConfig(const char* solver) {
   MpcConfig config;
   config.horizon = kHorizon;
   config.dt = kDt;
-  config.solver = solver;
+  config.solver = *EnumFromName<MpcSolver>(solver);
   config.riccati_tolerance = kRiccatiTolerance;
   return config;
 }

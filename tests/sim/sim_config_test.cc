@@ -41,12 +41,12 @@ TEST(SimConfigTest, OutOfRangeValueIsRejected) {
 
 TEST(SimConfigTest, TerrainConfigRoundTrips) {
   TerrainConfig t;
-  t.type = "slats";
+  t.type = TerrainType::kSlats;
   t.slat_heights = {0.01, 0.03};
   const std::string yaml = io::WriteYaml(t);
   TerrainConfig back;
   io::ReadYaml(YAML::Load(yaml), &back, "terrain");
-  EXPECT_EQ(back.type, "slats");
+  EXPECT_EQ(back.type, TerrainType::kSlats);
   EXPECT_EQ(back.slat_heights, t.slat_heights);
   TerrainConfig bad;
   EXPECT_THROW(io::ApplyOverrides({"type=lava"}, &bad), ConfigError);

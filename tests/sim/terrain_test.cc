@@ -95,7 +95,7 @@ TEST(TerrainTest, FlatSceneOfTheRepositoryModels) {
 
 TEST(TerrainTest, SlopeHasTheConfiguredAngle) {
   TerrainConfig t;
-  t.type = "slope";
+  t.type = TerrainType::kSlope;
   t.slope_deg = 18.0;
   MujocoPlant plant(BuildScene(t, "test_biped.xml", TestModelsDir()), Quiet());
   const double tan = std::tan(18.0 * std::numbers::pi / 180.0);
@@ -111,7 +111,7 @@ TEST(TerrainTest, SlopeHasTheConfiguredAngle) {
 
 TEST(TerrainTest, SlatsHaveTheConfiguredHeights) {
   TerrainConfig t;
-  t.type = "slats";
+  t.type = TerrainType::kSlats;
   t.slat_heights = {0.02, 0.04, 0.06};
   MujocoPlant plant(BuildScene(t, "test_biped.xml", TestModelsDir()), Quiet());
   for (int i = 0; i < 3; ++i) {
@@ -123,7 +123,7 @@ TEST(TerrainTest, SlatsHaveTheConfiguredHeights) {
 
 TEST(TerrainTest, RandomSlatsAreLooseBodiesPlacedBySeed) {
   TerrainConfig t;
-  t.type = "random_slats";
+  t.type = TerrainType::kRandomSlats;
   t.random_slat_count = 10;
   t.random_seed = 3;
   const std::string xml3 = TerrainSceneXml(t, "r.xml");
@@ -150,7 +150,7 @@ TEST(TerrainTest, RandomSlatsAreLooseBodiesPlacedBySeed) {
 
 TEST(TerrainTest, SeesawTiltsUnderOneFoot) {
   TerrainConfig t;
-  t.type = "seesaw";
+  t.type = TerrainType::kSeesaw;
   t.seesaw_amplitude_deg = 5.0;
   t.seesaw_frequency_hz = 0.5;
   Scene scene = BuildScene(t, "test_biped.xml", TestModelsDir());
@@ -168,10 +168,16 @@ TEST(TerrainTest, SeesawTiltsUnderOneFoot) {
   EXPECT_TRUE(plant.ground_truth().foot_contact[kRight]);
 }
 
-TEST(TerrainTest, UnknownTypeIsAConfigError) {
-  TerrainConfig t;
-  t.type = "lava";
-  EXPECT_THROW(TerrainSceneXml(t, "r.xml"), ConfigError);
+TEST(TerrainTest, EveryTypeNamesItsScene) {
+  // the scene model is named after the terrain type, for every value of the name table
+  for (const EnumName<TerrainType>& entry : kTerrainTypeNames) {
+    TerrainConfig t;
+    t.type = entry.value;
+    const std::string xml = TerrainSceneXml(t, "r.xml");
+    EXPECT_NE(xml.find("model=\"hector_terrain_" + std::string(entry.name) + "\""),
+              std::string::npos)
+        << entry.name;
+  }
 }
 
 }  // namespace

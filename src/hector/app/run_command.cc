@@ -45,7 +45,7 @@ void Run(const RunArgs& args) {
   if (r.mpc_updates > 0) {
     std::printf("  mpc:     %s h %d, %lld updates, %lld failed, median %.0f us, p99 %.0f us, "
                 "max %.0f us\n",
-                config.mpc.solver.c_str(), config.mpc.horizon,
+                std::string(EnumToName(config.mpc.solver)).c_str(), config.mpc.horizon,
                 static_cast<long long>(r.mpc_updates), static_cast<long long>(r.mpc_failures),
                 r.mpc_median_us, r.mpc_p99_us, r.mpc_max_us);
   }

@@ -31,7 +31,7 @@ bool AllFinite(const Eigen::MatrixBase<Derived>& v) {
 void HectorController::Setup(const model::RobotModel& model, const ControllerConfig& config,
                              const mpc::MpcConfig& mpc_config, const GainsConfig& gains,
                              const gait::GaitLibrary& gaits, double control_period) {
-  if (config.state_source != "ground_truth") {
+  if (config.state_source != StateSource::kGroundTruth) {
     throw ConfigError("", 0, "control.state_source",
                       "the state estimator is not available yet; use ground_truth");
   }
@@ -116,9 +116,11 @@ void HectorController::EnterBalance() {
 }
 
 bool HectorController::UseExternalWrench() const {
-  const std::string& use = config_.external_wrench.use;
-  if (use == "off" || !observer_.active()) return false;
-  if (use == "always") return state_ == FsmState::kBalance || state_ == FsmState::kWalk;
+  const ExternalWrenchUse use = config_.external_wrench.use;
+  if (use == ExternalWrenchUse::kOff || !observer_.active()) return false;
+  if (use == ExternalWrenchUse::kAlways) {
+    return state_ == FsmState::kBalance || state_ == FsmState::kWalk;
+  }
   return state_ == FsmState::kBalance;
 }
 

@@ -30,7 +30,7 @@ namespace hector::control {
 
 /// Controller settings (config/controller.yaml).
 struct ControllerConfig {
-  std::string state_source = "ground_truth";  // "ground_truth" (cheater) | "estimator"
+  StateSource state_source = StateSource::kGroundTruth;  // ground truth (cheater) | estimator
   double mpc_rate_hz = 200.0;      // MPC solves per second (100 to 1000), plan held between
   double start_time = 0.0;         // s, passive until then, then stand up
   double stand_up_time = 1.0;      // s, joint blend to the nominal stance
@@ -63,8 +63,8 @@ struct ControllerConfig {
 
   template <typename Archive>
   void Visit(Archive* a) {
-    a->Visit("state_source", &state_source, "state the controller uses",
-             Choices{{"ground_truth", "estimator"}});
+    a->Visit("state_source", &state_source,
+             "state the controller uses (a scenario run takes control.state_source)");
     a->Visit("mpc_rate_hz", &mpc_rate_hz, "MPC solve rate [Hz]", Range{10, 1000});
     a->Visit("start_time", &start_time, "passive until this time [s]", Range{0, 1e4});
     a->Visit("stand_up_time", &stand_up_time, "stand-up blend duration [s]", Range{0, 20});

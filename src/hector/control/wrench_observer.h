@@ -15,19 +15,30 @@
 // Frames: everything in W; forces in N, moments in N m about the CoM. Allocation-free.
 #pragma once
 
-#include <string>
+#include <span>
 
 #include "hector/common/types.h"
 #include "hector/common/visit.h"
 
 namespace hector::control {
 
+/// Where the external-wrench estimate enters the MPC (external_wrench.use): nowhere, in
+/// double-stance balance only, or also while walking (where leg swing dynamics bias it).
+enum class ExternalWrenchUse { kOff, kBalance, kAlways };
+inline constexpr EnumName<ExternalWrenchUse> kExternalWrenchUseNames[] = {
+    {ExternalWrenchUse::kOff, "off"},
+    {ExternalWrenchUse::kBalance, "balance"},
+    {ExternalWrenchUse::kAlways, "always"}};
+/// Name table of ExternalWrenchUse (common/visit.h).
+constexpr std::span<const EnumName<ExternalWrenchUse>> EnumNames(ExternalWrenchUse) {
+  return kExternalWrenchUseNames;
+}
+
 /// Settings of the observer and of how the controller uses the estimate
 /// (config/controller.yaml, group external_wrench).
 struct ExternalWrenchConfig {
-  /// where the estimate goes into the MPC: "off", "balance" (double-stance balance only), or
-  /// "always" (also while walking, where leg swing dynamics bias the estimate)
-  std::string use = "balance";
+  /// where the estimate goes into the MPC
+  ExternalWrenchUse use = ExternalWrenchUse::kBalance;
   double force_bandwidth = 10.0;   // rad/s, K of the force observer
   double moment_bandwidth = 0.0;   // rad/s, K of the moment observer (0: not estimated)
   double max_force = 60.0;         // N, |f_ext| limit (per horizontal axis and vertical)
@@ -42,8 +53,9 @@ struct ExternalWrenchConfig {
 
   template <typename Archive>
   void Visit(Archive* a) {
-    a->Visit("use", &use, "where the external-wrench estimate enters the MPC",
-             Choices{{"off", "balance", "always"}});
+    a->Visit("use", &use,
+             "where the external-wrench estimate enters the MPC (balance: double-stance "
+             "balance only; always: also walking)");
     a->Visit("force_bandwidth", &force_bandwidth, "force observer bandwidth [rad/s]",
              Range{0, 1000});
     a->Visit("moment_bandwidth", &moment_bandwidth,

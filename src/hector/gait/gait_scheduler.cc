@@ -20,23 +20,12 @@ double Frac(double x) { return x - std::floor(x); }
 }  // namespace
 
 const char* GaitName(GaitId id) {
-  switch (id) {
-    case GaitId::kStanding:
-      return "standing";
-    case GaitId::kWalk:
-      return "walk";
-    case GaitId::kStepInPlace:
-      return "step_in_place";
-  }
-  return "unknown";
+  // the table's names are string literals, so data() is null-terminated
+  const std::string_view name = EnumToName(id);
+  return name.empty() ? "unknown" : name.data();
 }
 
-std::optional<GaitId> GaitIdFromName(std::string_view name) {
-  for (GaitId id : {GaitId::kStanding, GaitId::kWalk, GaitId::kStepInPlace}) {
-    if (name == GaitName(id)) return id;
-  }
-  return std::nullopt;
-}
+std::optional<GaitId> GaitIdFromName(std::string_view name) { return EnumFromName<GaitId>(name); }
 
 const GaitConfig& GaitLibrary::Get(GaitId id) const {
   switch (id) {

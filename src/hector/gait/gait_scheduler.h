@@ -15,6 +15,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string_view>
 
 #include "hector/common/types.h"
@@ -25,6 +26,11 @@ namespace hector::gait {
 
 /// Gaits known by name.
 enum class GaitId : int { kStanding = 0, kWalk = 1, kStepInPlace = 2 };
+inline constexpr EnumName<GaitId> kGaitNames[] = {{GaitId::kStanding, "standing"},
+                                                  {GaitId::kWalk, "walk"},
+                                                  {GaitId::kStepInPlace, "step_in_place"}};
+/// Name table of GaitId (common/visit.h): the keys of GaitLibrary and of command scripts.
+constexpr std::span<const EnumName<GaitId>> EnumNames(GaitId) { return kGaitNames; }
 
 /// "standing", "walk", "step_in_place".
 const char* GaitName(GaitId id);

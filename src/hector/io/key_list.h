@@ -19,9 +19,9 @@ namespace hector::io {
 /// One documented key.
 struct KeyInfo {
   std::string key;           // dotted path, "terrain.slope.angle_deg", "commands[].vx"
-  std::string type;          // TypeName(): "number", "string", "number[3]", "mapping", ...
+  std::string type;          // TypeName(): "number", "choice", "number[3]", "mapping", ...
   std::string default_text;  // YAML text of the default ("0.6", "[0, 0, 0]", "none")
-  std::string allowed;       // "[1, 100]", ">= 0", "flat | slope", or ""
+  std::string allowed;       // "[1, 100]", ">= 0", "flat | slope" (an enum's names), or ""
   std::string doc;           // the Visit doc string
   bool required = false;     // declared with VisitRequired()
   bool section = false;      // a mapping or a list of mappings (its fields follow)
@@ -42,29 +42,23 @@ class KeyLister {
 
   template <typename T>
   void Visit(const char* name, T* field, const char* doc = "", Range range = {}) {
-    Add(name, *field, doc, detail::FormatRange(range), false);
-  }
-  template <typename T>
-  void Visit(const char* name, T* field, const char* doc, Choices choices) {
-    Add(name, *field, doc, detail::FormatChoices(choices), false);
+    Add(name, *field, doc, range, false);
   }
   template <typename T>
   void VisitRequired(const char* name, T* field, const char* doc = "", Range range = {}) {
-    Add(name, *field, doc, detail::FormatRange(range), true);
-  }
-  template <typename T>
-  void VisitRequired(const char* name, T* field, const char* doc, Choices choices) {
-    Add(name, *field, doc, detail::FormatChoices(choices), true);
+    Add(name, *field, doc, range, true);
   }
 
  private:
   template <typename T>
-  void Add(const char* name, const T& value, const char* doc, std::string allowed, bool required) {
+  void Add(const char* name, const T& value, const char* doc, const Range& range, bool required) {
     const std::string key = prefix_.empty() ? std::string(name) : prefix_ + "." + name;
     KeyInfo info;
     info.key = key;
     info.type = TypeName<T>();
-    info.allowed = std::move(allowed);
+    // a choice lists its enum's names, a number its range
+    const std::vector<std::string> names = AllowedNames<T>();
+    info.allowed = names.empty() ? detail::FormatRange(range) : detail::FormatNames(names);
     info.doc = doc != nullptr ? doc : "";
     info.required = required;
     if constexpr (VisitableBy<T, KeyLister>) {
@@ -117,6 +111,8 @@ std::string DefaultText(const T& value) {
     return FormatDouble(value);
   } else if constexpr (std::is_same_v<T, std::string>) {
     return NeedsQuotes(value) ? Cat({"\"", value, "\""}) : value;
+  } else if constexpr (NamedEnum<T>) {
+    return std::string(EnumToName(value));
   } else if constexpr (IsEigenVector<T>::value || IsStdArray<T>::value || IsStdVector<T>::value) {
     if constexpr (IsStructVector<T, KeyLister>::value) {
       return value.empty() ? "[]" : Cat({"[", std::to_string(value.size()), " entries]"});

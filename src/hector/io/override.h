@@ -5,7 +5,7 @@
 //   --set commands[1].vx=0.3        --set commands.1.vx=0.3      (list elements by index;
 //                                                                 index == size appends)
 //   --set pass.max_com_drift=null   (optional fields: null or ~ clears)
-// The same validation as files applies (types, Range, Choices, lengths); errors are ConfigError
+// The same validation as files applies (types, Range, enum names, lengths); errors are ConfigError
 // with the source ("--set") as the file, line 0 and the key as written.
 //
 // Usage:
@@ -52,9 +52,8 @@ struct OverrideState {
   ReadContext ctx;
 };
 
-template <typename T, typename Constraint>
-void ApplyAt(T* field, std::size_t depth, const Constraint& constraint,
-             const OverrideState& state);
+template <typename T>
+void ApplyAt(T* field, std::size_t depth, const Range& range, const OverrideState& state);
 
 /// Archive matching one path step against the fields a struct visits.
 class OverrideArchive {
@@ -66,28 +65,20 @@ class OverrideArchive {
     Match(name, field, range);
   }
   template <typename T>
-  void Visit(const char* name, T* field, const char* doc, Choices choices) {
-    Match(name, field, choices);
-  }
-  template <typename T>
   void VisitRequired(const char* name, T* field, const char* doc = "", Range range = {}) {
     Match(name, field, range);
-  }
-  template <typename T>
-  void VisitRequired(const char* name, T* field, const char* doc, Choices choices) {
-    Match(name, field, choices);
   }
 
   bool matched() const { return matched_; }
   const std::vector<std::string>& names() const { return names_; }
 
  private:
-  template <typename T, typename Constraint>
-  void Match(const char* name, T* field, const Constraint& constraint) {
+  template <typename T>
+  void Match(const char* name, T* field, const Range& range) {
     names_.emplace_back(name);
     if (matched_ || state_->steps[depth_].name != name) return;
     matched_ = true;
-    ApplyAt(field, depth_ + 1, constraint, *state_);
+    ApplyAt(field, depth_ + 1, range, *state_);
   }
 
   std::size_t depth_;
@@ -100,25 +91,24 @@ class OverrideArchive {
   throw ConfigError(state.ctx.file, 0, state.full_key, reason);
 }
 
-template <typename T, typename Constraint>
-void ApplyAt(T* field, std::size_t depth, const Constraint& constraint,
-             const OverrideState& state) {
+template <typename T>
+void ApplyAt(T* field, std::size_t depth, const Range& range, const OverrideState& state) {
   const std::string here = PathText(state.steps, depth);
   if (depth == state.steps.size()) {
     // leaf: strings take the raw text unless it is a plain or quoted YAML scalar
     if constexpr (std::is_same_v<T, std::string>) {
       if (!state.value.IsScalar()) {
-        ReadValue(YAML::Node(state.raw_value), field, here, constraint, state.ctx);
+        ReadValue(YAML::Node(state.raw_value), field, here, range, state.ctx);
         return;
       }
     }
-    ReadValue(state.value, field, here, constraint, state.ctx);
+    ReadValue(state.value, field, here, range, state.ctx);
     return;
   }
   const PathStep& step = state.steps[depth];
   if constexpr (IsStdOptional<T>::value) {
     if (!field->has_value()) field->emplace();
-    ApplyAt(&**field, depth, constraint, state);
+    ApplyAt(&**field, depth, range, state);
   } else if constexpr (VisitableBy<T, OverrideArchive>) {
     if (step.is_index()) FailOverride(state, "'" + here + "' is a mapping, not a list");
     OverrideArchive archive(depth, &state);
@@ -139,7 +129,7 @@ void ApplyAt(T* field, std::size_t depth, const Constraint& constraint,
     // validate on a copy so a bad value leaves the list unchanged
     T updated = *field;
     if (step.index == updated.size()) updated.emplace_back();
-    ApplyAt(&updated[step.index], depth + 1, constraint, state);
+    ApplyAt(&updated[step.index], depth + 1, range, state);
     *field = std::move(updated);
   } else if constexpr (IsStdArray<T>::value || IsEigenVector<T>::value) {
     const std::size_t size = static_cast<std::size_t>(field->size());
@@ -148,7 +138,7 @@ void ApplyAt(T* field, std::size_t depth, const Constraint& constraint,
       FailOverride(state, Cat({"index ", std::to_string(step.index), " out of range: '", here,
                                "' has ", std::to_string(size), " elements"}));
     }
-    ApplyAt(&(*field)[step.index], depth + 1, constraint, state);
+    ApplyAt(&(*field)[step.index], depth + 1, range, state);
   } else {
     FailOverride(state, Cat({"'", here, "' is a ", TypeName<T>(), ", it has no sub-keys"}));
   }

@@ -12,6 +12,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "hector/common/visit.h"
+
 namespace hector::io {
 namespace detail {
 
@@ -30,11 +32,6 @@ inline std::string Cat(std::initializer_list<std::string_view> parts) {
 /// A struct with `template <class Archive> void Visit(Archive*)` usable with archive A.
 template <typename T, typename A>
 concept VisitableBy = requires(T& t, A* a) { t.Visit(a); };
-
-/// Scalars stored as one YAML scalar.
-template <typename T>
-concept ConfigScalar = std::is_same_v<T, bool> || std::is_same_v<T, int> ||
-                       std::is_same_v<T, double> || std::is_same_v<T, std::string>;
 
 template <typename T>
 struct IsStdVector : std::false_type {};
@@ -64,12 +61,36 @@ struct IsEigenVector : std::false_type {};
 template <int Rows, int Options, int MaxRows>
 struct IsEigenVector<Eigen::Matrix<double, Rows, 1, Options, MaxRows, 1>> : std::true_type {};
 
+/// The names of a named enum, in its table's order.
+template <NamedEnum E>
+std::vector<std::string> EnumNameList() {
+  std::vector<std::string> names;
+  for (const EnumName<E>& entry : EnumNames(E{})) names.emplace_back(entry.name);
+  return names;
+}
+
+/// The names a field of type T accepts (a named enum, or an optional, array or vector of one);
+/// empty for every other type.
+template <typename T>
+std::vector<std::string> AllowedNames() {
+  if constexpr (NamedEnum<T>) {
+    return EnumNameList<T>();
+  } else if constexpr (IsStdOptional<T>::value || IsStdArray<T>::value || IsStdVector<T>::value) {
+    return AllowedNames<typename T::value_type>();
+  } else {
+    return {};
+  }
+}
+
 /// Short human name of a field type, used in `--help`, errors and scenarios/README.md:
-/// "bool", "int", "number", "string", "number[3]", "list of number", "mapping", "number or none".
+/// "bool", "int", "number", "string", "choice" (a named enum), "number[3]", "list of number",
+/// "mapping", "number or none".
 template <typename T>
 std::string TypeName() {
   if constexpr (std::is_same_v<T, bool>) {
     return "bool";
+  } else if constexpr (NamedEnum<T>) {
+    return "choice";
   } else if constexpr (std::is_same_v<T, int>) {
     return "int";
   } else if constexpr (std::is_same_v<T, double>) {

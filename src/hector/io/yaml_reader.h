@@ -4,21 +4,26 @@
 // file, 1-based line, the full dotted key ("mpc.weights.q", "commands[2].vx") and the reason:
 //   - unknown or duplicate keys (with a "did you mean" hint),
 //   - wrong types ("expected a number, got 'abc'"), wrong sequence lengths,
-//   - values outside the field's Range, strings outside its Choices,
+//   - values outside the field's Range, names that are not a value of the field's enum
+//     (listing the valid names, with a "did you mean" hint),
 //   - NaN anywhere and +-inf unless the Range is bounded and includes it,
-//   - keys declared with VisitRequired() that are absent ("missing required key").
+//   - keys declared with VisitRequired() that are absent ("missing required key"); an
+//     unknown key of the same mapping is reported first (a typo of a required key names the
+//     typo and the key it resembles, not only the missing key).
 //
 // Usage:
 //   MpcConfig mpc;
 //   io::LoadYamlFile("config/mpc.yaml", &mpc);
 //
-// Supported field types: bool, int, double, std::string, Eigen double column vectors (fixed
-// size: exact length; VectorXd: any length), std::array<T, N>, std::vector<T>,
+// Supported field types: bool, int, double, std::string, named enums (common/visit.h; read
+// from their names), Eigen double column vectors (fixed size: exact length; VectorXd: any
+// length), std::array<T, N>, std::vector<T>,
 // std::optional<T> (YAML null / ~ = none), and nested visitable structs, all recursively.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -34,10 +39,10 @@ class YamlReader;
 
 namespace detail {
 
-/// Reads node into *value (a field at dotted path key). Constraint is Range or Choices.
-template <typename T, typename Constraint>
-void ReadValue(const YAML::Node& node, T* value, const std::string& key,
-               const Constraint& constraint, const ReadContext& ctx);
+/// Reads node into *value (a field at dotted path key), checking numbers against range.
+template <typename T>
+void ReadValue(const YAML::Node& node, T* value, const std::string& key, const Range& range,
+               const ReadContext& ctx);
 
 /// A field is absent: fails if it is required, and looks inside absent nested structs for
 /// required keys. line is the line of the enclosing mapping (0 if none).
@@ -53,7 +58,8 @@ inline std::string JoinKey(const std::string& prefix, const char* name) {
 
 /// Archive reading one YAML mapping into the fields a struct visits. Construct it on a
 /// mapping node (or a null/undefined node = all keys absent), call obj.Visit(&reader), then
-/// Finish() to reject the keys nobody visited. Most code calls ReadYaml() instead.
+/// Finish() to reject the keys nobody visited and then report the first missing required key.
+/// Most code calls ReadYaml() instead.
 class YamlReader {
  public:
   /// node: the mapping; prefix: dotted path of the mapping ("" at the root).
@@ -84,21 +90,14 @@ class YamlReader {
   void Visit(const char* name, T* field, const char* doc = "", Range range = {}) {
     Read(name, field, range, false);
   }
-  template <typename T>
-  void Visit(const char* name, T* field, const char* doc, Choices choices) {
-    Read(name, field, choices, false);
-  }
   /// A key that must be present in the YAML (when ReadOptions::check_required).
   template <typename T>
   void VisitRequired(const char* name, T* field, const char* doc = "", Range range = {}) {
     Read(name, field, range, true);
   }
-  template <typename T>
-  void VisitRequired(const char* name, T* field, const char* doc, Choices choices) {
-    Read(name, field, choices, true);
-  }
 
-  /// Rejects keys of the mapping that no Visit() call consumed.
+  /// Rejects keys of the mapping that no Visit() call consumed, then reports the first
+  /// missing required key (an unknown key is often a typo of the missing one).
   void Finish() const {
     for (const Entry& e : entries_) {
       if (e.used) continue;
@@ -107,6 +106,7 @@ class YamlReader {
       if (!hint.empty()) reason += " (did you mean '" + hint + "'?)";
       detail::Fail(*ctx_, e.key_node, line_, detail::JoinKey(prefix_, e.name.c_str()), reason);
     }
+    if (missing_) throw *missing_;
   }
 
  private:
@@ -117,18 +117,24 @@ class YamlReader {
     bool used = false;
   };
 
-  template <typename T, typename Constraint>
-  void Read(const char* name, T* field, const Constraint& constraint, bool required) {
+  template <typename T>
+  void Read(const char* name, T* field, const Range& range, bool required) {
     known_.emplace_back(name);
     const std::string key = detail::JoinKey(prefix_, name);
     for (Entry& e : entries_) {
       if (e.name == name) {
         e.used = true;
-        detail::ReadValue(e.value, field, key, constraint, *ctx_);
+        detail::ReadValue(e.value, field, key, range, *ctx_);
         return;
       }
     }
-    detail::CheckAbsent(field, key, required, line_, *ctx_);
+    // an absent required key is reported by Finish(), after the unknown keys
+    if (missing_) return;
+    try {
+      detail::CheckAbsent(field, key, required, line_, *ctx_);
+    } catch (const ConfigError& e) {
+      missing_ = e;
+    }
   }
 
   std::string prefix_;
@@ -136,6 +142,7 @@ class YamlReader {
   int line_ = 0;
   std::vector<Entry> entries_;
   std::vector<std::string> known_;
+  std::optional<ConfigError> missing_;  // first missing required key, thrown by Finish()
 };
 
 namespace detail {
@@ -150,15 +157,7 @@ class AbsentChecker {
     CheckAbsent(field, JoinKey(prefix_, name), false, line_, *ctx_);
   }
   template <typename T>
-  void Visit(const char* name, T* field, const char* doc, Choices choices) {
-    CheckAbsent(field, JoinKey(prefix_, name), false, line_, *ctx_);
-  }
-  template <typename T>
   void VisitRequired(const char* name, T* field, const char* doc = "", Range range = {}) {
-    CheckAbsent(field, JoinKey(prefix_, name), true, line_, *ctx_);
-  }
-  template <typename T>
-  void VisitRequired(const char* name, T* field, const char* doc, Choices choices) {
     CheckAbsent(field, JoinKey(prefix_, name), true, line_, *ctx_);
   }
 
@@ -176,16 +175,6 @@ void CheckAbsent(T* value, const std::string& key, bool required, int line,
   if constexpr (VisitableBy<T, AbsentChecker>) {
     AbsentChecker checker(key, line, &ctx);
     value->Visit(&checker);
-  }
-}
-
-template <typename Constraint>
-const Range& RangeOf(const Constraint& constraint) {
-  if constexpr (std::is_same_v<Constraint, Range>) {
-    return constraint;
-  } else {
-    static const Range kNone{};
-    return kNone;
   }
 }
 
@@ -211,16 +200,9 @@ inline void ReadSequence(const YAML::Node& node, int fixed_size, const std::stri
   }
 }
 
-template <typename T, typename Constraint>
-void ReadValue(const YAML::Node& node, T* value, const std::string& key,
-               const Constraint& constraint, const ReadContext& ctx) {
-  static_assert(std::is_same_v<Constraint, Range> || std::is_same_v<Constraint, Choices>);
-  if constexpr (std::is_same_v<Constraint, Choices>) {
-    static_assert(std::is_same_v<T, std::string> || IsStdVector<T>::value ||
-                      IsStdArray<T>::value || IsStdOptional<T>::value,
-                  "Choices apply to string fields only");
-  }
-
+template <typename T>
+void ReadValue(const YAML::Node& node, T* value, const std::string& key, const Range& range,
+               const ReadContext& ctx) {
   if constexpr (IsStdOptional<T>::value) {
     // none: null or ~; else the contained type, starting from its default
     if (!node.IsDefined() || node.IsNull()) {
@@ -228,7 +210,7 @@ void ReadValue(const YAML::Node& node, T* value, const std::string& key,
       return;
     }
     typename T::value_type inner = value->has_value() ? **value : typename T::value_type{};
-    ReadValue(node, &inner, key, constraint, ctx);
+    ReadValue(node, &inner, key, range, ctx);
     *value = std::move(inner);
   } else if constexpr (VisitableBy<T, YamlReader>) {
     // nested struct: a null value (key with nothing after it) is an empty mapping
@@ -249,7 +231,7 @@ void ReadValue(const YAML::Node& node, T* value, const std::string& key,
            Cat({overflow ? "integer out of range, got " : "expected an integer, got ",
                 Describe(node)}));
     }
-    const std::string reason = CheckNumber(parsed, RangeOf(constraint));
+    const std::string reason = CheckNumber(parsed, range);
     if (!reason.empty()) Fail(ctx, node, 0, key, reason);
     *value = parsed;
   } else if constexpr (std::is_same_v<T, double>) {
@@ -258,30 +240,32 @@ void ReadValue(const YAML::Node& node, T* value, const std::string& key,
     if (!ParseDouble(node.Scalar(), &parsed)) {
       Fail(ctx, node, 0, key, Cat({"expected a number, got ", Describe(node)}));
     }
-    const std::string reason = CheckNumber(parsed, RangeOf(constraint));
+    const std::string reason = CheckNumber(parsed, range);
     if (!reason.empty()) Fail(ctx, node, 0, key, reason);
     *value = parsed;
   } else if constexpr (std::is_same_v<T, std::string>) {
     RequireScalar(node, key, "a string", ctx);
-    if constexpr (std::is_same_v<Constraint, Choices>) {
-      const std::string reason = CheckChoice(node.Scalar(), constraint);
-      if (!reason.empty()) Fail(ctx, node, 0, key, reason);
-    }
     *value = node.Scalar();
+  } else if constexpr (NamedEnum<T>) {
+    // a choice: one of the enum's names
+    RequireScalar(node, key, "a name", ctx);
+    const std::optional<T> parsed = EnumFromName<T>(node.Scalar());
+    if (!parsed) Fail(ctx, node, 0, key, UnknownNameReason(node.Scalar(), EnumNameList<T>()));
+    *value = *parsed;
   } else if constexpr (IsEigenVector<T>::value) {
     constexpr int kRows = T::RowsAtCompileTime;
     ReadSequence(node, kRows == Eigen::Dynamic ? -1 : kRows, key, ctx);
     T parsed(static_cast<Eigen::Index>(node.size()));
     for (std::size_t i = 0; i < node.size(); ++i) {
       ReadValue(node[i], &parsed[static_cast<Eigen::Index>(i)],
-                Cat({key, "[", std::to_string(i), "]"}), constraint, ctx);
+                Cat({key, "[", std::to_string(i), "]"}), range, ctx);
     }
     *value = parsed;
   } else if constexpr (IsStdArray<T>::value) {
     ReadSequence(node, static_cast<int>(std::tuple_size_v<T>), key, ctx);
     T parsed = *value;
     for (std::size_t i = 0; i < parsed.size(); ++i) {
-      ReadValue(node[i], &parsed[i], Cat({key, "[", std::to_string(i), "]"}), constraint, ctx);
+      ReadValue(node[i], &parsed[i], Cat({key, "[", std::to_string(i), "]"}), range, ctx);
     }
     *value = std::move(parsed);
   } else if constexpr (IsStdVector<T>::value) {
@@ -293,7 +277,7 @@ void ReadValue(const YAML::Node& node, T* value, const std::string& key,
     element_ctx.options.check_required = true;
     T parsed(node.size());
     for (std::size_t i = 0; i < node.size(); ++i) {
-      ReadValue(node[i], &parsed[i], Cat({key, "[", std::to_string(i), "]"}), constraint,
+      ReadValue(node[i], &parsed[i], Cat({key, "[", std::to_string(i), "]"}), range,
                 element_ctx);
     }
     *value = std::move(parsed);

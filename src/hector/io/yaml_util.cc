@@ -119,20 +119,15 @@ std::string CheckNumber(double value, const Range& range) {
   return "";
 }
 
-std::string CheckChoice(const std::string& value, const Choices& choices) {
-  for (std::string_view c : choices.values) {
-    if (value == c) return "";
-  }
+std::string UnknownNameReason(const std::string& value, const std::vector<std::string>& names) {
   std::string reason = "must be one of ";
-  bool first = true;
-  for (std::string_view c : choices.values) {
-    if (!first) reason += ", ";
-    reason += "'";
-    reason += c;
-    reason += "'";
-    first = false;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) reason += ", ";
+    reason += Cat({"'", names[i], "'"});
   }
   reason += Cat({", got '", value, "'"});
+  const std::string hint = ClosestName(value, names);
+  if (!hint.empty()) reason += Cat({" (did you mean '", hint, "'?)"});
   return reason;
 }
 
@@ -158,11 +153,11 @@ std::string FormatRange(const Range& range) {
   return "";
 }
 
-std::string FormatChoices(const Choices& choices) {
+std::string FormatNames(const std::vector<std::string>& names) {
   std::string text;
-  for (std::string_view c : choices.values) {
+  for (const std::string& n : names) {
     if (!text.empty()) text += " | ";
-    text += c;
+    text += n;
   }
   return text;
 }
@@ -183,24 +178,33 @@ bool NeedsQuotes(const std::string& text) {
 }
 
 std::string ClosestName(const std::string& name, const std::vector<std::string>& candidates) {
-  // Levenshtein distance, small strings only
+  // optimal string alignment distance: Levenshtein plus adjacent transpositions ("nmae")
   auto distance = [](const std::string& a, const std::string& b) {
-    std::vector<int> prev(b.size() + 1), cur(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = static_cast<int>(j);
+    std::vector<std::vector<int>> d(a.size() + 1, std::vector<int>(b.size() + 1, 0));
+    for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = static_cast<int>(i);
+    for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = static_cast<int>(j);
     for (std::size_t i = 1; i <= a.size(); ++i) {
-      cur[0] = static_cast<int>(i);
       for (std::size_t j = 1; j <= b.size(); ++j) {
-        const int sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
-        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+        const int sub = d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+        d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, sub});
+        if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+          d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+        }
       }
-      std::swap(prev, cur);
     }
-    return prev[b.size()];
+    return d[a.size()][b.size()];
+  };
+  // a name of 3 or more characters that begins the other ("stand" for "standing") is close
+  auto prefix = [](const std::string& a, const std::string& b) {
+    const std::string& shorter = a.size() <= b.size() ? a : b;
+    const std::string& longer = a.size() <= b.size() ? b : a;
+    return shorter.size() >= 3 && longer.compare(0, shorter.size(), shorter) == 0;
   };
   std::string best;
   int best_distance = std::max<int>(1, static_cast<int>(name.size()) / 3) + 1;
   for (const std::string& c : candidates) {
-    const int d = distance(name, c);
+    int d = distance(name, c);
+    if (prefix(name, c)) d = std::min(d, 1);
     if (d < best_distance) {
       best_distance = d;
       best = c;

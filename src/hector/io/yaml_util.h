@@ -54,8 +54,9 @@ bool ParseBool(std::string_view text, bool* value);
 /// +-inf only when the Range is bounded and includes it (e.g. Range{0, kInf} with a real
 /// infinity as hi). Returns an empty string when fine, else the reason.
 std::string CheckNumber(double value, const Range& range);
-/// Checks a string against Choices. Returns an empty string when fine, else the reason.
-std::string CheckChoice(const std::string& value, const Choices& choices);
+/// Reason for a name that is not one of names (an enum's name table):
+/// "must be one of 'a', 'b', got 'x'", plus " (did you mean 'b'?)" when one is close.
+std::string UnknownNameReason(const std::string& value, const std::vector<std::string>& names);
 
 /// Shortest text that reads back to the same double, with a '.' before any exponent so YAML 1.1
 /// readers see a float ("1.0e+06"); ".inf", "-.inf", ".nan" for non-finite.
@@ -63,12 +64,14 @@ std::string FormatDouble(double value);
 /// "[lo, hi]", ">= lo", "<= hi" or "" for an unbounded range.
 std::string FormatRange(const Range& range);
 /// "a | b | c".
-std::string FormatChoices(const Choices& choices);
+std::string FormatNames(const std::vector<std::string>& names);
 /// True when a plain YAML scalar with this text would not read back as a string (numbers,
 /// booleans, null words, empty, leading or trailing blanks): the writer quotes it.
 bool NeedsQuotes(const std::string& text);
 
-/// The candidate nearest to name (edit distance <= 1/3 of the length), or "" if none.
+/// The candidate nearest to name, or "" if none is close: edit distance (insertions, deletions,
+/// substitutions and adjacent transpositions) at most 1/3 of the length (at least 1), or one
+/// name of 3 or more characters beginning the other ("stand" for "standing").
 std::string ClosestName(const std::string& name, const std::vector<std::string>& candidates);
 
 }  // namespace detail

@@ -34,15 +34,7 @@ class YamlWriter {
     Write(name, *field, doc);
   }
   template <typename T>
-  void Visit(const char* name, T* field, const char* doc, Choices choices) {
-    Write(name, *field, doc);
-  }
-  template <typename T>
   void VisitRequired(const char* name, T* field, const char* doc = "", Range range = {}) {
-    Write(name, *field, doc);
-  }
-  template <typename T>
-  void VisitRequired(const char* name, T* field, const char* doc, Choices choices) {
     Write(name, *field, doc);
   }
 
@@ -69,6 +61,12 @@ class YamlWriter {
     } else if constexpr (std::is_same_v<T, std::string>) {
       if (detail::NeedsQuotes(value)) *out_ << YAML::DoubleQuoted;
       *out_ << value;
+    } else if constexpr (NamedEnum<T>) {
+      // a choice is written as its name ("off" quoted: YAML 1.1 readers take it for false)
+      const std::string name(EnumToName(value));
+      HECTOR_DEMAND(!name.empty());
+      if (detail::NeedsQuotes(name)) *out_ << YAML::DoubleQuoted;
+      *out_ << name;
     } else if constexpr (IsEigenVector<T>::value) {
       *out_ << YAML::Flow << YAML::BeginSeq;
       for (Eigen::Index i = 0; i < value.size(); ++i) WriteValue(value[i]);

@@ -30,7 +30,7 @@ void ForceMpc::Setup(const MpcConfig& config, const SrbdParams& model_params) {
   ValidateMpcConfig(config);
   config_ = config;
   warnings_ = ResolveSrbdParams(model_params, config, &params_);
-  use_riccati_ = config.solver == "riccati";
+  use_riccati_ = config.solver == MpcSolver::kRiccati;
   qp_options_ = qp::QpOptions{};
   // the riccati solver may run at its own tolerance (config/mpc.yaml: riccati_tolerance)
   const double tolerance = use_riccati_ && config.riccati_tolerance > 0.0

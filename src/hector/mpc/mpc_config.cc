@@ -53,11 +53,6 @@ void ValidateMpcConfig(const MpcConfig& c) {
   if (!(c.dt > 0.0)) throw ConfigError("", 0, "mpc.dt", "must be > 0");
   if (c.f_min < 0.0 || c.f_min > c.f_max)
     throw ConfigError("", 0, "mpc.f_min", "must satisfy 0 <= f_min <= f_max");
-  if (c.solver != "dense" && c.solver != "riccati")
-    throw ConfigError("", 0, "mpc.solver", "must be 'dense' or 'riccati', got '" + c.solver + "'");
-  if (c.input_reference != "gravity" && c.input_reference != "zero")
-    throw ConfigError("", 0, "mpc.input_reference",
-                      "must be 'gravity' or 'zero', got '" + c.input_reference + "'");
   if (c.r_weights.minCoeff() <= 0.0)
     throw ConfigError("", 0, "mpc.r_weights", "every entry must be > 0 (R must be PD)");
   if (c.q_weights.head<12>().minCoeff() < 0.0)

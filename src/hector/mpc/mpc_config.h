@@ -1,6 +1,7 @@
 // MPC configuration (config/mpc.yaml, STYLE.md section 8) and the SRBD parameters it uses.
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,24 @@
 #include "hector/common/visit.h"
 
 namespace hector::mpc {
+
+/// QP form and solver of the MPC (mpc.solver): the condensed QP with the dense active-set
+/// solver, or the stage-wise OCP QP with the Riccati interior-point solver.
+enum class MpcSolver { kDense, kRiccati };
+inline constexpr EnumName<MpcSolver> kMpcSolverNames[] = {{MpcSolver::kDense, "dense"},
+                                                          {MpcSolver::kRiccati, "riccati"}};
+/// Name table of MpcSolver (common/visit.h).
+constexpr std::span<const EnumName<MpcSolver>> EnumNames(MpcSolver) { return kMpcSolverNames; }
+
+/// What the R term of the MPC cost weighs (mpc.input_reference): u - u_nom with u_nom the
+/// static weight split over the stance feet (kGravity), or u itself (kZero, the paper's cost).
+enum class InputReference { kGravity, kZero };
+inline constexpr EnumName<InputReference> kInputReferenceNames[] = {
+    {InputReference::kGravity, "gravity"}, {InputReference::kZero, "zero"}};
+/// Name table of InputReference (common/visit.h).
+constexpr std::span<const EnumName<InputReference>> EnumNames(InputReference) {
+  return kInputReferenceNames;
+}
 
 /// Single-rigid-body parameters (SPEC sections 3-4). The lead fills them from the MJCF-derived
 /// robot model (total robot mass, composite inertia about the CoM at the nominal stance);
@@ -23,7 +42,7 @@ struct SrbdParams {
 struct MpcConfig {
   int horizon = 10;                 // h, prediction steps
   double dt = 0.04;                 // s, MPC step
-  std::string solver = "dense";     // "dense" (condensed QP, DenseSolver) | "riccati" (OcpQp)
+  MpcSolver solver = MpcSolver::kDense;  // condensed QP (DenseSolver) | stage-wise (OcpQp)
   // Q = diag over x = [p; Theta; v; omega; 1] (SPEC section 6 defaults, P section Control Tuning)
   Eigen::Matrix<double, 13, 1> q_weights =
       (Eigen::Matrix<double, 13, 1>() << 500, 500, 500, 150, 150, 150, 1, 1, 3, 1, 1, 1, 0)
@@ -49,18 +68,18 @@ struct MpcConfig {
   int dense_shape_cache = 4;        // condensed QP shapes (n, m) kept allocated
   int sparse_shape_cache = 32;      // stage-wise QP shapes (nu_k pattern) kept allocated
   bool hold_yaw_when_walking = true;  // yaw reference held at the set point when yaw rate = 0
-  // input reference of the R term: "gravity" weighs u - u_nom (u_nom: each stance foot
-  // carries (m + sigma_o[0] m_o) g / n_stance in F_z, the load held now), "zero" weighs u
+  // input reference of the R term: kGravity weighs u - u_nom (u_nom: each stance foot
+  // carries (m + sigma_o[0] m_o) g / n_stance in F_z, the load held now), kZero weighs u
   // itself (the paper's cost,
   // which makes the first force of a standing robot at its set point about 12 % above its
   // weight at h = 10, dt = 0.04: the horizon's last inputs are nearly free to drop)
-  std::string input_reference = "gravity";
+  InputReference input_reference = InputReference::kGravity;
 
   template <typename Archive>
   void Visit(Archive* a) {
     a->Visit("horizon", &horizon, "prediction steps h", Range{1, 100});
     a->Visit("dt", &dt, "MPC step [s]", Range{1e-3, 0.2});
-    a->Visit("solver", &solver, "QP form and solver", Choices{{"dense", "riccati"}});
+    a->Visit("solver", &solver, "QP form and solver");
     a->Visit("q_weights", &q_weights, "Q diagonal over [p; Theta; v; omega; 1]",
              Range{0.0, 1e8});
     a->Visit("r_weights", &r_weights, "R diagonal over [F1; F2; M1; M2]", Range{1e-12, 1e8});
@@ -87,8 +106,7 @@ struct MpcConfig {
     a->Visit("hold_yaw_when_walking", &hold_yaw_when_walking,
              "while walking with zero yaw rate, the yaw reference holds the set point");
     a->Visit("input_reference", &input_reference,
-             "R weighs u - u_nom with u_nom the static weight split ('gravity') or u ('zero')",
-             Choices{{"gravity", "zero"}});
+             "R weighs u - u_nom with u_nom the static weight split ('gravity') or u ('zero')");
   }
 };
 

@@ -83,7 +83,7 @@ void BuildHorizon(const SrbdParams& params, const MpcConfig& config, const MpcIn
     LinearizeSrbdStep(params, si, config.dt, &hz->steps[k]);
     const int n_stance = hz->steps[k].num_stance;
     hz->nominal_fz[k] =
-        (config.input_reference == "gravity" && n_stance > 0)
+        (config.input_reference == InputReference::kGravity && n_stance > 0)
             ? ((params.mass + (in.schedule->sigma_o[0] ? in.payload_mass : 0.0)) * kGravity -
                in.f_ext_W.z()) /
                   n_stance

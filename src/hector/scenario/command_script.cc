@@ -22,8 +22,8 @@ Command CommandAt(const std::vector<CommandEntry>& entries, double t) {
   c.height = e.height;
   // the gait of the latest entry that names one
   for (int i = active; i >= 0; --i) {
-    if (!entries[i].gait.empty()) {
-      c.gait = &entries[i].gait;
+    if (entries[i].gait) {
+      c.gait = entries[i].gait;
       break;
     }
   }

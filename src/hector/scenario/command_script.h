@@ -2,8 +2,11 @@
 // entry's t until the next, or blended linearly over the entry's ramp_s.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "hector/gait/gait_scheduler.h"
 
 #include "hector/scenario/scenario_config.h"
 
@@ -15,7 +18,7 @@ struct Command {
   double vy = 0.0;        // m/s
   double yaw_rate = 0.0;  // rad/s
   double height = 0.0;    // m, 0 = nominal
-  const std::string* gait = nullptr;  // gait name of the active entry (nullptr: none given)
+  std::optional<gait::GaitId> gait;  // gait of the latest entry that names one (none: none did)
 };
 
 /// Command at time t [s]. `entries` must be sorted by t (checked by ValidateCommandScript).

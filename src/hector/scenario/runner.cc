@@ -146,7 +146,7 @@ void WriteMetricsJson(const RunConfig& config, const RunResult& r, const std::st
   json.BeginObject();
   json.Key("scenario").Value(config.scenario.name);
   json.Key("description").Value(config.scenario.description);
-  json.Key("robot").Value(config.scenario.robot);
+  json.Key("robot").Value(EnumToName(config.scenario.robot));
   json.Key("passed").Value(r.passed);
   json.Key("interrupted").Value(r.interrupted);
   json.Key("error").Value(r.error);
@@ -243,7 +243,8 @@ ClosedLoop BuildClosedLoop(const RunConfig& config) {
   sim::SimConfig sim_config = config.sim;
   if (sc.seed != 0) sim_config.seed = sc.seed;
   const std::string robot_file =
-      sc.model_file.empty() ? "hector_" + sc.robot + ".xml" : sc.model_file;
+      sc.model_file.empty() ? "hector_" + std::string(EnumToName(sc.robot)) + ".xml"
+                            : sc.model_file;
   loop.plant = std::make_unique<sim::MujocoPlant>(sim::BuildScene(sc.terrain, robot_file),
                                                   sim_config);
   sim::MujocoPlant& plant = *loop.plant;
@@ -255,7 +256,7 @@ ClosedLoop BuildClosedLoop(const RunConfig& config) {
   plant.SetDisturbances(ToPlantDisturbances(sc.disturbances));
 
   // initial state: keyframe, then the offset and heading
-  plant.Reset(sc.initial.keyframe);
+  plant.Reset(std::string(EnumToName(sc.initial.keyframe)));
   if (sc.initial.position.norm() > 0.0 || sc.initial.yaw != 0.0) {
     const robot::GroundTruth& t0 = plant.ground_truth();
     const Quat q_yaw(Eigen::AngleAxisd(sc.initial.yaw, Vec3::UnitZ()));
@@ -343,10 +344,7 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
         op.vy = cmd.vy;
         op.yaw_rate = cmd.yaw_rate;
         op.height = cmd.height;
-        if (cmd.gait != nullptr) {
-          const std::optional<gait::GaitId> id = gait::GaitIdFromName(*cmd.gait);
-          if (id) op.gait = *id;
-        }
+        if (cmd.gait) op.gait = *cmd.gait;
         controller->SetCommand(op);
         controller->Compute(sensors, &command);
         const control::ControllerTelemetry& tm = controller->telemetry();

@@ -10,25 +10,45 @@
 
 #include <array>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "hector/common/types.h"
 #include "hector/common/visit.h"
+#include "hector/control/base_state.h"
+#include "hector/gait/gait_scheduler.h"
 #include "hector/sim/terrain_config.h"
 
 namespace hector::scenario {
 
+/// Robot form (robot): the humanoid with arms or the biped without (SPEC section 3); names the
+/// default model file models/hector_<name>.xml.
+enum class RobotForm { kHumanoid, kBiped };
+inline constexpr EnumName<RobotForm> kRobotFormNames[] = {{RobotForm::kHumanoid, "humanoid"},
+                                                          {RobotForm::kBiped, "biped"}};
+/// Name table of RobotForm (common/visit.h).
+constexpr std::span<const EnumName<RobotForm>> EnumNames(RobotForm) { return kRobotFormNames; }
+
+/// MJCF keyframe a run starts from (initial.keyframe); the name is the keyframe's name in the
+/// robot models.
+enum class InitialKeyframe { kStand, kCrouch };
+inline constexpr EnumName<InitialKeyframe> kInitialKeyframeNames[] = {
+    {InitialKeyframe::kStand, "stand"}, {InitialKeyframe::kCrouch, "crouch"}};
+/// Name table of InitialKeyframe (common/visit.h).
+constexpr std::span<const EnumName<InitialKeyframe>> EnumNames(InitialKeyframe) {
+  return kInitialKeyframeNames;
+}
+
 /// Initial robot state (the plant is reset to a keyframe, then moved and turned).
 struct InitialStateConfig {
-  std::string keyframe = "stand";   // MJCF keyframe the joints and base start from
+  InitialKeyframe keyframe = InitialKeyframe::kStand;  // joints and base start from it
   Vec3 position = Vec3::Zero();     // m, added to the keyframe's trunk position p_WB (W)
   double yaw = 0.0;                 // rad, trunk heading about W z
 
   template <typename Archive>
   void Visit(Archive* a) {
-    a->Visit("keyframe", &keyframe, "MJCF keyframe to start from",
-             Choices{{"stand", "crouch"}});
+    a->Visit("keyframe", &keyframe, "MJCF keyframe to start from");
     a->Visit("position", &position, "offset added to the keyframe's trunk position, W [m]");
     a->Visit("yaw", &yaw, "initial trunk heading about W z [rad]", Range{-3.2, 3.2});
   }
@@ -42,7 +62,7 @@ struct CommandEntry {
   double vy = 0.0;         // m/s, lateral velocity in Y
   double yaw_rate = 0.0;   // rad/s
   double height = 0.0;     // m, trunk height command; 0 keeps the nominal height
-  std::string gait;        // gait name from config/gaits.yaml; empty keeps the current gait
+  std::optional<gait::GaitId> gait;  // a gait of config/gaits.yaml; none keeps the current one
   double ramp_s = 0.0;     // s, linear blend from the previous entry (0: step)
 
   template <typename Archive>
@@ -52,7 +72,7 @@ struct CommandEntry {
     a->Visit("vy", &vy, "lateral velocity in the yaw frame [m/s]", Range{-3.0, 3.0});
     a->Visit("yaw_rate", &yaw_rate, "yaw rate [rad/s]", Range{-6.0, 6.0});
     a->Visit("height", &height, "trunk height [m] (0: nominal)", Range{0.0, 2.0});
-    a->Visit("gait", &gait, "gait name from config/gaits.yaml (empty: keep)");
+    a->Visit("gait", &gait, "gait of config/gaits.yaml from t on (none: keep the current one)");
     a->Visit("ramp_s", &ramp_s, "blend time from the previous entry [s] (0: step)",
              Range{0.0, 1e3});
   }
@@ -94,13 +114,15 @@ struct PayloadConfig {
 
 /// Control options of the run.
 struct ControlConfig {
-  std::string state_source = "ground_truth";  // what the controller sees (estimator: later)
+  // what the controller sees (the estimator is not available yet); the same choice as
+  // controller.state_source, which this one replaces for the run
+  control::StateSource state_source = control::StateSource::kGroundTruth;
   std::vector<CommandEntry> commands;       // timed command script, sorted by t
 
   template <typename Archive>
   void Visit(Archive* a) {
-    a->Visit("state_source", &state_source, "state the controller uses",
-             Choices{{"ground_truth", "estimator"}});
+    a->Visit("state_source", &state_source,
+             "state the controller uses (replaces controller.state_source)");
     a->Visit("commands", &commands, "timed command script (sorted by t)");
   }
 };
@@ -166,7 +188,7 @@ struct PassCriteria {
 struct ScenarioConfig {
   std::string name;                  // short id, e.g. "walk"
   std::string description;           // one line for reports
-  std::string robot = "humanoid";    // robot form
+  RobotForm robot = RobotForm::kHumanoid;
   std::string model_file;            // MJCF path; empty: models/hector_<robot>.xml
   sim::TerrainConfig terrain;
   InitialStateConfig initial;
@@ -174,7 +196,7 @@ struct ScenarioConfig {
   ControlConfig control;
   std::vector<DisturbanceConfig> disturbances;
   std::vector<PayloadConfig> payloads;
-  int seed = 0;                      // seeds sensor noise and random terrain
+  int seed = 0;                      // sensor-noise seed; 0 keeps sim.seed
   int log_decimation = 10;           // log one row every N control ticks
   PassCriteria pass;
 
@@ -182,7 +204,7 @@ struct ScenarioConfig {
   void Visit(Archive* a) {
     a->VisitRequired("name", &name, "short scenario id, e.g. walk");
     a->Visit("description", &description, "one-line description for reports");
-    a->Visit("robot", &robot, "robot form", Choices{{"humanoid", "biped"}});
+    a->Visit("robot", &robot, "robot form");
     a->Visit("model_file", &model_file, "MJCF file (empty: models/hector_<robot>.xml)");
     a->Visit("terrain", &terrain, "ground and obstacles");
     a->Visit("initial", &initial, "initial robot state");
@@ -190,7 +212,10 @@ struct ScenarioConfig {
     a->Visit("control", &control, "state source and command script");
     a->Visit("disturbances", &disturbances, "external wrenches (pushes)");
     a->Visit("payloads", &payloads, "payload schedule (held masses)");
-    a->Visit("seed", &seed, "seed of sensor noise and random terrain", Range{0, 1e9});
+    a->Visit("seed", &seed,
+             "seed of the plant's sensor noise (IMU, encoders, VIO); 0 keeps sim.seed. The "
+             "random slat layout has its own terrain.random_seed",
+             Range{0, 1e9});
     a->Visit("log_decimation", &log_decimation, "CSV row every N control ticks",
              Range{1, 1e6});
     a->Visit("pass", &pass, "pass criteria (none = not checked)");

@@ -112,7 +112,9 @@ void RandomSlatsXml(const TerrainConfig& t, std::ostringstream* xml) {
   }
 }
 
-double SeesawSign(const TerrainConfig& t) { return t.seesaw_side == "left" ? 1.0 : -1.0; }
+double SeesawSign(const TerrainConfig& t) {
+  return t.seesaw_side == SeesawSide::kLeft ? 1.0 : -1.0;
+}
 
 void SeesawXml(const TerrainConfig& t, std::ostringstream* xml) {
   const double y = SeesawSign(t) * t.seesaw_foot_y;
@@ -236,7 +238,7 @@ std::string StripKeyframes(const std::string& xml) {
 std::string TerrainSceneXml(const TerrainConfig& terrain, const std::string& robot_file,
                             bool add_floor, const std::string& robot_inner) {
   std::ostringstream xml;
-  xml << "<mujoco model=\"hector_terrain_" << terrain.type << "\">\n";
+  xml << "<mujoco model=\"hector_terrain_" << EnumToName(terrain.type) << "\">\n";
   if (robot_inner.empty()) {
     xml << "  <include file=\"" << robot_file << "\"/>\n";
   } else {
@@ -250,16 +252,21 @@ std::string TerrainSceneXml(const TerrainConfig& terrain, const std::string& rob
     xml << "    <geom name=\"floor\" type=\"plane\" size=\"50 50 0.05\" rgba=\"0.3 0.4 0.5 1\""
         << " friction=\"" << Friction(terrain) << "\" condim=\"3\" contype=\"1\" conaffinity=\"1\"/>\n";
   }
-  if (terrain.type == "slope") {
-    SlopeXml(terrain, &xml);
-  } else if (terrain.type == "slats") {
-    SlatsXml(terrain, &xml);
-  } else if (terrain.type == "random_slats") {
-    RandomSlatsXml(terrain, &xml);
-  } else if (terrain.type == "seesaw") {
-    SeesawXml(terrain, &xml);
-  } else if (terrain.type != "flat") {
-    throw ConfigError("terrain", 0, "terrain.type", "unknown terrain type '" + terrain.type + "'");
+  switch (terrain.type) {
+    case TerrainType::kFlat:
+      break;
+    case TerrainType::kSlope:
+      SlopeXml(terrain, &xml);
+      break;
+    case TerrainType::kSlats:
+      SlatsXml(terrain, &xml);
+      break;
+    case TerrainType::kRandomSlats:
+      RandomSlatsXml(terrain, &xml);
+      break;
+    case TerrainType::kSeesaw:
+      SeesawXml(terrain, &xml);
+      break;
   }
   xml << "  </worldbody>\n</mujoco>\n";
   return xml.str();
@@ -312,9 +319,10 @@ Scene BuildScene(const TerrainConfig& terrain, const std::string& robot_file,
   const std::string robot_inner =
       StripKeyframes(ExpandIncludes(MujocoInner(ReadFile(robot_path), robot_path), dir, 0));
   Scene scene;
+  const std::string scene_name =
+      "terrain scene (" + std::string(EnumToName(terrain.type)) + ", " + robot_file + ")";
   scene.model = LoadModelWithFiles(TerrainSceneXml(terrain, robot_file, !has_floor, robot_inner),
-                                   "terrain scene (" + terrain.type + ", " + robot_file + ")",
-                                   dir, {});
+                                   scene_name, dir, {});
   mjModel* m = scene.model.get();
 
   // the robot comes first in the scene, so its qpos is the scene's prefix: check it
@@ -348,11 +356,11 @@ Scene BuildScene(const TerrainConfig& terrain, const std::string& robot_file,
     }
   }
 
-  if (terrain.type == "seesaw") {
+  if (terrain.type == TerrainType::kSeesaw) {
     SeesawMotion motion;
     motion.pivot_W = Vec3(0, SeesawSign(terrain) * terrain.seesaw_foot_y,
                           terrain.seesaw_plate_size[2]);
-    motion.axis_W = terrain.seesaw_axis == "pitch" ? Vec3::UnitY() : Vec3::UnitX();
+    motion.axis_W = terrain.seesaw_axis == SeesawAxis::kPitch ? Vec3::UnitY() : Vec3::UnitX();
     motion.amplitude = terrain.seesaw_amplitude_deg * kDegToRad;
     motion.frequency_hz = terrain.seesaw_frequency_hz;
     scene.seesaw = motion;

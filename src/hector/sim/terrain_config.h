@@ -2,6 +2,7 @@
 // scenario files can name it; sim/terrain.h turns it into a MuJoCo scene.
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -10,9 +11,37 @@
 
 namespace hector::sim {
 
+/// Kind of ground (terrain.type): a flat floor, an up-plateau-down ramp, fixed slats across the
+/// path, loose randomly placed slats, or a tilting plate under one foot.
+enum class TerrainType { kFlat, kSlope, kSlats, kRandomSlats, kSeesaw };
+inline constexpr EnumName<TerrainType> kTerrainTypeNames[] = {
+    {TerrainType::kFlat, "flat"},
+    {TerrainType::kSlope, "slope"},
+    {TerrainType::kSlats, "slats"},
+    {TerrainType::kRandomSlats, "random_slats"},
+    {TerrainType::kSeesaw, "seesaw"}};
+/// Name table of TerrainType (common/visit.h).
+constexpr std::span<const EnumName<TerrainType>> EnumNames(TerrainType) {
+  return kTerrainTypeNames;
+}
+
+/// The foot standing on the seesaw plate (terrain.seesaw_side): left is +y, right is -y.
+enum class SeesawSide { kLeft, kRight };
+inline constexpr EnumName<SeesawSide> kSeesawSideNames[] = {{SeesawSide::kLeft, "left"},
+                                                            {SeesawSide::kRight, "right"}};
+/// Name table of SeesawSide (common/visit.h).
+constexpr std::span<const EnumName<SeesawSide>> EnumNames(SeesawSide) { return kSeesawSideNames; }
+
+/// Tilt axis of the seesaw plate (terrain.seesaw_axis): pitch about W y, roll about W x.
+enum class SeesawAxis { kPitch, kRoll };
+inline constexpr EnumName<SeesawAxis> kSeesawAxisNames[] = {{SeesawAxis::kPitch, "pitch"},
+                                                            {SeesawAxis::kRoll, "roll"}};
+/// Name table of SeesawAxis (common/visit.h).
+constexpr std::span<const EnumName<SeesawAxis>> EnumNames(SeesawAxis) { return kSeesawAxisNames; }
+
 /// Terrain description (YAML key `terrain`). Lengths in m, x forward from the robot's start.
 struct TerrainConfig {
-  std::string type = "flat";   // flat | slope | slats | random_slats | seesaw
+  TerrainType type = TerrainType::kFlat;
   double friction = 1.0;       // sliding friction of the floor and terrain geoms
   // slope: up ramp, plateau, down ramp
   double slope_deg = 18.0;
@@ -35,8 +64,8 @@ struct TerrainConfig {
   double random_slat_mass = 0.3;           // kg
   // seesaw: a mocap plate under one foot tilting about its top centre, on a pad; a pad of the same height under
   // the other foot
-  std::string seesaw_side = "left";        // left | right
-  std::string seesaw_axis = "pitch";       // pitch (about y) | roll (about x)
+  SeesawSide seesaw_side = SeesawSide::kLeft;
+  SeesawAxis seesaw_axis = SeesawAxis::kPitch;
   double seesaw_amplitude_deg = 5.0;
   double seesaw_frequency_hz = 0.5;
   double seesaw_foot_y = 0.1;              // m, |y| of the plate and pad centres
@@ -44,8 +73,7 @@ struct TerrainConfig {
 
   template <typename Archive>
   void Visit(Archive* a) {
-    a->Visit("type", &type, "terrain kind",
-             Choices{{"flat", "slope", "slats", "random_slats", "seesaw"}});
+    a->Visit("type", &type, "terrain kind");
     a->Visit("friction", &friction, "sliding friction of floor and terrain", Range{0.01, 5});
     a->Visit("slope_deg", &slope_deg, "ramp angle [deg]", Range{0, 45});
     a->Visit("slope_start_x", &slope_start_x, "start of the up ramp [m]", Range{-100, 100});
@@ -66,8 +94,8 @@ struct TerrainConfig {
     a->Visit("random_slat_size", &random_slat_size, "slat length, width, thickness [m]",
              Range{0.001, 5});
     a->Visit("random_slat_mass", &random_slat_mass, "slat mass [kg]", Range{0.001, 100});
-    a->Visit("seesaw_side", &seesaw_side, "foot on the seesaw", Choices{{"left", "right"}});
-    a->Visit("seesaw_axis", &seesaw_axis, "tilt axis", Choices{{"pitch", "roll"}});
+    a->Visit("seesaw_side", &seesaw_side, "foot on the seesaw");
+    a->Visit("seesaw_axis", &seesaw_axis, "tilt axis (pitch: about y, roll: about x)");
     a->Visit("seesaw_amplitude_deg", &seesaw_amplitude_deg, "tilt amplitude [deg]",
              Range{0, 45});
     a->Visit("seesaw_frequency_hz", &seesaw_frequency_hz, "tilt frequency [Hz]", Range{0, 20});
