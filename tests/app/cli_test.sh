@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # End-to-end checks of the `hector` CLI (SPEC section 12): exit codes 0 pass / 1 fail / 2 bad
 # input, messages that name the file, line and key, logs written on every exit path, --help on
-# every subcommand, and `hector qp solve --json`.
+# every subcommand, and `hector qp solve --json`; bad input as a new user meets it (typos,
+# unknown names, config folders, subcommands, the README example, a MuJoCo error mid-run).
 # Usage: cli_test.sh HECTOR_BINARY REPO_DIR QP_DATA_DIR
 set -u
 hector="$1"; repo="$2"; qpdata="$3"
@@ -75,6 +76,91 @@ contains "bad --set message" "$tmp/set.txt" "horizn"
 
 $hector run "$tmp/does_not_exist.yaml" > "$tmp/missing.txt" 2>&1
 check "missing file" 2 $?
+
+# ---- bad input as a new user meets it (issue 11: typed choices and input fixes) ----
+# a typo of a required key names the typo and the key it resembles, not only the missing key
+printf 'nmae: typo\nduration_s: 1\n' > "$tmp/typo.yaml"
+$hector run "$tmp/typo.yaml" --out "$tmp/typo" > "$tmp/typo.txt" 2>&1
+check "typo of a required key" 2 $?
+contains "typo names itself" "$tmp/typo.txt" "typo.yaml:1: key 'nmae': unknown key (did you mean 'name'?)"
+
+# an unknown gait in the command script is bad input: exit 2 before anything runs
+printf 'name: trot\nduration_s: 1\ncontrol:\n  commands:\n    - {t: 0, gait: trot}\n' > "$tmp/gait.yaml"
+$hector run "$tmp/gait.yaml" --out "$tmp/gait" > "$tmp/gait.txt" 2>&1
+check "unknown gait" 2 $?
+contains "unknown gait message" "$tmp/gait.txt" "key 'control.commands\[0\].gait': must be one of 'standing', 'walk', 'step_in_place', got 'trot'"
+[ ! -e "$tmp/gait/log.csv" ] && passes=$((passes + 1)) || { echo "FAIL: unknown gait: a run started"; fails=$((fails + 1)); }
+$hector run "$repo/scenarios/walk.yaml" --set control.commands[0].gait=wlak --out "$tmp/gait2" > "$tmp/gait2.txt" 2>&1
+check "unknown gait by --set" 2 $?
+contains "unknown gait --set hint" "$tmp/gait2.txt" "did you mean 'walk'"
+
+# --config-dir: a folder that does not exist or misses a file is exit 2, never built-in defaults
+$hector run "$repo/scenarios/fixtures/stand_pd.yaml" --config-dir "$tmp/no_such_dir" > "$tmp/cd1.txt" 2>&1
+check "missing --config-dir" 2 $?
+contains "missing --config-dir message" "$tmp/cd1.txt" "no_such_dir: key '--config-dir': no such folder"
+mkdir -p "$tmp/partial_config" && cp "$repo"/config/*.yaml "$tmp/partial_config/" && rm "$tmp/partial_config/gains.yaml"
+$hector run "$repo/scenarios/fixtures/stand_pd.yaml" --config-dir "$tmp/partial_config" > "$tmp/cd2.txt" 2>&1
+check "--config-dir without gains.yaml" 2 $?
+contains "missing file named" "$tmp/cd2.txt" "partial_config/gains.yaml: default config file missing"
+# a complete copy with one value changed is read (config --list shows it)
+mkdir -p "$tmp/my_config" && cp "$repo"/config/*.yaml "$tmp/my_config/"
+sed -i 's/^f_min: 5.0 /f_min: 7.5 /' "$tmp/my_config/mpc.yaml"
+$hector config --list --config-dir "$tmp/my_config" > "$tmp/cd3.txt" 2>&1
+check "config --list --config-dir" 0 $?
+contains "config dir value listed" "$tmp/cd3.txt" "^mpc.f_min  *number  *7.5 "
+
+# config --list shows the effective defaults (config/*.yaml), the allowed names of choices and
+# what seed seeds
+$hector config --list > "$tmp/list.txt" 2>&1
+check "config --list" 0 $?
+contains "list: mpc.yaml's f_min, not the built-in 1" "$tmp/list.txt" "^mpc.f_min  *number  *5 "
+contains "list: riccati tolerance from mpc.yaml" "$tmp/list.txt" "^mpc.riccati_tolerance  *number  *1.0e-05 "
+contains "list: solver names" "$tmp/list.txt" "^mpc.solver  *choice  *dense  *{dense | riccati}"
+contains "list: gait names" "$tmp/list.txt" "^control.commands\[\].gait  *choice or none  *none  *{standing | walk | step_in_place}"
+contains "list: seed doc" "$tmp/list.txt" "^seed .*seed of the plant's sensor noise (IMU, encoders, VIO); 0 keeps sim.seed"
+$hector config "$repo/scenarios/walk.yaml" --list --set mpc.solver=riccati > "$tmp/list2.txt" 2>&1
+check "config SCENARIO --list --set" 0 $?
+contains "list: --set value" "$tmp/list2.txt" "^mpc.solver  *choice  *riccati "
+contains "list: scenario value" "$tmp/list2.txt" "^name  *string  *walk "
+
+# --quiet prints the verdict line only
+$hector run "$repo/scenarios/fixtures/stand_pd.yaml" --set duration_s=0.5 --no-plots --quiet \
+  --out "$tmp/quiet" > "$tmp/quiet.txt" 2>&1
+check "run --quiet" 0 $?
+[ "$(cat "$tmp/quiet.txt")" = "scenario stand_pd: PASS" ] && passes=$((passes + 1)) || { echo "FAIL: --quiet printed:"; cat "$tmp/quiet.txt"; fails=$((fails + 1)); }
+[ "$(wc -l < "$tmp/ok.txt")" -gt 1 ] && passes=$((passes + 1)) || { echo "FAIL: run without --quiet printed one line"; fails=$((fails + 1)); }
+
+# `hector NAME --help` for a subcommand that does not exist is an error, not the main help
+$hector bogus --help > "$tmp/bogus.txt" 2>&1
+check "unknown subcommand --help" 2 $?
+contains "unknown subcommand message" "$tmp/bogus.txt" "unknown subcommand 'bogus' of hector (one of: run, qp, suite, config, drive)"
+$hector qp bogus --help > "$tmp/bogus2.txt" 2>&1
+check "unknown qp subcommand --help" 2 $?
+$hector bogus > /dev/null 2>&1
+check "unknown subcommand" 2 $?
+
+# the example of scenarios/README.md runs as written (10 s simulated, a few seconds of wall time)
+sed -n '/^## Example/,/^## Keys/p' "$repo/scenarios/README.md" | sed -n '/^```yaml/,/^```$/p' | sed '1d;$d' > "$tmp/my_push.yaml"
+$hector run "$tmp/my_push.yaml" --no-plots --out "$tmp/readme" > "$tmp/readme.txt" 2>&1
+check "README example runs" 0 $?
+contains "README example verdict" "$tmp/readme.txt" "scenario my_push: PASS"
+
+# a MuJoCo error inside a run (stack overflow when a 400-sphere brush lands at t ~ 0.2 s with
+# <size nstack> too small for its contacts) ends the run cleanly: exit 1, the message, and
+# the log and metrics written so far
+mkdir -p "$tmp/models" && cp "$repo"/models/*.xml "$tmp/models/"
+brush=$(awk 'BEGIN { for (i = 0; i < 400; i++) printf "<geom type=\"sphere\" size=\"0.01\" pos=\"%.2f %.2f 0\" condim=\"6\"/>", (i % 20) * 0.03 - 0.3, int(i / 20) * 0.03 - 0.3 }')
+sed -e "s|<include file=\"hector_common.xml\"/>|&<size nstack=\"15000\" nconmax=\"500\" njmax=\"3000\"/>|" \
+    -e "s|^  </worldbody>|<body name=\"brush\" pos=\"1 0 0.2\"><freejoint/><inertial pos=\"0 0 0\" mass=\"0.5\" diaginertia=\"0.01 0.01 0.01\"/>$brush</body>&|" \
+    -e 's|\(qpos="[^"]*\)"|\1 1 0 0.2 1 0 0 0"|' "$repo/models/hector_biped.xml" > "$tmp/models/overflow.xml"
+printf 'name: overflow\nduration_s: 2\nrobot: biped\nmodel_file: %s\n' "$tmp/models/overflow.xml" > "$tmp/overflow.yaml"
+timeout 120 $hector run "$tmp/overflow.yaml" --no-plots --out "$tmp/overflow" > "$tmp/overflow.txt" 2>&1
+check "MuJoCo error during a run" 1 $?
+contains "MuJoCo error verdict" "$tmp/overflow.txt" "scenario overflow: ERROR"
+contains "MuJoCo error message" "$tmp/overflow.txt" "error: MuJoCo error: Stack overflow"
+[ "$(wc -l < "$tmp/overflow/log.csv")" -gt 10 ] && passes=$((passes + 1)) || { echo "FAIL: MuJoCo error: log lost its rows"; fails=$((fails + 1)); }
+contains "MuJoCo error in metrics" "$tmp/overflow/metrics.json" '"error_message": "MuJoCo error: Stack overflow"'
+# ---- end of the bad-input block ----
 
 # keyboard driving without a terminal: keys from a pipe, then the time limit ends it
 printf 'www' | $hector drive --max-time 1.5 --speed 100 > "$tmp/drive.txt" 2>&1

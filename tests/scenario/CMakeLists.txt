@@ -23,3 +23,7 @@ hector_scenario_test(demo demo.yaml 12.0)
 # pushes in balance (SPEC section 10), full length: every impulse and sustained push
 hector_scenario_test(push push.yaml 22.0)
 hector_scenario_test(push_sustained push_sustained.yaml 14.0)
+
+# loading a run's configuration: the config folder, the scenario, --set
+hector_add_test(runner_test SOURCES runner_test.cc
+  DEPS hector_scenario hector_io hector_test_support LABELS unit)

@@ -29,13 +29,14 @@ void Run(const RunArgs& args) {
   const scenario::RunConfig config = scenario::LoadRunConfig(args.scenario, load);
   scenario::RunOptions options;
   options.out_dir = args.out_dir;
-  options.quiet = args.quiet;
   options.dump_qp_dir = args.dump_qp_dir;
   options.plots = !args.no_plots;
   const scenario::RunResult r = scenario::RunScenario(config, options);
   std::printf("scenario %s: %s\n", config.scenario.name.c_str(),
               r.passed ? "PASS" : (r.error ? "ERROR" : (r.interrupted ? "INTERRUPTED" : "FAIL")));
   if (r.error) std::printf("  error: %s\n", r.error_message.c_str());
+  SetExitCode(r.exit_code());
+  if (args.quiet) return;
   for (const scenario::CriterionResult& c : r.verdict.criteria) {
     std::printf("  %-22s %12.6g  (limit %.6g)  %s\n", c.name.c_str(), c.value, c.threshold,
                 c.passed ? "ok" : "FAILED");
@@ -51,7 +52,6 @@ void Run(const RunArgs& args) {
   }
   std::printf("  log:     %s\n  metrics: %s\n", r.log_path.c_str(), r.metrics_path.c_str());
   for (const std::string& p : r.plots) std::printf("  plot:    %s\n", p.c_str());
-  SetExitCode(r.exit_code());
 }
 
 }  // namespace
@@ -69,7 +69,9 @@ void AddRunCommand(CLI::App* app) {
   cmd->add_option("--dump-qp", args->dump_qp_dir,
                   "Write every QP the MPC builds to DIR/qp_<tick>.txt (SPEC section 6 format)");
   cmd->add_flag("--no-plots", args->no_plots, "Do not write PNG plots");
-  cmd->add_flag("--quiet", args->quiet, "No progress output");
+  cmd->add_flag("--quiet", args->quiet,
+                "Print only the verdict line (and the error, if any), not the criteria, "
+                "timings and file names");
   cmd->callback([args] { Run(*args); });
 }
 

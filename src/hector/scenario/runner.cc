@@ -71,10 +71,15 @@ std::vector<sim::Disturbance> ToPlantDisturbances(const std::vector<DisturbanceC
 
 std::string DefaultConfigDir() { return (fs::path(HECTOR_SOURCE_DIR) / "config").string(); }
 
+// one file per section: a missing file is an error, never silently the built-in values
 template <typename T>
 void LoadDefaults(const fs::path& dir, const char* file, T* section) {
   const fs::path path = dir / file;
-  if (!fs::exists(path)) return;
+  if (!fs::is_regular_file(path)) {
+    throw ConfigError(path.string(), 0, "",
+                      "default config file missing (a config folder holds sim.yaml, "
+                      "fixture.yaml, controller.yaml, mpc.yaml, gains.yaml and gaits.yaml)");
+  }
   io::ReadOptions options;
   options.check_required = false;
   io::LoadYamlFile(path.string(), section, options);
@@ -221,15 +226,23 @@ MetricsSample GroundTruthSample(const sim::MujocoPlant& plant, const JointVector
   return s;
 }
 
-RunConfig LoadRunConfig(const std::string& scenario_path, const LoadOptions& options) {
+RunConfig LoadDefaultConfig(const std::string& config_dir) {
   RunConfig config;
-  const fs::path dir = options.config_dir.empty() ? DefaultConfigDir() : options.config_dir;
+  const fs::path dir = config_dir.empty() ? DefaultConfigDir() : config_dir;
+  if (!fs::is_directory(dir)) {
+    throw ConfigError(dir.string(), 0, "--config-dir", "no such folder");
+  }
   LoadDefaults(dir, "sim.yaml", &config.sim);
   LoadDefaults(dir, "fixture.yaml", &config.fixture);
   LoadDefaults(dir, "controller.yaml", &config.controller);
   LoadDefaults(dir, "mpc.yaml", &config.mpc);
   LoadDefaults(dir, "gains.yaml", &config.gains);
   LoadDefaults(dir, "gaits.yaml", &config.gaits);
+  return config;
+}
+
+RunConfig LoadRunConfig(const std::string& scenario_path, const LoadOptions& options) {
+  RunConfig config = LoadDefaultConfig(options.config_dir);
   io::LoadYamlFile(scenario_path, &config);
   io::ApplyOverrides(options.overrides, &config);
   ValidateCommandScript(config.scenario.control.commands, scenario_path);

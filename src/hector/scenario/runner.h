@@ -19,11 +19,17 @@ namespace hector::scenario {
 
 /// Where the defaults live and what to override.
 struct LoadOptions {
-  std::string config_dir;               // folder of robot/sim/... .yaml; empty: repo config/
+  std::string config_dir;               // folder of sim/controller/... .yaml; empty: repo config/
   std::vector<std::string> overrides;   // "key=value" (--set)
 };
 
-/// Loads defaults from config_dir, the scenario file on top, then the overrides.
+/// The effective defaults of a run: the compiled-in values with config_dir's sim.yaml,
+/// fixture.yaml, controller.yaml, mpc.yaml, gains.yaml and gaits.yaml on top (empty: the
+/// repository's config/). A folder that does not exist or misses one of the files is a
+/// ConfigError, never a silent fall back to the compiled-in values.
+RunConfig LoadDefaultConfig(const std::string& config_dir);
+
+/// Loads the defaults (LoadDefaultConfig), the scenario file on top, then the overrides.
 /// Throws ConfigError (file, line, key, reason) on bad input.
 RunConfig LoadRunConfig(const std::string& scenario_path, const LoadOptions& options);
 
@@ -42,7 +48,6 @@ ClosedLoop BuildClosedLoop(const RunConfig& config);
 
 struct RunOptions {
   std::string out_dir;      // created if missing; log.csv, metrics.json, config.yaml
-  bool quiet = false;       // no progress lines on stdout
   std::string dump_qp_dir;  // --dump-qp: every MPC QP as qp_<tick>.txt (SPEC section 6)
   bool plots = true;        // write PNG plots of the run (gnuplot)
 };
