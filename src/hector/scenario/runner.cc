@@ -71,10 +71,15 @@ std::vector<sim::Disturbance> ToPlantDisturbances(const std::vector<DisturbanceC
 
 std::string DefaultConfigDir() { return (fs::path(HECTOR_SOURCE_DIR) / "config").string(); }
 
+// one file per section: a missing file is an error, never silently the built-in values
 template <typename T>
 void LoadDefaults(const fs::path& dir, const char* file, T* section) {
   const fs::path path = dir / file;
-  if (!fs::exists(path)) return;
+  if (!fs::is_regular_file(path)) {
+    throw ConfigError(path.string(), 0, "",
+                      "default config file missing (a config folder holds sim.yaml, "
+                      "fixture.yaml, controller.yaml, mpc.yaml, gains.yaml and gaits.yaml)");
+  }
   io::ReadOptions options;
   options.check_required = false;
   io::LoadYamlFile(path.string(), section, options);
@@ -146,7 +151,7 @@ void WriteMetricsJson(const RunConfig& config, const RunResult& r, const std::st
   json.BeginObject();
   json.Key("scenario").Value(config.scenario.name);
   json.Key("description").Value(config.scenario.description);
-  json.Key("robot").Value(config.scenario.robot);
+  json.Key("robot").Value(EnumToName(config.scenario.robot));
   json.Key("passed").Value(r.passed);
   json.Key("interrupted").Value(r.interrupted);
   json.Key("error").Value(r.error);
@@ -221,15 +226,23 @@ MetricsSample GroundTruthSample(const sim::MujocoPlant& plant, const JointVector
   return s;
 }
 
-RunConfig LoadRunConfig(const std::string& scenario_path, const LoadOptions& options) {
+RunConfig LoadDefaultConfig(const std::string& config_dir) {
   RunConfig config;
-  const fs::path dir = options.config_dir.empty() ? DefaultConfigDir() : options.config_dir;
+  const fs::path dir = config_dir.empty() ? DefaultConfigDir() : config_dir;
+  if (!fs::is_directory(dir)) {
+    throw ConfigError(dir.string(), 0, "--config-dir", "no such folder");
+  }
   LoadDefaults(dir, "sim.yaml", &config.sim);
   LoadDefaults(dir, "fixture.yaml", &config.fixture);
   LoadDefaults(dir, "controller.yaml", &config.controller);
   LoadDefaults(dir, "mpc.yaml", &config.mpc);
   LoadDefaults(dir, "gains.yaml", &config.gains);
   LoadDefaults(dir, "gaits.yaml", &config.gaits);
+  return config;
+}
+
+RunConfig LoadRunConfig(const std::string& scenario_path, const LoadOptions& options) {
+  RunConfig config = LoadDefaultConfig(options.config_dir);
   io::LoadYamlFile(scenario_path, &config);
   io::ApplyOverrides(options.overrides, &config);
   ValidateCommandScript(config.scenario.control.commands, scenario_path);
@@ -243,7 +256,8 @@ ClosedLoop BuildClosedLoop(const RunConfig& config) {
   sim::SimConfig sim_config = config.sim;
   if (sc.seed != 0) sim_config.seed = sc.seed;
   const std::string robot_file =
-      sc.model_file.empty() ? "hector_" + sc.robot + ".xml" : sc.model_file;
+      sc.model_file.empty() ? "hector_" + std::string(EnumToName(sc.robot)) + ".xml"
+                            : sc.model_file;
   loop.plant = std::make_unique<sim::MujocoPlant>(sim::BuildScene(sc.terrain, robot_file),
                                                   sim_config);
   sim::MujocoPlant& plant = *loop.plant;
@@ -255,7 +269,7 @@ ClosedLoop BuildClosedLoop(const RunConfig& config) {
   plant.SetDisturbances(ToPlantDisturbances(sc.disturbances));
 
   // initial state: keyframe, then the offset and heading
-  plant.Reset(sc.initial.keyframe);
+  plant.Reset(std::string(EnumToName(sc.initial.keyframe)));
   if (sc.initial.position.norm() > 0.0 || sc.initial.yaw != 0.0) {
     const robot::GroundTruth& t0 = plant.ground_truth();
     const Quat q_yaw(Eigen::AngleAxisd(sc.initial.yaw, Vec3::UnitZ()));
@@ -343,10 +357,7 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
         op.vy = cmd.vy;
         op.yaw_rate = cmd.yaw_rate;
         op.height = cmd.height;
-        if (cmd.gait != nullptr) {
-          const std::optional<gait::GaitId> id = gait::GaitIdFromName(*cmd.gait);
-          if (id) op.gait = *id;
-        }
+        if (cmd.gait) op.gait = *cmd.gait;
         controller->SetCommand(op);
         controller->Compute(sensors, &command);
         const control::ControllerTelemetry& tm = controller->telemetry();
