@@ -1,6 +1,6 @@
-# Google Benchmark binaries; each is added when its module exists.
-foreach(b qp_bench mpc_bench sim_bench loop_bench riccati_bench)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${b}.cmake)
-    include(${CMAKE_CURRENT_SOURCE_DIR}/${b}.cmake)
-  endif()
-endforeach()
+# Google Benchmark binaries, one .cmake file each.
+include(${CMAKE_CURRENT_SOURCE_DIR}/qp_bench.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/mpc_bench.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/sim_bench.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/loop_bench.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/riccati_bench.cmake)

@@ -32,11 +32,19 @@ function(hector_add_library name)
   endif()
 endfunction()
 
-# hector_add_test(NAME SOURCES x_test.cc DEPS hector_qp LABELS unit [NO_MAIN])
-# One GoogleTest binary registered with ctest through gtest_discover_tests.
+# hector_add_test(NAME SOURCES x_test.cc DEPS hector_qp LABELS unit [NO_MAIN] [TIMEOUT s]
+#                 [RUN_UNDER tools/with_xvfb.sh])
+# One GoogleTest binary registered with ctest through gtest_discover_tests. RUN_UNDER names a
+# wrapper that listing and every test case run through (the X display of the rendering tests);
+# those tests share the resource lock "display", so no two wrappers start at the same time.
 function(hector_add_test name)
-  cmake_parse_arguments(ARG "NO_MAIN" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "NO_MAIN" "TIMEOUT;RUN_UNDER" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  set(extra_properties "")
+  if(ARG_RUN_UNDER)
+    set_target_properties(${name} PROPERTIES CROSSCOMPILING_EMULATOR ${ARG_RUN_UNDER})
+    set(extra_properties RESOURCE_LOCK display)
+  endif()
   if(ARG_NO_MAIN)
     target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock)
   else()
@@ -52,7 +60,7 @@ function(hector_add_test name)
   endif()
   include(GoogleTest)
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
-                       DISCOVERY_TIMEOUT 60)
+                       ${extra_properties} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 # hector_add_bench(NAME SOURCES x_bench.cc DEPS ...)
@@ -72,13 +80,3 @@ function(hector_add_bench name)
   set(flags "${CMAKE_BUILD_TYPE}: ${flags}")
   target_compile_definitions(${name} PRIVATE HECTOR_BUILD_FLAGS="${flags}")
 endfunction()
-
-# Adds every immediate subfolder of the current folder that has a CMakeLists.txt,
-# so a module can be added without editing a shared list.
-macro(hector_add_existing_subdirs)
-  foreach(sub ${ARGN})
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
-      add_subdirectory(${sub})
-    endif()
-  endforeach()
-endmacro()

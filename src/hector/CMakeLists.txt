@@ -1,3 +1,13 @@
-# Modules in dependency order. model qp mpc gait control estimation robot never link MuJoCo.
-hector_add_existing_subdirs(common model qp robot io mpc gait control estimation sim hw
-                            scenario viewer app)
+# Modules in dependency order. model qp mpc gait control robot never link MuJoCo.
+add_subdirectory(common)
+add_subdirectory(model)
+add_subdirectory(qp)
+add_subdirectory(robot)
+add_subdirectory(io)
+add_subdirectory(mpc)
+add_subdirectory(gait)
+add_subdirectory(control)
+add_subdirectory(sim)
+add_subdirectory(scenario)
+add_subdirectory(viewer)
+add_subdirectory(app)

@@ -248,7 +248,7 @@ void ExpectFigures(const fs::path& dir, const std::vector<std::string>& written)
 }
 
 TEST(PlotsTest, RendersPngFiguresWithMpcColumns) {
-  if (!OnPath("gnuplot")) GTEST_SKIP() << "gnuplot not installed";
+  ASSERT_TRUE(OnPath("gnuplot")) << "gnuplot is not on PATH (setup.sh installs gnuplot-nox)";
   const fs::path dir = FreshDir("render_mpc");
   WriteLog(dir, true);
   std::ofstream(dir / "metrics.json") << "{\"scenario\": \"walk_turn_synthetic\"}\n";
@@ -259,7 +259,7 @@ TEST(PlotsTest, RendersPngFiguresWithMpcColumns) {
 }
 
 TEST(PlotsTest, RendersPngFiguresWithoutMpcColumns) {
-  if (!OnPath("gnuplot")) GTEST_SKIP() << "gnuplot not installed";
+  ASSERT_TRUE(OnPath("gnuplot")) << "gnuplot is not on PATH (setup.sh installs gnuplot-nox)";
   // no MPC columns at all: measured forces, yaw rate computed from w_B and roll/pitch
   const fs::path dir = FreshDir("render_plain");
   WriteLog(dir, false);

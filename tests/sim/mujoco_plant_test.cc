@@ -61,9 +61,8 @@ TEST(MujocoPlantTest, DetectsFormAndKeyframes) {
 TEST(MujocoPlantTest, DetectsFormOfRepositoryModels) {
   const std::string humanoid = ModelPath("hector_humanoid.xml");
   const std::string biped = ModelPath("hector_biped.xml");
-  if (!std::filesystem::exists(humanoid) || !std::filesystem::exists(biped)) {
-    GTEST_SKIP() << "models not there yet";
-  }
+  ASSERT_TRUE(std::filesystem::exists(humanoid)) << "missing model " << humanoid;
+  ASSERT_TRUE(std::filesystem::exists(biped)) << "missing model " << biped;
   MujocoPlant h(humanoid, NoiselessConfig());
   EXPECT_EQ(h.num_joints(), 16);
   EXPECT_TRUE(h.is_humanoid());
@@ -313,18 +312,18 @@ TEST(MujocoPlantTest, StandsWithJointPdAndFeetCarryTheWeight) {
 
 TEST(MujocoPlantTest, RepositoryHumanoidStandsWithJointPd) {
   const std::string path = ModelPath("hector_humanoid.xml");
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no humanoid model yet";
+  ASSERT_TRUE(std::filesystem::exists(path)) << "missing model " << path;
   MujocoPlant plant(path, NoiselessConfig());
-  if (!HasKeyframe(plant, "stand")) GTEST_SKIP() << "humanoid model has no 'stand' keyframe yet";
+  ASSERT_TRUE(HasKeyframe(plant, "stand")) << path << " has no 'stand' keyframe";
   EXPECT_NEAR(plant.robot_mass(), 16.0, 0.2);
   CheckStanding(&plant);
 }
 
 TEST(MujocoPlantTest, RepositoryBipedStandsWithJointPd) {
   const std::string path = ModelPath("hector_biped.xml");
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no biped model yet";
+  ASSERT_TRUE(std::filesystem::exists(path)) << "missing model " << path;
   MujocoPlant plant(path, NoiselessConfig());
-  if (!HasKeyframe(plant, "stand")) GTEST_SKIP() << "biped model has no 'stand' keyframe yet";
+  ASSERT_TRUE(HasKeyframe(plant, "stand")) << path << " has no 'stand' keyframe";
   CheckStanding(&plant);
 }
 

@@ -80,7 +80,7 @@ TEST(TerrainTest, FlatSceneStands) {
 
 TEST(TerrainTest, FlatSceneOfTheRepositoryModels) {
   for (const char* file : {"hector_humanoid.xml", "hector_biped.xml"}) {
-    if (!std::filesystem::exists(ModelPath(file))) GTEST_SKIP() << "models not there yet";
+    ASSERT_TRUE(std::filesystem::exists(ModelPath(file))) << "missing model " << ModelPath(file);
     Scene scene = BuildScene(TerrainConfig{}, file);
     const mjModel* m = scene.model.get();
     EXPECT_GE(mj_name2id(m, mjOBJ_GEOM, "floor"), 0) << file;

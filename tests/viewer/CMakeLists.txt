@@ -1,6 +1,11 @@
-# Offscreen rendering and video. The rendering tests rerun themselves under `xvfb-run -a`
-# when there is no DISPLAY, and skip without Xvfb or ffmpeg.
-if(TARGET hector_viewer AND TARGET hector_sim)
-  hector_add_test(viewer_test SOURCES video_recorder_test.cc
-                  DEPS hector_viewer hector_sim LABELS sim)
-endif()
+# Offscreen rendering and video, on a virtual X display: every test case runs under
+# tools/with_xvfb.sh (xvfb-run -a), as in CI, and fails without a display or ffmpeg.
+hector_add_test(viewer_test SOURCES video_recorder_test.cc
+                DEPS hector_viewer hector_sim LABELS sim
+                RUN_UNDER ${HECTOR_SOURCE_DIR}/tools/with_xvfb.sh)
+# hector_render_frame: snapshots of the repository's models, bad input, no display
+add_test(NAME render_frame_test
+         COMMAND ${HECTOR_SOURCE_DIR}/tools/with_xvfb.sh
+                 ${HECTOR_SOURCE_DIR}/tests/viewer/render_frame_test.sh
+                 $<TARGET_FILE:hector_render_frame> ${HECTOR_SOURCE_DIR})
+set_tests_properties(render_frame_test PROPERTIES LABELS sim RESOURCE_LOCK display TIMEOUT 120)

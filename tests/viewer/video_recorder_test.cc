@@ -53,46 +53,15 @@ bool OnPath(const std::string& program) {
   return false;
 }
 
-std::string CurrentTestName() {
-  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  return std::string(info->test_suite_name()) + "." + info->name();
-}
-
-enum class Where { kHere, kRanInChild, kSkip };
-
-// Tests that render need an X display. With DISPLAY set they run in this process; without
-// it the test reruns itself under `xvfb-run -a` (the child's result is this test's result);
-// without Xvfb or ffmpeg it is skipped.
-Where RunHereOrUnderXvfb(std::string* reason) {
-  if (!OnPath("ffmpeg")) {
-    *reason = "ffmpeg not installed";
-    return Where::kSkip;
-  }
+// Tests that render need an X display and ffmpeg/ffprobe (setup.sh installs xvfb and ffmpeg).
+// ctest runs this binary under tools/with_xvfb.sh (xvfb-run -a); without them the test fails.
+void RequireDisplayAndFfmpeg() {
   const char* display = std::getenv("DISPLAY");
-  if (display != nullptr && display[0] != '\0') return Where::kHere;
-  if (std::getenv("HECTOR_TEST_UNDER_XVFB") != nullptr) {
-    *reason = "no DISPLAY even under xvfb-run";
-    return Where::kSkip;
-  }
-  if (!OnPath("xvfb-run") || !OnPath("Xvfb")) {
-    *reason = "no DISPLAY and no xvfb-run/Xvfb";
-    return Where::kSkip;
-  }
-  const std::string self = fs::read_symlink("/proc/self/exe").string();
-  const std::string command = "HECTOR_TEST_UNDER_XVFB=1 xvfb-run -a -s '-screen 0 640x480x24' '" +
-                              self + "' --gtest_filter=" + CurrentTestName();
-  const int status = std::system(command.c_str());
-  EXPECT_EQ(status, 0) << "failed under xvfb-run: " << command;
-  return Where::kRanInChild;
+  ASSERT_TRUE(display != nullptr && display[0] != '\0')
+      << "no X display: run the test under tools/with_xvfb.sh (ctest does)";
+  ASSERT_TRUE(OnPath("ffmpeg")) << "ffmpeg is not on PATH (setup.sh installs it)";
+  ASSERT_TRUE(OnPath("ffprobe")) << "ffprobe is not on PATH (Debian's ffmpeg package has it)";
 }
-
-#define HECTOR_NEEDS_DISPLAY()                                  \
-  do {                                                          \
-    std::string skip_reason;                                    \
-    const Where where = RunHereOrUnderXvfb(&skip_reason);       \
-    if (where == Where::kSkip) GTEST_SKIP() << skip_reason;     \
-    if (where == Where::kRanInChild) return;                    \
-  } while (0)
 
 fs::path FreshDir(const std::string& name) {
   const fs::path dir = fs::path(::testing::TempDir()) / ("hector_video_test_" + name);
@@ -150,7 +119,7 @@ TEST(VideoRecorderTest, MissingFfmpegIsAClearError) {
 }
 
 TEST(VideoRecorderTest, RecordsThirtyFramesToMp4) {
-  HECTOR_NEEDS_DISPLAY();
+  ASSERT_NO_FATAL_FAILURE(RequireDisplayAndFfmpeg());
   sim::ModelPtr model = sim::LoadModelString(kXml, "video_test");
   sim::DataPtr data(mj_makeData(model.get()));
   const fs::path dir = FreshDir("mp4");
@@ -178,12 +147,10 @@ TEST(VideoRecorderTest, RecordsThirtyFramesToMp4) {
   }
   ASSERT_TRUE(fs::exists(mp4));
   EXPECT_GT(fs::file_size(mp4), 1000u);
-  if (OnPath("ffprobe")) {
-    const std::string frames =
-        Capture("ffprobe -v error -select_streams v:0 -count_frames -show_entries "
-                "stream=nb_read_frames,width,height -of csv=p=0 '" + mp4.string() + "'");
-    EXPECT_EQ(frames, "320,240,30\n");
-  }
+  const std::string frames =
+      Capture("ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+              "stream=nb_read_frames,width,height -of csv=p=0 '" + mp4.string() + "'");
+  EXPECT_EQ(frames, "320,240,30\n");
   // one frame as PNG, to look at
   const fs::path png = dir / "frame.png";
   ASSERT_EQ(std::system(("ffmpeg -y -v error -i '" + mp4.string() + "' -frames:v 1 '" +
@@ -195,7 +162,7 @@ TEST(VideoRecorderTest, RecordsThirtyFramesToMp4) {
 }
 
 TEST(VideoRecorderTest, SnapshotPngLargerThanModelOffscreenBuffer) {
-  HECTOR_NEEDS_DISPLAY();
+  ASSERT_NO_FATAL_FAILURE(RequireDisplayAndFfmpeg());
   sim::ModelPtr model = sim::LoadModelString(kXml, "video_test");
   sim::DataPtr data(mj_makeData(model.get()));
   mj_forward(model.get(), data.get());
@@ -203,11 +170,9 @@ TEST(VideoRecorderTest, SnapshotPngLargerThanModelOffscreenBuffer) {
   // 640x480 exceeds the model's 320x240 offwidth/offheight: the renderer raises it
   WriteSnapshotPng(model.get(), data.get(), 640, 480, png.string());
   ASSERT_TRUE(IsPng(png));
-  if (OnPath("ffprobe")) {
-    EXPECT_EQ(Capture("ffprobe -v error -show_entries stream=width,height -of csv=p=0 '" +
-                      png.string() + "'"),
-              "640,480\n");
-  }
+  EXPECT_EQ(Capture("ffprobe -v error -show_entries stream=width,height -of csv=p=0 '" +
+                    png.string() + "'"),
+            "640,480\n");
 }
 
 }  // namespace

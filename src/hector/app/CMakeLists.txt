@@ -1,18 +1,8 @@
-# The `hector` CLI. Subcommand files are compiled when present.
-set(HECTOR_APP_SOURCES main.cc exit_code.cc)
-set(HECTOR_APP_DEPS hector_common CLI11::CLI11)
-foreach(cmd run qp suite view plot bench config drive)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${cmd}_command.cc)
-    list(APPEND HECTOR_APP_SOURCES ${cmd}_command.cc)
-  endif()
-endforeach()
-foreach(lib qp io sim control scenario mpc gait model estimation viewer)
-  if(TARGET hector_${lib})
-    list(APPEND HECTOR_APP_DEPS hector_${lib})
-  endif()
-endforeach()
-add_executable(hector ${HECTOR_APP_SOURCES})
-target_link_libraries(hector PRIVATE ${HECTOR_APP_DEPS})
+# The `hector` CLI: main.cc and one file per subcommand.
+add_executable(hector main.cc exit_code.cc run_command.cc qp_command.cc suite_command.cc
+               config_command.cc drive_command.cc)
+target_link_libraries(hector PRIVATE hector_common hector_qp hector_io hector_control
+                      hector_scenario CLI11::CLI11)
 target_include_directories(hector PRIVATE ${HECTOR_SOURCE_DIR}/src)
 hector_target_defaults(hector)
 # put the binary at build/hector for the README commands

@@ -1,11 +1,2 @@
-set(HECTOR_MODEL_SOURCES "")
-foreach(f robot_model.cc kinematics.cc srbd_params.cc)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
-    list(APPEND HECTOR_MODEL_SOURCES ${f})
-  endif()
-endforeach()
-if(HECTOR_MODEL_SOURCES)
-  hector_add_library(model SOURCES ${HECTOR_MODEL_SOURCES} DEPS hector_common)
-else()
-  hector_add_library(model DEPS hector_common)
-endif()
+# Robot model (const after FinalizeRobotModel), leg and arm kinematics, SRBD parameters.
+hector_add_library(model SOURCES robot_model.cc kinematics.cc srbd_params.cc DEPS hector_common)

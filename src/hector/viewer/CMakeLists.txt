@@ -1,17 +1,13 @@
 # Rendering: offscreen video/snapshots (video_recorder), GLFW viewer. Links MuJoCo and GLFW
-# (the only module besides sim/ that includes mujoco.h).
+# (the only module besides sim/ that includes mujoco.h). Off with -DHECTOR_BUILD_VIEWER=OFF.
 if(HECTOR_BUILD_VIEWER)
   find_package(glfw3 REQUIRED)
-  set(HECTOR_VIEWER_SOURCES video_recorder.cc)
-  hector_add_library(viewer SOURCES ${HECTOR_VIEWER_SOURCES}
-                     DEPS hector_common mujoco::mujoco glfw)
+  hector_add_library(viewer SOURCES video_recorder.cc DEPS hector_common mujoco::mujoco glfw)
 
   # hector_render_frame MODEL.xml OUT.png [--key stand]: PNG snapshot of a model (xvfb-run -a)
-  if(TARGET hector_sim)
-    add_executable(hector_render_frame render_frame.cc)
-    target_link_libraries(hector_render_frame PRIVATE hector_viewer hector_sim CLI11::CLI11)
-    target_include_directories(hector_render_frame PRIVATE ${HECTOR_SOURCE_DIR}/src)
-    hector_target_defaults(hector_render_frame)
-    set_target_properties(hector_render_frame PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-  endif()
+  add_executable(hector_render_frame render_frame.cc)
+  target_link_libraries(hector_render_frame PRIVATE hector_viewer hector_sim CLI11::CLI11)
+  target_include_directories(hector_render_frame PRIVATE ${HECTOR_SOURCE_DIR}/src)
+  hector_target_defaults(hector_render_frame)
+  set_target_properties(hector_render_frame PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()
