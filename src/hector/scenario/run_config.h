@@ -4,7 +4,7 @@
 #pragma once
 
 #include "hector/common/visit.h"
-#include "hector/control/fixtures/stand_pd.h"
+#include "hector/control/stand_pd_controller.h"
 #include "hector/control/gains_config.h"
 #include "hector/control/hector_controller.h"
 #include "hector/gait/gait_scheduler.h"
@@ -18,7 +18,7 @@ struct RunConfig {
   ScenarioConfig scenario;
   sim::SimConfig sim;
   control::StandPdConfig fixture;
-  bool use_fixture = false;  // true: the PD stand fixture instead of the MPC controller
+  bool use_fixture = false;  // true: the PD stand controller instead of the MPC controller
   control::ControllerConfig controller;
   mpc::MpcConfig mpc;
   control::GainsConfig gains;
@@ -28,13 +28,13 @@ struct RunConfig {
   void Visit(Archive* a) {
     scenario.Visit(a);  // scenario keys live at the top level of a scenario file
     a->Visit("use_fixture", &use_fixture,
-             "drive the robot with the PD stand fixture instead of the MPC controller");
+             "drive the robot with the PD stand controller instead of the MPC controller");
     a->Visit("sim", &sim, "simulation: physics step, latency, sensor noise (config/sim.yaml)");
     a->Visit("controller", &controller, "state machine and MPC rate (config/controller.yaml)");
     a->Visit("mpc", &mpc, "force-and-moment MPC (config/mpc.yaml)");
     a->Visit("gains", &gains, "swing, stance, arm and limit gains (config/gains.yaml)");
     a->Visit("gaits", &gaits, "gait library (config/gaits.yaml)");
-    a->Visit("fixture", &fixture, "PD stand fixture gains (config/fixture.yaml)");
+    a->Visit("fixture", &fixture, "PD stand controller gains (config/fixture.yaml)");
   }
 };
 

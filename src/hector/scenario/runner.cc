@@ -11,7 +11,7 @@
 
 #include "hector/common/error.h"
 #include "hector/common/rotation.h"
-#include "hector/control/fixtures/stand_pd.h"
+#include "hector/control/stand_pd_controller.h"
 #include "hector/control/hector_controller.h"
 #include "hector/gait/gait_scheduler.h"
 #include "hector/io/config_io.h"
@@ -263,8 +263,8 @@ ClosedLoop BuildClosedLoop(const RunConfig& config) {
     const Quat q = q_yaw * q0;
     plant.Reset(plant.true_q(), t0.p_WB + sc.initial.position, Vec4(q.w(), q.x(), q.y(), q.z()));
   }
-  loop.fixture = std::make_unique<control::StandPdFixture>(loop.robot.q_nominal,
-                                                           plant.num_joints(), config.fixture);
+  loop.fixture = std::make_unique<control::StandPdController>(loop.robot.q_nominal,
+                                                              plant.num_joints(), config.fixture);
   if (!config.use_fixture) {
     control::ControllerConfig controller_config = config.controller;
     controller_config.state_source = sc.control.state_source;
@@ -298,7 +298,7 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
   ClosedLoop loop = BuildClosedLoop(config);
   sim::MujocoPlant& plant = *loop.plant;
   const model::RobotModel& robot = loop.robot;
-  control::StandPdFixture& fixture = *loop.fixture;
+  control::StandPdController& fixture = *loop.fixture;
   control::HectorController* controller = loop.controller.get();
   if (controller != nullptr && !options.dump_qp_dir.empty()) {
     fs::create_directories(options.dump_qp_dir, ec);

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "hector/control/fixtures/stand_pd.h"
+#include "hector/control/stand_pd_controller.h"
 #include "hector/control/hector_controller.h"
 #include "hector/model/robot_model.h"
 #include "hector/sim/mujoco_plant.h"
@@ -28,11 +28,12 @@ struct LoadOptions {
 RunConfig LoadRunConfig(const std::string& scenario_path, const LoadOptions& options);
 
 /// The plant at the scenario's initial state, the controller's robot model (from the robot
-/// MJCF) and the controller (the MPC controller, or only the PD fixture with use_fixture).
+/// MJCF) and the controller (the MPC controller, or only the PD stand controller with
+/// use_fixture).
 struct ClosedLoop {
   std::unique_ptr<sim::MujocoPlant> plant;
   model::RobotModel robot;
-  std::unique_ptr<control::StandPdFixture> fixture;
+  std::unique_ptr<control::StandPdController> fixture;
   std::unique_ptr<control::HectorController> controller;  // null with use_fixture
 };
 
