@@ -22,3 +22,7 @@ hector_add_test(qp_dense_solver_test SOURCES dense_solver_test.cc
 # --- Riccati interior-point solver (RiccatiSolver) ---
 hector_add_test(riccati_solver_test SOURCES riccati_solver_test.cc
                 DEPS hector_qp hector_test_support LABELS unit TIMEOUT 120)
+
+# --- QP and OCP QP data types (qp_types.cc, ocp_qp.cc) ---
+hector_add_test(qp_types_test SOURCES qp_types_test.cc ocp_qp_test.cc DEPS hector_qp
+                LABELS unit TIMEOUT 60)

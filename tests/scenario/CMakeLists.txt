@@ -1,3 +1,9 @@
+# metrics and pass checks on synthetic runs, the command script
+hector_add_test(scenario_test SOURCES metrics_test.cc command_script_test.cc
+                DEPS hector_scenario LABELS unit)
+# the runner and the suite on short runs of the baseline PD stand controller in MuJoCo
+hector_add_test(scenario_runner_test SOURCES runner_test.cc suite_test.cc
+                DEPS hector_scenario LABELS sim)
 # plots: gnuplot figures of a run folder. plots.cc is compiled in directly (it needs only the
 # standard library), so the test does not wait on the rest of hector_scenario.
 hector_add_test(plots_test
@@ -13,7 +19,9 @@ function(hector_scenario_test name file duration)
                    --out ${CMAKE_BINARY_DIR}/scenario_runs/${name} ${ARGN})
   set_tests_properties(scenario_${name} PROPERTIES LABELS scenario TIMEOUT 300)
 endfunction()
-hector_scenario_test(stand_pd_fixture fixtures/stand_pd.yaml 3.0)
+# the baseline PD stand controller, humanoid and biped
+hector_scenario_test(stand_pd fixtures/stand_pd.yaml 3.0)
+hector_scenario_test(stand_pd_biped fixtures/stand_pd_biped.yaml 3.0)
 hector_scenario_test(stand stand.yaml 8.0)
 hector_scenario_test(walk walk.yaml 15.0)
 hector_scenario_test(turn turn.yaml 16.0)

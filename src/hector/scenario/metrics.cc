@@ -106,20 +106,24 @@ ScenarioMetrics MetricsRecorder::Finish() const {
     }
   }
 
-  // push recovery: CoM error at (push end + recovery_time) against the CoM just before it
+  // push recovery: CoM error at (push end + recovery_time) against the CoM just before it.
+  // a push whose check time lies after the last sample (the run was too short, or stopped at
+  // a fall) has no measurement: it is counted as unjudged instead of given a value
   const double recovery_time = scenario_.pass.recovery_time.value_or(2.0);
-  m.max_recovery_error = scenario_.disturbances.empty() ? kNaN : 0.0;
+  int judged_pushes = 0;
   for (const DisturbanceConfig& d : scenario_.disturbances) {
-    const int i0 = std::max(0, index_at(d.t) - 1);
     const double t_check = d.t + d.duration + recovery_time;
     if (t_check > m.duration + 1e-9) {
-      m.max_recovery_error = std::numeric_limits<double>::infinity();  // run too short
+      ++m.unjudged_pushes;
       continue;
     }
+    const int i0 = std::max(0, index_at(d.t) - 1);
     const int i1 = index_at(t_check);
-    m.max_recovery_error =
-        std::max(m.max_recovery_error, Horizontal(samples_[i1].p_WC, samples_[i0].p_WC));
+    const double error = Horizontal(samples_[i1].p_WC, samples_[i0].p_WC);
+    m.max_recovery_error = judged_pushes == 0 ? error : std::max(m.max_recovery_error, error);
+    ++judged_pushes;
   }
+  if (judged_pushes == 0) m.max_recovery_error = kNaN;
 
   // walking: speed along the initial heading, lateral drift from the commanded path, heading
   const double t0 = scenario_.pass.speed_window[0];
@@ -204,6 +208,13 @@ Verdict Judge(const ScenarioMetrics& m, const PassCriteria& pass) {
   }
   check_max("max_com_drift", m.max_com_drift, pass.max_com_drift);
   check_max("max_recovery_error", m.max_recovery_error, pass.max_recovery_error);
+  if (pass.max_recovery_error) {
+    // every push must have been checked: a push the run ended too early to judge is no pass
+    CriterionResult r{"unjudged_pushes", static_cast<double>(m.unjudged_pushes), 0.0,
+                      m.unjudged_pushes == 0};
+    v.passed = v.passed && r.passed;
+    v.criteria.push_back(r);
+  }
   check_max("max_foot_slip", m.max_foot_slip, pass.max_foot_slip);
   if (pass.speed_tolerance) {
     const double target = pass.target_speed.value_or(m.mean_commanded_speed);

@@ -43,7 +43,12 @@ struct ScenarioMetrics {
   double fall_time = -1.0;          // s, first tick of a fall, -1 if none
   std::string fall_reason;          // "trunk_height", "tilt", "body_contact"
   double max_com_drift = 0.0;       // m, horizontal CoM distance from its start
-  double max_recovery_error = 0.0;  // m, over pushes: CoM error at push end + recovery_time
+  // m, max over the judged pushes of the horizontal CoM error at (push end + recovery_time)
+  // against the CoM just before the push; NaN when no push was judged
+  double max_recovery_error = 0.0;
+  // pushes whose check time (push end + recovery_time) lies after the end of the run: the run
+  // cannot show their recovery, so a max_recovery_error criterion fails while any is left
+  int unjudged_pushes = 0;
   double max_foot_slip = 0.0;       // m, horizontal stance-foot displacement while in contact
   double mean_speed = 0.0;          // m/s, forward (initial heading) over the speed window
   double mean_commanded_speed = 0.0;

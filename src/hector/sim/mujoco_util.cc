@@ -54,10 +54,14 @@ ModelPtr LoadModelString(const std::string& xml, const std::string& name,
   const int idx = mj_findFileVFS(&vfs, main_name.c_str());
   std::memcpy(vfs.filedata[idx], xml.data(), xml.size());
   if (!dir.empty() && std::filesystem::is_directory(dir)) {
-    for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+    // 2.2.2 reads `filename` as a path of its own (its `directory` argument does not locate the
+    // file) and names the VFS entry by the file name alone: add each file by its full path
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
       if (!entry.is_regular_file()) continue;
-      const std::string rel = std::filesystem::relative(entry.path(), dir).string();
-      mj_addFileVFS(&vfs, dir.c_str(), rel.c_str());
+      if (mj_addFileVFS(&vfs, "", entry.path().c_str()) != 0) {
+        mj_deleteVFS(&vfs);
+        throw ConfigError(name, 0, "", "cannot add " + entry.path().string() + " to the VFS");
+      }
     }
   }
   char error[1024] = "";

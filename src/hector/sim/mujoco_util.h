@@ -30,8 +30,9 @@ using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
 /// Loads an MJCF file; a parse error becomes hector::ConfigError naming the file.
 ModelPtr LoadModelFile(const std::string& path);
-/// Loads MJCF text (through a virtual file system, so <include> of files in `dir` still works
-/// when dir is given). Errors become ConfigError naming `name`.
+/// Loads MJCF text (through a virtual file system, so <include> of the files directly in `dir`
+/// works when dir is given; MuJoCo 2.2.2's VFS knows files by name only, not subfolders).
+/// Errors become ConfigError naming `name`.
 ModelPtr LoadModelString(const std::string& xml, const std::string& name,
                          const std::string& dir = "");
 

@@ -1,0 +1,146 @@
+#include "hector/scenario/command_script.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "hector/common/error.h"
+
+namespace hector::scenario {
+namespace {
+
+CommandEntry Entry(double t, double vx, double vy = 0.0, double yaw_rate = 0.0,
+                   double ramp_s = 0.0) {
+  CommandEntry e;
+  e.t = t;
+  e.vx = vx;
+  e.vy = vy;
+  e.yaw_rate = yaw_rate;
+  e.ramp_s = ramp_s;
+  return e;
+}
+
+CommandEntry WithGait(CommandEntry e, const std::string& gait) {
+  e.gait = gait;
+  return e;
+}
+
+// gait name of the command, "" when no entry up to now names one
+std::string GaitOf(const Command& c) { return c.gait != nullptr ? *c.gait : std::string(); }
+
+TEST(CommandScriptTest, EmptyScriptAndTimesBeforeTheFirstEntryGiveTheZeroCommand) {
+  const std::vector<CommandEntry> none;
+  Command c = CommandAt(none, 3.0);
+  EXPECT_EQ(c.vx, 0.0);
+  EXPECT_EQ(c.vy, 0.0);
+  EXPECT_EQ(c.yaw_rate, 0.0);
+  EXPECT_EQ(c.height, 0.0);  // nominal height
+  EXPECT_EQ(c.gait, nullptr);
+
+  const std::vector<CommandEntry> later = {WithGait(Entry(2.0, 0.5, 0.1, 0.3), "walk")};
+  c = CommandAt(later, 1.999);
+  EXPECT_EQ(c.vx, 0.0);
+  EXPECT_EQ(c.yaw_rate, 0.0);
+  EXPECT_EQ(c.gait, nullptr);
+}
+
+TEST(CommandScriptTest, StepsAreHeldUntilTheNextEntry) {
+  const std::vector<CommandEntry> script = {Entry(0.0, 0.0), Entry(1.0, 0.6, -0.1, 0.0),
+                                            Entry(4.0, 0.0, 0.0, 2.0)};
+  // an entry takes effect at its own t, and holds until the next one
+  for (double t : {1.0, 1.5, 3.999}) {
+    const Command c = CommandAt(script, t);
+    EXPECT_DOUBLE_EQ(c.vx, 0.6) << t;
+    EXPECT_DOUBLE_EQ(c.vy, -0.1) << t;
+    EXPECT_DOUBLE_EQ(c.yaw_rate, 0.0) << t;
+  }
+  EXPECT_DOUBLE_EQ(CommandAt(script, 0.999).vx, 0.0);
+  // the last entry holds forever
+  const Command end = CommandAt(script, 1e5);
+  EXPECT_DOUBLE_EQ(end.vx, 0.0);
+  EXPECT_DOUBLE_EQ(end.yaw_rate, 2.0);
+}
+
+TEST(CommandScriptTest, RampBlendsLinearlyFromThePreviousEntry) {
+  const std::vector<CommandEntry> script = {Entry(0.0, 0.2, 0.1, -0.5),
+                                            Entry(2.0, 1.0, -0.3, 1.5, /*ramp_s=*/2.0)};
+  // halfway through the ramp: the mean of the two entries
+  Command c = CommandAt(script, 3.0);
+  EXPECT_NEAR(c.vx, 0.6, 1e-12);
+  EXPECT_NEAR(c.vy, -0.1, 1e-12);
+  EXPECT_NEAR(c.yaw_rate, 0.5, 1e-12);
+  // linear: equal steps in time give equal steps in value, and the ramp is monotone
+  const double a = CommandAt(script, 2.5).vx, b = CommandAt(script, 3.0).vx,
+               d = CommandAt(script, 3.5).vx;
+  EXPECT_NEAR(b - a, d - b, 1e-12);
+  EXPECT_GT(a, 0.2);
+  EXPECT_LT(d, 1.0);
+  // continuous at both ends
+  EXPECT_NEAR(CommandAt(script, 2.0).vx, 0.2, 1e-12);
+  EXPECT_NEAR(CommandAt(script, 4.0 - 1e-9).vx, 1.0, 1e-8);
+  c = CommandAt(script, 4.0);
+  EXPECT_DOUBLE_EQ(c.vx, 1.0);
+  EXPECT_DOUBLE_EQ(c.yaw_rate, 1.5);
+}
+
+TEST(CommandScriptTest, FirstEntryRampsFromTheZeroCommand) {
+  const std::vector<CommandEntry> script = {Entry(1.0, 0.8, 0.0, 0.0, /*ramp_s=*/4.0)};
+  EXPECT_NEAR(CommandAt(script, 2.0).vx, 0.2, 1e-12);
+  EXPECT_NEAR(CommandAt(script, 5.0).vx, 0.8, 1e-12);
+}
+
+TEST(CommandScriptTest, HeightBlendsOnlyBetweenTwoGivenHeights) {
+  std::vector<CommandEntry> script = {Entry(0.0, 0.0), Entry(1.0, 0.0, 0.0, 0.0, 1.0),
+                                      Entry(3.0, 0.0, 0.0, 0.0, 1.0)};
+  script[1].height = 0.45;
+  script[2].height = 0.55;
+  // from the nominal height (0) to 0.45 m: no blend from "0 m", the new height at once
+  EXPECT_DOUBLE_EQ(CommandAt(script, 1.5).height, 0.45);
+  // between two given heights: linear
+  EXPECT_NEAR(CommandAt(script, 3.5).height, 0.50, 1e-12);
+  EXPECT_DOUBLE_EQ(CommandAt(script, 4.0).height, 0.55);
+}
+
+TEST(CommandScriptTest, GaitSwitchesPersistUntilTheNextNamedGait) {
+  const std::vector<CommandEntry> script = {
+      WithGait(Entry(0.0, 0.0), "standing"), WithGait(Entry(1.0, 0.0), "step_in_place"),
+      Entry(2.0, 0.5),  // no gait: keeps stepping
+      WithGait(Entry(5.0, 0.0), "walk"), Entry(6.0, 0.3)};
+  EXPECT_EQ(GaitOf(CommandAt(script, 0.5)), "standing");
+  EXPECT_EQ(GaitOf(CommandAt(script, 1.0)), "step_in_place");
+  const Command walking = CommandAt(script, 3.0);
+  EXPECT_EQ(GaitOf(walking), "step_in_place");
+  EXPECT_DOUBLE_EQ(walking.vx, 0.5);
+  EXPECT_EQ(GaitOf(CommandAt(script, 5.5)), "walk");
+  EXPECT_EQ(GaitOf(CommandAt(script, 100.0)), "walk");
+}
+
+TEST(CommandScriptTest, EntriesAtTheSameTimeTakeTheLastOne) {
+  const std::vector<CommandEntry> script = {Entry(1.0, 0.1), Entry(1.0, 0.7)};
+  EXPECT_NO_THROW(ValidateCommandScript(script, "same.yaml"));
+  EXPECT_DOUBLE_EQ(CommandAt(script, 1.0).vx, 0.7);
+}
+
+TEST(CommandScriptTest, SortedScriptsValidate) {
+  EXPECT_NO_THROW(ValidateCommandScript({}, "empty.yaml"));
+  EXPECT_NO_THROW(ValidateCommandScript({Entry(0.0, 0.0), Entry(1.0, 0.5), Entry(9.0, 0.0)},
+                                        "sorted.yaml"));
+}
+
+TEST(CommandScriptTest, UnsortedScriptIsAConfigErrorNamingFileAndEntry) {
+  const std::vector<CommandEntry> script = {Entry(0.0, 0.0), Entry(3.0, 0.5), Entry(2.0, 0.1)};
+  try {
+    ValidateCommandScript(script, "scenarios/walk.yaml");
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), "scenarios/walk.yaml");
+    EXPECT_EQ(e.key(), "control.commands[2].t");
+    const std::string what = e.what();
+    EXPECT_NE(what.find("scenarios/walk.yaml"), std::string::npos) << what;
+    EXPECT_NE(what.find("sorted"), std::string::npos) << what;
+  }
+}
+
+}  // namespace
+}  // namespace hector::scenario

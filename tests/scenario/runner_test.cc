@@ -1,0 +1,130 @@
+#include "hector/scenario/runner.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "hector/common/error.h"
+#include "scenario/scenario_test_util.h"
+
+namespace hector::scenario {
+namespace {
+
+namespace fs = std::filesystem;
+using test::FreshDir;
+using test::WriteStandScenario;
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int CountLines(const std::string& text) {
+  int n = 0;
+  for (char c : text) n += c == '\n' ? 1 : 0;
+  return n;
+}
+
+RunOptions Quiet(const fs::path& out) {
+  RunOptions o;
+  o.out_dir = out.string();
+  o.quiet = true;
+  o.plots = false;
+  return o;
+}
+
+TEST(RunnerTest, LoadsDefaultsThenTheScenarioThenTheOverrides) {
+  const fs::path dir = FreshDir("load");
+  const std::string file = WriteStandScenario(dir, "s.yaml", "load_test", 2.0);
+  LoadOptions options;
+  options.overrides = {"duration_s=0.75", "sim.seed=4"};
+  const RunConfig config = LoadRunConfig(file, options);
+  EXPECT_EQ(config.scenario.name, "load_test");
+  EXPECT_TRUE(config.use_fixture);
+  EXPECT_DOUBLE_EQ(config.scenario.duration_s, 0.75);  // the override wins over the file
+  EXPECT_EQ(config.sim.seed, 4);
+}
+
+TEST(RunnerTest, BadScenarioIsAConfigErrorNamingTheFile) {
+  const fs::path dir = FreshDir("bad");
+  const std::string file =
+      WriteStandScenario(dir, "bad.yaml", "bad", 1.0, "pass:\n  max_com_drfit: 0.02\n");
+  try {
+    LoadRunConfig(file, LoadOptions{});
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), file);
+    EXPECT_NE(std::string(e.what()).find("max_com_drfit"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RunnerTest, BuildsThePlantAndOnlyTheBaselineController) {
+  const fs::path dir = FreshDir("build");
+  const RunConfig config =
+      LoadRunConfig(WriteStandScenario(dir, "s.yaml", "build_test", 1.0), LoadOptions{});
+  const ClosedLoop loop = BuildClosedLoop(config);
+  ASSERT_NE(loop.plant, nullptr);
+  EXPECT_EQ(loop.plant->num_joints(), kMaxJoints);
+  EXPECT_NE(loop.fixture, nullptr);
+  EXPECT_EQ(loop.controller, nullptr);  // use_fixture: no MPC controller
+  // the initial state is the stand keyframe: feet on the ground, trunk up
+  const MetricsSample s = GroundTruthSample(*loop.plant, JointVector::Constant(100.0));
+  EXPECT_TRUE(s.contact[kLeft]);
+  EXPECT_TRUE(s.contact[kRight]);
+  EXPECT_GT(s.p_WB.z(), 0.4);
+  EXPECT_NEAR(s.roll, 0.0, 0.05);
+  EXPECT_NEAR(s.pitch, 0.0, 0.05);
+}
+
+TEST(RunnerTest, APassingRunWritesLogMetricsAndConfig) {
+  const fs::path dir = FreshDir("pass");
+  const fs::path out = dir / "out";
+  const RunConfig config = LoadRunConfig(
+      WriteStandScenario(dir, "s.yaml", "pass_test", 0.5, "pass:\n  max_com_drift: 0.05\n"),
+      LoadOptions{});
+  const RunResult r = RunScenario(config, Quiet(out));
+  EXPECT_TRUE(r.passed);
+  EXPECT_FALSE(r.error) << r.error_message;
+  EXPECT_EQ(r.exit_code(), 0);
+  EXPECT_NEAR(r.metrics.duration, 0.5, 0.01);
+  EXPECT_FALSE(r.metrics.fell);
+  ASSERT_EQ(r.log_path, (out / "log.csv").string());
+  const std::string log = ReadFile(r.log_path);
+  EXPECT_EQ(log.rfind("t_s,", 0), 0u) << log.substr(0, 80);
+  // one row every log_decimation control ticks, plus the header
+  const double rows = 0.5 / (config.sim.control_period * config.scenario.log_decimation);
+  EXPECT_NEAR(CountLines(log) - 1, rows, 2.0);
+  const std::string metrics = ReadFile(r.metrics_path);
+  EXPECT_NE(metrics.find("\"passed\": true"), std::string::npos) << metrics;
+  EXPECT_NE(metrics.find("\"max_com_drift\""), std::string::npos) << metrics;
+  // config.yaml is the effective configuration: it runs again as it is
+  const RunConfig again = LoadRunConfig((out / "config.yaml").string(), LoadOptions{});
+  EXPECT_EQ(again.scenario.name, "pass_test");
+  EXPECT_DOUBLE_EQ(again.scenario.duration_s, 0.5);
+}
+
+TEST(RunnerTest, AFailingCriterionFailsTheRunAndKeepsTheLog) {
+  const fs::path dir = FreshDir("fail");
+  const RunConfig config = LoadRunConfig(
+      WriteStandScenario(dir, "s.yaml", "fail_test", 0.3, "pass:\n  max_com_drift: 0.0\n"),
+      LoadOptions{});
+  const RunResult r = RunScenario(config, Quiet(dir / "out"));
+  EXPECT_FALSE(r.passed);
+  EXPECT_EQ(r.exit_code(), 1);
+  EXPECT_GT(fs::file_size(r.log_path), 100u);
+  ASSERT_FALSE(r.verdict.criteria.empty());
+  bool drift_failed = false;
+  for (const CriterionResult& c : r.verdict.criteria) {
+    if (c.name == "max_com_drift") drift_failed = !c.passed;
+  }
+  EXPECT_TRUE(drift_failed);
+  EXPECT_NE(ReadFile(r.metrics_path).find("\"passed\": false"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace hector::scenario

@@ -1,0 +1,122 @@
+#include "hector/scenario/suite.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "hector/common/error.h"
+#include "scenario/scenario_test_util.h"
+
+namespace hector::scenario {
+namespace {
+
+namespace fs = std::filesystem;
+using test::FreshDir;
+using test::WriteStandScenario;
+
+std::vector<std::string> Names(const std::vector<std::string>& files) {
+  std::vector<std::string> names;
+  for (const std::string& f : files) names.push_back(fs::path(f).filename().string());
+  return names;
+}
+
+TEST(SuiteTest, ListsTheYamlFilesOfTheFolderSortedWithoutSubfolders) {
+  const fs::path dir = FreshDir("list");
+  for (const char* f : {"walk.yaml", "push.yaml", "notes.txt", "stand.yaml.bak"}) {
+    std::ofstream(dir / f) << "name: x\n";
+  }
+  fs::create_directories(dir / "fixtures");
+  std::ofstream(dir / "fixtures" / "stand_pd.yaml") << "name: x\n";
+  fs::create_directories(dir / "folder.yaml");  // a folder is not a scenario
+  EXPECT_EQ(Names(ListSuiteScenarios(dir.string())),
+            (std::vector<std::string>{"push.yaml", "walk.yaml"}));
+}
+
+TEST(SuiteTest, TheRepositorySuiteHasTheMpcScenariosAndNoBaseline) {
+  const std::vector<std::string> names =
+      Names(ListSuiteScenarios((fs::path(HECTOR_SOURCE_DIR) / "scenarios").string()));
+  for (const char* expected : {"stand.yaml", "walk.yaml", "turn.yaml", "push.yaml"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
+  }
+  EXPECT_EQ(std::find(names.begin(), names.end(), "stand_pd.yaml"), names.end());
+  EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
+}
+
+TEST(SuiteTest, MissingFolderIsAConfigError) {
+  EXPECT_THROW(ListSuiteScenarios((FreshDir("none") / "missing").string()), ConfigError);
+}
+
+TEST(SuiteTest, MarkdownHasOneRowPerScenarioWithItsFailures) {
+  SuiteEntry ok;
+  ok.name = "stand";
+  ok.passed = true;
+  ok.result.realtime_factor = 4.2;
+  ok.result.verdict.criteria = {{"no_fall", 0.0, 0.0, true}, {"max_com_drift", 0.004, 0.01, true}};
+  SuiteEntry failed;
+  failed.name = "walk";
+  failed.result.realtime_factor = 2.0;
+  failed.result.verdict.criteria = {
+      {"speed_error", 0.12, 0.05, false},
+      {"yaw_rate_rmse", std::numeric_limits<double>::quiet_NaN(), 0.25, false}};
+  failed.result.metrics.fell = true;
+  failed.result.metrics.fall_time = 7.5;
+  failed.result.metrics.fall_reason = "tilt";
+  SuiteEntry broken;
+  broken.name = "typo";
+  broken.error = "typo.yaml:3: key 'robott': unknown key";
+  const std::string md = SuiteMarkdown({ok, failed, broken});
+  std::istringstream lines(md);
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(lines, line);) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 5u) << md;  // header, rule, three scenarios
+  EXPECT_EQ(rows[2].rfind("| stand | PASS | 4.2x |", 0), 0u) << rows[2];
+  EXPECT_EQ(rows[2].find("no_fall"), std::string::npos) << rows[2];
+  EXPECT_NE(rows[2].find("max_com_drift 0.004"), std::string::npos) << rows[2];
+  EXPECT_EQ(rows[3].rfind("| walk | FAIL |", 0), 0u) << rows[3];
+  EXPECT_NE(rows[3].find("speed_error 0.12 (FAIL)"), std::string::npos) << rows[3];
+  EXPECT_NE(rows[3].find("yaw_rate_rmse - (FAIL)"), std::string::npos) << rows[3];
+  EXPECT_NE(rows[3].find("fell at 7.5 s (tilt)"), std::string::npos) << rows[3];
+  EXPECT_EQ(rows[4].rfind("| typo | FAIL | - |", 0), 0u) << rows[4];
+  EXPECT_NE(rows[4].find("unknown key"), std::string::npos) << rows[4];
+}
+
+TEST(SuiteTest, RunsEachScenarioAndReportsABadFileWithoutStopping) {
+  const fs::path dir = FreshDir("run");
+  WriteStandScenario(dir, "a_stand.yaml", "a_stand", 0.3);
+  WriteStandScenario(dir, "b_fail.yaml", "b_fail", 0.3, "pass:\n  max_com_drift: 0.0\n");
+  std::ofstream(dir / "c_typo.yaml") << "name: c_typo\nduration_s: 1\nrobott: humanoid\n";
+  WriteStandScenario(dir, "d_skipped.yaml", "d_skipped", 0.3);
+  SuiteOptions options;
+  options.scenario_dir = dir.string();
+  options.out_dir = (dir / "out").string();
+  options.plots = false;
+  options.only = {"a_stand", "b_fail", "c_typo"};
+  options.overrides = {"log_decimation=50"};
+  const std::vector<SuiteEntry> entries = RunSuite(options);
+  ASSERT_EQ(entries.size(), 3u);
+  EXPECT_EQ(entries[0].name, "a_stand");
+  EXPECT_TRUE(entries[0].passed) << entries[0].result.error_message;
+  EXPECT_TRUE(fs::exists(dir / "out" / "a_stand" / "log.csv"));
+  EXPECT_EQ(entries[1].name, "b_fail");
+  EXPECT_FALSE(entries[1].passed);
+  EXPECT_TRUE(entries[1].error.empty());
+  // the bad file is a row with its error, named after the file
+  EXPECT_EQ(entries[2].name, "c_typo");
+  EXPECT_FALSE(entries[2].passed);
+  EXPECT_NE(entries[2].error.find("robott"), std::string::npos) << entries[2].error;
+  EXPECT_TRUE(fs::exists(dir / "out" / "suite.md"));
+  std::ifstream json_file(dir / "out" / "suite.json");
+  std::stringstream json;
+  json << json_file.rdbuf();
+  EXPECT_NE(json.str().find("\"num_passed\": 1"), std::string::npos) << json.str();
+  EXPECT_NE(json.str().find("\"num_scenarios\": 3"), std::string::npos) << json.str();
+}
+
+}  // namespace
+}  // namespace hector::scenario
