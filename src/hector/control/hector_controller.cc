@@ -32,7 +32,7 @@ bool AllFinite(const Eigen::MatrixBase<Derived>& v) {
 void HectorController::Setup(const model::RobotModel& model, const ControllerConfig& config,
                              const mpc::MpcConfig& mpc_config, const GainsConfig& gains,
                              const gait::GaitLibrary& gaits, double control_period) {
-  if (config.state_source != "ground_truth") {
+  if (config.state_source != StateSource::kGroundTruth) {
     throw ConfigError("", 0, "control.state_source",
                       "the state estimator is not available yet; use ground_truth");
   }
@@ -67,8 +67,8 @@ void HectorController::Setup(const model::RobotModel& model, const ControllerCon
   have_wrench_ = false;
   // which axes the legs' momentum covers (the SRBD inertia leaves the legs out there)
   leg_plan_ = mpc::LegMomentumPlan{};
-  if (mpc_config.leg_momentum == "yaw") leg_plan_.axes = Vec3(0.0, 0.0, 1.0);
-  if (mpc_config.leg_momentum == "full") leg_plan_.axes = Vec3::Ones();
+  if (mpc_config.leg_momentum == mpc::LegMomentum::kYaw) leg_plan_.axes = Vec3(0.0, 0.0, 1.0);
+  if (mpc_config.leg_momentum == mpc::LegMomentum::kFull) leg_plan_.axes = Vec3::Ones();
 
   gait_.Setup(gaits, 0.0);
   for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -134,9 +134,11 @@ void HectorController::EnterBalance() {
 }
 
 bool HectorController::UseExternalWrench() const {
-  const std::string& use = config_.external_wrench.use;
-  if (use == "off" || !observer_.active()) return false;
-  if (use == "always") return state_ == FsmState::kBalance || state_ == FsmState::kWalk;
+  const ExternalWrenchUse use = config_.external_wrench.use;
+  if (use == ExternalWrenchUse::kOff || !observer_.active()) return false;
+  if (use == ExternalWrenchUse::kAlways) {
+    return state_ == FsmState::kBalance || state_ == FsmState::kWalk;
+  }
   return state_ == FsmState::kBalance;
 }
 

@@ -31,7 +31,7 @@ namespace hector::control {
 
 /// Controller settings (config/controller.yaml).
 struct ControllerConfig {
-  std::string state_source = "ground_truth";  // "ground_truth" (cheater) | "estimator"
+  StateSource state_source = StateSource::kGroundTruth;  // ground truth (cheater) | estimator
   double mpc_rate_hz = 200.0;      // MPC solves per second (100 to 1000), plan held between
   // MPC compute latency (SPEC section 14): a plan solved at tick k is applied from the first
   // tick at or after k + mpc_latency_s (whole ticks, rounded up); the MPC then predicts from
@@ -74,8 +74,8 @@ struct ControllerConfig {
 
   template <typename Archive>
   void Visit(Archive* a) {
-    a->Visit("state_source", &state_source, "state the controller uses",
-             Choices{{"ground_truth", "estimator"}});
+    a->Visit("state_source", &state_source,
+             "state the controller uses (a scenario run takes control.state_source)");
     a->Visit("mpc_rate_hz", &mpc_rate_hz, "MPC solve rate [Hz]", Range{10, 1000});
     a->Visit("mpc_latency_s", &mpc_latency_s,
              "MPC compute latency: a plan is applied this long after its solve [s]",

@@ -11,7 +11,7 @@
 
 #include "hector/common/error.h"
 #include "hector/common/rotation.h"
-#include "hector/control/fixtures/stand_pd.h"
+#include "hector/control/stand_pd_controller.h"
 #include "hector/control/hector_controller.h"
 #include "hector/gait/gait_scheduler.h"
 #include "hector/io/config_io.h"
@@ -71,10 +71,15 @@ std::vector<sim::Disturbance> ToPlantDisturbances(const std::vector<DisturbanceC
 
 std::string DefaultConfigDir() { return (fs::path(HECTOR_SOURCE_DIR) / "config").string(); }
 
+// one file per section: a missing file is an error, never silently the built-in values
 template <typename T>
 void LoadDefaults(const fs::path& dir, const char* file, T* section) {
   const fs::path path = dir / file;
-  if (!fs::exists(path)) return;
+  if (!fs::is_regular_file(path)) {
+    throw ConfigError(path.string(), 0, "",
+                      "default config file missing (a config folder holds sim.yaml, "
+                      "fixture.yaml, controller.yaml, mpc.yaml, gains.yaml and gaits.yaml)");
+  }
   io::ReadOptions options;
   options.check_required = false;
   io::LoadYamlFile(path.string(), section, options);
@@ -149,7 +154,7 @@ void WriteMetricsJson(const RunConfig& config, const RunResult& r, const std::st
   json.BeginObject();
   json.Key("scenario").Value(config.scenario.name);
   json.Key("description").Value(config.scenario.description);
-  json.Key("robot").Value(config.scenario.robot);
+  json.Key("robot").Value(EnumToName(config.scenario.robot));
   json.Key("passed").Value(r.passed);
   json.Key("interrupted").Value(r.interrupted);
   json.Key("error").Value(r.error);
@@ -224,15 +229,23 @@ MetricsSample GroundTruthSample(const sim::MujocoPlant& plant, const JointVector
   return s;
 }
 
-RunConfig LoadRunConfig(const std::string& scenario_path, const LoadOptions& options) {
+RunConfig LoadDefaultConfig(const std::string& config_dir) {
   RunConfig config;
-  const fs::path dir = options.config_dir.empty() ? DefaultConfigDir() : options.config_dir;
+  const fs::path dir = config_dir.empty() ? DefaultConfigDir() : config_dir;
+  if (!fs::is_directory(dir)) {
+    throw ConfigError(dir.string(), 0, "--config-dir", "no such folder");
+  }
   LoadDefaults(dir, "sim.yaml", &config.sim);
   LoadDefaults(dir, "fixture.yaml", &config.fixture);
   LoadDefaults(dir, "controller.yaml", &config.controller);
   LoadDefaults(dir, "mpc.yaml", &config.mpc);
   LoadDefaults(dir, "gains.yaml", &config.gains);
   LoadDefaults(dir, "gaits.yaml", &config.gaits);
+  return config;
+}
+
+RunConfig LoadRunConfig(const std::string& scenario_path, const LoadOptions& options) {
+  RunConfig config = LoadDefaultConfig(options.config_dir);
   io::LoadYamlFile(scenario_path, &config);
   io::ApplyOverrides(options.overrides, &config);
   ValidateCommandScript(config.scenario.control.commands, scenario_path);
@@ -246,7 +259,8 @@ ClosedLoop BuildClosedLoop(const RunConfig& config) {
   sim::SimConfig sim_config = config.sim;
   if (sc.seed != 0) sim_config.seed = sc.seed;
   const std::string robot_file =
-      sc.model_file.empty() ? "hector_" + sc.robot + ".xml" : sc.model_file;
+      sc.model_file.empty() ? "hector_" + std::string(EnumToName(sc.robot)) + ".xml"
+                            : sc.model_file;
   loop.plant = std::make_unique<sim::MujocoPlant>(sim::BuildScene(sc.terrain, robot_file),
                                                   sim_config);
   sim::MujocoPlant& plant = *loop.plant;
@@ -258,7 +272,7 @@ ClosedLoop BuildClosedLoop(const RunConfig& config) {
   plant.SetDisturbances(ToPlantDisturbances(sc.disturbances));
 
   // initial state: keyframe, then the offset and heading
-  plant.Reset(sc.initial.keyframe);
+  plant.Reset(std::string(EnumToName(sc.initial.keyframe)));
   if (sc.initial.position.norm() > 0.0 || sc.initial.yaw != 0.0) {
     const robot::GroundTruth& t0 = plant.ground_truth();
     const Quat q_yaw(Eigen::AngleAxisd(sc.initial.yaw, Vec3::UnitZ()));
@@ -266,8 +280,8 @@ ClosedLoop BuildClosedLoop(const RunConfig& config) {
     const Quat q = q_yaw * q0;
     plant.Reset(plant.true_q(), t0.p_WB + sc.initial.position, Vec4(q.w(), q.x(), q.y(), q.z()));
   }
-  loop.fixture = std::make_unique<control::StandPdFixture>(loop.robot.q_nominal,
-                                                           plant.num_joints(), config.fixture);
+  loop.fixture = std::make_unique<control::StandPdController>(loop.robot.q_nominal,
+                                                              plant.num_joints(), config.fixture);
   if (!config.use_fixture) {
     control::ControllerConfig controller_config = config.controller;
     controller_config.state_source = sc.control.state_source;
@@ -301,7 +315,7 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
   ClosedLoop loop = BuildClosedLoop(config);
   sim::MujocoPlant& plant = *loop.plant;
   const model::RobotModel& robot = loop.robot;
-  control::StandPdFixture& fixture = *loop.fixture;
+  control::StandPdController& fixture = *loop.fixture;
   control::HectorController* controller = loop.controller.get();
   if (controller != nullptr && !options.dump_qp_dir.empty()) {
     fs::create_directories(options.dump_qp_dir, ec);
@@ -346,10 +360,7 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
         op.vy = cmd.vy;
         op.yaw_rate = cmd.yaw_rate;
         op.height = cmd.height;
-        if (cmd.gait != nullptr) {
-          const std::optional<gait::GaitId> id = gait::GaitIdFromName(*cmd.gait);
-          if (id) op.gait = *id;
-        }
+        if (cmd.gait) op.gait = *cmd.gait;
         controller->SetCommand(op);
         controller->Compute(sensors, &command);
         const control::ControllerTelemetry& tm = controller->telemetry();
