@@ -8,15 +8,19 @@
 # Trials are seeded and reproducible: trial K uses the K-th draw of an awk RNG seeded with
 # SEED. Prints one line per trial and the success counts; writes DIR/trials.tsv.
 #
-# Usage: tools/push_set.sh HECTOR_BINARY OUT_DIR [N_PER_SET=20] [SEED=1] [-- extra run args]
+# SCALE multiplies the magnitudes (1 = SPEC's; larger sets find where the controller breaks).
+#
+# Usage: tools/push_set.sh HECTOR_BINARY OUT_DIR [N_PER_SET=20] [SEED=1] [SCALE=1]
+#                          [-- extra run args]
 # Example (the long run of docs/mpc_model.md):
-#   tools/push_set.sh build/hector out/push_set 20 1
+#   tools/push_set.sh build/hector out/push_set 20 1 1.75
 set -euo pipefail
 bin="$1"
 out="$2"
 n="${3:-20}"
 seed="${4:-1}"
-shift $(( $# < 4 ? $# : 4 ))
+scale="${5:-1}"
+shift $(( $# < 5 ? $# : 5 ))
 [ "${1:-}" = "--" ] && shift
 extra=("$@")
 mkdir -p "$out"
@@ -24,12 +28,12 @@ tsv="$out/trials.tsv"
 printf 'set\ttrial\tdir_deg\tforce_N\tt_push_s\tpassed\tfell\tmax_recovery_error_m\n' > "$tsv"
 
 # trial parameters: direction, magnitude on the 30/40 N ellipse, push time
-draws=$(awk -v n="$n" -v seed="$seed" 'BEGIN {
+draws=$(awk -v n="$n" -v seed="$seed" -v scale="$scale" 'BEGIN {
   srand(seed);
   for (i = 0; i < 2 * n; i++) {
     th = 2 * 3.14159265358979 * rand();
     c = cos(th); s = sin(th);
-    f = 1 / sqrt(c * c / 900 + s * s / 1600);
+    f = scale / sqrt(c * c / 900 + s * s / 1600);
     u = rand();
     printf "%d %.1f %.2f %.4f %.4f %.4f\n", i, th * 180 / 3.14159265358979, f, c * f, s * f, u;
   }
