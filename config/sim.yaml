@@ -4,13 +4,9 @@ control_period: 0.001       # s, one control tick (a multiple of timestep)
 command_latency_ticks: 1    # ticks between WriteCommand and the actuators
 seed: 1                     # noise RNG seed
 foot_friction: 0.0          # foot sliding friction; 0 keeps the model's (contact uses the max)
-actuator:
+actuator:                    # peak torques and speeds are robot facts: models/*.xml
   torque_speed_envelope: true
   full_braking_torque: true  # torque opposing the velocity may reach peak torque
-  peak_torque: 33.5          # N m (gear 9.1)
-  peak_speed: 21.0           # rad/s
-  knee_peak_torque: 51.9     # N m (9.1 x 1.55 belt)
-  knee_peak_speed: 13.6      # rad/s
   ctrlrange_clamp: true
 imu:
   enabled: true

@@ -95,7 +95,7 @@ TEST(HectorControllerTest, FallEntersLatchedDamping) {
   ASSERT_EQ(loop.controller.state(), FsmState::kBalance);
   // a shove no stance can resist: 200 N sideways for 0.4 s
   sim::Disturbance shove;
-  shove.start = loop.plant.time();
+  shove.t = loop.plant.time();
   shove.duration = 0.4;
   shove.force_W = Vec3(0, 200, 0);
   loop.plant.SetDisturbances({shove});
@@ -116,7 +116,7 @@ TEST(HectorControllerTest, ObserverEstimatesASustainedPushAndTheRobotLeansIntoIt
                            Vec3(-8.0, 0.0, 0.0)}) {
     Loop loop("stand");
     sim::Disturbance d;
-    d.start = 1.5;
+    d.t = 1.5;
     d.duration = 1.2;
     d.force_W = push;
     loop.plant.SetDisturbances({d});

@@ -69,8 +69,8 @@ TEST(ScenarioConfigTest, LoadsPushScenario) {
   EXPECT_EQ(s.control.state_source, "ground_truth");
   ASSERT_EQ(s.disturbances.size(), 3u);
   EXPECT_EQ(s.disturbances[0].body, "trunk");
-  EXPECT_EQ(s.disturbances[2].force, Vec3(0, 20, 0));
-  EXPECT_EQ(s.disturbances[2].torque, Vec3(0, 0, 1));
+  EXPECT_EQ(s.disturbances[2].force_W, Vec3(0, 20, 0));
+  EXPECT_EQ(s.disturbances[2].torque_W, Vec3(0, 0, 1));
   EXPECT_EQ(s.seed, 3);
   EXPECT_TRUE(s.pass.must_not_fall);
   EXPECT_EQ(*s.pass.max_recovery_error, 0.02);

@@ -31,21 +31,13 @@ struct LoadedModel {
 
 /// qpos address of joint `index` (joint order of robot_interface.h).
 inline int QposAddress(const mjModel& m, const RobotModel& robot, int index) {
-  const std::string& name =
-      index < kLegJointsTotal
-          ? robot.legs[index / kLegJoints].links[index % kLegJoints].joint_name
-          : robot.arms[(index - kLegJointsTotal) / kArmJoints]
-                .links[(index - kLegJointsTotal) % kArmJoints].joint_name;
+  const std::string& name = JointOf(robot, index).joint_name;
   return m.jnt_qposadr[mj_name2id(&m, mjOBJ_JOINT, name.c_str())];
 }
 
 /// dof address of joint `index`.
 inline int DofAddress(const mjModel& m, const RobotModel& robot, int index) {
-  const std::string& name =
-      index < kLegJointsTotal
-          ? robot.legs[index / kLegJoints].links[index % kLegJoints].joint_name
-          : robot.arms[(index - kLegJointsTotal) / kArmJoints]
-                .links[(index - kLegJointsTotal) % kArmJoints].joint_name;
+  const std::string& name = JointOf(robot, index).joint_name;
   return m.jnt_dofadr[mj_name2id(&m, mjOBJ_JOINT, name.c_str())];
 }
 

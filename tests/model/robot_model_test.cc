@@ -12,6 +12,7 @@
 
 #include "hector/model/kinematics.h"
 #include "hector/model/srbd_params.h"
+#include "hector/robot/robot_interface.h"
 #include "model/model_test_util.h"
 
 namespace hector::model {
@@ -214,6 +215,28 @@ TEST(RobotModelTest, JointLimitsTorquesAndArmature) {
     EXPECT_TRUE(m.actuator_ctrllimited[i]);
     EXPECT_DOUBLE_EQ(m.actuator_ctrlrange[2 * i], -JointLimitsOf(h.robot, i).tau_max);
   }
+}
+
+TEST(RobotModelTest, JointOfFollowsTheRobotInterfaceOrder) {
+  // one owner of the joint facts: JointOf(i) is joint i of robot_interface.h, by its MJCF name
+  LoadedModel h(true);
+  const mjModel& m = *h.mj;
+  for (int i = 0; i < h.robot.num_joints(); ++i) {
+    const ChainLink& link = JointOf(h.robot, i);
+    const std::string expected =
+        i < kLegJointsTotal
+            ? std::string(kSideNames[i / kLegJoints]) + "_" + kLegJointSuffixes[i % kLegJoints]
+            : std::string(kSideNames[(i - kLegJointsTotal) / kArmJoints]) + "_" +
+                  kArmJointSuffixes[(i - kLegJointsTotal) % kArmJoints];
+    EXPECT_EQ(link.joint_name, expected) << i;
+    EXPECT_EQ(&JointLimitsOf(h.robot, i), &link.limits) << i;
+    const int jnt = mj_name2id(&m, mjOBJ_JOINT, link.joint_name.c_str());
+    ASSERT_GE(jnt, 0) << link.joint_name;
+    EXPECT_DOUBLE_EQ(link.limits.q_min, m.jnt_range[2 * jnt]) << link.joint_name;
+    EXPECT_DOUBLE_EQ(link.limits.q_max, m.jnt_range[2 * jnt + 1]) << link.joint_name;
+  }
+  EXPECT_EQ(JointOf(h.robot, robot::LegJointIndex(kRight, kKnee)).joint_name, "right_knee");
+  EXPECT_EQ(JointOf(h.robot, robot::ArmJointIndex(kLeft, kElbow)).joint_name, "left_elbow");
 }
 
 TEST(RobotModelTest, NamesTheCheckersRelyOn) {

@@ -1,8 +1,8 @@
-# plots: gnuplot figures of a run folder. plots.cc is compiled in directly (it needs only the
-# standard library), so the test does not wait on the rest of hector_scenario.
-hector_add_test(plots_test
-  SOURCES plots_test.cc ${HECTOR_SOURCE_DIR}/src/hector/scenario/plots.cc
-  LABELS unit)
+# scenario: the closed-loop tick (MuJoCo plant + controller), reading the log back, the
+# gnuplot figures of a run folder.
+hector_add_test(scenario_test
+  SOURCES closed_loop_test.cc log_reader_test.cc plots_test.cc
+  DEPS hector_scenario hector_test_support LABELS sim)
 
 # Short closed-loop scenarios in MuJoCo, judged on ground truth (SPEC section 10). Each runs
 # `hector run` on the repository's scenario file with a shorter duration; exit 0 = pass.

@@ -13,6 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "hector/sim/model_loader.h"
+#include "hector/sim/mujoco_util.h"
+
 namespace hector::scenario {
 namespace {
 
@@ -152,26 +155,37 @@ bool Contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
-TEST(PlotsTest, ReadsHeaderAndSkipsColumnsWithoutData) {
-  const fs::path dir = FreshDir("header");
-  WriteLog(dir, /*with_mpc=*/true, /*nan_mpc=*/true);
-  std::string error;
-  const std::vector<std::string> header = ReadCsvHeader((dir / "log.csv").string(), &error);
-  EXPECT_EQ(header, LogColumns(true)) << error;
-  const std::vector<std::string> with_data =
-      ReadCsvColumnsWithData((dir / "log.csv").string(), &error);
-  // the MPC columns are NaN here, except the two that are not named mpc_ or *_ref
-  std::vector<std::string> expected = LogColumns(false);
-  expected.push_back("yaw_rate_W_radps");
-  expected.push_back("fsm_state");
-  EXPECT_EQ(with_data, expected);
+// the plot options of the repository's humanoid: its peak torques from the MJCF
+PlotOptions HumanoidOptions(const std::string& title) {
+  return PlotOptionsFor(sim::LoadRobotModel(sim::ModelPath("hector_humanoid.xml")), title);
+}
 
-  EXPECT_TRUE(ReadCsvHeader((dir / "missing.csv").string(), &error).empty());
-  EXPECT_TRUE(Contains(error, "missing.csv")) << error;
+TEST(PlotsTest, OptionsCarryTheModelsPeakTorques) {
+  const model::RobotModel robot = sim::LoadRobotModel(sim::ModelPath("hector_humanoid.xml"));
+  const PlotOptions options = PlotOptionsFor(robot, "walk");
+  EXPECT_EQ(options.title, "walk");
+  ASSERT_EQ(options.torque_limits.size(), static_cast<size_t>(robot.num_joints()));
+  for (int j = 0; j < robot.num_joints(); ++j) {
+    EXPECT_EQ(options.torque_limits[j].joint, model::JointOf(robot, j).joint_name);
+    EXPECT_EQ(options.torque_limits[j].peak, model::JointLimitsOf(robot, j).tau_max);
+  }
+}
+
+TEST(PlotsTest, TorqueLimitLinesAreTheOptionsNotAConstant) {
+  // a stronger knee in the options is what the knee panel draws; joints without an entry get
+  // no limit lines
+  PlotOptions options;
+  options.torque_limits = {{"left_knee", 60.0}, {"right_knee", 60.0}};
+  const PlotScript script = BuildPlotScript(LogColumns(false), "x", options);
+  EXPECT_TRUE(Contains(script.text, "knee (peak ±60 N m)"));
+  EXPECT_TRUE(Contains(script.text, "54 with lines"));  // 90 % of 60
+  EXPECT_FALSE(Contains(script.text, "33.5"));
+  EXPECT_FALSE(Contains(script.text, "hip_yaw (peak"));
+  EXPECT_TRUE(Contains(script.text, "set title \"hip_yaw\""));
 }
 
 TEST(PlotsTest, ScriptUsesMpcColumnsWhenPresent) {
-  const PlotScript script = BuildPlotScript(LogColumns(true), "walk", PlotOptions{});
+  const PlotScript script = BuildPlotScript(LogColumns(true), "walk", HumanoidOptions("walk"));
   EXPECT_EQ(script.figures, (std::vector<std::string>{"com.png", "forces.png", "torques.png",
                                                        "yaw.png", "attitude.png"}));
   EXPECT_TRUE(Contains(script.text, "\"com_ref_x_m\""));
@@ -206,12 +220,14 @@ TEST(PlotsTest, ScriptLeavesOutFiguresWithoutColumns) {
   EXPECT_TRUE(BuildPlotScript({"roll_rad"}, "x", PlotOptions{}).figures.empty());
 }
 
-TEST(PlotsTest, TitleFromMetricsOrFolder) {
+TEST(PlotsTest, TitleFromOptionsOrFolder) {
   const fs::path dir = FreshDir("title_folder");
-  EXPECT_EQ(ScenarioTitle(dir.string()), "hector_plots_test_title_folder");
-  EXPECT_EQ(ScenarioTitle(dir.string() + "/"), "hector_plots_test_title_folder");
-  std::ofstream(dir / "metrics.json") << "{\n  \"passed\": true,\n  \"scenario\" : \"turn \\\"fast\\\"\"\n}\n";
-  EXPECT_EQ(ScenarioTitle(dir.string()), "turn \"fast\"");
+  PlotOptions options;
+  EXPECT_EQ(PlotTitle(options, dir.string()), "hector_plots_test_title_folder");
+  EXPECT_EQ(PlotTitle(options, dir.string() + "/"), "hector_plots_test_title_folder");
+  EXPECT_EQ(PlotTitle(options, "."), "run");
+  options.title = "turn \"fast\"";
+  EXPECT_EQ(PlotTitle(options, dir.string()), "turn \"fast\"");
 }
 
 TEST(PlotsTest, MissingGnuplotIsAnErrorNotACrash) {
@@ -251,9 +267,9 @@ TEST(PlotsTest, RendersPngFiguresWithMpcColumns) {
   if (!OnPath("gnuplot")) GTEST_SKIP() << "gnuplot not installed";
   const fs::path dir = FreshDir("render_mpc");
   WriteLog(dir, true);
-  std::ofstream(dir / "metrics.json") << "{\"scenario\": \"walk_turn_synthetic\"}\n";
   std::string error;
-  const std::vector<std::string> written = WritePlots(dir.string(), &error);
+  const std::vector<std::string> written =
+      WritePlots(dir.string(), HumanoidOptions("walk_turn_synthetic"), &error);
   EXPECT_TRUE(error.empty()) << error;
   ExpectFigures(dir, written);
 }

@@ -17,13 +17,13 @@ TEST(DisturbanceTest, AppliesTheWrenchOnlyWhileActive) {
   ModelPtr m = LoadModelString(kXml, "disturbance_test");
   DataPtr d(mj_makeData(m.get()));
   Disturbance push;
-  push.start = 1.0;
+  push.t = 1.0;
   push.duration = 0.5;
   push.body = "a";
   push.force_W = Vec3(10, 0, 0);
   push.torque_W = Vec3(0, 0, 1);
   Disturbance push2 = push;
-  push2.start = 1.2;
+  push2.t = 1.2;
   push2.force_W = Vec3(0, 5, 0);
   DisturbanceSet set;
   set.Setup(m.get(), {push, push2});

@@ -138,6 +138,32 @@ TEST(ModelLoaderTest, UnlimitedMotorIsAConfigError) {
             "left_thigh");
 }
 
+TEST(ModelLoaderTest, MissingSpeedLimitIsAConfigError) {
+  // the peak joint speeds live in the MJCF only (no built-in fallback)
+  EXPECT_EQ(ErrorKey({{"hector_leg_actuators.xml", "name=\"hector_leg_velocity_limit\"",
+                       "name=\"hector_leg_speed\""}}),
+            "hector_leg_velocity_limit");
+  EXPECT_EQ(ErrorKey({{"hector_arm_actuators.xml", "data=\"21.0 21.0 21.0\"", "data=\"21.0 21.0\""}}),
+            "hector_arm_velocity_limit");
+  EXPECT_EQ(ErrorKey({{"hector_leg_actuators.xml", "data=\"21.0 21.0 21.0 13.6 21.0\"",
+                       "data=\"21.0 21.0 21.0 0 21.0\""}}),
+            "hector_leg_velocity_limit");
+}
+
+TEST(ModelLoaderTest, EditedLimitsArePickedUp) {
+  // torque (ctrlrange x gear) and speed limits come from the MJCF: one source of truth
+  const model::RobotModel robot = BuildEdited(
+      {{"hector_leg_actuators.xml", "data=\"21.0 21.0 21.0 13.6 21.0\"",
+        "data=\"21.0 21.0 21.0 12.5 21.0\""},
+       {"hector_common.xml", "<motor ctrlrange=\"-51.9 51.9\"/>",
+        "<motor ctrlrange=\"-60 60\"/>"}});
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    EXPECT_DOUBLE_EQ(robot.legs[leg].links[model::kKnee].limits.qd_max, 12.5);
+    EXPECT_DOUBLE_EQ(robot.legs[leg].links[model::kKnee].limits.tau_max, 60.0);
+    EXPECT_DOUBLE_EQ(robot.legs[leg].links[model::kThigh].limits.tau_max, 33.5);
+  }
+}
+
 TEST(ModelLoaderTest, ShiftedJointIsAConfigError) {
   EXPECT_EQ(ErrorKey({{"hector_legs.xml", "<joint name=\"right_ankle\"",
                        "<joint name=\"right_ankle\" pos=\"0 0 0.01\""}}),

@@ -193,6 +193,31 @@ TEST(MujocoPlantTest, EnvelopeLimitsAFastJointInThePlant) {
   EXPECT_TRUE(plant.torque_record().saturated[j]);
 }
 
+TEST(MujocoPlantTest, EnvelopeUsesTheModelsLimits) {
+  // the MJCF is the one owner of peak torque and speed: a slower knee in the MJCF (10 rad/s
+  // instead of 13.6) is what the plant's envelope applies, through its RobotModel
+  std::string xml = test::TestBipedRobotXml(true);
+  const std::string from = "data=\"21.0 21.0 21.0 13.6 21.0\"";
+  ASSERT_NE(xml.find(from), std::string::npos);
+  xml.replace(xml.find(from), from.size(), "data=\"21.0 21.0 21.0 10.0 21.0\"");
+  SimConfig c = NoiselessConfig();
+  c.command_latency_ticks = 0;
+  c.timestep = 0.001;  // one substep: the record's velocity is the one at the tick start
+  MujocoPlant plant(LoadModelString(xml, "slow_knee"), c);
+  const int knee = robot::LegJointIndex(kRight, model::kKnee);
+  const model::JointLimits& limits = model::JointLimitsOf(plant.robot_model(), knee);
+  EXPECT_EQ(model::JointOf(plant.robot_model(), knee).joint_name, "right_knee");
+  EXPECT_DOUBLE_EQ(limits.qd_max, 10.0);
+  EXPECT_DOUBLE_EQ(limits.tau_max, 51.9);
+  plant.mutable_data()->qvel[plant.model()->jnt_dofadr[mj_name2id(plant.model(), mjOBJ_JOINT,
+                                                                   "right_knee")]] = 5.0;
+  JointCommand cmd;
+  cmd.tau_ff[knee] = 100.0;
+  plant.WriteCommand(cmd);
+  ASSERT_TRUE(plant.Advance());
+  EXPECT_NEAR(plant.torque_record().applied[knee], 51.9 * (1.0 - 5.0 / 10.0), 1e-9);
+}
+
 TEST(MujocoPlantTest, CtrlrangeClamp) {
   SimConfig c = NoiselessConfig();
   c.actuator.torque_speed_envelope = false;
@@ -343,7 +368,7 @@ TEST(MujocoPlantTest, DisturbanceMovesTheRobotInThePushedDirection) {
     MujocoPlant pushed(TestBiped(), NoiselessConfig());
     MujocoPlant still(TestBiped(), NoiselessConfig());
     Disturbance push;
-    push.start = 0.2;
+    push.t = 0.2;
     push.duration = 0.1;
     push.force_W = 40.0 * dir;
     pushed.SetDisturbances({push});
@@ -409,7 +434,7 @@ TEST(MujocoPlantTest, AdvanceDoesNotAllocate) {
   SimConfig c;  // all sensor models on
   MujocoPlant plant(TestBiped(), c);
   Disturbance push;
-  push.start = 0.05;
+  push.t = 0.05;
   push.force_W = Vec3(10, 0, 0);
   plant.SetDisturbances({push});
   plant.Reset("stand");

@@ -1,5 +1,6 @@
 // Small inline MJCF for the sim tests (STYLE.md section 9): a 13 kg biped with the HECTOR
-// joint, actuator and site names, line feet (capsules) and a "stand" keyframe.
+// joint, actuator, site and foot geom names, line feet (capsules), the peak joint speeds and a
+// "stand" keyframe: what sim::BuildRobotModel needs.
 #pragma once
 
 #include <string>
@@ -27,7 +28,7 @@ inline std::string TestBipedRobotXml(bool with_floor) {
               <geom type="capsule" fromto="0 0 0 0 0 -0.22" size="0.02" mass="0.5"/>
               <body name=")" + s + R"(_ankle" pos="0 0 -0.22">
                 <joint name=")" + s + R"(_ankle" axis="0 1 0" range="-1.5 1.5"/>
-                <geom type="capsule" fromto="-0.05 0 -0.03 0.09 0 -0.03" size="0.01"
+                <geom name=")" + s + R"(_foot" type="capsule" fromto="-0.05 0 -0.03 0.09 0 -0.03" size="0.01"
                       mass="0.5" contype="1" conaffinity="0"/>
                 <site name=")" + s + R"(_foot" pos="0 0 -0.04"/>
               </body>
@@ -64,6 +65,9 @@ inline std::string TestBipedRobotXml(bool with_floor) {
   </worldbody>
   <actuator>
 )" + actuators + R"(  </actuator>
+  <custom>
+    <numeric name="hector_leg_velocity_limit" data="21.0 21.0 21.0 13.6 21.0"/>
+  </custom>
   <keyframe>
     <key name="stand" qpos="0 0 0.5262 1 0 0 0  0 0 0.5 -1 0.5  0 0 0.5 -1 0.5"/>
     <key name="crouch" qpos="0 0 0.3777 1 0 0 0  0 0 1 -2 1  0 0 1 -2 1"/>

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "hector/app/exit_code.h"
+#include "hector/app/run_command.h"
 #include "hector/common/rotation.h"
 #include "hector/control/fsm/fsm.h"
 #include "hector/scenario/runner.h"
@@ -22,8 +23,10 @@ namespace {
 struct DriveArgs {
   std::string scenario = std::string(HECTOR_SOURCE_DIR) + "/scenarios/stand.yaml";
   std::vector<std::string> overrides;
+  std::string out_dir = "out/drive";
   double speed = 1.0;       // wall-clock pacing: 1 = real time
-  double max_time = 3600.0; // s simulated
+  double max_time = 600.0;  // s simulated (the per-tick metrics are held for this long)
+  bool no_plots = false;
 };
 
 // Puts the terminal in non-canonical, no-echo, non-blocking mode for the lifetime of the
@@ -50,8 +53,9 @@ class RawTerminal {
   termios old_{};
 };
 
-// Applies one key to the command; returns false on quit.
-bool ApplyKey(char key, control::OperatorCommand* cmd) {
+// Applies one key to the command, within the controller's command limits (controller.max_vx,
+// max_vy, max_yaw_rate); returns false on quit.
+bool ApplyKey(char key, const control::ControllerConfig& limits, control::OperatorCommand* cmd) {
   switch (key) {
     case 'w': case 'W': cmd->vx += 0.1; break;
     case 's': case 'S': cmd->vx -= 0.1; break;
@@ -64,61 +68,63 @@ bool ApplyKey(char key, control::OperatorCommand* cmd) {
     case 'q': case 'Q': return false;
     default: break;
   }
-  cmd->vx = std::clamp(cmd->vx, -0.8, 0.8);
-  cmd->vy = std::clamp(cmd->vy, -0.3, 0.3);
-  cmd->yaw_rate = std::clamp(cmd->yaw_rate, -2.5, 2.5);
+  cmd->vx = std::clamp(cmd->vx, -limits.max_vx, limits.max_vx);
+  cmd->vy = std::clamp(cmd->vy, -limits.max_vy, limits.max_vy);
+  cmd->yaw_rate = std::clamp(cmd->yaw_rate, -limits.max_yaw_rate, limits.max_yaw_rate);
   const bool moving = cmd->vx != 0.0 || cmd->vy != 0.0 || cmd->yaw_rate != 0.0;
   cmd->gait = moving ? gait::GaitId::kWalk : gait::GaitId::kStanding;
   return true;
+}
+
+// One line of state, rewritten in place.
+void PrintState(scenario::ClosedLoop& loop, const control::OperatorCommand& cmd) {
+  const robot::GroundTruth& t = loop.plant().ground_truth();
+  const Vec3 rpy = EulerZyxFromRotation(
+      RotationFromQuat(t.quat_WB(0), t.quat_WB(1), t.quat_WB(2), t.quat_WB(3)));
+  std::printf("\rt %7.2f s  %-8s  cmd vx %+.2f vy %+.2f yaw rate %+.2f  |  CoM (%+.2f, %+.2f, "
+              "%.2f) m  yaw %+.2f rad   ",
+              loop.time(), std::string(control::FsmStateName(loop.controller()->state())).c_str(),
+              cmd.vx, cmd.vy, cmd.yaw_rate, t.p_WC.x(), t.p_WC.y(), t.p_WC.z(), rpy.z());
+  std::fflush(stdout);
 }
 
 void Drive(const DriveArgs& args) {
   scenario::LoadOptions load;
   load.overrides = args.overrides;
   scenario::RunConfig config = scenario::LoadRunConfig(args.scenario, load);
+  // the keyboard replaces the script; the session runs until Q or max_time, and is judged
+  // only on not falling (the scenario's own criteria are for its script)
   config.use_fixture = false;
-  scenario::ClosedLoop loop = scenario::BuildClosedLoop(config);
-  sim::MujocoPlant& plant = *loop.plant;
-  control::HectorController& controller = *loop.controller;
+  config.scenario.duration_s = args.max_time;
+  config.scenario.pass = scenario::PassCriteria{};
   std::printf("hector drive: W/S forward speed, A/D turn, J/L lateral, space stop, X damping, "
               "Q quit\n");
   RawTerminal terminal;
   control::OperatorCommand cmd;
-  robot::Sensors sensors;
-  robot::JointCommand command;
-  const double dt = plant.control_period();
+  const double dt = config.sim.control_period;
+  const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(dt / std::max(args.speed, 1e-3)));
   auto next = std::chrono::steady_clock::now();
-  const auto period = std::chrono::duration<double>(dt / std::max(args.speed, 1e-3));
-  for (std::int64_t tick = 0; plant.time() < args.max_time; ++tick) {
+
+  scenario::RunOptions options;
+  options.out_dir = args.out_dir;
+  options.plots = !args.no_plots;
+  options.before_tick = [&](scenario::ClosedLoop& loop) {
+    // keys typed since the last tick, then the state line, then the pacing
     char key = 0;
-    bool quit = false;
     while (read(STDIN_FILENO, &key, 1) == 1) {
-      if (!ApplyKey(key, &cmd)) quit = true;
+      if (!ApplyKey(key, config.controller, &cmd)) return false;
     }
-    if (quit) break;
-    plant.ReadSensors(&sensors);
-    controller.SetCommand(cmd);
-    controller.Compute(sensors, &command);
-    plant.WriteCommand(command);
-    if (!plant.Advance()) {
-      std::printf("\nthe simulation stopped\n");
-      break;
-    }
-    if (tick % 100 == 0) {
-      const robot::GroundTruth& t = plant.ground_truth();
-      const Vec3 rpy = EulerZyxFromRotation(
-          RotationFromQuat(t.quat_WB(0), t.quat_WB(1), t.quat_WB(2), t.quat_WB(3)));
-      std::printf("\rt %7.2f s  %-8s  cmd vx %+.2f vy %+.2f yaw rate %+.2f  |  CoM (%+.2f, %+.2f, "
-                  "%.2f) m  yaw %+.2f rad   ",
-                  plant.time(), std::string(control::FsmStateName(controller.state())).c_str(),
-                  cmd.vx, cmd.vy, cmd.yaw_rate, t.p_WC.x(), t.p_WC.y(), t.p_WC.z(), rpy.z());
-      std::fflush(stdout);
-    }
-    next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
+    loop.SetOperatorCommand(cmd);
+    if (loop.tick() % 100 == 0) PrintState(loop, cmd);
+    next += period;
     std::this_thread::sleep_until(next);
-  }
+    return true;
+  };
+  const scenario::RunResult r = scenario::RunScenario(config, options);
   std::printf("\n");
-  SetExitCode(0);
+  PrintRunResult(config, r);
+  SetExitCode(r.exit_code());
 }
 
 }  // namespace
@@ -127,12 +133,16 @@ void AddDriveCommand(CLI::App* app) {
   auto args = std::make_shared<DriveArgs>();
   CLI::App* cmd = app->add_subcommand(
       "drive", "Drive HECTOR from the terminal in real time (W/S forward, A/D turn, J/L "
-               "lateral, space stop, X damping, Q quit); headless, prints the state");
+               "lateral, space stop, X damping, Q quit); headless, prints the state; writes "
+               "log.csv, metrics.json and config.yaml like run");
   cmd->add_option("scenario", args->scenario,
                   "Scenario YAML for robot form, terrain and configs (default: stand)");
   cmd->add_option("--set", args->overrides, "Override a key (repeatable)");
+  cmd->add_option("--out", args->out_dir, "Output folder (default out/drive)");
   cmd->add_option("--speed", args->speed, "Pacing relative to real time (default 1)");
-  cmd->add_option("--max-time", args->max_time, "Stop after this simulated time [s]");
+  cmd->add_option("--max-time", args->max_time,
+                  "Stop after this simulated time [s] (default 600)");
+  cmd->add_flag("--no-plots", args->no_plots, "Do not write PNG plots");
   cmd->callback([args] { Drive(*args); });
 }
 

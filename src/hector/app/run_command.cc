@@ -33,8 +33,19 @@ void Run(const RunArgs& args) {
   options.dump_qp_dir = args.dump_qp_dir;
   options.plots = !args.no_plots;
   const scenario::RunResult r = scenario::RunScenario(config, options);
-  std::printf("scenario %s: %s\n", config.scenario.name.c_str(),
-              r.passed ? "PASS" : (r.error ? "ERROR" : (r.interrupted ? "INTERRUPTED" : "FAIL")));
+  PrintRunResult(config, r);
+  SetExitCode(r.exit_code());
+}
+
+}  // namespace
+
+void PrintRunResult(const scenario::RunConfig& config, const scenario::RunResult& r) {
+  const char* outcome = r.passed ? "PASS"
+                        : r.error ? "ERROR"
+                        : r.interrupted ? "INTERRUPTED"
+                                        : "FAIL";
+  std::printf("scenario %s: %s%s\n", config.scenario.name.c_str(), outcome,
+              r.stopped ? " (ended early)" : "");
   if (r.error) std::printf("  error: %s\n", r.error_message.c_str());
   for (const scenario::CriterionResult& c : r.verdict.criteria) {
     std::printf("  %-22s %12.6g  (limit %.6g)  %s\n", c.name.c_str(), c.value, c.threshold,
@@ -42,19 +53,16 @@ void Run(const RunArgs& args) {
   }
   std::printf("  simulated %.2f s in %.2f s wall (%.1fx real time)\n", r.metrics.duration,
               r.wall_time_s, r.realtime_factor);
-  if (r.mpc_updates > 0) {
+  if (r.mpc.updates > 0) {
     std::printf("  mpc:     %s h %d, %lld updates, %lld failed, median %.0f us, p99 %.0f us, "
                 "max %.0f us\n",
                 config.mpc.solver.c_str(), config.mpc.horizon,
-                static_cast<long long>(r.mpc_updates), static_cast<long long>(r.mpc_failures),
-                r.mpc_median_us, r.mpc_p99_us, r.mpc_max_us);
+                static_cast<long long>(r.mpc.updates), static_cast<long long>(r.mpc.failures),
+                r.mpc.median_us, r.mpc.p99_us, r.mpc.max_us);
   }
   std::printf("  log:     %s\n  metrics: %s\n", r.log_path.c_str(), r.metrics_path.c_str());
   for (const std::string& p : r.plots) std::printf("  plot:    %s\n", p.c_str());
-  SetExitCode(r.exit_code());
 }
-
-}  // namespace
 
 void AddRunCommand(CLI::App* app) {
   auto args = std::make_shared<RunArgs>();

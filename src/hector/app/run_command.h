@@ -3,8 +3,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include "hector/scenario/runner.h"
+
 namespace hector::app {
 
+/// Registers `hector run`.
 void AddRunCommand(CLI::App* app);
+
+/// Prints the outcome of a run on stdout (verdict, each criterion, speed, MPC times, files),
+/// as `hector run` and `hector drive` report it.
+void PrintRunResult(const scenario::RunConfig& config, const scenario::RunResult& result);
 
 }  // namespace hector::app

@@ -7,6 +7,7 @@
 
 #include "hector/common/error.h"
 #include "hector/common/rotation.h"
+#include "hector/common/types.h"
 #include "hector/control/chain_gravity.h"
 
 namespace hector::control {
@@ -88,7 +89,6 @@ Vec3 RaibertFoothold(const SwingConfig& config, int leg, const Vec2& hip_offset_
 
 Vec3 CaptureFoothold(const SwingConfig& config, int leg, const Vec2& hip_offset_Y,
                      const FootholdInput& in) {
-  constexpr double kGravity = 9.81;
   const double t_td = std::max(in.time_to_touchdown, 0.0);
   const double h = std::max(in.p_WC.z() - in.p_WS.z(), 0.2);
   const double omega = std::sqrt(kGravity / h);

@@ -32,13 +32,17 @@ void CheckChain(const Chain<N>& chain) {
 
 }  // namespace
 
-const JointLimits& JointLimitsOf(const RobotModel& model, int index) {
+const ChainLink& JointOf(const RobotModel& model, int index) {
   HECTOR_DEMAND(index >= 0 && index < model.num_joints());
   if (index < kLegJointsTotal) {
-    return model.legs[index / kLegJoints].links[index % kLegJoints].limits;
+    return model.legs[index / kLegJoints].links[index % kLegJoints];
   }
   const int a = index - kLegJointsTotal;
-  return model.arms[a / kArmJoints].links[a % kArmJoints].limits;
+  return model.arms[a / kArmJoints].links[a % kArmJoints];
+}
+
+const JointLimits& JointLimitsOf(const RobotModel& model, int index) {
+  return JointOf(model, index).limits;
 }
 
 void FinalizeRobotModel(RobotModel* model) {

@@ -9,7 +9,9 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <string>
+#include <string_view>
 
 #include "hector/common/types.h"
 
@@ -27,6 +29,11 @@ inline constexpr std::array<const char*, kLegJoints> kLegJointSuffixes = {
     "hip_yaw", "hip_roll", "thigh", "knee", "ankle"};
 inline constexpr std::array<const char*, kArmJoints> kArmJointSuffixes = {
     "shoulder_yaw", "shoulder_pitch", "elbow"};
+/// The MJCF name "<side>_<suffix>" of a joint, site or geom of side `side` (kLeft, kRight),
+/// e.g. "left_knee", "right_foot".
+inline std::string SidedName(int side, std::string_view suffix) {
+  return std::string(kSideNames[static_cast<std::size_t>(side)]) + "_" + std::string(suffix);
+}
 
 /// Mass properties of one rigid link together with everything welded to it (motor housings),
 /// in the link frame L.
@@ -105,6 +112,11 @@ inline Vec5 LegJointsOf(const JointVector& q, int leg) {
 inline Vec3 ArmJointsOf(const JointVector& q, int arm) {
   return q.segment<kArmJoints>(kLegJointsTotal + arm * kArmJoints);
 }
+/// Joint `index` (joint order of robot_interface.h) and the link it moves. The model is the one
+/// owner of the joint facts read from the MJCF: its name (ChainLink::joint_name, e.g.
+/// "left_knee"), range, peak speed and peak torque; the plant, the logs and the plots read
+/// them from here.
+const ChainLink& JointOf(const RobotModel& model, int index);
 /// Limits of joint `index` (joint order of robot_interface.h).
 const JointLimits& JointLimitsOf(const RobotModel& model, int index);
 

@@ -109,7 +109,7 @@ ScenarioMetrics MetricsRecorder::Finish() const {
   // push recovery: CoM error at (push end + recovery_time) against the CoM just before it
   const double recovery_time = scenario_.pass.recovery_time.value_or(2.0);
   m.max_recovery_error = scenario_.disturbances.empty() ? kNaN : 0.0;
-  for (const DisturbanceConfig& d : scenario_.disturbances) {
+  for (const sim::Disturbance& d : scenario_.disturbances) {
     const int i0 = std::max(0, index_at(d.t) - 1);
     const double t_check = d.t + d.duration + recovery_time;
     if (t_check > m.duration + 1e-9) {

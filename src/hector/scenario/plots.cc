@@ -1,33 +1,21 @@
 #include "hector/scenario/plots.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cctype>
-#include <cerrno>
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 
-extern char** environ;
+#include "hector/io/subprocess.h"
+#include "hector/scenario/log_reader.h"
 
 namespace hector::scenario {
 namespace {
 
 namespace fs = std::filesystem;
 
-// leg joints in the order of the log, without side prefix (SPEC section 3)
-constexpr const char* kLegJoints[] = {"hip_yaw", "hip_roll", "thigh", "knee", "ankle"};
-constexpr const char* kArmJoints[] = {"shoulder_yaw", "shoulder_pitch", "elbow"};
-constexpr const char* kSides[] = {"left", "right"};
+using model::kSideNames;
 
 // line styles defined in the script preamble
 constexpr int kStyleLeft = 1;       // left foot / x component / first joint
@@ -61,23 +49,6 @@ struct Figure {
   int rows = 0;  // panels per column (filled column by column); 0: from the panel count
 };
 
-std::string Trim(const std::string& s) {
-  size_t begin = 0;
-  size_t end = s.size();
-  while (begin < end && std::isspace(static_cast<unsigned char>(s[begin]))) ++begin;
-  while (end > begin && std::isspace(static_cast<unsigned char>(s[end - 1]))) --end;
-  return s.substr(begin, end - begin);
-}
-
-std::vector<std::string> SplitComma(const std::string& line) {
-  std::vector<std::string> out;
-  std::string field;
-  std::istringstream in(line);
-  while (std::getline(in, field, ',')) out.push_back(Trim(field));
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
-
 void SetError(std::string* error, const std::string& message) {
   if (error != nullptr) *error = message;
 }
@@ -105,41 +76,6 @@ std::string FormatNumber(double v) {
   char buffer[32];
   std::snprintf(buffer, sizeof(buffer), "%g", v);
   return buffer;
-}
-
-// the string value of a top-level-looking "key": "value" pair in JSON text; empty if absent
-std::string JsonStringValue(const std::string& text, const std::string& key) {
-  const std::string quoted = "\"" + key + "\"";
-  size_t at = 0;
-  while ((at = text.find(quoted, at)) != std::string::npos) {
-    size_t p = at + quoted.size();
-    while (p < text.size() && std::isspace(static_cast<unsigned char>(text[p]))) ++p;
-    if (p >= text.size() || text[p] != ':') {
-      at = p;
-      continue;
-    }
-    ++p;
-    while (p < text.size() && std::isspace(static_cast<unsigned char>(text[p]))) ++p;
-    if (p >= text.size() || text[p] != '"') return "";
-    ++p;
-    std::string value;
-    while (p < text.size() && text[p] != '"') {
-      if (text[p] == '\\' && p + 1 < text.size()) {
-        ++p;
-        switch (text[p]) {
-          case 'n': value += ' '; break;
-          case 't': value += ' '; break;
-          case 'u': value += '?'; p += 4; break;
-          default: value += text[p]; break;
-        }
-      } else {
-        value += text[p];
-      }
-      ++p;
-    }
-    return value;
-  }
-  return "";
 }
 
 class ColumnSet {
@@ -209,7 +145,7 @@ Figure ForcesFigure(const ColumnSet& cols) {
     const std::string a = axis;
     Panel panel{"F" + a, "F" + a + " [N]", {}};
     for (int side = 0; side < 2; ++side) {
-      const std::string s = kSides[side];
+      const std::string s = kSideNames[side];
       const std::string measured = s + "_grf_" + a + "_N";
       if (mpc) {
         AddColumnCurve(cols, "mpc_" + s + "_F" + a + "_N", s + " MPC", side == 0 ? kStyleLeft : kStyleRight,
@@ -227,7 +163,7 @@ Figure ForcesFigure(const ColumnSet& cols) {
       const std::string a = axis;
       Panel panel{"M" + a, "M" + a + " [N m]", {}};
       for (int side = 0; side < 2; ++side) {
-        const std::string s = kSides[side];
+        const std::string s = kSideNames[side];
         AddColumnCurve(cols, "mpc_" + s + "_M" + a + "_Nm", s + " MPC",
                        side == 0 ? kStyleLeft : kStyleRight, &panel);
       }
@@ -248,6 +184,33 @@ void AddTorqueLimits(double peak, const PlotOptions& options, Panel* panel) {
   panel->curves.push_back({"", -limit, "", kStyleLimit});
 }
 
+// the larger peak torque of the two sides' joint `suffix`; 0 when neither has one
+double PeakTorque(const PlotOptions& options, const char* suffix) {
+  double peak = 0.0;
+  for (int side = 0; side < kNumLegs; ++side) {
+    const std::string joint = model::SidedName(side, suffix);
+    for (const JointTorqueLimit& l : options.torque_limits) {
+      if (l.joint == joint) peak = std::max(peak, l.peak);
+    }
+  }
+  return peak;
+}
+
+// one panel per joint suffix with both sides' torques; false when no column has data
+bool AddJointPanel(const ColumnSet& cols, const std::string& prefix, const char* suffix,
+                   const PlotOptions& options, Figure* figure) {
+  Panel panel{suffix, "torque [N m]", {}};
+  for (int side = 0; side < kNumLegs; ++side) {
+    AddColumnCurve(cols, prefix + model::SidedName(side, suffix) + "_Nm", kSideNames[side],
+                   side == 0 ? kStyleLeft : kStyleRight, &panel);
+  }
+  if (!HasData(panel)) return false;
+  const double peak = PeakTorque(options, suffix);
+  if (peak > 0.0) AddTorqueLimits(peak, options, &panel);
+  figure->panels.push_back(std::move(panel));
+  return true;
+}
+
 // (c) commanded (before saturation) joint torques with the peak limits
 Figure TorquesFigure(const ColumnSet& cols, const PlotOptions& options) {
   const bool commanded = cols.HasPrefix("tau_cmd_");
@@ -255,30 +218,12 @@ Figure TorquesFigure(const ColumnSet& cols, const PlotOptions& options) {
   Figure figure{"torques.png",
                 commanded ? "commanded joint torques (before saturation)" : "applied joint torques",
                 {}};
-  for (const char* joint : kLegJoints) {
-    const std::string j = joint;
-    Panel panel{j, "torque [N m]", {}};
-    for (int side = 0; side < 2; ++side) {
-      const std::string s = kSides[side];
-      AddColumnCurve(cols, prefix + s + "_" + j + "_Nm", s, side == 0 ? kStyleLeft : kStyleRight,
-                     &panel);
-    }
-    if (!HasData(panel)) continue;
-    AddTorqueLimits(j == "knee" ? options.knee_peak_torque : options.peak_torque, options, &panel);
-    figure.panels.push_back(std::move(panel));
+  for (const char* joint : model::kLegJointSuffixes) {
+    AddJointPanel(cols, prefix, joint, options, &figure);
   }
   const int num_leg_panels = static_cast<int>(figure.panels.size());
-  for (const char* joint : kArmJoints) {
-    const std::string j = joint;
-    Panel panel{j, "torque [N m]", {}};
-    for (int side = 0; side < 2; ++side) {
-      const std::string s = kSides[side];
-      AddColumnCurve(cols, prefix + s + "_" + j + "_Nm", s, side == 0 ? kStyleLeft : kStyleRight,
-                     &panel);
-    }
-    if (!HasData(panel)) continue;
-    AddTorqueLimits(options.peak_torque, options, &panel);
-    figure.panels.push_back(std::move(panel));
+  for (const char* joint : model::kArmJointSuffixes) {
+    AddJointPanel(cols, prefix, joint, options, &figure);
   }
   // legs in the left column, arms (humanoid) in the right one
   if (static_cast<int>(figure.panels.size()) > num_leg_panels && num_leg_panels > 0) {
@@ -378,115 +323,20 @@ void WriteFigure(const Figure& figure, const std::string& title, const PlotOptio
   s << "unset multiplot\nset output\n";
 }
 
-// Runs program with args in dir; returns the exit status (or -1 when it could not start) and
-// the combined stdout/stderr in *output.
-int RunProcess(const std::string& program, const std::vector<std::string>& args,
-               const std::string& dir, std::string* output) {
-  int pipe_fds[2];
-  if (pipe(pipe_fds) != 0) {
-    *output = std::string("pipe: ") + std::strerror(errno);
-    return -1;
-  }
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addclose(&actions, pipe_fds[0]);
-  posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], STDOUT_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], STDERR_FILENO);
-  posix_spawn_file_actions_addclose(&actions, pipe_fds[1]);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
-  std::vector<char*> argv;
-  argv.push_back(const_cast<char*>(program.c_str()));
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int spawn_error = posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  close(pipe_fds[1]);
-  if (spawn_error != 0) {
-    close(pipe_fds[0]);
-    *output = std::strerror(spawn_error);
-    return -1;
-  }
-  char buffer[4096];
-  for (;;) {
-    const ssize_t got = read(pipe_fds[0], buffer, sizeof(buffer));
-    if (got > 0) {
-      output->append(buffer, static_cast<size_t>(got));
-    } else if (got < 0 && errno == EINTR) {
-      continue;
-    } else {
-      break;
-    }
-  }
-  close(pipe_fds[0]);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return -1;
-  }
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-}
-
 }  // namespace
 
-std::vector<std::string> ReadCsvHeader(const std::string& csv_path, std::string* error) {
-  std::ifstream in(csv_path);
-  if (!in) {
-    SetError(error, csv_path + ": cannot open: " + std::strerror(errno));
-    return {};
+PlotOptions PlotOptionsFor(const model::RobotModel& robot, const std::string& title) {
+  PlotOptions options;
+  options.title = title;
+  for (int j = 0; j < robot.num_joints(); ++j) {
+    const model::ChainLink& joint = model::JointOf(robot, j);
+    options.torque_limits.push_back({joint.joint_name, joint.limits.tau_max});
   }
-  std::string line;
-  if (!std::getline(in, line) || Trim(line).empty()) {
-    SetError(error, csv_path + ": no header line");
-    return {};
-  }
-  return SplitComma(Trim(line));
+  return options;
 }
 
-std::vector<std::string> ReadCsvColumnsWithData(const std::string& csv_path, std::string* error) {
-  const std::vector<std::string> header = ReadCsvHeader(csv_path, error);
-  if (header.empty()) return {};
-  std::ifstream in(csv_path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<bool> found(header.size(), false);
-  size_t num_found = 0;
-  while (num_found < header.size() && std::getline(in, line)) {
-    size_t column = 0;
-    size_t begin = 0;
-    while (column < header.size() && begin <= line.size()) {
-      size_t end = line.find(',', begin);
-      if (end == std::string::npos) end = line.size();
-      if (!found[column] && end > begin) {
-        // strtod stops at the comma
-        const char* field = line.c_str() + begin;
-        char* parse_end = nullptr;
-        const double value = std::strtod(field, &parse_end);
-        if (parse_end != field && std::isfinite(value)) {
-          found[column] = true;
-          ++num_found;
-        }
-      }
-      ++column;
-      begin = end + 1;
-    }
-  }
-  std::vector<std::string> out;
-  for (size_t i = 0; i < header.size(); ++i) {
-    if (found[i]) out.push_back(header[i]);
-  }
-  return out;
-}
-
-std::string ScenarioTitle(const std::string& run_dir) {
-  std::ifstream in(fs::path(run_dir) / "metrics.json");
-  if (in) {
-    std::stringstream text;
-    text << in.rdbuf();
-    const std::string name = Trim(JsonStringValue(text.str(), "scenario"));
-    if (!name.empty()) return name;
-  }
+std::string PlotTitle(const PlotOptions& options, const std::string& run_dir) {
+  if (!options.title.empty()) return options.title;
   fs::path path = fs::path(run_dir).lexically_normal();
   if (!path.has_filename()) path = path.parent_path();
   const std::string folder = path.filename().string();
@@ -550,7 +400,7 @@ std::vector<std::string> WritePlots(const std::string& run_dir, const PlotOption
     SetError(error, read_error.empty() ? log_path + ": no column with data" : read_error);
     return {};
   }
-  const PlotScript script = BuildPlotScript(columns, ScenarioTitle(run_dir), options);
+  const PlotScript script = BuildPlotScript(columns, PlotTitle(options, run_dir), options);
   if (script.figures.empty()) {
     SetError(error, log_path + ": nothing to plot (needs t_s and at least one plotted column)");
     return {};
@@ -569,23 +419,24 @@ std::vector<std::string> WritePlots(const std::string& run_dir, const PlotOption
     std::error_code ignored;
     fs::remove(dir / file, ignored);
   }
-  std::string output;
-  const int status = RunProcess(options.gnuplot, {"plots.gp"}, dir.string(), &output);
+  const io::ProcessResult gnuplot = io::RunProcess({options.gnuplot, "plots.gp"}, dir.string());
   std::vector<std::string> written;
   for (const std::string& file : script.figures) {
     std::error_code ec;
     const fs::path png = dir / file;
     if (fs::exists(png, ec) && fs::file_size(png, ec) > 0) written.push_back(png.string());
   }
-  if (status < 0) {
-    SetError(error, "cannot run '" + options.gnuplot + "' (" + output +
+  if (!gnuplot.started()) {
+    SetError(error, "cannot run '" + options.gnuplot + "' (" + gnuplot.output +
                         "); install gnuplot (Debian: apt-get install gnuplot-nox), then run "
                         "`gnuplot plots.gp` in " + dir.string());
-  } else if (status != 0 || written.size() != script.figures.size()) {
+  } else if (gnuplot.exit_status != 0 || written.size() != script.figures.size()) {
+    std::string output = gnuplot.output;
+    while (!output.empty() && (output.back() == '\n' || output.back() == ' ')) output.pop_back();
     SetError(error, "gnuplot " + script_path.string() + " exited with status " +
-                        std::to_string(status) + ", wrote " + std::to_string(written.size()) +
-                        " of " + std::to_string(script.figures.size()) + " figures: " +
-                        Trim(output));
+                        std::to_string(gnuplot.exit_status) + ", wrote " +
+                        std::to_string(written.size()) + " of " +
+                        std::to_string(script.figures.size()) + " figures: " + output);
   }
   return written;
 }

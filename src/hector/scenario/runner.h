@@ -1,17 +1,15 @@
-// Runs one scenario headless: builds the plant and the controller, loops at the control rate,
-// logs a CSV row every log_decimation ticks, judges the run on ground truth and writes
-// metrics.json (SPEC section 10). The log is flushed on every exit path: pass, fail, error,
-// and SIGINT/SIGTERM.
+// Runs one scenario headless (SPEC section 10): loads its configuration, steps one ClosedLoop
+// (closed_loop.h: plant, controller, metrics and log row per tick) at the control rate, judges
+// the run on ground truth and writes metrics.json. `hector run`, `hector suite` and
+// `hector drive` all run through RunScenario. The log is flushed on every exit path: pass,
+// fail, error, and SIGINT/SIGTERM.
 #pragma once
 
-#include <memory>
+#include <functional>
 #include <string>
 #include <vector>
 
-#include "hector/control/fixtures/stand_pd.h"
-#include "hector/control/hector_controller.h"
-#include "hector/model/robot_model.h"
-#include "hector/sim/mujoco_plant.h"
+#include "hector/scenario/closed_loop.h"
 #include "hector/scenario/metrics.h"
 #include "hector/scenario/run_config.h"
 
@@ -27,42 +25,31 @@ struct LoadOptions {
 /// Throws ConfigError (file, line, key, reason) on bad input.
 RunConfig LoadRunConfig(const std::string& scenario_path, const LoadOptions& options);
 
-/// The plant at the scenario's initial state, the controller's robot model (from the robot
-/// MJCF) and the controller (the MPC controller, or only the PD fixture with use_fixture).
-struct ClosedLoop {
-  std::unique_ptr<sim::MujocoPlant> plant;
-  model::RobotModel robot;
-  std::unique_ptr<control::StandPdFixture> fixture;
-  std::unique_ptr<control::HectorController> controller;  // null with use_fixture
-};
-
-/// Builds plant and controller for a run (terrain, disturbances, initial state, payload).
-/// Throws ConfigError on bad input.
-ClosedLoop BuildClosedLoop(const RunConfig& config);
-
+/// How a run is carried out and what it writes.
 struct RunOptions {
   std::string out_dir;      // created if missing; log.csv, metrics.json, config.yaml
   bool quiet = false;       // no progress lines on stdout
   std::string dump_qp_dir;  // --dump-qp: every MPC QP as qp_<tick>.txt (SPEC section 6)
   bool plots = true;        // write PNG plots of the run (gnuplot)
+  /// Called before every tick with the loop (hector drive: read the keyboard, set the
+  /// operator command, print the state, pace the loop). Returning false ends the run early
+  /// and normally (RunResult::stopped; not a failure). Empty: the scenario's script runs for
+  /// duration_s.
+  std::function<bool(ClosedLoop&)> before_tick;
 };
 
+/// What a run did.
 struct RunResult {
   bool passed = false;
-  bool interrupted = false;
+  bool interrupted = false;   // SIGINT / SIGTERM
+  bool stopped = false;       // ended early by RunOptions::before_tick (not a failure)
   bool error = false;         // the run stopped on a runtime error (message in error_message)
   std::string error_message;
   ScenarioMetrics metrics;
   Verdict verdict;
   double wall_time_s = 0.0;
   double realtime_factor = 0.0;  // simulated seconds per wall second
-  // the MPC over the run (product controller only): updates, failed solves (the controller
-  // held the shifted plan), and the time per update (build + condense + solve) [us]
-  std::int64_t mpc_updates = 0;
-  std::int64_t mpc_failures = 0;
-  double mpc_median_us = 0.0;
-  double mpc_p99_us = 0.0;
-  double mpc_max_us = 0.0;
+  MpcStats mpc;  // the MPC over the run (product controller only)
   std::string log_path;
   std::string metrics_path;
   std::vector<std::string> plots;  // PNG files written
@@ -70,14 +57,13 @@ struct RunResult {
   int exit_code() const { return passed ? 0 : 1; }
 };
 
-/// The metrics sample of the plant's state after Advance() (ground truth; SPEC section 10):
-/// CoM, trunk pose and yaw rate, feet and contacts, the largest commanded torque as a
-/// fraction of peak_torque (per joint, N m) and whether a joint saturated. Command fields
-/// (cmd_*) are left for the caller.
-MetricsSample GroundTruthSample(const sim::MujocoPlant& plant, const JointVector& peak_torque);
-
-/// Runs the scenario. Setup errors (bad model, bad names) throw ConfigError before anything
-/// runs; errors during the run are caught, the log is flushed, and the result says so.
+/// Runs the scenario on one ClosedLoop (closed_loop.h) for duration_s, or until half a second
+/// (simulated) after a scenario fall (SPEC section 10; enough to see it in the log): writes
+/// config.yaml,
+/// log.csv (flushed on every exit path: pass, fail, error, SIGINT/SIGTERM), metrics.json and
+/// the plots into options.out_dir (default out/<scenario name>). Setup errors (bad model, bad
+/// names) throw ConfigError before anything runs; errors during the run are caught, the log is
+/// flushed, and the result says so.
 RunResult RunScenario(const RunConfig& config, const RunOptions& options);
 
 }  // namespace hector::scenario

@@ -15,6 +15,7 @@
 
 #include "hector/common/types.h"
 #include "hector/common/visit.h"
+#include "hector/sim/disturbance_config.h"
 #include "hector/sim/terrain_config.h"
 
 namespace hector::scenario {
@@ -55,24 +56,6 @@ struct CommandEntry {
     a->Visit("gait", &gait, "gait name from config/gaits.yaml (empty: keep)");
     a->Visit("ramp_s", &ramp_s, "blend time from the previous entry [s] (0: step)",
              Range{0.0, 1e3});
-  }
-};
-
-/// External wrench on a body for a time window (SPEC section 10 push tests).
-struct DisturbanceConfig {
-  double t = 0.0;                  // s, start
-  double duration = 0.1;           // s
-  std::string body = "trunk";      // MJCF body name
-  Vec3 force = Vec3::Zero();       // N, in W, applied at the body's CoM
-  Vec3 torque = Vec3::Zero();      // N m, in W
-
-  template <typename Archive>
-  void Visit(Archive* a) {
-    a->VisitRequired("t", &t, "start time [s]", Range{0.0, 1e6});
-    a->Visit("duration", &duration, "length of the push [s]", Range{0.0, 1e6});
-    a->Visit("body", &body, "MJCF body the wrench acts on");
-    a->Visit("force", &force, "force at the body's CoM, W [N]", Range{-1e4, 1e4});
-    a->Visit("torque", &torque, "torque, W [N m]", Range{-1e4, 1e4});
   }
 };
 
@@ -172,7 +155,7 @@ struct ScenarioConfig {
   InitialStateConfig initial;
   double duration_s = 10.0;          // s, simulated time
   ControlConfig control;
-  std::vector<DisturbanceConfig> disturbances;
+  std::vector<sim::Disturbance> disturbances;  // the plant's pushes (sim/disturbance_config.h)
   std::vector<PayloadConfig> payloads;
   int seed = 0;                      // seeds sensor noise and random terrain
   int log_decimation = 10;           // log one row every N control ticks

@@ -32,7 +32,7 @@ void DisturbanceSet::Apply(const mjModel* m, mjData* d, double t) const {
   Clear(d);
   for (std::size_t i = 0; i < disturbances_.size(); ++i) {
     const Disturbance& dist = disturbances_[i];
-    if (t < dist.start || t >= dist.start + dist.duration) continue;
+    if (t < dist.t || t >= dist.t + dist.duration) continue;
     // xfrc_applied: [force; torque] in W at the body CoM (xipos)
     mjtNum* row = d->xfrc_applied + 6 * body_ids_[i];
     for (int k = 0; k < 3; ++k) {
@@ -46,7 +46,7 @@ Vec3 DisturbanceSet::ForceAt(int body_id, double t) const {
   Vec3 f = Vec3::Zero();
   for (std::size_t i = 0; i < disturbances_.size(); ++i) {
     const Disturbance& dist = disturbances_[i];
-    if (body_ids_[i] == body_id && t >= dist.start && t < dist.start + dist.duration) {
+    if (body_ids_[i] == body_id && t >= dist.t && t < dist.t + dist.duration) {
       f += dist.force_W;
     }
   }
@@ -56,7 +56,7 @@ Vec3 DisturbanceSet::ForceAt(int body_id, double t) const {
 Vec3 DisturbanceSet::TotalForceAt(double t) const {
   Vec3 f = Vec3::Zero();
   for (const Disturbance& dist : disturbances_) {
-    if (t >= dist.start && t < dist.start + dist.duration) f += dist.force_W;
+    if (t >= dist.t && t < dist.t + dist.duration) f += dist.force_W;
   }
   return f;
 }

@@ -1,5 +1,6 @@
 // External pushes on the robot (SPEC section 10, push scenario): a timed wrench on a body,
 // applied through mjData::xfrc_applied, i.e. at the body's centre of mass, expressed in W.
+// The push itself (sim::Disturbance) is plain data in disturbance_config.h.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -8,27 +9,9 @@
 #include <vector>
 
 #include "hector/common/types.h"
-#include "hector/common/visit.h"
+#include "hector/sim/disturbance_config.h"
 
 namespace hector::sim {
-
-/// One push: active for start <= t < start + duration.
-struct Disturbance {
-  double start = 0.0;               // s, simulated time
-  double duration = 0.1;            // s
-  std::string body = "trunk";       // MJCF body name; the wrench acts at its CoM
-  Vec3 force_W = Vec3::Zero();      // N, in W
-  Vec3 torque_W = Vec3::Zero();     // N m, in W
-
-  template <typename Archive>
-  void Visit(Archive* a) {
-    a->Visit("start", &start, "start time [s]", Range{0, 1e6});
-    a->Visit("duration", &duration, "duration [s]", Range{0, 1e6});
-    a->Visit("body", &body, "body the wrench acts on (at its CoM)");
-    a->Visit("force_W", &force_W, "force in world [N]", Range{-1e4, 1e4});
-    a->Visit("torque_W", &torque_W, "torque in world [N m]", Range{-1e4, 1e4});
-  }
-};
 
 /// Applies a list of disturbances. Setup resolves body names (ConfigError when unknown) and
 /// allocates; Apply does not allocate.

@@ -34,31 +34,30 @@ class Builder {
     out.name = ModelName();
     trunk_ = Id(mjOBJ_BODY, "trunk");
     out.trunk = LinkMass(trunk_);
-    out.has_arms = mj_name2id(&m_, mjOBJ_JOINT, "left_shoulder_yaw") >= 0;
+    out.has_arms =
+        mj_name2id(&m_, mjOBJ_JOINT,
+                   model::SidedName(kLeft, model::kArmJointSuffixes[model::kShoulderYaw]).c_str()) >= 0;
     const double* leg_speed = Numeric("hector_leg_velocity_limit", kLegJoints);
-    const double* arm_speed = Numeric("hector_arm_velocity_limit", kArmJoints);
     for (int side = 0; side < kNumLegs; ++side) {
-      const std::string prefix = std::string(model::kSideNames[side]) + "_";
       int parent = trunk_;
       for (int j = 0; j < kLegJoints; ++j) {
-        const double speed = leg_speed != nullptr ? leg_speed[j]
-                             : j == model::kKnee  ? kDefaultKneeSpeedLimit
-                                                  : kDefaultJointSpeedLimit;
         out.legs[side].links[j] =
-            Link(prefix + model::kLegJointSuffixes[j], speed, &parent);
+            Link(model::SidedName(side, model::kLegJointSuffixes[j]), leg_speed[j], &parent);
       }
-      EndSite(prefix + "foot", parent, &out.legs[side].p_LE, &out.legs[side].R_LE);
-      if (side == kLeft) FootLengths(prefix + "foot", parent, out.legs[side].p_LE, &out);
+      const std::string foot = model::SidedName(side, "foot");
+      EndSite(foot, parent, &out.legs[side].p_LE, &out.legs[side].R_LE);
+      if (side == kLeft) FootLengths(foot, parent, out.legs[side].p_LE, &out);
     }
     if (out.has_arms) {
+      const double* arm_speed = Numeric("hector_arm_velocity_limit", kArmJoints);
       for (int side = 0; side < kNumArms; ++side) {
-        const std::string prefix = std::string(model::kSideNames[side]) + "_";
         int parent = trunk_;
         for (int j = 0; j < kArmJoints; ++j) {
-          const double speed = arm_speed != nullptr ? arm_speed[j] : kDefaultJointSpeedLimit;
-          out.arms[side].links[j] = Link(prefix + model::kArmJointSuffixes[j], speed, &parent);
+          out.arms[side].links[j] =
+              Link(model::SidedName(side, model::kArmJointSuffixes[j]), arm_speed[j], &parent);
         }
-        EndSite(prefix + "hand", parent, &out.arms[side].p_LE, &out.arms[side].R_LE);
+        EndSite(model::SidedName(side, "hand"), parent, &out.arms[side].p_LE,
+                &out.arms[side].R_LE);
       }
     }
     NominalJoints(&out);
@@ -80,13 +79,21 @@ class Builder {
     return id;
   }
 
+  // a <custom><numeric> of `size` positive values (the peak joint speeds)
   const double* Numeric(const char* name, int size) const {
     const int id = mj_name2id(&m_, mjOBJ_NUMERIC, name);
-    if (id < 0) return nullptr;
+    if (id < 0) {
+      Fail(name, "missing <custom><numeric name=\"" + std::string(name) + "\" data=\"...\"/>: " +
+                     std::to_string(size) + " peak joint speeds [rad/s], joint order");
+    }
     if (m_.numeric_size[id] != size) {
       Fail(name, "expected " + std::to_string(size) + " values");
     }
-    return m_.numeric_data + m_.numeric_adr[id];
+    const double* data = m_.numeric_data + m_.numeric_adr[id];
+    for (int i = 0; i < size; ++i) {
+      if (!(data[i] > 0.0)) Fail(name, "peak joint speeds must be positive");
+    }
+    return data;
   }
 
   // pose of body b relative to its ancestor body `ancestor` (composing body_pos/body_quat)
@@ -212,11 +219,7 @@ class Builder {
     if (key < 0) return;
     const mjtNum* qpos = m_.key_qpos + key * m_.nq;
     for (int i = 0; i < out->num_joints(); ++i) {
-      const ChainLink& link =
-          i < kLegJointsTotal
-              ? out->legs[i / kLegJoints].links[i % kLegJoints]
-              : out->arms[(i - kLegJointsTotal) / kArmJoints].links[(i - kLegJointsTotal) % kArmJoints];
-      const int jnt = mj_name2id(&m_, mjOBJ_JOINT, link.joint_name.c_str());
+      const int jnt = mj_name2id(&m_, mjOBJ_JOINT, model::JointOf(*out, i).joint_name.c_str());
       out->q_nominal(i) = qpos[m_.jnt_qposadr[jnt]];
     }
   }

@@ -14,15 +14,13 @@
 
 namespace hector::sim {
 
-/// Peak joint speeds when the MJCF has no <numeric name="hector_leg_velocity_limit"> /
-/// "hector_arm_velocity_limit" (SPEC section 3: QDD 21.0 rad/s, knee 13.6 rad/s).
-inline constexpr double kDefaultJointSpeedLimit = 21.0;
-inline constexpr double kDefaultKneeSpeedLimit = 13.6;
-
 /// Builds and finalizes the RobotModel of a HECTOR MJCF (humanoid if it has the arm joints,
 /// biped otherwise). Expects body "trunk", joints "<side>_<joint>" (model::kSideNames,
 /// model::kLegJointSuffixes, model::kArmJointSuffixes), sites "<side>_foot" and "<side>_hand",
-/// one motor per joint, a foot contact capsule geom "<side>_foot" along the foot's x axis.
+/// one motor per joint, a foot contact capsule geom "<side>_foot" along the foot's x axis, and
+/// the peak joint speeds [rad/s] as <numeric name="hector_leg_velocity_limit"> (5 values, leg
+/// joint order) and, with arms, "hector_arm_velocity_limit" (3 values): MJCF has no velocity
+/// limit of its own. The peak torque of a joint is its motor's ctrlrange times gear.
 /// Throws hector::ConfigError naming `source` when something is missing or malformed.
 model::RobotModel BuildRobotModel(const mjModel& m, const std::string& source = "mjModel");
 

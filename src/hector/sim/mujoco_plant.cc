@@ -8,16 +8,13 @@
 #include <utility>
 
 #include "hector/common/error.h"
+#include "hector/sim/model_loader.h"
 
 namespace hector::sim {
 namespace {
 
 // RNG streams of the noise models (sensor_noise.h StreamSeed)
 enum NoiseStream : int { kImuStream = 0, kEncoderStream = 1, kVioStream = 2 };
-
-bool IsKnee(int j) {
-  return j == robot::LegJointIndex(kLeft, 3) || j == robot::LegJointIndex(kRight, 3);
-}
 
 bool EndsWith(std::string_view s, std::string_view suffix) {
   return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
@@ -44,16 +41,22 @@ int TorqueRecord::num_saturated() const {
 // ---------------------------------------------------------------- construction
 
 MujocoPlant::MujocoPlant(const std::string& model_path, const SimConfig& config)
-    : MujocoPlant(LoadModelFile(model_path), config) {}
+    : config_(config), model_(LoadModelFile(model_path)) {
+  robot_ = BuildRobotModel(*model_, model_path);
+  Setup();
+}
 
 MujocoPlant::MujocoPlant(ModelPtr model, const SimConfig& config)
     : config_(config), model_(std::move(model)) {
+  HECTOR_DEMAND(model_ != nullptr);
+  robot_ = BuildRobotModel(*model_, "model");
   Setup();
 }
 
 MujocoPlant::MujocoPlant(Scene scene, const SimConfig& config)
     : config_(config),
       model_(std::move(scene.model)),
+      robot_(std::move(scene.robot)),
       keyframes_(std::move(scene.keyframes)),
       seesaw_(std::move(scene.seesaw)),
       start_height_offset_(scene.start_height_offset) {
@@ -80,36 +83,28 @@ void MujocoPlant::Setup() {
   trunk_qpos_ = m->jnt_qposadr[m->body_jntadr[trunk_body_]];
   trunk_dof_ = m->jnt_dofadr[m->body_jntadr[trunk_body_]];
 
-  // driven joints, found by name; actuators by the joint they drive
-  int num_arm = 0;
-  for (int j = 0; j < kMaxJoints; ++j) {
-    actuator_id_[j] = -1;
-    const int jid = mj_name2id(m, mjOBJ_JOINT, kJointNames[j]);
+  // driven joints: the robot model's, found by name; actuators by the joint they drive; the
+  // envelope's peak torque and speed are the model's (MJCF ctrlrange x gear, velocity limits)
+  num_joints_ = robot_.num_joints();
+  actuator_id_.fill(-1);
+  for (int j = 0; j < num_joints_; ++j) {
+    const model::ChainLink& joint = model::JointOf(robot_, j);
+    const std::string& name = joint.joint_name;
+    const int jid = mj_name2id(m, mjOBJ_JOINT, name.c_str());
+    if (jid < 0) throw ConfigError(where, 0, name, "joint of the robot model is not in the scene");
     int act = -1;
-    if (jid >= 0) {
-      for (int a = 0; a < m->nu; ++a) {
-        if (m->actuator_trntype[a] == mjTRN_JOINT && m->actuator_trnid[2 * a] == jid) act = a;
-      }
+    for (int a = 0; a < m->nu; ++a) {
+      if (m->actuator_trntype[a] == mjTRN_JOINT && m->actuator_trnid[2 * a] == jid) act = a;
     }
-    if (j < kLegJointsTotal && (jid < 0 || act < 0)) {
-      throw ConfigError(where, 0, kJointNames[j],
-                        jid < 0 ? "missing leg joint" : "leg joint has no actuator");
-    }
-    if (jid < 0 || act < 0) continue;
-    if (j >= kLegJointsTotal) ++num_arm;
+    if (act < 0) throw ConfigError(where, 0, name, "joint has no actuator");
     qpos_adr_[j] = m->jnt_qposadr[jid];
     dof_adr_[j] = m->jnt_dofadr[jid];
     actuator_id_[j] = act;
     gear_[j] = m->actuator_gear[6 * act];
-    if (gear_[j] == 0.0) throw ConfigError(where, 0, kJointNames[j], "actuator gear is 0");
-    peak_torque_[j] = IsKnee(j) ? config_.actuator.knee_peak_torque : config_.actuator.peak_torque;
-    peak_speed_[j] = IsKnee(j) ? config_.actuator.knee_peak_speed : config_.actuator.peak_speed;
+    if (gear_[j] == 0.0) throw ConfigError(where, 0, name, "actuator gear is 0");
+    peak_torque_[j] = joint.limits.tau_max;
+    peak_speed_[j] = joint.limits.qd_max;
   }
-  if (num_arm != 0 && num_arm != kMaxJoints - kLegJointsTotal) {
-    throw ConfigError(where, 0, "arms",
-                      "found " + std::to_string(num_arm) + " driven arm joints, expected 0 or 6");
-  }
-  num_joints_ = kLegJointsTotal + num_arm;
 
   // sites
   for (int leg = 0; leg < kNumLegs; ++leg) {

@@ -8,9 +8,12 @@
 // (IMU, encoders, torques, VIO) and the ground truth are computed once, so ReadSensors() is a
 // copy. Frames: trunk = B; MuJoCo's free-joint qvel[3:6] is already w_B (STYLE.md section 3).
 //
-// Joints are found by name (kJointNames order = robot_interface.h order), actuators by the
-// joint they drive, so the MJCF actuator order does not matter. Form: 10 driven joints
-// (biped) or 16 (humanoid).
+// The plant builds the robot's model::RobotModel from the MJCF (sim/model_loader.h), the one
+// owner of the joint facts: joints are found by the model's names (model::JointOf order =
+// robot_interface.h order), actuators by the joint they drive, so the MJCF actuator order does
+// not matter, and the torque-speed envelope uses the model's peak torque (ctrlrange x gear) and
+// peak speed (hector_*_velocity_limit) per joint. Form: 10 driven joints (biped) or 16
+// (humanoid).
 //
 // Nothing allocates in Advance() or ReadSensors() (tested). A MuJoCo error (mju_error) or a
 // diverging simulation (MuJoCo's bad qpos/qvel/qacc reset) during Advance() throws
@@ -26,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "hector/model/robot_model.h"
 #include "hector/robot/robot_interface.h"
 #include "hector/sim/disturbance.h"
 #include "hector/sim/mujoco_util.h"
@@ -34,13 +38,6 @@
 #include "hector/sim/terrain.h"
 
 namespace hector::sim {
-
-/// MJCF joint names in the robot_interface.h joint order.
-inline constexpr std::array<const char*, kMaxJoints> kJointNames{
-    "left_hip_yaw",      "left_hip_roll",        "left_thigh",  "left_knee",
-    "left_ankle",        "right_hip_yaw",        "right_hip_roll", "right_thigh",
-    "right_knee",        "right_ankle",          "left_shoulder_yaw", "left_shoulder_pitch",
-    "left_elbow",        "right_shoulder_yaw",   "right_shoulder_pitch", "right_elbow"};
 
 /// Site names of the feet (contact point at the sole, ankle projection), by Leg.
 inline constexpr std::array<const char*, kNumLegs> kFootSiteNames{"left_foot", "right_foot"};
@@ -63,12 +60,13 @@ struct TorqueRecord {
 
 class MujocoPlant : public robot::RobotInterface {
  public:
-  /// Loads the MJCF file (a full scene: robot plus floor) and resets to its first keyframe
-  /// (or qpos0). Throws ConfigError on a bad file, bad names or a bad config.
+  /// Loads the MJCF file (a full scene: robot plus floor), builds its RobotModel and resets
+  /// to its "stand" keyframe (else its first keyframe, else qpos0). Throws ConfigError on a
+  /// bad file, a model BuildRobotModel rejects, or a bad config.
   MujocoPlant(const std::string& model_path, const SimConfig& config);
-  /// Takes ownership of a loaded model.
+  /// Takes ownership of a loaded model (robot plus floor) and builds its RobotModel.
   MujocoPlant(ModelPtr model, const SimConfig& config);
-  /// Takes a terrain scene (model, robot keyframes, seesaw motion).
+  /// Takes a terrain scene (model, the robot's RobotModel, robot keyframes, seesaw motion).
   MujocoPlant(Scene scene, const SimConfig& config);
   ~MujocoPlant() override = default;
   MujocoPlant(const MujocoPlant&) = delete;
@@ -103,6 +101,9 @@ class MujocoPlant : public robot::RobotInterface {
   int substeps() const { return substeps_; }
   /// Mass [kg] of the robot (the trunk's subtree).
   double robot_mass() const { return robot_mass_; }
+  /// The robot's model, built from the MJCF: joint names, limits, peak torques and speeds,
+  /// chains and mass properties (what the controller is set up with).
+  const model::RobotModel& robot_model() const { return robot_; }
   /// Ground truth of the current state (same as in ReadSensors()).
   const robot::GroundTruth& ground_truth() const { return sensors_.truth; }
   /// Torques of the last tick.
@@ -138,6 +139,7 @@ class MujocoPlant : public robot::RobotInterface {
 
   SimConfig config_;
   ModelPtr model_;
+  model::RobotModel robot_;
   DataPtr data_;
   std::vector<Keyframe> keyframes_;
   std::optional<SeesawMotion> seesaw_;

@@ -9,29 +9,22 @@
 
 namespace hector::sim {
 
-/// QDD actuator limits (SPEC section 3). All joints: gear 9.1, 33.5 N m, 21.0 rad/s; the knee
-/// adds a 1.55 belt: 51.9 N m, 13.6 rad/s.
+/// How the plant limits the motor torque (SPEC sections 3 and 14). The limits themselves are
+/// robot facts and live in the MJCF, read through the RobotModel: peak torque = motor
+/// ctrlrange x gear (33.5 N m; knee 51.9 N m), peak speed = <numeric
+/// hector_leg_velocity_limit / hector_arm_velocity_limit> (21.0 rad/s; knee 13.6 rad/s).
 struct ActuatorConfig {
   bool torque_speed_envelope = true;  // limit torque by the torque-speed line
   bool full_braking_torque = true;    // torque opposing the velocity may reach peak (back-EMF helps)
-  double peak_torque = 33.5;          // N m, joints with the 9.1 gear
-  double peak_speed = 21.0;           // rad/s
-  double knee_peak_torque = 51.9;     // N m
-  double knee_peak_speed = 13.6;      // rad/s
   bool ctrlrange_clamp = true;        // clamp to the model's actuator ctrlrange afterwards
 
   template <typename Archive>
   void Visit(Archive* a) {
     a->Visit("torque_speed_envelope", &torque_speed_envelope,
-             "peak torque falls linearly to 0 at peak speed");
+             "peak torque (MJCF ctrlrange) falls linearly to 0 at peak speed (MJCF "
+             "hector_*_velocity_limit)");
     a->Visit("full_braking_torque", &full_braking_torque,
              "torque opposing the joint velocity is limited by peak torque only");
-    a->Visit("peak_torque", &peak_torque, "peak torque of the 9.1 joints [N m]", Range{0, 1000});
-    a->Visit("peak_speed", &peak_speed, "no-load speed of the 9.1 joints [rad/s]",
-             Range{1e-3, 1000});
-    a->Visit("knee_peak_torque", &knee_peak_torque, "knee peak torque [N m]", Range{0, 1000});
-    a->Visit("knee_peak_speed", &knee_peak_speed, "knee no-load speed [rad/s]",
-             Range{1e-3, 1000});
     a->Visit("ctrlrange_clamp", &ctrlrange_clamp, "clamp to the MJCF actuator ctrlrange");
   }
 };

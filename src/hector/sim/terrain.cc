@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "hector/common/error.h"
+#include "hector/sim/model_loader.h"
 
 namespace hector::sim {
 namespace {
@@ -312,6 +313,7 @@ Scene BuildScene(const TerrainConfig& terrain, const std::string& robot_file,
   const std::string robot_inner =
       StripKeyframes(ExpandIncludes(MujocoInner(ReadFile(robot_path), robot_path), dir, 0));
   Scene scene;
+  scene.robot = BuildRobotModel(*robot, robot_path);
   scene.model = LoadModelWithFiles(TerrainSceneXml(terrain, robot_file, !has_floor, robot_inner),
                                    "terrain scene (" + terrain.type + ", " + robot_file + ")",
                                    dir, {});

@@ -15,6 +15,7 @@
 
 #include "hector/common/types.h"
 #include "hector/common/visit.h"
+#include "hector/model/robot_model.h"
 #include "hector/sim/mujoco_util.h"
 #include "hector/sim/terrain_config.h"
 
@@ -36,10 +37,13 @@ struct SeesawMotion {
   double frequency_hz = 0.0;
 };
 
-/// A loaded scene: the model, the robot keyframes sized for it, terrain motion, and how much
-/// the ground under the feet is raised at the start (added to keyframe trunk heights).
+/// A loaded scene: the model, the robot's RobotModel (built from the robot file alone, so it
+/// keeps the robot's "stand" keyframe), the robot keyframes sized for the scene, terrain
+/// motion, and how much the ground under the feet is raised at the start (added to keyframe
+/// trunk heights).
 struct Scene {
   ModelPtr model;
+  model::RobotModel robot;
   std::vector<Keyframe> keyframes;
   std::optional<SeesawMotion> seesaw;
   double start_height_offset = 0.0;  // m

@@ -4,7 +4,7 @@ if(HECTOR_BUILD_VIEWER)
   find_package(glfw3 REQUIRED)
   set(HECTOR_VIEWER_SOURCES video_recorder.cc)
   hector_add_library(viewer SOURCES ${HECTOR_VIEWER_SOURCES}
-                     DEPS hector_common mujoco::mujoco glfw)
+                     DEPS hector_common hector_io mujoco::mujoco glfw)
 
   # hector_render_frame MODEL.xml OUT.png [--key stand]: PNG snapshot of a model (xvfb-run -a)
   if(TARGET hector_sim)

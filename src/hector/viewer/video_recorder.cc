@@ -1,23 +1,13 @@
 #include "hector/viewer/video_recorder.h"
 
 #include <GLFW/glfw3.h>
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
-#include <ctime>
 
 #include "hector/common/error.h"
-
-extern char** environ;
 
 namespace hector::viewer {
 namespace {
@@ -29,35 +19,6 @@ std::string FormatFps(double fps) {
   std::snprintf(buffer, sizeof(buffer), "%.6g", fps);
   return buffer;
 }
-
-// RAII: SIGPIPE blocked for this thread while writing to a pipe whose reader may be gone; a
-// SIGPIPE raised meanwhile is consumed before the old mask comes back.
-class SigpipeBlock {
- public:
-  SigpipeBlock() {
-    sigemptyset(&pipe_set_);
-    sigaddset(&pipe_set_, SIGPIPE);
-    sigset_t pending;
-    sigpending(&pending);
-    was_pending_ = sigismember(&pending, SIGPIPE) == 1;
-    pthread_sigmask(SIG_BLOCK, &pipe_set_, &old_mask_);
-  }
-  ~SigpipeBlock() {
-    if (!was_pending_) {
-      const timespec zero{0, 0};
-      while (sigtimedwait(&pipe_set_, nullptr, &zero) == SIGPIPE) {
-      }
-    }
-    pthread_sigmask(SIG_SETMASK, &old_mask_, nullptr);
-  }
-  SigpipeBlock(const SigpipeBlock&) = delete;
-  SigpipeBlock& operator=(const SigpipeBlock&) = delete;
-
- private:
-  sigset_t pipe_set_;
-  sigset_t old_mask_;
-  bool was_pending_ = false;
-};
 
 }  // namespace
 
@@ -156,84 +117,38 @@ const std::vector<std::uint8_t>& OffscreenRenderer::Render(const mjData* data) {
 
 // ---------------------------------------------------------------- FfmpegPipe
 
-FfmpegPipe::FfmpegPipe(int width, int height, double fps,
-                       const std::vector<std::string>& output_args, const std::string& ffmpeg)
-    : width_(width), height_(height) {
+namespace {
+
+// ffmpeg reading rgb24 frames of width x height at fps on stdin, then output_args
+io::ProcessPipe StartFfmpeg(int width, int height, double fps,
+                            const std::vector<std::string>& output_args,
+                            const std::string& ffmpeg) {
   std::vector<std::string> args = {ffmpeg,        "-y",     "-loglevel", "error", "-nostdin",
                                    "-f",          "rawvideo", "-pix_fmt", "rgb24", "-s",
                                    std::to_string(width) + "x" + std::to_string(height),
                                    "-r",          FormatFps(fps), "-i",   "-"};
   args.insert(args.end(), output_args.begin(), output_args.end());
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-
-  int pipe_fds[2];
-  if (pipe2(pipe_fds, O_CLOEXEC) != 0) {
-    throw ConfigError(std::string("video: pipe: ") + std::strerror(errno));
+  try {
+    return io::ProcessPipe(args);
+  } catch (const ConfigError& e) {
+    throw ConfigError(std::string("video: ") + e.what() + " (install ffmpeg)");
   }
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, pipe_fds[0], STDIN_FILENO);
-  pid_t pid = -1;
-  const int spawn_error =
-      posix_spawnp(&pid, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  close(pipe_fds[0]);
-  if (spawn_error != 0) {
-    close(pipe_fds[1]);
-    throw ConfigError("video: cannot start '" + ffmpeg + "': " + std::strerror(spawn_error) +
-                      " (install ffmpeg)");
-  }
-  fd_ = pipe_fds[1];
-  pid_ = pid;
 }
+
+}  // namespace
+
+FfmpegPipe::FfmpegPipe(int width, int height, double fps,
+                       const std::vector<std::string>& output_args, const std::string& ffmpeg)
+    : width_(width), height_(height), pipe_(StartFfmpeg(width, height, fps, output_args, ffmpeg)) {}
 
 FfmpegPipe::~FfmpegPipe() { Close(); }
 
 bool FfmpegPipe::Write(const std::vector<std::uint8_t>& rgb) {
   HECTOR_DEMAND(rgb.size() == static_cast<size_t>(width_) * static_cast<size_t>(height_) * 3);
-  if (!ok_ || closed_) return false;
-  SigpipeBlock block;
-  size_t done = 0;
-  while (done < rgb.size()) {
-    const ssize_t n = write(fd_, rgb.data() + done, rgb.size() - done);
-    if (n > 0) {
-      done += static_cast<size_t>(n);
-    } else if (n < 0 && errno == EINTR) {
-      continue;
-    } else {
-      ok_ = false;
-      error_ = std::string("ffmpeg stopped reading frames: ") +
-               (n < 0 ? std::strerror(errno) : "short write");
-      return false;
-    }
-  }
-  return true;
+  return pipe_.Write(rgb.data(), rgb.size());
 }
 
-bool FfmpegPipe::Close() {
-  if (closed_) return ok_;
-  closed_ = true;
-  if (fd_ >= 0) close(fd_);
-  fd_ = -1;
-  int status = 0;
-  while (waitpid(pid_, &status, 0) < 0) {
-    if (errno != EINTR) {
-      ok_ = false;
-      if (error_.empty()) error_ = std::string("waitpid(ffmpeg): ") + std::strerror(errno);
-      return false;
-    }
-  }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    ok_ = false;
-    if (error_.empty()) {
-      error_ = WIFEXITED(status) ? "ffmpeg exited with status " + std::to_string(WEXITSTATUS(status))
-                                 : "ffmpeg was killed by a signal";
-    }
-  }
-  return ok_;
-}
+bool FfmpegPipe::Close() { return pipe_.Close(); }
 
 // ---------------------------------------------------------------- VideoRecorder
 

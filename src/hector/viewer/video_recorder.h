@@ -15,11 +15,12 @@
 #pragma once
 
 #include <mujoco/mujoco.h>
-#include <sys/types.h>
 
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "hector/io/subprocess.h"
 
 struct GLFWwindow;
 
@@ -70,7 +71,8 @@ class OffscreenRenderer {
   std::vector<std::uint8_t> rgb_;
 };
 
-/// A child ffmpeg process reading raw rgb24 frames (bottom-up rows) on its stdin.
+/// A child ffmpeg process (io::ProcessPipe) reading raw rgb24 frames (bottom-up rows) on its
+/// stdin.
 class FfmpegPipe {
  public:
   /// Starts `ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgb24 -s WxH -r fps -i -` followed
@@ -89,16 +91,12 @@ class FfmpegPipe {
   /// Closes ffmpeg's stdin and waits for it. True when ffmpeg exited with status 0 and every
   /// write succeeded. Idempotent.
   bool Close();
-  const std::string& error() const { return error_; }
+  const std::string& error() const { return pipe_.error(); }
 
  private:
   int width_;
   int height_;
-  int fd_ = -1;
-  pid_t pid_ = -1;
-  bool ok_ = true;
-  bool closed_ = false;
-  std::string error_;
+  io::ProcessPipe pipe_;
 };
 
 /// Records a running simulation to an MP4 file (H.264, yuv420p) at a fixed frame rate of

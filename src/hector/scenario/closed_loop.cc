@@ -1,0 +1,340 @@
+#include "hector/scenario/closed_loop.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <optional>
+#include <span>
+
+#include "hector/common/error.h"
+#include "hector/common/rotation.h"
+#include "hector/gait/gait_scheduler.h"
+#include "hector/scenario/command_script.h"
+#include "hector/sim/terrain.h"
+
+namespace hector::scenario {
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+// Log columns, declared once: the index of each column (or of the first of a group) in a row.
+struct LogColumns {
+  int t, com, com_v, trunk, rpy, w_B, foot[kNumLegs], contact[kNumLegs], grf[kNumLegs], cmd;
+  int com_ref, com_ref_v, yaw_ref, yaw_rate_W, mpc_F[kNumLegs], mpc_M[kNumLegs], mpc_us, fsm,
+      stance[kNumLegs], saturated, push, f_ext, m_ext, f_ext_used;
+  int q, qd, tau_cmd, tau;
+};
+
+namespace {
+
+// the log's columns for `robot` (names carry unit and frame; joint names from the model)
+void DeclareColumns(const model::RobotModel& robot, io::CsvLog* log, LogColumns* c) {
+  c->t = log->AddColumn("t_s");
+  c->com = log->AddColumns({"com_x_m", "com_y_m", "com_z_m"});
+  c->com_v = log->AddColumns({"com_vx_mps", "com_vy_mps", "com_vz_mps"});
+  c->trunk = log->AddColumns({"trunk_x_m", "trunk_y_m", "trunk_z_m"});
+  c->rpy = log->AddColumns({"roll_rad", "pitch_rad", "yaw_rad"});
+  c->w_B = log->AddColumns({"wx_B_radps", "wy_B_radps", "wz_B_radps"});
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const std::string s = model::kSideNames[leg];
+    c->foot[leg] = log->AddColumns({s + "_foot_x_m", s + "_foot_y_m", s + "_foot_z_m"});
+    c->contact[leg] = log->AddColumn(s + "_contact");
+    c->grf[leg] = log->AddColumns({s + "_grf_x_N", s + "_grf_y_N", s + "_grf_z_N"});
+  }
+  c->cmd = log->AddColumns({"cmd_vx_mps", "cmd_vy_mps", "cmd_yaw_rate_radps"});
+  c->com_ref = log->AddColumns({"com_ref_x_m", "com_ref_y_m", "com_ref_z_m"});
+  c->com_ref_v = log->AddColumns({"com_ref_vx_mps", "com_ref_vy_mps", "com_ref_vz_mps"});
+  c->yaw_ref = log->AddColumn("yaw_ref_rad");
+  c->yaw_rate_W = log->AddColumn("yaw_rate_W_radps");
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const std::string s = std::string("mpc_") + model::kSideNames[leg] + "_";
+    c->mpc_F[leg] = log->AddColumns({s + "Fx_N", s + "Fy_N", s + "Fz_N"});
+    c->mpc_M[leg] = log->AddColumns({s + "Mx_Nm", s + "My_Nm", s + "Mz_Nm"});
+    c->stance[leg] = log->AddColumn(std::string(model::kSideNames[leg]) + "_stance");
+  }
+  c->mpc_us = log->AddColumn("mpc_solve_us");
+  c->fsm = log->AddColumn("fsm_state");
+  c->saturated = log->AddColumn("saturated_joints");
+  c->push = log->AddColumns({"push_fx_W_N", "push_fy_W_N", "push_fz_W_N"});
+  c->f_ext = log->AddColumns({"ext_fx_W_N", "ext_fy_W_N", "ext_fz_W_N"});
+  c->m_ext = log->AddColumns({"ext_mx_W_Nm", "ext_my_W_Nm", "ext_mz_W_Nm"});
+  c->f_ext_used = log->AddColumn("ext_wrench_used");
+  // per joint, in the joint order of robot_interface.h
+  const auto per_joint = [&](const char* prefix, const char* unit) {
+    std::vector<std::string> names;
+    for (int j = 0; j < robot.num_joints(); ++j) {
+      names.push_back(prefix + model::JointOf(robot, j).joint_name + unit);
+    }
+    return log->AddColumns(names);
+  };
+  c->q = per_joint("q_", "_rad");
+  c->qd = per_joint("qd_", "_radps");
+  c->tau_cmd = per_joint("tau_cmd_", "_Nm");
+  c->tau = per_joint("tau_", "_Nm");
+}
+
+void Put3(std::span<double> row, int at, const Vec3& v) {
+  row[at] = v.x();
+  row[at + 1] = v.y();
+  row[at + 2] = v.z();
+}
+
+// the plant for a run: robot form + terrain scene; the scenario seed drives noise when set
+std::unique_ptr<sim::MujocoPlant> BuildPlant(const RunConfig& config) {
+  const ScenarioConfig& sc = config.scenario;
+  sim::SimConfig sim_config = config.sim;
+  if (sc.seed != 0) sim_config.seed = sc.seed;
+  const std::string robot_file =
+      sc.model_file.empty() ? "hector_" + sc.robot + ".xml" : sc.model_file;
+  auto plant =
+      std::make_unique<sim::MujocoPlant>(sim::BuildScene(sc.terrain, robot_file), sim_config);
+  plant->SetDisturbances(sc.disturbances);
+  // initial state: keyframe, then the offset and heading
+  plant->Reset(sc.initial.keyframe);
+  if (sc.initial.position.norm() > 0.0 || sc.initial.yaw != 0.0) {
+    const robot::GroundTruth& t0 = plant->ground_truth();
+    const Quat q_yaw(Eigen::AngleAxisd(sc.initial.yaw, Vec3::UnitZ()));
+    const Quat q0(t0.quat_WB(0), t0.quat_WB(1), t0.quat_WB(2), t0.quat_WB(3));
+    const Quat q = q_yaw * q0;
+    plant->Reset(plant->true_q(), t0.p_WB + sc.initial.position,
+                 Vec4(q.w(), q.x(), q.y(), q.z()));
+  }
+  return plant;
+}
+
+// the state source named by the scenario (SPEC section 9)
+std::unique_ptr<StateSource> MakeStateSource(const ControlConfig& control) {
+  if (control.state_source == "ground_truth") return std::make_unique<GroundTruthSource>();
+  throw ConfigError("", 0, "control.state_source",
+                    "the state estimator is not available yet (issue #13); use ground_truth");
+}
+
+// ticks the per-tick records hold: the run's duration in control periods, plus the first
+int MaxTicks(const RunConfig& config, const ClosedLoopOptions& options) {
+  const double duration =
+      options.max_duration_s > 0.0 ? options.max_duration_s : config.scenario.duration_s;
+  return static_cast<int>(std::llround(duration / config.sim.control_period)) + 1;
+}
+
+}  // namespace
+
+MetricsSample GroundTruthSample(const sim::MujocoPlant& plant, const JointVector& peak_torque) {
+  const robot::GroundTruth& truth = plant.ground_truth();
+  const sim::TorqueRecord& torques = plant.torque_record();
+  const Mat3 R_WB = RotationFromQuat(truth.quat_WB(0), truth.quat_WB(1), truth.quat_WB(2),
+                                     truth.quat_WB(3));
+  const Vec3 rpy = EulerZyxFromRotation(R_WB);
+  MetricsSample s;
+  s.t = plant.time();
+  s.p_WC = truth.p_WC;
+  s.p_WB = truth.p_WB;
+  s.roll = rpy.x();
+  s.pitch = rpy.y();
+  s.yaw = rpy.z();
+  s.yaw_rate_W = (R_WB * truth.w_B).z();
+  s.p_WF = truth.p_WF;
+  s.contact = truth.foot_contact;
+  for (int j = 0; j < plant.num_joints(); ++j) {
+    s.max_torque_fraction =
+        std::max(s.max_torque_fraction, torques.commanded_max_abs(j) / peak_torque(j));
+  }
+  s.saturated = torques.num_saturated() > 0;
+  return s;
+}
+
+ClosedLoop::ClosedLoop(const RunConfig& config, const ClosedLoopOptions& options)
+    : config_(config),
+      options_(options),
+      plant_(BuildPlant(config)),
+      state_source_(MakeStateSource(config.scenario.control)),
+      recorder_(config.scenario, options.record ? MaxTicks(config, options) : 1) {
+  const ScenarioConfig& sc = config_.scenario;
+  const model::RobotModel& robot = plant_->robot_model();
+  for (int j = 0; j < robot.num_joints(); ++j) peak_torque_(j) = model::JointLimitsOf(robot, j).tau_max;
+
+  // controller: the PD fixture, or the product controller on the plant's robot model
+  fixture_ = std::make_unique<control::StandPdFixture>(robot.q_nominal, plant_->num_joints(),
+                                                       config_.fixture);
+  if (!config_.use_fixture) {
+    control::ControllerConfig controller_config = config_.controller;
+    controller_config.state_source = sc.control.state_source;
+    controller_ = std::make_unique<control::HectorController>();
+    controller_->Setup(robot, controller_config, config_.mpc, config_.gains, config_.gaits,
+                       plant_->control_period());
+    if (!sc.payloads.empty()) {
+      const PayloadConfig& p = sc.payloads.front();
+      control::PayloadState payload;
+      payload.schedule.pick_time = p.t_pick;
+      payload.schedule.drop_time = p.t_drop;
+      payload.schedule.mass = p.mass;
+      payload.r_o_B = p.r_o;
+      controller_->SetPayload(payload);
+    }
+    if (!options_.dump_qp_dir.empty()) {
+      std::error_code ec;
+      fs::create_directories(options_.dump_qp_dir, ec);
+      if (ec) {
+        throw ConfigError(options_.dump_qp_dir, 0, "--dump-qp", "cannot create: " + ec.message());
+      }
+      controller_->SetQpDumpFolder(options_.dump_qp_dir);
+    }
+    if (options_.record) mpc_us_.reserve(static_cast<std::size_t>(MaxTicks(config_, options_)));
+  }
+
+  // the log: header now, rows from the first tick on
+  if (options_.record && !options_.log_path.empty()) {
+    columns_ = std::make_unique<LogColumns>();
+    DeclareColumns(robot, &log_, columns_.get());
+    log_.Open(options_.log_path, options_.log_capacity_rows);
+  }
+}
+
+ClosedLoop::~ClosedLoop() = default;
+
+void ClosedLoop::SetOperatorCommand(const control::OperatorCommand& command) {
+  command_in_ = command;
+  external_command_ = true;
+}
+
+control::OperatorCommand ClosedLoop::ScriptCommand(double t) const {
+  const Command cmd = CommandAt(config_.scenario.control.commands, t);
+  control::OperatorCommand op;
+  op.vx = cmd.vx;
+  op.vy = cmd.vy;
+  op.yaw_rate = cmd.yaw_rate;
+  op.height = cmd.height;
+  if (cmd.gait != nullptr) {
+    const std::optional<gait::GaitId> id = gait::GaitIdFromName(*cmd.gait);
+    if (id) op.gait = *id;
+  }
+  return op;
+}
+
+TickInfo ClosedLoop::Step() {
+  TickInfo info;
+  // sensors, and the state the controller is given
+  plant_->ReadSensors(&sensors_);
+  if (!state_source_->Update(&sensors_)) {
+    info.ok = false;
+    stop_reason_ = state_source_->failure();
+    return info;
+  }
+  // command input: the script, or the external command
+  if (!external_command_) command_in_ = ScriptCommand(sensors_.time);
+
+  // controller
+  const auto t0 = Clock::now();
+  if (controller_ != nullptr) {
+    controller_->SetCommand(command_in_);
+    controller_->Compute(sensors_, &command_);
+  } else {
+    fixture_->Compute(sensors_, &command_);
+  }
+  info.control_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (controller_ != nullptr) {
+    const control::ControllerTelemetry& tm = controller_->telemetry();
+    if (tm.mpc_updates != mpc_updates_seen_) {
+      mpc_updates_seen_ = tm.mpc_updates;
+      info.mpc_updated = true;
+      info.mpc_s = tm.mpc_solve_s;
+      if (mpc_us_.size() < mpc_us_.capacity()) {
+        mpc_us_.push_back(static_cast<float>(tm.mpc_solve_s * 1e6));
+      }
+    }
+  }
+
+  // plant
+  plant_->WriteCommand(command_);
+  if (!plant_->Advance()) {
+    info.ok = false;
+    stop_reason_ = "the plant stopped (simulation error)";
+    return info;
+  }
+  if (options_.record) Record();
+  ++tick_;
+  return info;
+}
+
+void ClosedLoop::Record() {
+  // judge the state reached at the end of this tick, on ground truth
+  const sim::MujocoPlant& plant = *plant_;
+  const robot::GroundTruth& truth = plant.ground_truth();
+  const sim::TorqueRecord& torques = plant.torque_record();
+  MetricsSample s = GroundTruthSample(plant, peak_torque_);
+  s.cmd_vx = command_in_.vx;
+  s.cmd_vy = command_in_.vy;
+  s.cmd_yaw_rate = command_in_.yaw_rate;
+  recorder_.Record(s, truth);
+
+  if (columns_ == nullptr || tick_ % config_.scenario.log_decimation != 0) return;
+  const LogColumns& col = *columns_;
+  std::span<double> row = log_.AppendRow();
+  row[col.t] = s.t;
+  Put3(row, col.com, truth.p_WC);
+  Put3(row, col.com_v, truth.v_WC);
+  Put3(row, col.trunk, truth.p_WB);
+  Put3(row, col.rpy, Vec3(s.roll, s.pitch, s.yaw));
+  Put3(row, col.w_B, truth.w_B);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    Put3(row, col.foot[leg], truth.p_WF[leg]);
+    row[col.contact[leg]] = truth.foot_contact[leg] ? 1.0 : 0.0;
+    Put3(row, col.grf[leg], truth.contact_force_W[leg]);
+  }
+  Put3(row, col.cmd, Vec3(command_in_.vx, command_in_.vy, command_in_.yaw_rate));
+  if (controller_ != nullptr) {
+    const control::ControllerTelemetry& tm = controller_->telemetry();
+    Put3(row, col.com_ref, tm.p_ref_W);
+    Put3(row, col.com_ref_v, tm.v_ref_W);
+    row[col.yaw_ref] = tm.yaw_ref;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      Put3(row, col.mpc_F[leg], tm.wrench_W.segment<3>(3 * leg));
+      Put3(row, col.mpc_M[leg], tm.wrench_W.segment<3>(6 + 3 * leg));
+      row[col.stance[leg]] = tm.stance[leg] ? 1.0 : 0.0;
+    }
+    row[col.mpc_us] = tm.mpc_solve_s * 1e6;
+    row[col.fsm] = static_cast<double>(tm.state);
+    Put3(row, col.f_ext, tm.f_ext_W);
+    Put3(row, col.m_ext, tm.m_ext_W);
+    row[col.f_ext_used] = tm.f_ext_used ? 1.0 : 0.0;
+  }
+  row[col.yaw_rate_W] = s.yaw_rate_W;
+  row[col.saturated] = torques.num_saturated();
+  Put3(row, col.push, plant.disturbance_force_W());
+  const JointVector q = plant.true_q();
+  const JointVector qd = plant.true_qd();
+  for (int j = 0; j < plant.num_joints(); ++j) {
+    row[col.q + j] = q(j);
+    row[col.qd + j] = qd(j);
+    row[col.tau_cmd + j] = torques.commanded(j);
+    row[col.tau + j] = torques.applied(j);
+  }
+  // keep file I/O out of most ticks: flush when half full
+  if (log_.buffered_rows() * 2 > log_.capacity_rows()) log_.Flush();
+}
+
+void ClosedLoop::FlushLog() noexcept {
+  if (log_.is_open()) log_.Flush();
+}
+
+void ClosedLoop::CloseLog() noexcept {
+  if (log_.is_open()) log_.Close();
+}
+
+MpcStats ClosedLoop::mpc_stats() const {
+  MpcStats stats;
+  if (controller_ == nullptr) return stats;
+  stats.updates = controller_->telemetry().mpc_updates;
+  stats.failures = controller_->telemetry().mpc_failures;
+  if (mpc_us_.empty()) return stats;
+  std::vector<float> sorted = mpc_us_;
+  std::sort(sorted.begin(), sorted.end());
+  const auto at = [&](double q) {
+    return static_cast<double>(sorted[static_cast<std::size_t>(q * (sorted.size() - 1) + 0.5)]);
+  };
+  stats.median_us = at(0.5);
+  stats.p99_us = at(0.99);
+  stats.max_us = sorted.back();
+  return stats;
+}
+
+}  // namespace hector::scenario

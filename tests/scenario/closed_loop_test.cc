@@ -1,0 +1,237 @@
+// The one closed-loop tick (scenario/closed_loop.h) on the repository's scenarios: no heap
+// allocation per tick (log flushes included), log rows that are the plant's ground truth of
+// their tick with the model's joint names, the command input (script or external), the state
+// source seam and the MPC statistics.
+#include "hector/scenario/closed_loop.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "common/alloc_counter.h"
+#include "hector/common/error.h"
+#include "hector/scenario/log_reader.h"
+#include "hector/scenario/runner.h"
+
+namespace hector::scenario {
+namespace {
+
+namespace fs = std::filesystem;
+
+RunConfig Load(const std::string& scenario, const std::vector<std::string>& overrides = {}) {
+  LoadOptions options;
+  options.overrides = overrides;
+  return LoadRunConfig(std::string(HECTOR_SOURCE_DIR) + "/scenarios/" + scenario, options);
+}
+
+std::string TempLog(const std::string& name) {
+  return (fs::path(::testing::TempDir()) /
+          ("hector_closed_loop_test_" + std::to_string(::getpid()) + "_" + name + ".csv"))
+      .string();
+}
+
+// the rows of a CSV file after its header, as numbers ("nan" reads as NaN)
+std::vector<std::vector<double>> ReadRows(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, ',')) row.push_back(std::strtod(field.c_str(), nullptr));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+int IndexOf(const std::vector<std::string>& header, const std::string& name) {
+  for (size_t i = 0; i < header.size(); ++i) {
+    if (header[i] == name) return static_cast<int>(i);
+  }
+  ADD_FAILURE() << "no column " << name;
+  return 0;
+}
+
+TEST(ClosedLoopTest, StepDoesNotAllocateWhileWalkingAndFlushing) {
+  // the walk scenario (ramp to 0.6 m/s from 1.5 s), with a small log buffer so that rows are
+  // flushed to the file inside the counted ticks. Warm-up to 3 s: stand-up, balance and the
+  // first steps, so that the MPC has met every QP shape of the gait (ForceMpc allocates each
+  // new shape once: its shape cache; tests/control counts the controller the same way)
+  ClosedLoopOptions options;
+  options.log_path = TempLog("alloc");
+  options.log_capacity_rows = 64;
+  ClosedLoop loop(Load("walk.yaml", {"duration_s=6"}), options);
+  for (int k = 0; k < 3000; ++k) ASSERT_TRUE(loop.Step().ok);
+  ASSERT_EQ(loop.controller()->state(), control::FsmState::kWalk);
+  const long long written_before = loop.log().written_rows();
+  const int shapes_before = loop.controller()->mpc().shape_allocations();
+  std::int64_t allocations = 0;
+  int mpc_updates = 0;
+  {
+    test::AllocCounter counter;
+    for (int k = 0; k < 3000; ++k) {
+      const TickInfo info = loop.Step();
+      if (!info.ok) break;
+      mpc_updates += info.mpc_updated ? 1 : 0;
+    }
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0) << "heap allocations in 3000 closed-loop ticks while walking";
+  EXPECT_EQ(loop.controller()->mpc().shape_allocations(), shapes_before);
+  EXPECT_EQ(loop.tick(), 6000);
+  EXPECT_GT(loop.log().written_rows(), written_before + 200) << "no flush in the counted ticks";
+  EXPECT_EQ(loop.controller()->state(), control::FsmState::kWalk);
+  // every MPC update was seen by the loop and timed
+  const MpcStats stats = loop.mpc_stats();
+  EXPECT_GT(mpc_updates, 550);  // 200 Hz plus the re-solves at contact changes
+  EXPECT_EQ(stats.updates, loop.controller()->telemetry().mpc_updates);
+  EXPECT_GE(stats.updates, mpc_updates);
+  EXPECT_EQ(stats.failures, 0);
+  EXPECT_GT(stats.median_us, 0.0);
+  EXPECT_LE(stats.median_us, stats.p99_us);
+  EXPECT_LE(stats.p99_us, stats.max_us);
+  loop.CloseLog();
+  fs::remove(options.log_path);
+}
+
+TEST(ClosedLoopTest, LogRowsAreTheGroundTruthOfTheirTick) {
+  // PD fixture, one row per tick: each row holds the state the tick reached
+  ClosedLoopOptions options;
+  options.log_path = TempLog("rows");
+  ClosedLoop loop(Load("fixtures/stand_pd.yaml", {"log_decimation=1", "duration_s=0.2"}),
+                  options);
+  const model::RobotModel& robot = loop.robot();
+  std::vector<double> t, com_x, knee_q, knee_tau_cmd;
+  const int knee = robot::LegJointIndex(kLeft, model::kKnee);
+  for (int k = 0; k < 100; ++k) {
+    ASSERT_TRUE(loop.Step().ok);
+    t.push_back(loop.time());
+    com_x.push_back(loop.plant().ground_truth().p_WC.x());
+    knee_q.push_back(loop.plant().true_q()(knee));
+    knee_tau_cmd.push_back(loop.plant().torque_record().commanded(knee));
+  }
+  loop.CloseLog();
+  std::string error;
+  const std::vector<std::string> header = ReadCsvHeader(options.log_path, &error);
+  ASSERT_FALSE(header.empty()) << error;
+  // 68 state, command, MPC and external-force columns plus 4 per joint, names from the model
+  EXPECT_EQ(header.size(), 68u + 4u * static_cast<size_t>(robot.num_joints()));
+  EXPECT_EQ(header.front(), "t_s");
+  for (int j = 0; j < robot.num_joints(); ++j) {
+    const std::string& name = model::JointOf(robot, j).joint_name;
+    for (const std::string& column :
+         {"q_" + name + "_rad", "qd_" + name + "_radps", "tau_cmd_" + name + "_Nm",
+          "tau_" + name + "_Nm"}) {
+      EXPECT_NE(std::find(header.begin(), header.end(), column), header.end()) << column;
+    }
+  }
+  const std::vector<std::vector<double>> rows = ReadRows(options.log_path);
+  ASSERT_EQ(rows.size(), 100u);
+  const int c_t = IndexOf(header, "t_s");
+  const int c_com = IndexOf(header, "com_x_m");
+  const int c_q = IndexOf(header, "q_left_knee_rad");
+  const int c_tau = IndexOf(header, "tau_cmd_left_knee_Nm");
+  const int c_mpc = IndexOf(header, "mpc_left_Fz_N");
+  const int c_cmd = IndexOf(header, "cmd_vx_mps");
+  for (size_t k = 0; k < rows.size(); ++k) {
+    ASSERT_EQ(rows[k].size(), header.size());
+    EXPECT_NEAR(rows[k][c_t], t[k], 1e-9);
+    EXPECT_NEAR(rows[k][c_com], com_x[k], 1e-8);
+    EXPECT_NEAR(rows[k][c_q], knee_q[k], 1e-8);
+    EXPECT_NEAR(rows[k][c_tau], knee_tau_cmd[k], 1e-6 * (1.0 + std::abs(knee_tau_cmd[k])));
+    EXPECT_TRUE(std::isnan(rows[k][c_mpc])) << "the fixture has no MPC";
+    EXPECT_EQ(rows[k][c_cmd], 0.0);
+  }
+  // the metrics recorder saw the same ticks
+  ASSERT_EQ(loop.recorder().num_samples(), 100);
+  EXPECT_NEAR(loop.recorder().sample(99).t, t.back(), 1e-12);
+  EXPECT_NEAR(loop.recorder().sample(99).p_WC.x(), com_x.back(), 1e-12);
+  fs::remove(options.log_path);
+}
+
+TEST(ClosedLoopTest, LogDecimationKeepsEveryNthTickFromTheFirst) {
+  ClosedLoopOptions options;
+  options.log_path = TempLog("decimation");
+  ClosedLoop loop(Load("fixtures/stand_pd.yaml", {"log_decimation=10"}), options);
+  for (int k = 0; k < 95; ++k) ASSERT_TRUE(loop.Step().ok);
+  loop.CloseLog();
+  const std::vector<std::vector<double>> rows = ReadRows(options.log_path);
+  ASSERT_EQ(rows.size(), 10u);  // ticks 0, 10, ..., 90
+  for (size_t k = 0; k < rows.size(); ++k) EXPECT_NEAR(rows[k][0], 0.001 * (10 * k + 1), 1e-9);
+  fs::remove(options.log_path);
+}
+
+TEST(ClosedLoopTest, ExternalCommandReplacesTheScript) {
+  // walk.yaml's script asks for 0.6 m/s from t = 1.5 s; an external command wins from the
+  // tick it is set, in the controller's input, the metrics and the log
+  ClosedLoop loop(Load("walk.yaml"));
+  for (int k = 0; k < 10; ++k) ASSERT_TRUE(loop.Step().ok);
+  EXPECT_EQ(loop.recorder().sample(9).cmd_vx, 0.0);
+  control::OperatorCommand command;
+  command.vx = 0.3;
+  command.yaw_rate = -0.5;
+  command.gait = gait::GaitId::kWalk;
+  loop.SetOperatorCommand(command);
+  for (int k = 0; k < 10; ++k) ASSERT_TRUE(loop.Step().ok);
+  EXPECT_EQ(loop.recorder().sample(19).cmd_vx, 0.3);
+  EXPECT_EQ(loop.recorder().sample(19).cmd_yaw_rate, -0.5);
+  EXPECT_EQ(loop.operator_command().gait, gait::GaitId::kWalk);
+
+  // the script alone: at t = 2 s it is halfway up its ramp
+  ClosedLoop scripted(Load("walk.yaml"));
+  for (int k = 0; k < 2000; ++k) ASSERT_TRUE(scripted.Step().ok);
+  EXPECT_NEAR(scripted.recorder().sample(1999).cmd_vx, 0.3, 1e-3);
+}
+
+TEST(ClosedLoopTest, NoRecordsWhenRecordIsOff) {
+  ClosedLoopOptions options;
+  options.record = false;
+  options.log_path = TempLog("off");
+  ClosedLoop loop(Load("fixtures/stand_pd.yaml"), options);
+  for (int k = 0; k < 20; ++k) ASSERT_TRUE(loop.Step().ok);
+  EXPECT_EQ(loop.recorder().num_samples(), 0);
+  EXPECT_FALSE(loop.log().is_open());
+  EXPECT_FALSE(fs::exists(options.log_path));
+}
+
+TEST(ClosedLoopTest, GroundTruthSourceNeedsASimulator) {
+  GroundTruthSource source;
+  robot::Sensors sensors;
+  sensors.truth.valid = false;  // what a hardware link delivers
+  EXPECT_FALSE(source.Update(&sensors));
+  EXPECT_NE(std::string(source.failure()).find("ground truth"), std::string::npos);
+  sensors.truth.valid = true;
+  sensors.truth.p_WB = Vec3(1.0, 2.0, 0.6);
+  EXPECT_TRUE(source.Update(&sensors));
+  EXPECT_EQ(sensors.truth.p_WB, Vec3(1.0, 2.0, 0.6));  // passed through unchanged
+}
+
+TEST(ClosedLoopTest, TheEstimatorIsNotAvailableYet) {
+  RunConfig config = Load("stand.yaml");
+  config.scenario.control.state_source = "estimator";
+  try {
+    ClosedLoop loop(config);
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "control.state_source");
+  }
+}
+
+TEST(ClosedLoopTest, BadDumpFolderIsAConfigError) {
+  ClosedLoopOptions options;
+  options.dump_qp_dir = "/proc/hector_cannot_create_this";
+  EXPECT_THROW(ClosedLoop(Load("stand.yaml"), options), ConfigError);
+}
+
+}  // namespace
+}  // namespace hector::scenario
