@@ -76,10 +76,25 @@ contains "bad --set message" "$tmp/set.txt" "horizn"
 $hector run "$tmp/does_not_exist.yaml" > "$tmp/missing.txt" 2>&1
 check "missing file" 2 $?
 
-# keyboard driving without a terminal: keys from a pipe, then the time limit ends it
-printf 'www' | $hector drive --max-time 1.5 --speed 100 > "$tmp/drive.txt" 2>&1
+# keyboard driving without a terminal: keys from a pipe, then the time limit ends it; the
+# session writes a log like run, and the speed stays within controller.max_vx
+printf 'www' | $hector drive --max-time 1.5 --speed 100 --no-plots --out "$tmp/drive" \
+  > "$tmp/drive.txt" 2>&1
 check "drive from a pipe" 0 $?
 contains "drive state line" "$tmp/drive.txt" "cmd vx +0.30"
+for f in log.csv metrics.json config.yaml; do
+  [ -s "$tmp/drive/$f" ] && passes=$((passes + 1)) || { echo "FAIL: drive: $f missing"; fails=$((fails + 1)); }
+done
+contains "drive log header" "$tmp/drive/log.csv" "t_s,com_x_m"
+contains "drive verdict" "$tmp/drive/metrics.json" '"passed": true'
+printf 'wwwwwwwwww' | $hector drive --max-time 0.5 --speed 100 --no-plots --out "$tmp/drive_v" \
+  --set controller.max_vx=0.5 > "$tmp/drive_v.txt" 2>&1
+check "drive within max_vx" 0 $?
+contains "drive speed limit" "$tmp/drive_v.txt" "cmd vx +0.50"
+printf 'q' | $hector drive --max-time 5 --speed 100 --no-plots --out "$tmp/drive_q" \
+  > "$tmp/drive_q.txt" 2>&1
+check "drive quit with Q" 0 $?
+contains "drive ended by Q" "$tmp/drive_q/metrics.json" '"stopped": true'
 
 # QP solve: JSON lines with the documented keys; a failed solve exits non-zero
 if [ -d "$qpdata/hector" ]; then

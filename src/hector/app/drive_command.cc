@@ -97,6 +97,8 @@ void Drive(const DriveArgs& args) {
   config.use_fixture = false;
   config.scenario.duration_s = args.max_time;
   config.scenario.pass = scenario::PassCriteria{};
+  config.scenario.description = "driven from the keyboard (hector drive) on the terrain, "
+                                "robot and configs of scenario " + config.scenario.name;
   std::printf("hector drive: W/S forward speed, A/D turn, J/L lateral, space stop, X damping, "
               "Q quit\n");
   RawTerminal terminal;
