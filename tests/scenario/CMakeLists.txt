@@ -1,7 +1,7 @@
 # scenario: the closed-loop tick (MuJoCo plant + controller), reading the log back, the
 # gnuplot figures of a run folder.
 hector_add_test(scenario_test
-  SOURCES closed_loop_test.cc log_reader_test.cc plots_test.cc
+  SOURCES closed_loop_test.cc log_reader_test.cc plots_test.cc runner_test.cc
   DEPS hector_scenario hector_test_support LABELS sim)
 
 # Short closed-loop scenarios in MuJoCo, judged on ground truth (SPEC section 10). Each runs

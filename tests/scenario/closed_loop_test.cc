@@ -92,7 +92,7 @@ TEST(ClosedLoopTest, StepDoesNotAllocateWhileWalkingAndFlushing) {
   EXPECT_GT(loop.log().written_rows(), written_before + 200) << "no flush in the counted ticks";
   EXPECT_EQ(loop.controller()->state(), control::FsmState::kWalk);
   // every MPC update was seen by the loop and timed
-  const MpcStats stats = loop.mpc_stats();
+  const MpcStats stats = loop.ComputeMpcStats();
   EXPECT_GT(mpc_updates, 550);  // 200 Hz plus the re-solves at contact changes
   EXPECT_EQ(stats.updates, loop.controller()->telemetry().mpc_updates);
   EXPECT_GE(stats.updates, mpc_updates);

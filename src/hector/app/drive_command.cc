@@ -25,7 +25,8 @@ struct DriveArgs {
   std::vector<std::string> overrides;
   std::string out_dir = "out/drive";
   double speed = 1.0;       // wall-clock pacing: 1 = real time
-  double max_time = 600.0;  // s simulated (the per-tick metrics are held for this long)
+  double max_time = 300.0;  // s simulated (the per-tick metrics of the session are held:
+                            // 184 B per tick, 55 MB for 300 s)
   bool no_plots = false;
 };
 
@@ -106,7 +107,7 @@ void Drive(const DriveArgs& args) {
   const double dt = config.sim.control_period;
   const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
       std::chrono::duration<double>(dt / std::max(args.speed, 1e-3)));
-  auto next = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point next;
 
   scenario::RunOptions options;
   options.out_dir = args.out_dir;
@@ -119,6 +120,8 @@ void Drive(const DriveArgs& args) {
     }
     loop.SetOperatorCommand(cmd);
     if (loop.tick() % 100 == 0) PrintState(loop, cmd);
+    // real-time pacing from the first tick on (the setup before it takes a while)
+    if (loop.tick() == 0) next = std::chrono::steady_clock::now();
     next += period;
     std::this_thread::sleep_until(next);
     return true;
@@ -143,7 +146,7 @@ void AddDriveCommand(CLI::App* app) {
   cmd->add_option("--out", args->out_dir, "Output folder (default out/drive)");
   cmd->add_option("--speed", args->speed, "Pacing relative to real time (default 1)");
   cmd->add_option("--max-time", args->max_time,
-                  "Stop after this simulated time [s] (default 600)");
+                  "Stop after this simulated time [s] (default 300)");
   cmd->add_flag("--no-plots", args->no_plots, "Do not write PNG plots");
   cmd->callback([args] { Drive(*args); });
 }

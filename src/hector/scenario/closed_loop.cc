@@ -116,8 +116,9 @@ int MaxTicks(const RunConfig& config, const ClosedLoopOptions& options) {
   return static_cast<int>(std::llround(duration / config.sim.control_period)) + 1;
 }
 
-}  // namespace
-
+// the metrics sample of the plant's state after Advance() (ground truth; SPEC section 10):
+// CoM, trunk pose and yaw rate, feet and contacts, the largest commanded torque as a fraction
+// of peak_torque (per joint, N m) and whether a joint saturated; cmd_* are left to the caller
 MetricsSample GroundTruthSample(const sim::MujocoPlant& plant, const JointVector& peak_torque) {
   const robot::GroundTruth& truth = plant.ground_truth();
   const sim::TorqueRecord& torques = plant.torque_record();
@@ -141,6 +142,8 @@ MetricsSample GroundTruthSample(const sim::MujocoPlant& plant, const JointVector
   s.saturated = torques.num_saturated() > 0;
   return s;
 }
+
+}  // namespace
 
 ClosedLoop::ClosedLoop(const RunConfig& config, const ClosedLoopOptions& options)
     : config_(config),
@@ -312,15 +315,11 @@ void ClosedLoop::Record() {
   if (log_.buffered_rows() * 2 > log_.capacity_rows()) log_.Flush();
 }
 
-void ClosedLoop::FlushLog() noexcept {
-  if (log_.is_open()) log_.Flush();
-}
-
 void ClosedLoop::CloseLog() noexcept {
   if (log_.is_open()) log_.Close();
 }
 
-MpcStats ClosedLoop::mpc_stats() const {
+MpcStats ClosedLoop::ComputeMpcStats() const {
   MpcStats stats;
   if (controller_ == nullptr) return stats;
   stats.updates = controller_->telemetry().mpc_updates;

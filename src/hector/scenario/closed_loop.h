@@ -14,8 +14,8 @@
 //                  update times, and the CSV log row every log_decimation ticks
 // One Step() is: ReadSensors -> state source -> command -> controller Compute ->
 // WriteCommand -> Advance -> metrics sample and log row of the state reached. Nothing in
-// Step() allocates (tested); the log is flushed between ticks when half full and on every
-// exit path (FlushLog / CloseLog).
+// Step() allocates once the MPC has met its QP shapes (tested); the log is flushed when its
+// buffer is half full and on every exit path (CloseLog).
 //
 // The log's columns are declared once (closed_loop.cc), names with their unit and frame
 // (STYLE.md section 3): t_s; com_{x,y,z}_m, com_v{x,y,z}_mps (whole-robot CoM, W);
@@ -97,15 +97,10 @@ struct MpcStats {
   double max_us = 0.0;
 };
 
-/// The metrics sample of the plant's state after Advance() (ground truth; SPEC section 10):
-/// CoM, trunk pose and yaw rate, feet and contacts, the largest commanded torque as a
-/// fraction of peak_torque (per joint, N m) and whether a joint saturated. Command fields
-/// (cmd_*) are left for the caller.
-MetricsSample GroundTruthSample(const sim::MujocoPlant& plant, const JointVector& peak_torque);
-
 /// Indices of the log's columns in a row (declared, with their names, in closed_loop.cc).
 struct LogColumns;
 
+/// One closed loop of a run (see the file comment). Not copyable.
 class ClosedLoop {
  public:
   /// Builds the plant (robot form, terrain, disturbances, initial state, payload), the state
@@ -125,15 +120,14 @@ class ClosedLoop {
   /// (sim::MujocoError) propagate; the records keep everything up to the last whole tick.
   TickInfo Step();
 
-  /// Writes the buffered log rows (no-op without a log). noexcept, allocation-free.
-  void FlushLog() noexcept;
-  /// Flushes and closes the log (idempotent).
+  /// Writes the buffered log rows and closes the log (no-op without a log; idempotent). Call
+  /// it on every exit path of a run; the destructor does it too.
   void CloseLog() noexcept;
 
-  /// Metrics over the recorded ticks.
-  ScenarioMetrics Metrics() const { return recorder_.Finish(); }
+  /// Metrics over the recorded ticks (MetricsRecorder::Finish).
+  ScenarioMetrics ComputeMetrics() const { return recorder_.Finish(); }
   /// The MPC updates so far (zeros with the fixture); sorts a copy of the update times.
-  MpcStats mpc_stats() const;
+  MpcStats ComputeMpcStats() const;
 
   const RunConfig& config() const { return config_; }
   sim::MujocoPlant& plant() { return *plant_; }

@@ -177,8 +177,8 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result.wall_time_s = wall;
   result.realtime_factor = wall > 0 ? loop.time() / wall : 0.0;
-  result.metrics = loop.Metrics();
-  result.mpc = loop.mpc_stats();
+  result.metrics = loop.ComputeMetrics();
+  result.mpc = loop.ComputeMpcStats();
   result.verdict = Judge(result.metrics, sc.pass);
   result.passed = result.verdict.passed && !result.error && !result.interrupted;
   WriteMetricsJson(config, result, result.metrics_path);
