@@ -16,10 +16,6 @@ namespace {
 // RNG streams of the noise models (sensor_noise.h StreamSeed)
 enum NoiseStream : int { kImuStream = 0, kEncoderStream = 1, kVioStream = 2 };
 
-bool EndsWith(std::string_view s, std::string_view suffix) {
-  return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
-}
-
 const char* NameOf(const mjModel* m, mjtObj type, int id) {
   const char* name = mj_id2name(m, type, id);
   return name != nullptr ? name : "";
@@ -108,10 +104,10 @@ void MujocoPlant::Setup() {
 
   // sites
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    foot_site_[leg] = mj_name2id(m, mjOBJ_SITE, kFootSiteNames[leg]);
-    if (foot_site_[leg] < 0) {
-      throw ConfigError(where, 0, kFootSiteNames[leg], "missing foot site");
-    }
+    // the contact point at the sole (ankle projection), as in the robot model
+    const std::string site = model::SidedName(leg, "foot");
+    foot_site_[leg] = mj_name2id(m, mjOBJ_SITE, site.c_str());
+    if (foot_site_[leg] < 0) throw ConfigError(where, 0, site, "missing foot site");
   }
   imu_site_ = mj_name2id(m, mjOBJ_SITE, "imu");
 
@@ -177,6 +173,14 @@ void MujocoPlant::ClassifyGeoms() {
   const int root = m->body_rootid[trunk_body_];
   std::array<int, kNumLegs> foot_body{};
   for (int leg = 0; leg < kNumLegs; ++leg) foot_body[leg] = m->site_bodyid[foot_site_[leg]];
+  // joints whose links count for the fall check (SPEC section 10): hip yaw, hip roll and
+  // thigh of each leg, every arm joint
+  std::vector<bool> fall_joint(static_cast<std::size_t>(m->njnt), false);
+  for (int j = 0; j < num_joints_; ++j) {
+    if (j < kLegJointsTotal && j % kLegJoints > model::kThigh) continue;
+    const int jid = mj_name2id(m, mjOBJ_JOINT, model::JointOf(robot_, j).joint_name.c_str());
+    fall_joint[static_cast<std::size_t>(jid)] = true;
+  }
   geom_class_.assign(static_cast<std::size_t>(m->ngeom), kOther);
   ground_geoms_.clear();
   for (int g = 0; g < m->ngeom; ++g) {
@@ -202,13 +206,8 @@ void MujocoPlant::ClassifyGeoms() {
       while (bb != 0 && m->body_jntnum[bb] == 0) bb = m->body_parentid[bb];
       if (bb == trunk_body_) {
         cls = kFallBody;
-      } else if (bb != 0) {
-        const std::string_view joint = NameOf(m, mjOBJ_JOINT, m->body_jntadr[bb]);
-        if (EndsWith(joint, "hip_yaw") || EndsWith(joint, "hip_roll") ||
-            EndsWith(joint, "thigh") || joint.find("shoulder") != std::string_view::npos ||
-            joint.find("elbow") != std::string_view::npos) {
-          cls = kFallBody;
-        }
+      } else if (bb != 0 && fall_joint[static_cast<std::size_t>(m->body_jntadr[bb])]) {
+        cls = kFallBody;
       }
     }
     geom_class_[g] = cls;

@@ -39,9 +39,6 @@
 
 namespace hector::sim {
 
-/// Site names of the feet (contact point at the sole, ankle projection), by Leg.
-inline constexpr std::array<const char*, kNumLegs> kFootSiteNames{"left_foot", "right_foot"};
-
 /// Torque-speed envelope (SPEC section 14): |tau| <= peak_torque (1 - |qd| / peak_speed),
 /// never below 0; with `full_braking`, a torque opposing the velocity qd is limited by
 /// peak_torque only. Returns the limited torque [N m].
