@@ -17,16 +17,11 @@
 // Step() allocates once the MPC has met its QP shapes (tested); the log is flushed when its
 // buffer is half full and on every exit path (CloseLog).
 //
-// The log's columns are declared once (closed_loop.cc), names with their unit and frame
-// (STYLE.md section 3): t_s; com_{x,y,z}_m, com_v{x,y,z}_mps (whole-robot CoM, W);
-// trunk_{x,y,z}_m; roll/pitch/yaw_rad (Z-Y-X); w{x,y,z}_B_radps; per foot <side>_foot_*_m,
-// <side>_contact, <side>_grf_*_N (ground on foot, W); cmd_vx_mps, cmd_vy_mps,
-// cmd_yaw_rate_radps; the MPC's com_ref_*, yaw_ref_rad, mpc_<side>_F*_N and _M*_Nm (W),
-// <side>_stance, mpc_solve_us, fsm_state; yaw_rate_W_radps, saturated_joints; the applied
-// push push_f*_W_N and the controller's estimate ext_f*_W_N, ext_m*_W_Nm, ext_wrench_used;
-// per joint (model::JointOf names) q_<joint>_rad, qd_<joint>_radps, tau_cmd_<joint>_Nm
-// (before saturation) and tau_<joint>_Nm (applied). Controller columns are NaN with the
-// fixture.
+// The log's columns are declared once, in closed_loop.cc (DeclareColumns), each name with its
+// unit and frame (STYLE.md section 3), e.g. t_s, com_x_m, wz_B_radps, left_grf_z_N,
+// mpc_left_Fz_N, push_fx_W_N, and per joint, by the model's joint names (model::JointOf),
+// q_left_knee_rad, tau_cmd_left_knee_Nm (before saturation), tau_left_knee_Nm (applied).
+// Controller columns (MPC, reference, FSM, external-force estimate) are NaN with the fixture.
 #pragma once
 
 #include <cstdint>
