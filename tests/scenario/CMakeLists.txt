@@ -1,14 +1,14 @@
-# metrics and pass checks on synthetic runs, the command script
-hector_add_test(scenario_test SOURCES metrics_test.cc command_script_test.cc
-                DEPS hector_scenario LABELS unit)
-# the runner and the suite on short runs of the baseline PD stand controller in MuJoCo
-hector_add_test(scenario_runner_test SOURCES runner_test.cc suite_test.cc
-                DEPS hector_scenario LABELS sim)
-# plots: gnuplot figures of a run folder. plots.cc is compiled in directly (it needs only the
-# standard library), so the test does not wait on the rest of hector_scenario.
-hector_add_test(plots_test
-  SOURCES plots_test.cc ${HECTOR_SOURCE_DIR}/src/hector/scenario/plots.cc
-  LABELS unit)
+# metrics and pass checks on synthetic runs, the command script, reading a log back, the
+# gnuplot figures of a run folder
+hector_add_test(scenario_test
+  SOURCES metrics_test.cc command_script_test.cc log_reader_test.cc plots_test.cc
+  DEPS hector_scenario LABELS unit)
+# the closed-loop tick (MuJoCo plant + controller), loading a run's configuration (the config
+# folder, the scenario, --set), the runner and the suite on short runs of the baseline PD
+# stand controller in MuJoCo
+hector_add_test(scenario_runner_test
+  SOURCES closed_loop_test.cc runner_test.cc suite_test.cc
+  DEPS hector_scenario hector_io hector_test_support LABELS sim)
 
 # Short closed-loop scenarios in MuJoCo, judged on ground truth (SPEC section 10). Each runs
 # `hector run` on the repository's scenario file with a shorter duration; exit 0 = pass.
@@ -31,7 +31,3 @@ hector_scenario_test(demo demo.yaml 12.0)
 # pushes in balance (SPEC section 10), full length: every impulse and sustained push
 hector_scenario_test(push push.yaml 22.0)
 hector_scenario_test(push_sustained push_sustained.yaml 14.0)
-
-# loading a run's configuration: the config folder, the scenario, --set
-hector_add_test(runner_test SOURCES runner_test.cc
-  DEPS hector_scenario hector_io hector_test_support LABELS unit)

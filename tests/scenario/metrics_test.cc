@@ -53,10 +53,10 @@ ScenarioMetrics Metrics(const ScenarioConfig& scenario, double duration_s,
 }
 
 void AddPush(ScenarioConfig* scenario, double t, double duration) {
-  DisturbanceConfig& d = scenario->disturbances.emplace_back();
+  sim::Disturbance& d = scenario->disturbances.emplace_back();
   d.t = t;
   d.duration = duration;
-  d.force = Vec3(30.0, 0.0, 0.0);
+  d.force_W = Vec3(30.0, 0.0, 0.0);
 }
 
 const CriterionResult* Find(const Verdict& v, const std::string& name) {

@@ -111,7 +111,7 @@ ScenarioMetrics MetricsRecorder::Finish() const {
   // a fall) has no measurement: it is counted as unjudged instead of given a value
   const double recovery_time = scenario_.pass.recovery_time.value_or(2.0);
   int judged_pushes = 0;
-  for (const DisturbanceConfig& d : scenario_.disturbances) {
+  for (const sim::Disturbance& d : scenario_.disturbances) {
     const double t_check = d.t + d.duration + recovery_time;
     if (t_check > m.duration + 1e-9) {
       ++m.unjudged_pushes;

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "hector/common/error.h"
+#include "hector/sim/model_loader.h"
 
 namespace hector::sim {
 namespace {
@@ -321,6 +322,7 @@ Scene BuildScene(const TerrainConfig& terrain, const std::string& robot_file,
   Scene scene;
   const std::string scene_name =
       "terrain scene (" + std::string(EnumToName(terrain.type)) + ", " + robot_file + ")";
+  scene.robot = BuildRobotModel(*robot, robot_path);
   scene.model = LoadModelWithFiles(TerrainSceneXml(terrain, robot_file, !has_floor, robot_inner),
                                    scene_name, dir, {});
   mjModel* m = scene.model.get();
