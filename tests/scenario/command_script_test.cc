@@ -21,13 +21,16 @@ CommandEntry Entry(double t, double vx, double vy = 0.0, double yaw_rate = 0.0,
   return e;
 }
 
+// an entry that names a gait (by its config name, as a scenario file does)
 CommandEntry WithGait(CommandEntry e, const std::string& gait) {
-  e.gait = gait;
+  e.gait = EnumFromName<gait::GaitId>(gait);
   return e;
 }
 
 // gait name of the command, "" when no entry up to now names one
-std::string GaitOf(const Command& c) { return c.gait != nullptr ? *c.gait : std::string(); }
+std::string GaitOf(const Command& c) {
+  return c.gait ? std::string(EnumToName(*c.gait)) : std::string();
+}
 
 TEST(CommandScriptTest, EmptyScriptAndTimesBeforeTheFirstEntryGiveTheZeroCommand) {
   const std::vector<CommandEntry> none;
@@ -36,13 +39,13 @@ TEST(CommandScriptTest, EmptyScriptAndTimesBeforeTheFirstEntryGiveTheZeroCommand
   EXPECT_EQ(c.vy, 0.0);
   EXPECT_EQ(c.yaw_rate, 0.0);
   EXPECT_EQ(c.height, 0.0);  // nominal height
-  EXPECT_EQ(c.gait, nullptr);
+  EXPECT_FALSE(c.gait.has_value());
 
   const std::vector<CommandEntry> later = {WithGait(Entry(2.0, 0.5, 0.1, 0.3), "walk")};
   c = CommandAt(later, 1.999);
   EXPECT_EQ(c.vx, 0.0);
   EXPECT_EQ(c.yaw_rate, 0.0);
-  EXPECT_EQ(c.gait, nullptr);
+  EXPECT_FALSE(c.gait.has_value());
 }
 
 TEST(CommandScriptTest, StepsAreHeldUntilTheNextEntry) {

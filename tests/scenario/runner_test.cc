@@ -6,13 +6,17 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "common/config_test_util.h"
 #include "hector/common/error.h"
+#include "hector/common/rotation.h"
+#include "hector/scenario/log_reader.h"
 #include "scenario/scenario_test_util.h"
 
 namespace hector::scenario {
@@ -47,12 +51,12 @@ TEST(RunnerTest, DefaultsComeFromTheConfigFolder) {
 
 TEST(RunnerTest, EveryConfigFileListsEveryKeyOfItsSection) {
   const RunConfig c;
-  test::ExpectEveryKeyPresent(c.sim, kConfigDir + "/sim.yaml");
-  test::ExpectEveryKeyPresent(c.fixture, kConfigDir + "/fixture.yaml");
-  test::ExpectEveryKeyPresent(c.controller, kConfigDir + "/controller.yaml");
-  test::ExpectEveryKeyPresent(c.mpc, kConfigDir + "/mpc.yaml");
-  test::ExpectEveryKeyPresent(c.gains, kConfigDir + "/gains.yaml");
-  test::ExpectEveryKeyPresent(c.gaits, kConfigDir + "/gaits.yaml");
+  hector::test::ExpectEveryKeyPresent(c.sim, kConfigDir + "/sim.yaml");
+  hector::test::ExpectEveryKeyPresent(c.fixture, kConfigDir + "/fixture.yaml");
+  hector::test::ExpectEveryKeyPresent(c.controller, kConfigDir + "/controller.yaml");
+  hector::test::ExpectEveryKeyPresent(c.mpc, kConfigDir + "/mpc.yaml");
+  hector::test::ExpectEveryKeyPresent(c.gains, kConfigDir + "/gains.yaml");
+  hector::test::ExpectEveryKeyPresent(c.gaits, kConfigDir + "/gaits.yaml");
 }
 
 TEST(RunnerTest, MissingConfigFolderIsAnError) {
@@ -151,18 +155,18 @@ TEST(RunnerTest, BuildsThePlantAndOnlyTheBaselineController) {
   const fs::path dir = FreshDir("build");
   const RunConfig config =
       LoadRunConfig(WriteStandScenario(dir, "s.yaml", "build_test", 1.0), LoadOptions{});
-  const ClosedLoop loop = BuildClosedLoop(config);
-  ASSERT_NE(loop.plant, nullptr);
-  EXPECT_EQ(loop.plant->num_joints(), kMaxJoints);
-  EXPECT_NE(loop.fixture, nullptr);
-  EXPECT_EQ(loop.controller, nullptr);  // use_fixture: no MPC controller
-  // the initial state is the stand keyframe: feet on the ground, trunk up
-  const MetricsSample s = GroundTruthSample(*loop.plant, JointVector::Constant(100.0));
-  EXPECT_TRUE(s.contact[kLeft]);
-  EXPECT_TRUE(s.contact[kRight]);
-  EXPECT_GT(s.p_WB.z(), 0.4);
-  EXPECT_NEAR(s.roll, 0.0, 0.05);
-  EXPECT_NEAR(s.pitch, 0.0, 0.05);
+  ClosedLoop loop(config);
+  EXPECT_EQ(loop.plant().num_joints(), kMaxJoints);
+  EXPECT_EQ(loop.controller(), nullptr);  // use_fixture: no MPC controller
+  // the initial state is the stand keyframe: feet on the ground, trunk up and level
+  const robot::GroundTruth& truth = loop.plant().ground_truth();
+  EXPECT_TRUE(truth.foot_contact[kLeft]);
+  EXPECT_TRUE(truth.foot_contact[kRight]);
+  EXPECT_GT(truth.p_WB.z(), 0.4);
+  const Vec3 rpy = EulerZyxFromRotation(
+      RotationFromQuat(truth.quat_WB(0), truth.quat_WB(1), truth.quat_WB(2), truth.quat_WB(3)));
+  EXPECT_NEAR(rpy.x(), 0.0, 0.05);
+  EXPECT_NEAR(rpy.y(), 0.0, 0.05);
 }
 
 TEST(RunnerTest, APassingRunWritesLogMetricsAndConfig) {
@@ -208,6 +212,62 @@ TEST(RunnerTest, AFailingCriterionFailsTheRunAndKeepsTheLog) {
   }
   EXPECT_TRUE(drift_failed);
   EXPECT_NE(ReadFile(r.metrics_path).find("\"passed\": false"), std::string::npos);
+}
+
+
+// --- the before_tick hook `hector drive` uses ---
+RunConfig LoadStandPd(const std::vector<std::string>& overrides) {
+  LoadOptions options;
+  options.overrides = overrides;
+  return LoadRunConfig(std::string(HECTOR_SOURCE_DIR) + "/scenarios/fixtures/stand_pd.yaml",
+                       options);
+}
+
+int CountCsvRows(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  int rows = -1;  // the header
+  while (std::getline(in, line)) ++rows;
+  return rows;
+}
+
+TEST(RunnerTest, BeforeTickCommandsTheLoopAndCanEndTheRunEarly) {
+  // what `hector drive` does: an external command every tick, and a stop that is not a
+  // failure; the log and metrics cover the ticks that ran
+  const fs::path dir = FreshDir("hook");
+  RunOptions options;
+  options.out_dir = dir.string();
+  options.plots = false;
+  int calls = 0;
+  options.before_tick = [&](ClosedLoop& loop) {
+    if (loop.tick() == 50) return false;
+    control::OperatorCommand command;
+    command.vx = 0.2;
+    loop.SetOperatorCommand(command);
+    ++calls;
+    return true;
+  };
+  const RunResult r = RunScenario(LoadStandPd({"duration_s=5"}), options);
+  EXPECT_EQ(calls, 50);
+  EXPECT_TRUE(r.stopped);
+  EXPECT_TRUE(r.passed) << "ending early is not a failure";
+  EXPECT_NEAR(r.metrics.duration, 0.05, 1e-9);
+  EXPECT_EQ(CountCsvRows(dir / "log.csv"), 5);
+  // the logged command is the hook's, not the (empty) script's
+  std::string error;
+  const std::vector<std::string> header = ReadCsvHeader((dir / "log.csv").string(), &error);
+  const auto column = std::find(header.begin(), header.end(), "cmd_vx_mps") - header.begin();
+  std::ifstream in(dir / "log.csv");
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::stringstream fields(line);
+    std::string field;
+    for (long i = 0; i <= column; ++i) std::getline(fields, field, ',');
+    EXPECT_EQ(field, "0.2");
+  }
+  EXPECT_NE(ReadFile(dir / "metrics.json").find("\"stopped\": true"), std::string::npos);
+  fs::remove_all(dir);
 }
 
 }  // namespace

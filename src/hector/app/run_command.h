@@ -3,8 +3,17 @@
 
 #include <CLI/CLI.hpp>
 
+#include "hector/scenario/runner.h"
+
 namespace hector::app {
 
+/// Registers `hector run`.
 void AddRunCommand(CLI::App* app);
+
+/// Prints the outcome of a run on stdout (verdict, each criterion, speed, MPC times, files),
+/// as `hector run` and `hector drive` report it; `quiet`: the verdict line (and error) only.
+/// Sets the process exit code from the result.
+void PrintRunResult(const scenario::RunConfig& config, const scenario::RunResult& result,
+                    bool quiet = false);
 
 }  // namespace hector::app
