@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <limits>
 
 #include "common/alloc_counter.h"
@@ -23,7 +24,8 @@ struct Loop {
   robot::Sensors sensors;
   robot::JointCommand command;
 
-  explicit Loop(const std::string& keyframe)
+  explicit Loop(const std::string& keyframe,
+                const std::function<void(ControllerConfig*)>& edit = nullptr)
       : plant(test::ModelFile("hector_humanoid.xml"), Config()) {
     plant.Reset(keyframe);
     const std::string dir = std::string(HECTOR_SOURCE_DIR) + "/config/";
@@ -37,6 +39,7 @@ struct Loop {
     io::LoadYamlFile(dir + "mpc.yaml", &mc, partial);
     io::LoadYamlFile(dir + "gains.yaml", &gains, partial);
     io::LoadYamlFile(dir + "gaits.yaml", &gaits, partial);
+    if (edit) edit(&cc);
     controller.Setup(test::Humanoid(), cc, mc, gains, gaits, plant.control_period());
   }
   static sim::SimConfig Config() {
@@ -136,6 +139,42 @@ TEST(HectorControllerTest, ObserverEstimatesASustainedPushAndTheRobotLeansIntoIt
     EXPECT_LT((loop.controller.telemetry().p_WC - p_before).head<2>().norm(), 0.01);
     EXPECT_LT(loop.controller.telemetry().f_ext_W.norm(), 0.1 * push.norm());
   }
+}
+
+// SPEC section 14, issue #12: the MPC's compute latency. A plan solved at tick k is applied
+// from tick k + d; the MPC then starts from the state predicted over the delay. With a 10 ms
+// delay the prediction balances as without delay (the trunk's pitch stays still); starting
+// from the stale state instead, the stance rocks in a limit cycle (measured: pitch sd 0.008
+// rad in quiet stance, and a lateral push later topples it; scenarios/push.yaml falls at
+// 16.2 s without the prediction and passes with it).
+TEST(HectorControllerTest, LatencyPredictionHandlesA10msDelay) {
+  double pitch_sd[2] = {0.0, 0.0};
+  bool damped[2] = {false, false};
+  for (int predict = 0; predict < 2; ++predict) {
+    Loop loop("stand", [&](ControllerConfig* cc) {
+      cc->mpc_latency_s = 0.01;
+      cc->mpc_latency_prediction = predict == 1;
+    });
+    loop.Run(2.0);
+    ASSERT_EQ(loop.controller.state(), FsmState::kBalance) << "predict " << predict;
+    // pitch of the trunk over 3 s of quiet stance (ground truth)
+    double sum = 0.0, sum2 = 0.0;
+    const int n = 300;
+    for (int i = 0; i < n; ++i) {
+      loop.Run(0.01);
+      const Vec4& q = loop.plant.ground_truth().quat_WB;
+      const double pitch = EulerZyxFromRotation(RotationFromQuat(q(0), q(1), q(2), q(3))).y();
+      sum += pitch;
+      sum2 += pitch * pitch;
+      damped[predict] |= loop.controller.state() == FsmState::kDamping;
+    }
+    const double mean = sum / n;
+    pitch_sd[predict] = std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+  }
+  EXPECT_FALSE(damped[1]);
+  EXPECT_LT(pitch_sd[1], 0.001) << "with the prediction";
+  EXPECT_TRUE(damped[0] || pitch_sd[0] > std::max(0.003, 5.0 * pitch_sd[1]))
+      << "without the prediction: pitch sd " << pitch_sd[0] << " rad, with it " << pitch_sd[1];
 }
 
 TEST(HectorControllerTest, NonFiniteSensorsEnterDamping) {

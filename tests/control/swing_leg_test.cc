@@ -65,6 +65,28 @@ TEST(SwingTrajectoryTest, ContinuousWithVelocityMatchingFiniteDifferences) {
   EXPECT_NEAR(z_max, 0.14, 1e-6);
 }
 
+TEST(SwingTrajectoryTest, AccelerationIsTheDerivativeOfTheVelocity) {
+  const Vec3 p0(0.0, 0.1, 0.02);
+  const Vec3 pf(0.25, 0.12, -0.01);
+  const double h = 1e-6;
+  for (int i = 1; i < 200; ++i) {
+    const double s = i / 200.0;
+    if (std::abs(s - 0.5) < 2 * h) continue;  // the apex joins two halves
+    Vec3 p, v_plus, v_minus;
+    EvaluateSwingTrajectory(p0, pf, 0.12, s + h, kT, &p, &v_plus);
+    EvaluateSwingTrajectory(p0, pf, 0.12, s - h, kT, &p, &v_minus);
+    const Vec3 a = EvaluateSwingAcceleration(p0, pf, 0.12, s, kT);
+    EXPECT_LT(((v_plus - v_minus) / (2 * h * kT) - a).norm(), 1e-3 * (1.0 + a.norm())) << s;
+  }
+  // at rest at both ends, and nothing outside the swing
+  EXPECT_LT(EvaluateSwingAcceleration(p0, pf, 0.12, 0.0, kT).norm(), 1e-12);
+  EXPECT_LT(EvaluateSwingAcceleration(p0, pf, 0.12, 1.0, kT).norm(), 1e-12);
+  EXPECT_EQ(EvaluateSwingAcceleration(p0, pf, 0.12, 1.5, kT), Vec3::Zero());
+  // the blend's second derivative: 60 s (1 - s) (1 - 2 s)
+  EXPECT_NEAR(SwingBlendAccel(0.25), 60 * 0.25 * 0.75 * 0.5, 1e-12);
+  EXPECT_NEAR(SwingBlendAccel(0.5), 0.0, 1e-12);
+}
+
 TEST(SwingTrajectoryTest, BlendIsSmoothstepOfOrderFive) {
   EXPECT_EQ(SwingBlend(0.0), 0.0);
   EXPECT_EQ(SwingBlend(1.0), 1.0);

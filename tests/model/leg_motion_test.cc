@@ -6,6 +6,7 @@
 #include <mujoco/mujoco.h>
 
 #include <random>
+#include <vector>
 
 #include "common/alloc_counter.h"
 #include "hector/common/rotation.h"
@@ -14,6 +15,9 @@
 
 namespace hector::model {
 namespace {
+
+// index of joint j of leg `leg` in the robot's joint vector
+int LegJointIndexOf(int leg, int j) { return leg * kLegJoints + j; }
 
 // random leg joints inside the ranges, away from the knee's straight end
 Vec5 RandomLegJoints(const RobotModel& robot, int leg, std::mt19937* rng) {
@@ -176,6 +180,36 @@ TEST(LegMotionTest, LegMomentumMatchesMujoco) {
   }
 }
 
+TEST(LegMotionTest, LegMassMatrixIsMujocosJointBlockWithoutArmature) {
+  // the joint-joint block of a floating-base mass matrix does not depend on the base: it is
+  // the fixed-base leg's, plus MuJoCo's armature on the diagonal
+  const test::LoadedModel loaded(true);
+  const mjModel& m = *loaded.mj;
+  const RobotModel& robot = loaded.robot;
+  sim::DataPtr data(mj_makeData(&m));
+  mjData* d = data.get();
+  std::mt19937 rng(9);
+  std::vector<mjtNum> M(static_cast<size_t>(m.nv) * m.nv);
+  for (int trial = 0; trial < 5; ++trial) {
+    const JointVector q = test::RandomJoints(robot, &rng);
+    test::SetQpos(m, robot, Vec3(0.0, 0.0, 0.6), test::RandomQuat(&rng), q, d);
+    mj_forward(&m, d);
+    mj_fullM(&m, M.data(), d->qM);
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const Eigen::Matrix<double, 5, 5> ours = LegMassMatrix(robot, leg, LegJointsOf(q, leg));
+      for (int i = 0; i < kLegJoints; ++i) {
+        const int di = test::DofAddress(m, robot, LegJointIndexOf(leg, i));
+        for (int j = 0; j < kLegJoints; ++j) {
+          const int dj = test::DofAddress(m, robot, LegJointIndexOf(leg, j));
+          double mj = M[static_cast<size_t>(di) * m.nv + dj];
+          if (i == j) mj -= m.dof_armature[di];
+          EXPECT_NEAR(ours(i, j), mj, 1e-9) << "leg " << leg << " (" << i << ", " << j << ")";
+        }
+      }
+    }
+  }
+}
+
 TEST(LegMotionTest, NoHeapAllocation) {
   const test::LoadedModel loaded(true);
   const RobotModel& robot = loaded.robot;
@@ -188,7 +222,9 @@ TEST(LegMotionTest, NoHeapAllocation) {
   const Vec5 qd = LegJointRates(robot, kLeft, r.q, Vec3(0.3, 0.0, 0.1), Vec3(0.0, 0.0, 1.0));
   const LegMomentum mom = ComputeLegMomentum(robot, kLeft, r.q, qd, trunk, Vec3::Zero(),
                                              Vec3::Zero());
+  const Eigen::Matrix<double, 5, 5> M = LegMassMatrix(robot, kLeft, r.q);
   EXPECT_EQ(counter.count(), 0);
+  EXPECT_GT(M.determinant(), 0.0);
   EXPECT_TRUE(mom.angular_W.allFinite());
 }
 

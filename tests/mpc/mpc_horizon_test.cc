@@ -257,6 +257,37 @@ TEST(MpcHorizonTest, PayloadWeighsOnTheStepsThatHoldItAndTurnsWithTheYaw) {
   }
 }
 
+TEST(MpcHorizonTest, LegsMomentumPlanIsAKnownMomentOnTheModelledAxes) {
+  Scenario sc(10, 0.04, /*walking=*/true);
+  LegMomentumPlan legs;
+  legs.steps = 10;
+  for (int k = 0; k <= 10; ++k) legs.L_W[k] = Vec3(0.01 * k, -0.02 * k * k, 0.05 * std::sin(k));
+  legs.first_dt = 0.005;
+  legs.L_first_W = Vec3(0.001, 0.002, 0.004);
+  sc.input.legs = &legs;
+  const MpcHorizon without = Build([&] {
+    Scenario plain = sc;
+    plain.input.legs = nullptr;
+    return plain;
+  }());
+  for (const Vec3& axes : {Vec3(0.0, 0.0, 1.0), Vec3(1.0, 1.0, 1.0)}) {
+    legs.axes = axes;
+    const MpcHorizon hz = Build(sc);
+    for (int k = 0; k < hz.horizon; ++k) {
+      // m_legs = -dL/dt over the step (the first step over its own interval), masked
+      const Vec3 expected =
+          k == 0 ? Vec3(-(legs.L_first_W - legs.L_W[0]) / legs.first_dt)
+                 : Vec3(-(legs.L_W[k + 1] - legs.L_W[k]) / 0.04);
+      const Vec3 moment = hz.steps[k].inertia_W_inv.inverse() *
+                          (hz.steps[k].angular_affine - without.steps[k].angular_affine);
+      EXPECT_LT((moment - expected.cwiseProduct(axes)).norm(), 1e-9) << k;
+      // nothing else changes: inputs, translation
+      EXPECT_EQ(hz.steps[k].B_omega[0], without.steps[k].B_omega[0]);
+      EXPECT_EQ(hz.steps[k].accel_affine, without.steps[k].accel_affine);
+    }
+  }
+}
+
 TEST(MpcHorizonTest, HeldPayloadAndExternalForceSetTheNominalNormalForce) {
   Scenario sc(10, 0.04, /*walking=*/false);
   const double m_o = 8.0;
