@@ -36,9 +36,9 @@ endif()
 
 # absolute path to the repository, compiled into tests and the CLI to find models/ and config/
 set(HECTOR_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
-# folder with the third-party QP data (../shared/data/qp next to the checkout)
-set(HECTOR_QP_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data/qp" CACHE PATH
-    "Folder holding maros/, mpc/ and hector/ QP test data")
+# the QP test data of the repository (tests/data/qp: one .tar.xz per set, README there),
+# unpacked into the build tree at configure time; HECTOR_QP_DATA_DIR holds maros/, mpc/, hector/
+hector_unpack_qp_data(HECTOR_QP_DATA_DIR)
 
 add_subdirectory(src/hector)
 if(HECTOR_BUILD_TESTS)

@@ -1,10 +1,13 @@
 // QP solver benchmarks (SPEC sections 6 and 11, STYLE.md section 9).
 //
-//   hector/<family>/<mode>/<solver>: the HECTOR sample QPs of data/qp/hector. Setup() once, then
-//     "cold": every Solve() with warm_start = false, cycling over the family's files;
-//     "warm": Solve() with warm_start = true along the family's file sequence (consecutive
-//     300 Hz ticks, H and A change from file to file; after the last file it wraps around).
-//   maros/<problem>/<solver>: a Maros-Meszaros subset, cold.
+//   hector/<family>/<mode>/<solver>: the HECTOR sample QPs (tests/data/qp, hector/). Setup()
+//     once, then "cold": every Solve() with warm_start = false, cycling over the family's
+//     files; "warm": Solve() with warm_start = true along the family's file sequence
+//     (consecutive 300 Hz ticks, H and A change from file to file; after the last file it wraps
+//     around), the qp::Solver warm-start protocol (every solver warm-starts now, riccati too).
+//   maros/<problem>/<solver>: a Maros-Meszaros subset, cold ("auto" included; the whole set is
+//     timed with `hector qp solve`, docs/benchmarks.md).
+// Missing data is an error (the data is the repository's, unpacked at configure time).
 // Every Solve() is timed on its own into a preallocated array; the counters median_us and
 // p99_us are over those per-solve times (not over repetition means), iterations is the mean
 // iteration count. A solve that does not end kSolved stops the benchmark with SkipWithError.
@@ -17,6 +20,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -61,11 +65,10 @@ struct Family {
   std::vector<QpProblem> problems;  // in tick order
 };
 
-// groups data/qp/hector/<family>_<tick>.txt by family, ticks in order
+// groups hector/<family>_<tick>.txt by family, ticks in order
 std::vector<Family> LoadHectorFamilies() {
   const fs::path dir = fs::path(HECTOR_QP_DATA_DIR) / "hector";
   std::map<std::string, std::map<std::string, fs::path>> files;
-  if (!fs::exists(dir)) return {};
   for (const auto& entry : fs::directory_iterator(dir)) {
     const std::string stem = entry.path().stem().string();
     if (entry.path().extension() != ".txt") continue;
@@ -125,11 +128,8 @@ void RegisterAll() {
   static std::vector<std::vector<QpProblem>> maros;
   const std::vector<std::string> solvers = SolverNames();
   if (families.empty()) {
-    benchmark::RegisterBenchmark("hector/data_missing", [](benchmark::State& state) {
-      state.SkipWithError("QP data folder missing (HECTOR_QP_DATA_DIR/hector)");
-      for (auto _ : state) {
-      }
-    });
+    throw std::runtime_error(std::string("no QP data in ") + HECTOR_QP_DATA_DIR +
+                             "/hector (unpacked from tests/data/qp at configure time)");
   }
   for (const Family& f : families) {
     for (const bool warm : {false, true}) {
@@ -145,9 +145,7 @@ void RegisterAll() {
   const fs::path maros_dir = fs::path(HECTOR_QP_DATA_DIR) / "maros" / "qps";
   maros.reserve(std::size(kMarosSubset));
   for (const char* problem : kMarosSubset) {
-    const fs::path path = maros_dir / (std::string(problem) + ".QPS");
-    if (!fs::exists(path)) continue;
-    maros.push_back({ReadQpFile(path)});
+    maros.push_back({ReadQpFile(maros_dir / (std::string(problem) + ".QPS"))});
     for (const std::string& solver : solvers) {
       const std::string name = "maros/" + std::string(problem) + "/" + solver;
       benchmark::RegisterBenchmark(name.c_str(), RunSequence, solver, &maros.back(), false)

@@ -4,7 +4,8 @@
 //   riccati/h<N>/<standing|walking>/<nominal|pushed>: the OcpQp that ForceMpc builds
 //     (mpc::BuildHorizon + mpc::BuildOcpQp on the tests' HECTOR-like scenario: h = 10 at
 //     0.04 s, h = 50 at 0.03 s; walking alternates single stance every 0.2 s), solved cold
-//     (warm_start = false) after SetupOcp() with tolerance 1e-9 (MpcConfig default).
+//     after SetupOcp() with tolerance 1e-9 (MpcConfig default) and the MPC's compiled stage
+//     kernels (mpc::OcpStageKernels).
 // Every SolveOcp() is timed on its own (thread CPU time, load-independent on a shared
 // machine, and wall time) into a preallocated array; the counters cpu_median_us, cpu_p99_us,
 // wall_median_us, wall_p99_us are per-solve quantiles, iterations the solver's iteration
@@ -60,11 +61,11 @@ void BM_Riccati(benchmark::State& state, int horizon, bool walking, double push)
   qp::QpOptions opt;
   opt.primal_tolerance = opt.dual_tolerance = opt.complementarity_tolerance =
       sc.config.qp_tolerance;
-  opt.warm_start = false;
-  qp::RiccatiSolver solver;
+  // with the stage kernels the MPC compiles for its stage shapes, as ForceMpc runs it
+  qp::RiccatiSolver solver(mpc::OcpStageKernels());
   solver.SetupOcp(dims, opt);
   qp::OcpSolution sol(dims);
-  for (int w = 0; w < 3; ++w) solver.SolveOcp(ocp, &sol);  // warm up
+  for (int w = 0; w < 3; ++w) solver.SolveOcp(ocp, false, &sol);  // warm up
   std::vector<double> cpu, wall;
   cpu.reserve(kMaxSamples);
   wall.reserve(kMaxSamples);
@@ -76,7 +77,7 @@ void BM_Riccati(benchmark::State& state, int horizon, bool walking, double push)
   for (auto _ : state) {
     const double c0 = ThreadCpuSeconds();
     const auto t0 = std::chrono::steady_clock::now();
-    const qp::QpStatus status = solver.SolveOcp(ocp, &sol);
+    const qp::QpStatus status = solver.SolveOcp(ocp, false, &sol);
     const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double c = ThreadCpuSeconds() - c0;
     if (cpu.size() < kMaxSamples) {

@@ -11,9 +11,29 @@ function(hector_target_defaults target)
   if(HECTOR_NATIVE)
     target_compile_options(${target} PRIVATE -march=native)
   endif()
-  target_compile_definitions(${target} PRIVATE
-      HECTOR_SOURCE_DIR="${HECTOR_SOURCE_DIR}"
-      HECTOR_QP_DATA_DIR="${HECTOR_QP_DATA_DIR}")
+  target_compile_definitions(${target} PRIVATE HECTOR_SOURCE_DIR="${HECTOR_SOURCE_DIR}")
+endfunction()
+
+# hector_use_qp_data(TARGET): compiles HECTOR_QP_DATA_DIR (the unpacked QP test data, see
+# hector_unpack_qp_data) into a test or benchmark that reads it.
+function(hector_use_qp_data target)
+  target_compile_definitions(${target} PRIVATE HECTOR_QP_DATA_DIR="${HECTOR_QP_DATA_DIR}")
+endfunction()
+
+# hector_unpack_qp_data(OUT_VAR): unpacks the QP test data sets of the repository,
+# tests/data/qp/<set>.tar.xz for maros, mpc and hector, into <build>/data/qp/<set> (a fresh copy
+# at every configure, about 1 s; an archive that changes re-runs the configure step) and sets
+# OUT_VAR to <build>/data/qp. A missing archive is a configure error.
+function(hector_unpack_qp_data out_var)
+  set(archives ${HECTOR_SOURCE_DIR}/tests/data/qp)
+  set(data ${CMAKE_BINARY_DIR}/data/qp)
+  foreach(set maros mpc hector)
+    set(archive ${archives}/${set}.tar.xz)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${archive})
+    file(REMOVE_RECURSE ${data}/${set})
+    file(ARCHIVE_EXTRACT INPUT ${archive} DESTINATION ${data})
+  endforeach()
+  set(${out_var} ${data} PARENT_SCOPE)
 endfunction()
 
 # hector_add_library(NAME SOURCES a.cc b.cc DEPS hector_common Eigen3::Eigen)

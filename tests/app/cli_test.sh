@@ -15,7 +15,7 @@ contains() {  # contains NAME FILE TEXT
 }
 
 # --help everywhere
-for sub in "" run suite config drive "qp solve"; do
+for sub in "" run suite config drive qp "qp solve"; do
   $hector $sub --help > "$tmp/help.txt" 2>&1; check "help $sub" 0 $?
 done
 
@@ -81,18 +81,50 @@ printf 'www' | $hector drive --max-time 1.5 --speed 100 > "$tmp/drive.txt" 2>&1
 check "drive from a pipe" 0 $?
 contains "drive state line" "$tmp/drive.txt" "cmd vx +0.30"
 
-# QP solve: JSON lines with the documented keys; a failed solve exits non-zero
-if [ -d "$qpdata/hector" ]; then
-  $hector qp solve "$qpdata/hector/h10_walking_amp1_0000.txt" --json --reps 3 > "$tmp/qp.json" 2>&1
-  check "qp solve" 0 $?
-  for key in name status objective primal_residual dual_residual iterations solve_time_s; do
-    contains "qp json $key" "$tmp/qp.json" "\"$key\""
-  done
-  contains "qp solved" "$tmp/qp.json" '"status": *"solved"'
-fi
+# QP solve: JSON lines with the documented keys; the default solver is auto and says which
+# solver answered; a failed solve exits non-zero
+$hector qp solve "$qpdata/hector/h10_walking_amp1_0000.txt" --json --reps 3 > "$tmp/qp.json" 2>&1
+check "qp solve" 0 $?
+for key in name format solver status objective primal_residual dual_residual iterations solve_time_s; do
+  contains "qp json $key" "$tmp/qp.json" "\"$key\""
+done
+contains "qp solved" "$tmp/qp.json" '"status": *"solved"'
+contains "qp auto picks dense" "$tmp/qp.json" '"solver": *"dense"'
+# auto on a problem only the interior point solves (the dense solver ends max_iterations)
+$hector qp solve "$qpdata/maros/qps/QSCRS8.QPS" --reps 1 > "$tmp/qscrs8.txt" 2>&1
+check "qp auto QSCRS8" 0 $?
+contains "qp auto QSCRS8 by riccati" "$tmp/qscrs8.txt" "solved *solver riccati"
 printf '2 1\n1 0 0 1\n0 0\n1 1\n-1e20 -1e20\n1e20 1e20\n3\n1\n' > "$tmp/infeasible.txt"
 $hector qp solve "$tmp/infeasible.txt" > "$tmp/inf.txt" 2>&1
 check "qp infeasible exits 1" 1 $?
+$hector qp solve "$tmp/infeasible.txt" --solver nosuch > "$tmp/nosolver.txt" 2>&1
+check "qp unknown solver exits 2" 2 $?
+contains "qp unknown solver lists the known" "$tmp/nosolver.txt" "known: dense, riccati, auto"
+
+# --dump-qp with the riccati MPC: DIR/qp_<tick>.txt (condensed) and DIR/ocp/qp_<tick>.txt
+# (stage-wise) once the MPC runs (after the 1 s stand-up); both read by qp solve with the same
+# optimum
+$hector run "$repo/scenarios/stand.yaml" --set duration_s=1.05 --set mpc.solver=riccati \
+  --no-plots --out "$tmp/dump" --dump-qp "$tmp/qps" > "$tmp/dump.txt" 2>&1
+check "run --dump-qp" 0 $?
+first=$(ls "$tmp/qps/ocp" | head -1)
+if [ -n "$first" ] && [ -s "$tmp/qps/$first" ]; then
+  passes=$((passes + 1))
+  $hector qp solve "$tmp/qps/$first" "$tmp/qps/ocp/$first" --json --reps 1 > "$tmp/dumps.json" 2>&1
+  check "qp solve both dumps" 0 $?
+  contains "qp ocp format" "$tmp/dumps.json" '"format": *"ocp"'
+  objectives=$(sed -n 's/.*"objective": *\([^,]*\),.*/\1/p' "$tmp/dumps.json")
+  if awk -v a="$(echo "$objectives" | sed -n 1p)" -v b="$(echo "$objectives" | sed -n 2p)" \
+       'BEGIN { d = a - b; if (d < 0) d = -d; s = a < 0 ? -a : a; exit !(d <= 1e-6 * (s > 1 ? s : 1)) }'; then
+    passes=$((passes + 1))
+  else
+    echo "FAIL: condensed and OCP dumps of one tick differ in their optimum: $objectives"
+    fails=$((fails + 1))
+  fi
+else
+  echo "FAIL: --dump-qp wrote no ocp/qp_<tick>.txt next to qp_<tick>.txt"; ls -R "$tmp/qps"
+  fails=$((fails + 1))
+fi
 
 echo "$passes passed, $fails failed"
 [ "$fails" = 0 ]

@@ -9,6 +9,7 @@
 #include "hector/mpc/paper_qp.h"
 #include "hector/qp/dense_solver.h"
 #include "hector/qp/qp_dump.h"
+#include "hector/qp/registry.h"
 #include "mpc/mpc_test_util.h"
 
 namespace hector::mpc {
@@ -291,18 +292,63 @@ TEST(ForceMpcTest, FailureHoldsShiftedPlan) {
   EXPECT_NEAR((mpc.plan().wrench_W - before.col(1)).norm(), 0.0, 1e-12);
 }
 
-TEST(ForceMpcTest, DumpWritesCondensedQp) {
+// --dump-qp: the condensed QP always; with the stage-wise (riccati) form also the OcpQp in
+// DIR/ocp/. Read back, the two dumps of a tick have the same optimum: the same objective (the
+// OCP dump's constant makes them equal) and the same first-step inputs, whichever solver
+// solves them, and the MPC's own plan.
+TEST(ForceMpcTest, DumpWritesCondensedAndOcpQpWithTheSameOptimum) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "hector_mpc_dump";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  for (const int h : {10, 50}) {
+    Scenario sc(h, h == 10 ? 0.04 : 0.03, true, 3.0, 0.05);
+    ForceMpc mpc;
+    mpc.Setup(WithSolver(sc.config, "riccati"), sc.params);
+    ASSERT_EQ(mpc.Update(sc.input), MpcStatus::kSolved);
+    const MpcDumpFiles files = mpc.DumpQp(dir, 42 + h);
+    EXPECT_EQ(files.condensed, dir / ("qp_" + std::to_string(42 + h) + ".txt"));
+    EXPECT_EQ(files.ocp, dir / "ocp" / ("qp_" + std::to_string(42 + h) + ".txt"));
+    const qp::QpFileContent condensed = qp::ReadAnyQpFile(files.condensed);
+    const qp::QpFileContent ocp = qp::ReadAnyQpFile(files.ocp);
+    ASSERT_EQ(condensed.format, qp::QpFileFormat::kDump);
+    ASSERT_EQ(ocp.format, qp::QpFileFormat::kOcpDump);
+    EXPECT_EQ(condensed.dense.dims().n, mpc.horizon().num_inputs);
+    EXPECT_EQ(condensed.dense.dims().m, mpc.horizon().num_rows);
+    EXPECT_EQ(ocp.ocp.dims.N, h);
+    // the condensed dump by the dense solver, the OCP dump by riccati and (its dense form) by
+    // the dense solver
+    const std::unique_ptr<qp::Solver> dense = qp::MakeSolver("dense");
+    dense->Setup(condensed.dense.dims(), qp::QpOptions{});
+    qp::QpSolution sc_dense(condensed.dense.dims());
+    ASSERT_EQ(dense->Solve(condensed.dense, false, &sc_dense), qp::QpStatus::kSolved);
+    const std::unique_ptr<qp::OcpSolver> riccati = qp::MakeOcpSolver("riccati");
+    riccati->SetupOcp(ocp.ocp.dims, qp::QpOptions{});
+    qp::OcpSolution so(ocp.ocp.dims);
+    ASSERT_EQ(riccati->SolveOcp(ocp.ocp, false, &so), qp::QpStatus::kSolved);
+    dense->Setup(ocp.dense.dims(), qp::QpOptions{});
+    qp::QpSolution so_dense(ocp.dense.dims());
+    ASSERT_EQ(dense->Solve(ocp.dense, false, &so_dense), qp::QpStatus::kSolved);
+    const double f = sc_dense.info.objective;
+    const double tol = 1e-7 * std::max(1.0, std::abs(f));
+    EXPECT_NEAR(so.info.objective, f, tol) << "h " << h;
+    EXPECT_NEAR(so_dense.info.objective, f, tol) << "h " << h;
+    EXPECT_NEAR(qp::Objective(ocp.dense, so_dense.x), f, tol) << "h " << h;
+    // first-step inputs (u_0 leads both layouts)
+    const int nu0 = ocp.ocp.dims.nu[0];
+    const double scale = std::max(1.0, sc_dense.x.head(nu0).cwiseAbs().maxCoeff());
+    EXPECT_LE((so.u[0] - sc_dense.x.head(nu0)).cwiseAbs().maxCoeff(), 1e-4 * scale) << h;
+    EXPECT_LE((so_dense.x.head(nu0) - sc_dense.x.head(nu0)).cwiseAbs().maxCoeff(), 1e-4 * scale)
+        << h;
+  }
+  // the condensed form alone (no ocp/ file) with the dense solver
   Scenario sc(10, 0.04, true, 1.0);
   ForceMpc mpc;
-  mpc.Setup(WithSolver(sc.config, "riccati"), sc.params);
+  mpc.Setup(WithSolver(sc.config, "dense"), sc.params);
   ASSERT_EQ(mpc.Update(sc.input), MpcStatus::kSolved);
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "hector_mpc_dump";
-  std::filesystem::create_directories(dir);
-  const std::filesystem::path path = mpc.DumpQp(dir, 42);
-  EXPECT_EQ(path.filename(), "qp_42.txt");
-  const qp::QpProblem p = qp::ReadDumpFile(path);
-  EXPECT_EQ(p.dims().n, mpc.horizon().num_inputs);
-  EXPECT_EQ(p.dims().m, mpc.horizon().num_rows);
+  const MpcDumpFiles files = mpc.DumpQp(dir, 7);
+  EXPECT_TRUE(std::filesystem::exists(files.condensed));
+  EXPECT_TRUE(files.ocp.empty());
+  EXPECT_FALSE(std::filesystem::exists(dir / "ocp" / "qp_7.txt"));
   std::filesystem::remove_all(dir);
 }
 

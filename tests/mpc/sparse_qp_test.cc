@@ -2,7 +2,7 @@
 // interior-point solver at the MPC's riccati_tolerance (config/mpc.yaml: 1e-5), SPEC sections
 // 6 and 11: the h = 50 (dt 0.03 s) standing and walking sequences of bench/mpc_bench.cc, pushed
 // (amplitude 10), solve every tick with kSolved and warm starts; the reported status is honest
-// (the KKT residuals of the equivalent sparse dense QP, computed here independently of the
+// (the KKT residuals of the equivalent sparse dense QP, qp::OcpToQp, computed outside the
 // solver, meet the tolerance); and the first wrench agrees with the dense (condensed) solver's
 // to the accuracy that tolerance implies. The warm start across stance patterns
 // (OcpWarmStart): the foot-indexed mapping, and on the walking sequence fewer iterations on
@@ -15,10 +15,12 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <vector>
 
 #include "common/alloc_counter.h"
 #include "hector/gait/contact_schedule.h"
+#include "hector/mpc/condensed_qp.h"
 #include "hector/mpc/force_mpc.h"
 #include "hector/mpc/mpc_horizon.h"
 #include "hector/qp/ocp_qp.h"
@@ -50,71 +52,17 @@ MpcConfig SequenceConfig(const char* solver) {
   return config;
 }
 
-// The OCP as one sparse dense QP: z = [u_0; x_0; u_1; x_1; ...], rows: per stage its general
-// rows, then the dynamics rows A x_k + B u_k - x_{k+1} = -b_k (multipliers pi_k).
+// The OCP as one sparse dense QP (qp::OcpToQp): z = [u_0; x_0; u_1; x_1; ...], rows: per stage
+// its general rows, then the dynamics rows A x_k + B u_k - x_{k+1} = -b_k (multipliers pi_k).
 struct DenseOcp {
   qp::QpProblem p;
-  std::vector<int> oz, og, od;
 };
 
-DenseOcp ToDense(const qp::OcpQp& ocp) {
-  const qp::OcpDims& d = ocp.dims;
-  DenseOcp out;
-  int n = 0, m = 0;
-  for (int k = 0; k <= d.N; ++k) {
-    out.oz.push_back(n);
-    n += d.nu[k] + d.nx[k];
-  }
-  for (int k = 0; k <= d.N; ++k) {
-    out.og.push_back(m);
-    m += d.ng[k];
-    out.od.push_back(m);
-    if (k < d.N) m += d.nx[k + 1];
-  }
-  out.p = qp::QpProblem(qp::QpDims{n, m});
-  qp::QpProblem& p = out.p;
-  for (int k = 0; k <= d.N; ++k) {
-    const qp::OcpStage& s = ocp.stages[k];
-    const int nu = d.nu[k], nx = d.nx[k], o = out.oz[k];
-    p.H.block(o, o, nu, nu) = s.R;
-    p.H.block(o, o + nu, nu, nx) = s.S;
-    p.H.block(o + nu, o, nx, nu) = s.S.transpose();
-    p.H.block(o + nu, o + nu, nx, nx) = s.Q;
-    p.g.segment(o, nu) = s.r;
-    p.g.segment(o + nu, nx) = s.q;
-    p.lb.segment(o, nu) = s.lbu;
-    p.ub.segment(o, nu) = s.ubu;
-    p.lb.segment(o + nu, nx) = s.lbx;
-    p.ub.segment(o + nu, nx) = s.ubx;
-    p.A.block(out.og[k], o, d.ng[k], nu) = s.D;
-    p.A.block(out.og[k], o + nu, d.ng[k], nx) = s.C;
-    p.lbA.segment(out.og[k], d.ng[k]) = s.lg;
-    p.ubA.segment(out.og[k], d.ng[k]) = s.ug;
-    if (k < d.N) {
-      const int nx1 = d.nx[k + 1], r = out.od[k], o1 = out.oz[k + 1] + d.nu[k + 1];
-      p.A.block(r, o, nx1, nu) = s.B;
-      p.A.block(r, o + nu, nx1, nx) = s.A;
-      p.A.block(r, o1, nx1, nx1) = -Eigen::MatrixXd::Identity(nx1, nx1);
-      p.lbA.segment(r, nx1) = -s.b;
-      p.ubA.segment(r, nx1) = -s.b;
-    }
-  }
-  return out;
-}
+DenseOcp ToDense(const qp::OcpQp& ocp) { return DenseOcp{qp::OcpToQp(ocp)}; }
 
-qp::QpSolution ToDenseSolution(const DenseOcp& dq, const qp::OcpQp& ocp,
-                               const qp::OcpSolution& s) {
-  const qp::OcpDims& d = ocp.dims;
+qp::QpSolution ToDenseSolution(const DenseOcp& dq, const qp::OcpSolution& s) {
   qp::QpSolution out(dq.p.dims());
-  for (int k = 0; k <= d.N; ++k) {
-    const int o = dq.oz[k], nu = d.nu[k], nx = d.nx[k];
-    out.x.segment(o, nu) = s.u[k];
-    out.x.segment(o + nu, nx) = s.x[k];
-    out.y_bound.segment(o, nu) = s.y_u[k];
-    out.y_bound.segment(o + nu, nx) = s.y_x[k];
-    out.y_constraint.segment(dq.og[k], d.ng[k]) = s.y_g[k];
-    if (k < d.N) out.y_constraint.segment(dq.od[k], d.nx[k + 1]) = s.pi[k];
-  }
+  qp::OcpSolutionToQp(s, &out);
   return out;
 }
 
@@ -152,8 +100,7 @@ TEST_P(PushedSequence, RiccatiSolvesEveryTickWithinTolerance) {
     qp::OcpQp ocp(dims);
     BuildOcpQp(hz, &ocp);
     qp::OcpSolution sol(dims);
-    solver.options().warm_start = have_solution;
-    const qp::QpStatus status = solver.SolveOcp(ocp, &sol);
+    const qp::QpStatus status = solver.SolveOcp(ocp, have_solution, &sol);
     ASSERT_EQ(status, qp::QpStatus::kSolved)
         << "tick " << i << " " << qp::StatusName(status) << " iterations "
         << sol.info.iterations;
@@ -163,7 +110,7 @@ TEST_P(PushedSequence, RiccatiSolvesEveryTickWithinTolerance) {
     EXPECT_LE(sol.info.complementarity, kRiccatiTolerance) << "tick " << i;
     if (i % 10 == 0) {
       const DenseOcp dq = ToDense(ocp);
-      const qp::KktResiduals kkt = qp::ComputeKkt(dq.p, ToDenseSolution(dq, ocp, sol));
+      const qp::KktResiduals kkt = qp::ComputeKkt(dq.p, ToDenseSolution(dq, sol));
       EXPECT_LE(kkt.primal, kRiccatiTolerance) << "tick " << i;
       EXPECT_LE(kkt.dual, kRiccatiTolerance) << "tick " << i;
       EXPECT_LE(kkt.complementarity, kRiccatiTolerance) << "tick " << i;
@@ -206,7 +153,7 @@ TEST_P(PushedSequence, RiccatiFirstWrenchMatchesDense) {
 // from its own last iterate (the sequence is all single stance, so every tick has the same
 // stage sizes and one solver: ForceMpc's behaviour before OcpWarmStart, feet swapped at the
 // steps whose stance leg changed), "mapped" seeds every solve with the previous tick's solution
-// mapped foot by foot (MapWarmStart + SetWarmStart). On the ticks where a stance boundary
+// mapped foot by foot (MapWarmStart + SetOcpWarmStart). On the ticks where a stance boundary
 // moves (layout changed, step 0 unchanged) the mapped start needs fewer iterations. Observed:
 // 38 switch ticks, own 573 iterations (max 23), mapped 364 (max 15).
 TEST(SparseWarmStartTest, MappedStartBeatsStaleIterateOnContactSwitches) {
@@ -243,14 +190,12 @@ TEST(SparseWarmStartTest, MappedStartBeatsStaleIterateOnContactSwitches) {
       const bool changed = !first && !SameStanceLayout(hz, ws);
       const bool touchdown = !first && !SameFirstStance(hz, ws);
       qp::OcpSolution sol_own(dims), sol_mapped(dims);
-      own.options().warm_start = !first;
-      ASSERT_EQ(own.SolveOcp(ocp, &sol_own), qp::QpStatus::kSolved) << "own tick " << i;
+      ASSERT_EQ(own.SolveOcp(ocp, !first, &sol_own), qp::QpStatus::kSolved) << "own tick " << i;
       if (!first) {
         MapWarmStart(hz, ws, &sol_mapped);
-        mapped.SetWarmStart(sol_mapped);
+        mapped.SetOcpWarmStart(sol_mapped);
       }
-      mapped.options().warm_start = !first;
-      ASSERT_EQ(mapped.SolveOcp(ocp, &sol_mapped), qp::QpStatus::kSolved)
+      ASSERT_EQ(mapped.SolveOcp(ocp, !first, &sol_mapped), qp::QpStatus::kSolved)
           << "mapped tick " << i;
       StoreWarmStart(hz, sol_mapped, &ws);
       EXPECT_NEAR(sol_own.info.objective, sol_mapped.info.objective,
@@ -408,6 +353,117 @@ TEST(SparseWarmStartTest, ForceMpcWalkingSolvesEveryTickWithoutAllocation) {
   EXPECT_EQ(count, 0);
   std::printf("ForceMpc walking pushed h50: max iterations per tick %d\n", max_iterations);
   EXPECT_LE(max_iterations, 18);  // observed 15 (cold starts at touchdown); before: 22
+}
+
+// OcpStageKernels() covers every stage of the MPC's stage-wise QP but the last (nu = 0,
+// nx1 = 0), standing and walking, and the compiled kernels reach the generic ones' solution
+// (to rounding: the fixed-size products sum in another order), cold and warm.
+TEST_P(PushedSequence, StageKernelsCoverTheMpcAndMatchTheGenericOnes) {
+  const bool walking = GetParam();
+  const MpcConfig config = SequenceConfig("riccati");
+  SrbdParams params;
+  ResolveSrbdParams(SrbdParams{}, config, &params);
+  MpcHorizon hz;
+  hz.Allocate(kHorizon);
+  qp::OcpDims dims;
+  dims.nx.assign(kHorizon + 1, 0);
+  dims.nu.assign(kHorizon + 1, 0);
+  dims.ng.assign(kHorizon + 1, 0);
+  qp::QpOptions options;
+  options.primal_tolerance = options.dual_tolerance = options.complementarity_tolerance =
+      kRiccatiTolerance;
+  qp::RiccatiSolver fixed(OcpStageKernels()), generic;
+  Tick tick;
+  for (int i = 0; i < kSequence; i += 17) {
+    MakeTick(i, walking, 10.0, &tick);
+    BuildHorizon(params, config, tick.input, &hz);
+    FillOcpDims(hz, &dims);
+    fixed.SetupOcp(dims, options);
+    generic.SetupOcp(dims, options);
+    EXPECT_EQ(fixed.fixed_stage_count(), kHorizon) << "tick " << i;
+    EXPECT_EQ(generic.fixed_stage_count(), 0);
+    qp::OcpQp ocp(dims);
+    BuildOcpQp(hz, &ocp);
+    for (const bool warm : {false, true}) {
+      qp::OcpSolution a(dims), b(dims);
+      ASSERT_EQ(fixed.SolveOcp(ocp, warm, &a), qp::QpStatus::kSolved) << "tick " << i;
+      ASSERT_EQ(generic.SolveOcp(ocp, warm, &b), qp::QpStatus::kSolved) << "tick " << i;
+      EXPECT_LE(std::abs(a.info.iterations - b.info.iterations), 1)
+          << "tick " << i << " warm " << warm;
+      for (int k = 0; k < kHorizon; ++k) {
+        if (b.u[k].size() == 0) continue;
+        // forces of 10-250 N: agreement to the solver's tolerance (1e-5 relative)
+        const double scale = std::max(1.0, b.u[k].lpNorm<Eigen::Infinity>());
+        EXPECT_LE((a.u[k] - b.u[k]).lpNorm<Eigen::Infinity>(), 1e-5 * scale)
+            << "tick " << i << " stage " << k << " warm " << warm;
+      }
+    }
+  }
+}
+
+// OcpCostOffset: the OCP objective plus the offset equals the condensed QP's objective without
+// its constant (what the condensed dump holds) at the same inputs (the zero inputs, the OCP's
+// optimum and a random point).
+TEST_P(PushedSequence, OcpCostOffsetMatchesTheCondensedObjective) {
+  const bool walking = GetParam();
+  const MpcConfig config = SequenceConfig("riccati");
+  SrbdParams params;
+  ResolveSrbdParams(SrbdParams{}, config, &params);
+  MpcHorizon hz;
+  hz.Allocate(kHorizon);
+  Tick tick;
+  MakeTick(30, walking, 10.0, &tick);
+  BuildHorizon(params, config, tick.input, &hz);
+  qp::OcpDims dims;
+  dims.nx.assign(kHorizon + 1, 0);
+  dims.nu.assign(kHorizon + 1, 0);
+  dims.ng.assign(kHorizon + 1, 0);
+  FillOcpDims(hz, &dims);
+  qp::OcpQp ocp(dims);
+  BuildOcpQp(hz, &ocp);
+  ocp.objective_constant = OcpCostOffset(ocp);
+  const qp::QpProblem sparse = qp::OcpToQp(ocp);
+  CondensedQpBuilder condenser;
+  condenser.Allocate(kHorizon);
+  qp::QpProblem condensed(qp::QpDims{hz.num_inputs, hz.num_rows});
+  condenser.BuildConstraints(hz, &condensed);
+  condenser.BuildCost(hz, &condensed);
+  EXPECT_NEAR(condensed.objective_constant, HorizonCost(hz, Eigen::VectorXd::Zero(hz.num_inputs)),
+              1e-9 * condensed.objective_constant);
+  condensed.objective_constant = 0.0;  // as the dense dump format writes it
+  // z of the sparse form from inputs U: the states by rollout
+  auto sparse_point = [&](const Eigen::VectorXd& U) {
+    Eigen::MatrixXd X;
+    X.setZero(kStateSize, kHorizon + 1);
+    RolloutHorizon(hz, U, &X);
+    Eigen::VectorXd z = Eigen::VectorXd::Zero(sparse.dims().n);
+    int o = 0;
+    for (int k = 0; k <= kHorizon; ++k) {
+      z.segment(o, dims.nu[k]) = U.segment(k < kHorizon ? hz.input_offset[k] : 0, dims.nu[k]);
+      o += dims.nu[k];
+      z.segment(o, dims.nx[k]) = X.col(k).head(dims.nx[k]);
+      o += dims.nx[k];
+    }
+    return z;
+  };
+  qp::RiccatiSolver solver(OcpStageKernels());
+  solver.SetupOcp(dims, qp::QpOptions{});
+  qp::OcpSolution sol(dims);
+  ASSERT_EQ(solver.SolveOcp(ocp, false, &sol), qp::QpStatus::kSolved);
+  Eigen::VectorXd optimum(hz.num_inputs);
+  for (int k = 0; k < kHorizon; ++k) optimum.segment(hz.input_offset[k], dims.nu[k]) = sol.u[k];
+  std::mt19937 rng(5);
+  std::normal_distribution<double> normal(0.0, 20.0);
+  Eigen::VectorXd random(hz.num_inputs);
+  for (int i = 0; i < random.size(); ++i) random(i) = normal(rng);
+  for (const Eigen::VectorXd& U :
+       {Eigen::VectorXd(Eigen::VectorXd::Zero(hz.num_inputs)), optimum, random}) {
+    const double f_condensed = qp::Objective(condensed, U);
+    const double f_sparse = qp::Objective(sparse, sparse_point(U));
+    EXPECT_NEAR(f_sparse, f_condensed, 1e-9 * std::max(1.0, std::abs(HorizonCost(hz, U))));
+  }
+  EXPECT_NEAR(sol.info.objective, qp::Objective(condensed, optimum),
+              1e-9 * std::max(1.0, std::abs(sol.info.objective)));
 }
 
 INSTANTIATE_TEST_SUITE_P(StandingWalking, PushedSequence, ::testing::Bool(),

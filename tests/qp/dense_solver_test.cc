@@ -297,9 +297,13 @@ TEST(DenseSolver, WarmStartSequenceMatchesCold) {
   EXPECT_LT(it_warm, it_cold);
 }
 
+// qpOASES' objective per HECTOR sample (tests/data/qp/hector/problems.tsv); a missing table
+// fails
 std::map<std::string, double> HectorReference() {
   std::map<std::string, double> ref;
-  std::ifstream f(std::string(HECTOR_QP_DATA_DIR) + "/hector/problems.tsv");
+  const std::string table = std::string(HECTOR_QP_DATA_DIR) + "/hector/problems.tsv";
+  std::ifstream f(table);
+  EXPECT_TRUE(f.good()) << "QP data table missing: " << table;
   std::string line;
   std::getline(f, line);
   while (std::getline(f, line)) {
@@ -309,12 +313,12 @@ std::map<std::string, double> HectorReference() {
     double obj = 0;
     if (ss >> name >> n >> m >> obj) ref[name] = obj;
   }
+  EXPECT_EQ(ref.size(), 24u) << table;
   return ref;
 }
 
 TEST(DenseSolver, HectorSamplesMatchQpOases) {
   const auto ref = HectorReference();
-  if (ref.empty()) GTEST_SKIP() << "no HECTOR sample data in " << HECTOR_QP_DATA_DIR;
   const std::string dir = std::string(HECTOR_QP_DATA_DIR) + "/hector/";
   DenseSolver warm_solver;
   std::string family;
@@ -375,8 +379,7 @@ TEST(DenseSolver, NoHeapAllocationInSolve) {
 }
 
 TEST(DenseSolver, NoHeapAllocationOnHectorSequence) {
-  const auto ref = HectorReference();
-  if (ref.empty()) GTEST_SKIP();
+  ASSERT_FALSE(HectorReference().empty());
   const std::string dir = std::string(HECTOR_QP_DATA_DIR) + "/hector/";
   std::vector<QpProblem> seq;
   for (const char* t : {"0000", "0060", "0120", "0180", "0240"}) {

@@ -1,28 +1,30 @@
-// Third-party QP sets through every registered solver (STYLE.md section 9, data/qp/README.md):
-// the Maros-Meszaros files (data/qp/maros), the MPC benchmark QPs (data/qp/mpc) and the HECTOR
-// sample QPs (data/qp/hector). Objective error is |f - ref| / max(1, |ref|) (an absolute error
-// for optima near 0, as QUADCMPC3).
+// Third-party QP sets through every registered solver (STYLE.md section 9,
+// tests/data/qp/README.md): the Maros-Meszaros problems (maros/), the MPC benchmark QPs (mpc/)
+// and the HECTOR sample QPs (hector/), all from the repository's own data (HECTOR_QP_DATA_DIR,
+// unpacked at configure time). A missing file fails.
+//
+// Every (solver, problem) pair is asserted: it ends kSolved with an objective error
+// |f - ref| / max(1, |ref|) <= 1e-6 (an absolute error for optima near 0, as QUADCMPC3), or it
+// ends with the status kKnownFailures lists for it (an honest status, never "solved" with a
+// wrong answer). The table is the record of what each solver cannot do today: "auto" may fail
+// only where both "dense" and "riccati" fail (KnownFailures.AutoFailsOnlyWhereBothFail).
 //
 // Built twice: HECTOR_MAROS_LARGE=0 (ctest label unit) runs the Maros problems with
-// n + m < kLargeSize one by one plus the MPC and HECTOR sets; HECTOR_MAROS_LARGE=1 (label large)
-// runs all 56 Maros problems per solver in one test (the larger ones only there, to keep CI
-// time down) and asserts the acceptance counts: every positive definite problem within 1e-6
-// and at least 90% of all.
+// n + m < kLargeSize plus the MPC and HECTOR sets; HECTOR_MAROS_LARGE=1 (label large) runs the
+// Maros problems with n + m >= kLargeSize (seconds each, to keep the unit tests short). Solve
+// times are bench/qp_bench.cc's and docs/benchmarks.md's, not measured here.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
+#include <set>
 #include <string>
 #include <tuple>
 #include <vector>
 
 #include "hector/qp/qp_dump.h"
-#include "hector/qp/qps_reader.h"
 #include "hector/qp/registry.h"
 #include "qp/solver_test_util.h"
 
@@ -36,34 +38,70 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kObjectiveTolerance = 1e-6;
-constexpr int kLargeSize = 1000;           // n + m at which a Maros problem counts as large
-constexpr double kRequiredFraction = 0.9;  // of all Maros problems within tolerance
-constexpr char kMissing[] = "data_missing";
+constexpr int kLargeSize = 1000;  // n + m at which a Maros problem counts as large
 
 fs::path DataDir() { return fs::path(HECTOR_QP_DATA_DIR); }
 
+// The statuses the solvers end with where they do not solve a Maros problem (measured at the
+// default QpOptions: tolerances 1e-9, 1000 iterations). Everything not listed must be solved
+// within kObjectiveTolerance.
+//   dense: the proximal loop of the dual active set reaches its iteration limit on three large
+//     linear programs with a small quadratic part;
+//   riccati: the interior point stalls short of the 1e-9 tolerances (numerical_error) on seven
+//     problems, among them QPCBOEI2 (dual residual 1: the only positive definite one) and
+//     ZECEVIC2 (n = 2); VALUES has a slightly negative eigenvalue (-1.3e-5), which its
+//     convexity check reports (the dense solver's proximal shift absorbs it and solves);
+//   auto: QFFFFF80, where both fail (riccati first, then dense; the smaller residual is kept).
+const std::map<std::string, std::map<std::string, QpStatus>>& KnownFailures() {
+  static const std::map<std::string, std::map<std::string, QpStatus>> table = {
+      {"dense",
+       {{"QFFFFF80", QpStatus::kMaxIterations},
+        {"QGFRDXPN", QpStatus::kMaxIterations},
+        {"QSCRS8", QpStatus::kMaxIterations}}},
+      {"riccati",
+       {{"QBEACONF", QpStatus::kNumericalError},
+        {"QCAPRI", QpStatus::kNumericalError},
+        {"QETAMACR", QpStatus::kNumericalError},
+        {"QFFFFF80", QpStatus::kNumericalError},
+        {"QPCBOEI2", QpStatus::kNumericalError},
+        {"QSHARE1B", QpStatus::kNumericalError},
+        {"VALUES", QpStatus::kNonConvex},
+        {"ZECEVIC2", QpStatus::kNumericalError}}},
+      {"auto", {{"QFFFFF80", QpStatus::kNumericalError}}},
+  };
+  return table;
+}
+
+// the status (solver, problem) is known to end with, or kSolved
+QpStatus Expected(const std::string& solver, const std::string& problem) {
+  const auto& table = KnownFailures();
+  const auto s = table.find(solver);
+  if (s == table.end()) return QpStatus::kSolved;
+  const auto p = s->second.find(problem);
+  return p == s->second.end() ? QpStatus::kSolved : p->second;
+}
 
 struct Reference {
   std::string name;
   fs::path file;
   double ref = 0.0;
-  bool positive_definite = false;
   std::string hessian;  // "pd", "psd" or "-" (not in the table)
-  int size = 0;  // n + m
+  int size = 0;         // n + m
 };
 
+// the rows of <set>/problems.tsv; a missing table gives no rows, which fails
+// QpDataSets.AllPresent and leaves the parameterized suites uninstantiated (a gtest failure)
 std::vector<Reference> LoadSet(const std::string& set, const std::string& ref_column,
                                const std::string& file_suffix) {
-  std::vector<Reference> out;
   const fs::path dir = DataDir() / set;
-  if (!fs::exists(dir / "problems.tsv")) return out;
-  for (auto& row : ReadTable(dir / "problems.tsv")) {
+  const fs::path table = dir / "problems.tsv";
+  std::vector<Reference> out;
+  for (auto& row : ReadTable(table)) {
     Reference r;
     r.name = row["name"];
     r.file = set == "hector" ? dir / (r.name + file_suffix) : dir / "qps" / (r.name + file_suffix);
     r.ref = std::stod(row[ref_column]);
     r.hessian = row.count("hessian") ? (row["hessian"] == "pd" ? "pd" : "psd") : "-";
-    r.positive_definite = r.hessian == "pd";
     const int n = std::stoi(row["n"]);
     const int m = row.count("m") ? std::stoi(row["m"])
                                  : std::stoi(row["m_eq"]) + std::stoi(row["m_ineq"]);
@@ -88,22 +126,20 @@ const std::vector<Reference>& Maros() {
 
 struct Outcome {
   QpStatus status = QpStatus::kNotSetUp;
+  std::string_view solver;  // the one that produced the result ("auto" picks one)
   double objective = 0.0;
   double error = 0.0;
   int iterations = 0;
-  double seconds = 0.0;
-  bool ok() const { return status == QpStatus::kSolved && error <= kObjectiveTolerance; }
 };
 
 Outcome SolveReference(const std::string& solver, const Reference& r) {
+  EXPECT_TRUE(fs::exists(r.file)) << "QP data file missing: " << r.file;
   const QpProblem p = ReadQpFile(r.file);
   SolverHarness h(solver);
-  h.Prepare(p);
-  QpSolution s(p.dims());
-  const auto start = std::chrono::steady_clock::now();
+  QpSolution s;
   Outcome o;
-  o.status = h.Solve(p, false, &s);
-  o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  o.status = h.Solve(p, false, &s);  // the harness checks that "solved" is backed by the KKT
+  o.solver = s.info.solver;
   o.objective = Objective(p, s.x);
   o.error = std::abs(o.objective - r.ref) / std::max(1.0, std::abs(r.ref));
   o.iterations = s.info.iterations;
@@ -111,21 +147,31 @@ Outcome SolveReference(const std::string& solver, const Reference& r) {
 }
 
 void Print(const std::string& solver, const Reference& r, const Outcome& o) {
-  std::printf("%-8s %-24s %-4s %-17s f %-+.10e ref %-+.10e err %.1e it %5d %.3f s\n",
+  std::printf("%-8s %-24s %-4s %-17s by %-8s f %-+.10e ref %-+.10e err %.1e it %5d\n",
               solver.c_str(), r.name.c_str(), r.hessian.c_str(),
-              std::string(StatusName(o.status)).c_str(), o.objective, r.ref, o.error,
-              o.iterations, o.seconds);
+              std::string(StatusName(o.status)).c_str(), std::string(o.solver).c_str(),
+              o.objective, r.ref, o.error, o.iterations);
   std::fflush(stdout);
 }
 
-// (solver, problem name) parameters, or one placeholder that skips when the data is missing
+// solved within tolerance, or the known failure status
+void ExpectOutcome(const std::string& solver, const Reference& r, const Outcome& o) {
+  const QpStatus expected = Expected(solver, r.name);
+  if (expected == QpStatus::kSolved) {
+    EXPECT_EQ(o.status, QpStatus::kSolved) << StatusName(o.status);
+    EXPECT_LE(o.error, kObjectiveTolerance) << "f " << o.objective << " ref " << r.ref;
+  } else {
+    EXPECT_EQ(o.status, expected) << "known failure changed: now " << StatusName(o.status)
+                                  << " (update KnownFailures)";
+  }
+}
+
+// (solver, problem name) parameters
 using Param = std::tuple<std::string, std::string>;
 
-[[maybe_unused]] std::vector<Param> Params(const std::vector<Reference>& set,
-                                           bool (*keep)(const Reference&)) {
+std::vector<Param> Params(const std::vector<Reference>& set, bool (*keep)(const Reference&)) {
   std::vector<Param> out;
   for (const std::string& solver : SolverNames()) {
-    if (set.empty()) out.emplace_back(solver, kMissing);
     for (const Reference& r : set) {
       if (keep(r)) out.emplace_back(solver, r.name);
     }
@@ -133,97 +179,72 @@ using Param = std::tuple<std::string, std::string>;
   return out;
 }
 
-const Reference* Find(const std::vector<Reference>& set, const std::string& name) {
+const Reference& Find(const std::vector<Reference>& set, const std::string& name) {
   for (const Reference& r : set) {
-    if (r.name == name) return &r;
+    if (r.name == name) return r;
   }
-  return nullptr;
+  ADD_FAILURE() << "no problem " << name;
+  static const Reference none;
+  return none;
 }
 
-[[maybe_unused]] std::string Name(const ::testing::TestParamInfo<Param>& info) {
+std::string Name(const ::testing::TestParamInfo<Param>& info) {
   return ParamName(std::get<0>(info.param) + "_" + std::get<1>(info.param));
 }
 
-#define HECTOR_SKIP_IF_MISSING(ref, set)                                                 \
-  if ((ref) == nullptr) {                                                                \
-    GTEST_SKIP() << "QP data folder missing: " << (DataDir() / (set)).string()           \
-                 << " (set HECTOR_QP_DATA_DIR to the folder holding maros/, mpc/, hector/)"; \
-  }
-
 [[maybe_unused]] bool IsSmall(const Reference& r) { return r.size < kLargeSize; }
+[[maybe_unused]] bool IsLarge(const Reference& r) { return r.size >= kLargeSize; }
 [[maybe_unused]] bool Any(const Reference&) { return true; }
 
-// one Maros-Meszaros problem: positive definite ones must be solved within tolerance; the
-// others are reported (the 90% count is the summary test's)
+// one Maros-Meszaros problem
 class MarosTest : public ::testing::TestWithParam<Param> {};
 
 TEST_P(MarosTest, Solve) {
   const auto& [solver, name] = GetParam();
-  const Reference* r = Find(Maros(), name);
-  HECTOR_SKIP_IF_MISSING(r, "maros");
-  const Outcome o = SolveReference(solver, *r);
-  Print(solver, *r, o);
-  // Known open failure, reported rather than hidden: the Riccati interior point stalls at a
-  // dual residual of ~8.5e-7 on QPCBOEI2 and returns numerical_error (an honest status; it
-  // never claims "solved" there). The dense solver solves it.
-  if (solver == "riccati" && r->name == "QPCBOEI2" && o.status != QpStatus::kSolved) {
-    GTEST_SKIP() << "known failure: riccati on QPCBOEI2 ends " << StatusName(o.status);
-  }
-  if (r->positive_definite) {
-    EXPECT_EQ(o.status, QpStatus::kSolved) << StatusName(o.status);
-    EXPECT_LE(o.error, kObjectiveTolerance) << "f " << o.objective << " ref " << r->ref;
-  } else if (!o.ok()) {
-    RecordProperty("not_within_tolerance", std::string(StatusName(o.status)));
-  }
+  const Reference& r = Find(Maros(), name);
+  const Outcome o = SolveReference(solver, r);
+  Print(solver, r, o);
+  ExpectOutcome(solver, r, o);
 }
 
 #if HECTOR_MAROS_LARGE
 
-// acceptance over all 56 problems, per solver
-class MarosSummaryTest : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(MarosSummaryTest, AcceptanceCounts) {
-  const std::string solver = GetParam();
-  if (Maros().empty()) {
-    GTEST_SKIP() << "QP data folder missing: " << (DataDir() / "maros").string();
-  }
-  int ok = 0, solved = 0;
-  std::string failed;
-  for (const Reference& r : Maros()) {
-    const Outcome o = SolveReference(solver, r);
-    Print(solver, r, o);
-    solved += o.status == QpStatus::kSolved;
-    ok += o.ok();
-    if (!o.ok()) failed += " " + r.name + "(" + std::string(StatusName(o.status)) + ")";
-    if (r.positive_definite) {
-      EXPECT_TRUE(o.ok()) << r.name << " (positive definite): " << StatusName(o.status)
-                          << " error " << o.error;
-    }
-  }
-  const int total = static_cast<int>(Maros().size());
-  std::printf("%s: %d of %d solved, %d of %d within %.0e; not within:%s\n", solver.c_str(),
-              solved, total, ok, total, kObjectiveTolerance, failed.c_str());
-  RecordProperty("solved", solved);
-  RecordProperty("within_tolerance", ok);
-  EXPECT_GE(ok, static_cast<int>(std::ceil(kRequiredFraction * total)))
-      << "not within tolerance:" << failed;
-}
-
-std::string SolverParamName(const ::testing::TestParamInfo<std::string>& param) {
-  return ParamName(param.param);
-}
-
-// The acceptance counts over all 56 (n + m up to ~2000) are asserted for the dense solver, the
-// general-purpose one. The Riccati interior point solves a general QP as a single stage with a
-// dense n x n Schur complement per iteration, which makes the large problems take minutes each
-// (CVXQP1_M: > 200 s), too long for CI; it runs the small problems above, the MPC and the
-// HECTOR sets, and its real use, the stage-wise OCP, in riccati_solver_test and mpc_test.
-INSTANTIATE_TEST_SUITE_P(AllSolvers, MarosSummaryTest, ::testing::Values(std::string("dense")),
-                         SolverParamName);
-GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(MarosSummaryTest);
+INSTANTIATE_TEST_SUITE_P(Large, MarosTest, ::testing::ValuesIn(Params(Maros(), IsLarge)), Name);
 
 #else
+
 INSTANTIATE_TEST_SUITE_P(Small, MarosTest, ::testing::ValuesIn(Params(Maros(), IsSmall)), Name);
+
+// the repository's data sets are all there (tests/data/qp/README.md)
+TEST(QpDataSets, AllPresent) {
+  EXPECT_EQ(Maros().size(), 56u) << DataDir() / "maros" / "problems.tsv";
+  EXPECT_EQ(MpcSet().size(), 41u) << DataDir() / "mpc" / "problems.tsv";
+  EXPECT_EQ(HectorSet().size(), 24u) << DataDir() / "hector" / "problems.tsv";
+  for (const auto* set : {&Maros(), &MpcSet(), &HectorSet()}) {
+    for (const Reference& r : *set) EXPECT_TRUE(fs::exists(r.file)) << r.file;
+  }
+}
+
+// the data set and the failure table: all 56 problems there, every known failure names a
+// problem of the set, at most 15 % of the set per solver, and "auto" fails exactly where both
+// other solvers fail
+TEST(KnownFailures, AutoFailsOnlyWhereBothFail) {
+  EXPECT_EQ(Maros().size(), 56u);
+  std::set<std::string> names;
+  for (const Reference& r : Maros()) names.insert(r.name);
+  for (const auto& [solver, failures] : KnownFailures()) {
+    EXPECT_LE(failures.size(), 0.15 * Maros().size()) << solver;
+    for (const auto& [problem, status] : failures) {
+      EXPECT_TRUE(names.count(problem)) << solver << " " << problem;
+      EXPECT_NE(status, QpStatus::kSolved) << solver << " " << problem;
+    }
+  }
+  for (const std::string& problem : names) {
+    const bool both = Expected("dense", problem) != QpStatus::kSolved &&
+                      Expected("riccati", problem) != QpStatus::kSolved;
+    EXPECT_EQ(Expected("auto", problem) != QpStatus::kSolved, both) << problem;
+  }
+}
 
 // the MPC benchmark QPs: every one must be solved within tolerance (LIPMWALK's all-zero rows
 // with h ~ -1e-17 included)
@@ -231,12 +252,11 @@ class MpcSetTest : public ::testing::TestWithParam<Param> {};
 
 TEST_P(MpcSetTest, Solve) {
   const auto& [solver, name] = GetParam();
-  const Reference* r = Find(MpcSet(), name);
-  HECTOR_SKIP_IF_MISSING(r, "mpc");
-  const Outcome o = SolveReference(solver, *r);
-  Print(solver, *r, o);
+  const Reference& r = Find(MpcSet(), name);
+  const Outcome o = SolveReference(solver, r);
+  Print(solver, r, o);
   EXPECT_EQ(o.status, QpStatus::kSolved) << StatusName(o.status);
-  EXPECT_LE(o.error, kObjectiveTolerance) << "f " << o.objective << " ref " << r->ref;
+  EXPECT_LE(o.error, kObjectiveTolerance) << "f " << o.objective << " ref " << r.ref;
 }
 
 INSTANTIATE_TEST_SUITE_P(AllSolvers, MpcSetTest, ::testing::ValuesIn(Params(MpcSet(), Any)),
@@ -247,21 +267,16 @@ class HectorSampleTest : public ::testing::TestWithParam<Param> {};
 
 TEST_P(HectorSampleTest, Solve) {
   const auto& [solver, name] = GetParam();
-  const Reference* r = Find(HectorSet(), name);
-  HECTOR_SKIP_IF_MISSING(r, "hector");
-  const Outcome o = SolveReference(solver, *r);
-  Print(solver, *r, o);
+  const Reference& r = Find(HectorSet(), name);
+  const Outcome o = SolveReference(solver, r);
+  Print(solver, r, o);
   EXPECT_EQ(o.status, QpStatus::kSolved) << StatusName(o.status);
-  EXPECT_LE(o.error, kObjectiveTolerance) << "f " << o.objective << " ref " << r->ref;
+  EXPECT_LE(o.error, kObjectiveTolerance) << "f " << o.objective << " ref " << r.ref;
 }
 
 INSTANTIATE_TEST_SUITE_P(AllSolvers, HectorSampleTest,
                          ::testing::ValuesIn(Params(HectorSet(), Any)), Name);
-GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(MpcSetTest);
-GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(HectorSampleTest);
 #endif
-
-GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(MarosTest);
 
 }  // namespace
 }  // namespace hector::qp::test

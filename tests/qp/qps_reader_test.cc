@@ -268,9 +268,8 @@ int CountNonzeros(const Eigen::MatrixXd& M) { return static_cast<int>((M.array()
 
 TEST(QpsReaderTest, MarosFilesMatchTheirTable) {
   const std::filesystem::path dir = std::filesystem::path(HECTOR_QP_DATA_DIR) / "maros";
-  if (!std::filesystem::exists(dir / "problems.tsv")) {
-    GTEST_SKIP() << "QP data folder missing: " << dir.string();
-  }
+  ASSERT_TRUE(std::filesystem::exists(dir / "problems.tsv"))
+      << "QP data folder missing: " << dir.string();
   const auto table = ReadTable(dir / "problems.tsv");
   EXPECT_EQ(table.size(), 56u);
   for (auto row : table) {
@@ -291,10 +290,11 @@ TEST(QpsReaderTest, MarosFilesMatchTheirTable) {
 
 TEST(QpsReaderTest, MpcFilesMatchTheirTable) {
   const std::filesystem::path dir = std::filesystem::path(HECTOR_QP_DATA_DIR) / "mpc";
-  if (!std::filesystem::exists(dir / "problems.tsv")) {
-    GTEST_SKIP() << "QP data folder missing: " << dir.string();
-  }
-  for (auto row : ReadTable(dir / "problems.tsv")) {
+  ASSERT_TRUE(std::filesystem::exists(dir / "problems.tsv"))
+      << "QP data folder missing: " << dir.string();
+  const auto table = ReadTable(dir / "problems.tsv");
+  EXPECT_EQ(table.size(), 41u);
+  for (auto row : table) {
     SCOPED_TRACE(row["name"]);
     const QpProblem p = ReadQpsFile(dir / "qps" / (row["name"] + ".QPS"));
     EXPECT_EQ(p.dims().n, std::stoi(row["n"]));

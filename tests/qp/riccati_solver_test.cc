@@ -1,7 +1,8 @@
 // Tests of the Riccati interior-point solver (SPEC section 6): random OCPs against their
-// equivalent sparse dense QP (dynamics as equality rows), KKT checks <= 1e-8 scaled, statuses
-// (infeasible, unbounded, non-convex, iteration limit), no heap use in a solve, and an
-// SRBD-like HECTOR OCP (SPEC sections 4-5) timed with a scratch loop (printed, never asserted).
+// equivalent sparse dense QP (dynamics as equality rows, qp/ocp_qp.h OcpToQp), KKT checks
+// <= 1e-8 scaled, statuses (infeasible, unbounded, non-convex, iteration limit), warm starts,
+// no heap use in a solve, and an SRBD-like HECTOR OCP (SPEC sections 4-5). Its solve times are
+// bench/riccati_bench.cc's (on the MPC's own OCPs).
 #include "hector/qp/riccati_solver.h"
 
 #include <gtest/gtest.h>
@@ -9,11 +10,8 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <random>
 #include <string>
 #include <vector>
@@ -141,70 +139,18 @@ OcpQp RandomOcp(const RandomOcpSpec& sp) {
   return qp;
 }
 
-// Sparse dense equivalent: z = [u_0; x_0; u_1; x_1; ...]; rows: per stage its general rows,
-// then the dynamics rows A x_k + B u_k - x_{k+1} = -b_k.
+// Sparse dense equivalent (qp/ocp_qp.h): z = [u_0; x_0; u_1; x_1; ...]; rows: per stage its
+// general rows, then the dynamics rows A x_k + B u_k - x_{k+1} = -b_k.
 struct DenseOcp {
   QpProblem p;
-  std::vector<int> oz, og, od;  // offsets of z_k, of stage k's general rows, dynamics rows
 };
 
-DenseOcp ToDense(const OcpQp& qp) {
-  const OcpDims& d = qp.dims;
-  DenseOcp out;
-  int n = 0, m = 0;
-  for (int k = 0; k <= d.N; ++k) {
-    out.oz.push_back(n);
-    n += d.nu[k] + d.nx[k];
-  }
-  for (int k = 0; k <= d.N; ++k) {
-    out.og.push_back(m);
-    m += d.ng[k];
-    out.od.push_back(m);
-    if (k < d.N) m += d.nx[k + 1];
-  }
-  out.p = QpProblem(QpDims{n, m});
-  QpProblem& p = out.p;
-  for (int k = 0; k <= d.N; ++k) {
-    const OcpStage& s = qp.stages[k];
-    const int nu = d.nu[k], nx = d.nx[k], o = out.oz[k];
-    p.H.block(o, o, nu, nu) = s.R;
-    p.H.block(o, o + nu, nu, nx) = s.S;
-    p.H.block(o + nu, o, nx, nu) = s.S.transpose();
-    p.H.block(o + nu, o + nu, nx, nx) = s.Q;
-    p.g.segment(o, nu) = s.r;
-    p.g.segment(o + nu, nx) = s.q;
-    p.lb.segment(o, nu) = s.lbu;
-    p.ub.segment(o, nu) = s.ubu;
-    p.lb.segment(o + nu, nx) = s.lbx;
-    p.ub.segment(o + nu, nx) = s.ubx;
-    p.A.block(out.og[k], o, d.ng[k], nu) = s.D;
-    p.A.block(out.og[k], o + nu, d.ng[k], nx) = s.C;
-    p.lbA.segment(out.og[k], d.ng[k]) = s.lg;
-    p.ubA.segment(out.og[k], d.ng[k]) = s.ug;
-    if (k < d.N) {
-      const int nx1 = d.nx[k + 1], r = out.od[k], o1 = out.oz[k + 1] + d.nu[k + 1];
-      p.A.block(r, o, nx1, nu) = s.B;
-      p.A.block(r, o + nu, nx1, nx) = s.A;
-      p.A.block(r, o1, nx1, nx1) = -Eigen::MatrixXd::Identity(nx1, nx1);
-      p.lbA.segment(r, nx1) = -s.b;
-      p.ubA.segment(r, nx1) = -s.b;
-    }
-  }
-  return out;
-}
+DenseOcp ToDense(const OcpQp& qp) { return DenseOcp{OcpToQp(qp)}; }
 
 QpSolution ToDenseSolution(const DenseOcp& dq, const OcpQp& qp, const OcpSolution& s) {
-  const OcpDims& d = qp.dims;
+  (void)qp;
   QpSolution out(dq.p.dims());
-  for (int k = 0; k <= d.N; ++k) {
-    const int o = dq.oz[k], nu = d.nu[k], nx = d.nx[k];
-    out.x.segment(o, nu) = s.u[k];
-    out.x.segment(o + nu, nx) = s.x[k];
-    out.y_bound.segment(o, nu) = s.y_u[k];
-    out.y_bound.segment(o + nu, nx) = s.y_x[k];
-    out.y_constraint.segment(dq.og[k], d.ng[k]) = s.y_g[k];
-    if (k < d.N) out.y_constraint.segment(dq.od[k], d.nx[k + 1]) = s.pi[k];
-  }
+  OcpSolutionToQp(s, &out);
   return out;
 }
 
@@ -224,7 +170,7 @@ OcpRun SolveOcpOnce(const OcpQp& qp, const QpOptions& opt = QpOptions{}) {
   RiccatiSolver solver;
   solver.SetupOcp(qp.dims, opt);
   OcpRun run{QpStatus::kNotSetUp, OcpSolution(qp.dims)};
-  run.status = solver.SolveOcp(qp, &run.sol);
+  run.status = solver.SolveOcp(qp, false, &run.sol);
   return run;
 }
 
@@ -336,17 +282,16 @@ TEST(RiccatiSolver, ZeroPatternChangesBetweenSolves) {
   OcpSolution sol(qps[0].dims);
   for (int r = 0; r < 6; ++r) {
     const OcpQp& qp = qps[r % 3];
-    solver.options().warm_start = r >= 3;
-    ASSERT_EQ(solver.SolveOcp(qp, &sol), QpStatus::kSolved) << "solve " << r;
+    ASSERT_EQ(solver.SolveOcp(qp, r >= 3, &sol), QpStatus::kSolved) << "solve " << r;
     const DenseOcp dq = ToDense(qp);
     ExpectKkt(dq.p, ToDenseSolution(dq, qp, sol), 1e-8, "changing zero pattern");
   }
 }
 
-// SetWarmStart: a fresh solver seeded with another instance's solution (the MPC carries the
+// SetOcpWarmStart: a fresh solver seeded with another instance's solution (the MPC carries the
 // last solution across its per-pattern solvers this way) solves a perturbed problem with
 // kSolved, in fewer iterations than a cold start; equality rows keep their signed multiplier;
-// without options().warm_start the seed is ignored (the solve equals a cold one).
+// a cold solve ignores the seed (it equals a fresh solver's).
 TEST(RiccatiSolver, ExternalWarmStart) {
   for (const int num_equalities : {0, 1}) {
     RandomOcpSpec spec;
@@ -370,10 +315,9 @@ TEST(RiccatiSolver, ExternalWarmStart) {
 
     RiccatiSolver solver;
     solver.SetupOcp(qp.dims, QpOptions{});
-    solver.SetWarmStart(first.sol);
-    solver.options().warm_start = true;
+    solver.SetOcpWarmStart(first.sol);
     OcpSolution sol(qp.dims);
-    ASSERT_EQ(solver.SolveOcp(perturbed, &sol), QpStatus::kSolved) << num_equalities;
+    ASSERT_EQ(solver.SolveOcp(perturbed, true, &sol), QpStatus::kSolved) << num_equalities;
     const DenseOcp dq = ToDense(perturbed);
     ExpectKkt(dq.p, ToDenseSolution(dq, perturbed, sol), 1e-8, "external warm start");
     EXPECT_LT(sol.info.iterations, cold.sol.info.iterations) << num_equalities;
@@ -382,10 +326,9 @@ TEST(RiccatiSolver, ExternalWarmStart) {
 
     RiccatiSolver ignored;
     ignored.SetupOcp(qp.dims, QpOptions{});
-    ignored.SetWarmStart(first.sol);
-    ignored.options().warm_start = false;
+    ignored.SetOcpWarmStart(first.sol);
     OcpSolution sol_cold(qp.dims);
-    ASSERT_EQ(ignored.SolveOcp(perturbed, &sol_cold), QpStatus::kSolved);
+    ASSERT_EQ(ignored.SolveOcp(perturbed, false, &sol_cold), QpStatus::kSolved);
     EXPECT_EQ(sol_cold.info.iterations, cold.sol.info.iterations);
     EXPECT_EQ(sol_cold.info.objective, cold.sol.info.objective);
   }
@@ -526,7 +469,7 @@ TEST(RiccatiSolver, NotSetUpAndDimensionMismatch) {
   OcpDims d{0, {0}, {1}, {0}};
   OcpQp qp(d);
   OcpSolution sol(d);
-  EXPECT_EQ(solver.SolveOcp(qp, &sol), QpStatus::kNotSetUp);
+  EXPECT_EQ(solver.SolveOcp(qp, false, &sol), QpStatus::kNotSetUp);
   QpProblem p(QpDims{2, 1});
   QpSolution s(QpDims{2, 1});
   solver.Setup(QpDims{3, 1}, QpOptions{});
@@ -658,12 +601,6 @@ OcpQp SrbdOcp(const SrbdSpec& sp) {
   return qp;
 }
 
-double ThreadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
 int CountActive(const OcpQp& qp, const OcpSolution& s) {
   int active = 0;
   for (int k = 0; k <= qp.dims.N; ++k) {
@@ -673,17 +610,16 @@ int CountActive(const OcpQp& qp, const OcpSolution& s) {
   return active;
 }
 
-void TimeSrbd(const SrbdSpec& sp, const char* label) {
+// a cold solve of the SRBD OCP meets the KKT tolerance and every constraint it enforces
+// (SPEC section 5)
+void CheckSrbd(const SrbdSpec& sp, const char* label) {
   const OcpQp qp = SrbdOcp(sp);
   RiccatiSolver solver;
-  QpOptions opt;
-  opt.warm_start = false;  // cold solves, as SPEC 6 times them
-  solver.SetupOcp(qp.dims, opt);
+  solver.SetupOcp(qp.dims, QpOptions{});
   OcpSolution sol(qp.dims);
-  ASSERT_EQ(solver.SolveOcp(qp, &sol), QpStatus::kSolved) << label;
+  ASSERT_EQ(solver.SolveOcp(qp, false, &sol), QpStatus::kSolved) << label;
   const DenseOcp dq = ToDense(qp);
   ExpectKkt(dq.p, ToDenseSolution(dq, qp, sol), 1e-8, label);
-  // every enforced constraint holds on the solution (SPEC 5)
   for (int k = 0; k < qp.dims.N; ++k) {
     const OcpStage& s = qp.stages[k];
     const Eigen::VectorXd gv = s.D * sol.u[k];
@@ -693,35 +629,20 @@ void TimeSrbd(const SrbdSpec& sp, const char* label) {
       EXPECT_LE(sol.u[k](i), s.ubu(i) + 1e-6);
     }
   }
-  // scratch timing loop (reported, not asserted: STYLE 9)
-  constexpr int kReps = 300;
-  std::vector<double> times(kReps), cpu(kReps);
-  int iterations = 0;
-  for (int r = 0; r < kReps; ++r) {
-    const double c0 = ThreadCpuSeconds();
-    const auto t0 = std::chrono::steady_clock::now();
-    solver.SolveOcp(qp, &sol);
-    times[r] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    cpu[r] = ThreadCpuSeconds() - c0;
-    iterations = sol.info.iterations;
+  // the pushed cases are the ones with active constraints
+  if (sp.pushed) {
+    EXPECT_GT(CountActive(qp, sol), 0) << label;
   }
-  std::sort(times.begin(), times.end());
-  std::sort(cpu.begin(), cpu.end());
-  const double median = times[kReps / 2] * 1e3, p99 = times[kReps * 99 / 100] * 1e3;
-  // thread CPU time is reported too: the shared machine is often loaded
-  std::printf("[ riccati  ] %-20s N=%2d iters=%2d active=%3d wall median=%.3f p99=%.3f ms, "
-              "cpu median=%.3f p99=%.3f ms\n",
-              label, qp.dims.N, iterations, CountActive(qp, sol), median, p99,
-              cpu[kReps / 2] * 1e3, cpu[kReps * 99 / 100] * 1e3);
-  ::testing::Test::RecordProperty(std::string(label) + "_median_ms", std::to_string(median));
 }
 
-TEST(RiccatiSolverSrbd, StandingH10) { TimeSrbd({10, 0.04, false, false}, "standing h10"); }
-TEST(RiccatiSolverSrbd, PushedH10) { TimeSrbd({10, 0.04, false, true}, "pushed h10"); }
-TEST(RiccatiSolverSrbd, WalkingH10) { TimeSrbd({10, 0.04, true, false}, "walking h10"); }
-TEST(RiccatiSolverSrbd, StandingH50) { TimeSrbd({50, 0.03, false, false}, "standing h50"); }
-TEST(RiccatiSolverSrbd, PushedH50) { TimeSrbd({50, 0.03, false, true}, "pushed h50"); }
-TEST(RiccatiSolverSrbd, WalkingPushedH50) { TimeSrbd({50, 0.03, true, true}, "walking pushed h50"); }
+TEST(RiccatiSolverSrbd, StandingH10) { CheckSrbd({10, 0.04, false, false}, "standing h10"); }
+TEST(RiccatiSolverSrbd, PushedH10) { CheckSrbd({10, 0.04, false, true}, "pushed h10"); }
+TEST(RiccatiSolverSrbd, WalkingH10) { CheckSrbd({10, 0.04, true, false}, "walking h10"); }
+TEST(RiccatiSolverSrbd, StandingH50) { CheckSrbd({50, 0.03, false, false}, "standing h50"); }
+TEST(RiccatiSolverSrbd, PushedH50) { CheckSrbd({50, 0.03, false, true}, "pushed h50"); }
+TEST(RiccatiSolverSrbd, WalkingPushedH50) {
+  CheckSrbd({50, 0.03, true, true}, "walking pushed h50");
+}
 
 // ---------------------------------------------------------------------------------------------
 // real-time memory rule (STYLE 5)
@@ -732,15 +653,14 @@ TEST(RiccatiSolver, SolveDoesNotAllocate) {
   RiccatiSolver solver;
   solver.SetupOcp(qp.dims, QpOptions{});
   OcpSolution sol(qp.dims);
-  solver.SolveOcp(qp, &sol);
+  solver.SolveOcp(qp, false, &sol);
   std::int64_t count = 0;
   {
     test::AllocCounter counter;
     for (int r = 0; r < 5; ++r) {
       qp.stages[0].b(7) += 0.1;  // data changes every tick
-      solver.options().warm_start = (r % 2) == 1;
-      if (r == 3) solver.SetWarmStart(sol);  // external seed (here its own last solution)
-      solver.SolveOcp(qp, &sol);
+      if (r == 3) solver.SetOcpWarmStart(sol);  // external seed (here its own last solution)
+      solver.SolveOcp(qp, (r % 2) == 1, &sol);
     }
     count = counter.count();
   }

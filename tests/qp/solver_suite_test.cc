@@ -1,7 +1,7 @@
 // One shared problem suite for every registered QP solver (STYLE.md section 9): random
 // feasible QPs of MPC sizes with a known optimum, infeasible, unbounded and non-convex
-// problems, degenerate cases, equality-only QPs, warm-start sequences and the no-allocation
-// rule (STYLE.md section 5).
+// problems, degenerate cases, equality-only QPs, the warm-start protocol of qp::Solver
+// (qp_types.h) and the no-allocation rule (STYLE.md section 5).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -24,7 +24,7 @@ constexpr double kKktTolerance = 1e-8;      // scaled residuals at a known optim
 // interior-point solver (sum of y_i s_i over the active set) with margin
 constexpr double kObjectiveTolerance = 1e-6;  // relative to max(1, |f*|)
 constexpr double kPointTolerance = 1e-4;      // unique minimizer, relative to max(1, |x*|)
-constexpr double kWarmColdTolerance = 1e-7;
+constexpr double kWarmColdTolerance = 1e-7;    // objective of a warm against a cold solve
 
 // expects status solved and the example's optimum
 void ExpectOptimal(const QpExample& e, const QpSolution& s, QpStatus status) {
@@ -177,13 +177,124 @@ TEST_P(SolverSuite, WarmStartAgreesWithCold) {
       const QpStatus status_cold = cold.Solve(seq[k], false, &sc);
       ASSERT_TRUE(status_warm == QpStatus::kSolved && status_cold == QpStatus::kSolved)
           << "warm " << StatusName(status_warm) << ", cold " << StatusName(status_cold);
+      // the point to the accuracy the tolerances give (an interior point ends within them at
+      // another point than from a cold start), the objective closer
       const double scale = std::max(1.0, sc.x.lpNorm<Eigen::Infinity>());
-      EXPECT_LE((sw.x - sc.x).lpNorm<Eigen::Infinity>(), kWarmColdTolerance * scale);
+      EXPECT_LE((sw.x - sc.x).lpNorm<Eigen::Infinity>(), kPointTolerance * scale);
       const double fc = Objective(seq[k], sc.x);
       EXPECT_LE(std::abs(Objective(seq[k], sw.x) - fc),
                 kWarmColdTolerance * std::max(1.0, std::abs(fc)));
     }
   }
+}
+
+// expects two solves to agree exactly (same status, iterations and point)
+void ExpectIdentical(const QpSolution& a, QpStatus status_a, const QpSolution& b,
+                     QpStatus status_b) {
+  EXPECT_EQ(status_a, status_b);
+  EXPECT_EQ(a.info.iterations, b.info.iterations);
+  EXPECT_EQ(a.info.solver, b.info.solver);
+  EXPECT_TRUE(a.x == b.x) << "max difference " << (a.x - b.x).lpNorm<Eigen::Infinity>();
+  EXPECT_TRUE(a.y_constraint == b.y_constraint);
+}
+
+// the protocol's examples: a base problem, a nearby one and an unrelated one, all n 40, m 80
+struct ProtocolProblems {
+  QpExample base, unrelated;
+  std::vector<QpProblem> nearby;
+};
+
+ProtocolProblems MakeProtocolProblems() {
+  RandomQpSpec spec;
+  spec.n = 40;
+  spec.m = 80;
+  spec.num_equalities = 2;
+  spec.seed = 401;
+  ProtocolProblems out;
+  out.base = RandomFeasibleQp(spec);
+  spec.seed = 402;
+  out.unrelated = RandomFeasibleQp(spec);
+  out.nearby = PerturbedSequence(out.base.problem, 2, 1e-2, 9, out.base.x_star);
+  return out;
+}
+
+// protocol: a cold solve depends on the problem only, whatever was solved, seeded or warm-
+// started before
+TEST_P(SolverSuite, ColdSolveIgnoresHistory) {
+  const ProtocolProblems pp = MakeProtocolProblems();
+  SolverHarness used(GetParam());
+  QpSolution s;
+  ASSERT_EQ(used.Solve(pp.base.problem, false, &s), QpStatus::kSolved);
+  ASSERT_EQ(used.Solve(pp.nearby[0], true, &s), QpStatus::kSolved);
+  QpSolution seed;
+  SolverHarness other(GetParam());
+  ASSERT_EQ(other.Solve(pp.unrelated.problem, false, &seed), QpStatus::kSolved);
+  used.solver().SetWarmStart(seed);
+  QpSolution after_history;
+  const QpStatus status_history = used.Solve(pp.nearby[1], false, &after_history);
+  SolverHarness fresh(GetParam());
+  QpSolution from_fresh;
+  const QpStatus status_fresh = fresh.Solve(pp.nearby[1], false, &from_fresh);
+  ExpectIdentical(after_history, status_history, from_fresh, status_fresh);
+}
+
+// protocol: Reset() and a solve that does not end solved clear the warm-start point, so the
+// next warm solve equals a cold one
+TEST_P(SolverSuite, ResetAndFailedSolvesClearTheWarmStart) {
+  const ProtocolProblems pp = MakeProtocolProblems();
+  SolverHarness cold(GetParam());
+  QpSolution reference;
+  const QpStatus status_reference = cold.Solve(pp.nearby[0], false, &reference);
+  ASSERT_EQ(status_reference, QpStatus::kSolved);
+
+  SolverHarness reset(GetParam());
+  QpSolution s;
+  ASSERT_EQ(reset.Solve(pp.base.problem, false, &s), QpStatus::kSolved);
+  reset.solver().Reset();
+  QpSolution after_reset;
+  const QpStatus status_reset = reset.Solve(pp.nearby[0], true, &after_reset);
+  ExpectIdentical(after_reset, status_reset, reference, status_reference);
+
+  // a failed solve of the same size (crossed bounds: infeasible) clears the point itself
+  SolverHarness same_size(GetParam());
+  QpProblem crossed = pp.base.problem;
+  crossed.lb(0) = 1.0;
+  crossed.ub(0) = 0.0;  // crossed bounds: infeasible
+  ASSERT_EQ(same_size.Solve(pp.base.problem, false, &s), QpStatus::kSolved);
+  EXPECT_EQ(same_size.Solve(crossed, true, &s), QpStatus::kPrimalInfeasible);
+  QpSolution after_crossed;
+  const QpStatus status_crossed = same_size.Solve(pp.nearby[0], true, &after_crossed);
+  ExpectIdentical(after_crossed, status_crossed, reference, status_reference);
+}
+
+// protocol: a warm start from the solver's own last solution, and one from another instance's
+// solution given to SetWarmStart(), both reach the optimum; on the same problem they need no
+// more iterations than a cold solve
+TEST_P(SolverSuite, WarmStartFromOwnAndFromSeededSolution) {
+  const ProtocolProblems pp = MakeProtocolProblems();
+  SolverHarness cold(GetParam());
+  QpSolution s_cold;
+  ExpectOptimal(pp.base, s_cold, cold.Solve(pp.base.problem, false, &s_cold));
+
+  SolverHarness own(GetParam());
+  QpSolution s_own;
+  ASSERT_EQ(own.Solve(pp.base.problem, false, &s_own), QpStatus::kSolved);
+  ExpectOptimal(pp.base, s_own, own.Solve(pp.base.problem, true, &s_own));
+  EXPECT_LE(s_own.info.iterations, s_cold.info.iterations) << "warm from its own solution";
+
+  SolverHarness seeded(GetParam());
+  seeded.Prepare(pp.base.problem);
+  seeded.solver().SetWarmStart(s_cold);
+  QpSolution s_seeded(pp.base.problem.dims());
+  ExpectOptimal(pp.base, s_seeded, seeded.Solve(pp.base.problem, true, &s_seeded));
+  EXPECT_LE(s_seeded.info.iterations, s_cold.info.iterations) << "warm from a seed";
+
+  // seeded with the base's solution, a nearby problem: solved (KKT checked by the harness)
+  SolverHarness nearby(GetParam());
+  nearby.Prepare(pp.nearby[0]);
+  nearby.solver().SetWarmStart(s_cold);
+  QpSolution s_nearby(pp.nearby[0].dims());
+  EXPECT_EQ(nearby.Solve(pp.nearby[0], true, &s_nearby), QpStatus::kSolved);
 }
 
 // a warm start from a different problem of the same size (the active set is wrong) still
@@ -226,6 +337,8 @@ TEST_P(SolverSuite, NoAllocationAfterSetup) {
   std::vector<QpStatus> statuses;
   statuses.reserve(64);
   std::int64_t allocations = 0;
+  QpSolution seed(base.problem.dims());
+  ASSERT_EQ(solver->Solve(base.problem, false, &seed), QpStatus::kSolved);
   {
     hector::test::AllocCounter counter;
     for (int rep = 0; rep < 2; ++rep) {
@@ -234,6 +347,8 @@ TEST_P(SolverSuite, NoAllocationAfterSetup) {
       for (const QpProblem& p : seq) statuses.push_back(solver->Solve(p, false, &s));
       statuses.push_back(solver->Solve(psd.problem, false, &s));
       statuses.push_back(solver->Solve(psd.problem, true, &s));
+      solver->SetWarmStart(seed);
+      statuses.push_back(solver->Solve(base.problem, true, &s));
       statuses.push_back(solver->Solve(infeasible.problem, false, &s));
       solver->Reset();
     }
@@ -241,7 +356,7 @@ TEST_P(SolverSuite, NoAllocationAfterSetup) {
   }
   EXPECT_EQ(allocations, 0) << "heap allocations during " << statuses.size() << " solves";
   for (std::size_t k = 0; k < statuses.size(); ++k) {
-    const bool infeasible_case = k % 24 == 23;
+    const bool infeasible_case = k % 25 == 24;
     EXPECT_EQ(statuses[k], infeasible_case ? QpStatus::kPrimalInfeasible : QpStatus::kSolved)
         << "solve " << k;
   }

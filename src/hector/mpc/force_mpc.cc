@@ -30,17 +30,19 @@ void ForceMpc::Setup(const MpcConfig& config, const SrbdParams& model_params) {
   ValidateMpcConfig(config);
   config_ = config;
   warnings_ = ResolveSrbdParams(model_params, config, &params_);
-  use_riccati_ = config.solver == "riccati";
+  // the solver by name, once (throws ConfigError naming the known ones)
+  solver_ = &qp::FindSolver(config.solver);
+  ocp_form_ = solver_->make_ocp != nullptr;
   qp_options_ = qp::QpOptions{};
-  // the riccati solver may run at its own tolerance (config/mpc.yaml: riccati_tolerance)
-  const double tolerance = use_riccati_ && config.riccati_tolerance > 0.0
+  // the stage-wise (riccati) solver may run at its own tolerance (config/mpc.yaml:
+  // riccati_tolerance)
+  const double tolerance = ocp_form_ && config.riccati_tolerance > 0.0
                                ? config.riccati_tolerance
                                : config.qp_tolerance;
   qp_options_.primal_tolerance = tolerance;
   qp_options_.dual_tolerance = tolerance;
   qp_options_.complementarity_tolerance = tolerance;
   qp_options_.max_iterations = config.qp_max_iterations;
-  qp_options_.warm_start = config.warm_start;
   const int h = config.horizon;
   horizon_.Allocate(h);
   condenser_.Allocate(h);
@@ -79,7 +81,7 @@ ForceMpc::DenseSlot* ForceMpc::FindDenseSlot() {
   if (static_cast<int>(dense_slots_.size()) < config_.dense_shape_cache) {
     dense_slots_.emplace_back();
     slot = &dense_slots_.back();
-    slot->solver = std::make_unique<qp::DenseSolver>();
+    slot->solver = solver_->make();
   }
   slot->dims = dims;
   slot->problem = qp::QpProblem(dims);
@@ -100,7 +102,8 @@ ForceMpc::SparseSlot* ForceMpc::FindSparseSlot() {
   if (static_cast<int>(sparse_slots_.size()) < config_.sparse_shape_cache) {
     sparse_slots_.emplace_back();
     slot = &sparse_slots_.back();
-    slot->solver = std::make_unique<qp::RiccatiSolver>();
+    // with the Riccati stage kernels compiled for the MPC's stage shapes (sparse_qp.h)
+    slot->solver = solver_->make_ocp(OcpStageKernels());
   }
   slot->dims = ocp_dims_;
   slot->problem = std::make_unique<qp::OcpQp>(ocp_dims_);
@@ -140,24 +143,23 @@ qp::QpStatus ForceMpc::SolveSparse(double* condense_s, double* solve_s) {
   slot->last_used = ++use_counter_;
   BuildOcpQp(horizon_, slot->problem.get());
   const Clock::time_point t1 = Clock::now();
-  if (!config_.warm_start || !sparse_warm_.valid) {
-    slot->solver->options().warm_start = config_.warm_start && slot->has_solution;
-  } else if (!SameFirstStance(horizon_, sparse_warm_)) {
-    // a touchdown or liftoff at step 0: the foot plan of the whole horizon moves with it and
-    // a cold start converges faster than any warm start (h = 50 walking: 12-16 iterations
-    // against 17-22 from the mapped or the stale iterate)
-    slot->solver->options().warm_start = false;
-  } else if (slot != last_sparse_ || !SameStanceLayout(horizon_, sparse_warm_)) {
-    // the stance legs changed since last tick (another pattern, or the same sizes with other
-    // legs): the last solution mapped foot by foot onto this layout is a better start than
-    // this solver's own iterate (from a gait period ago, or with the feet swapped)
-    MapWarmStart(horizon_, sparse_warm_, slot->solution.get());
-    slot->solver->SetWarmStart(*slot->solution);
-    slot->solver->options().warm_start = true;
-  } else {
-    slot->solver->options().warm_start = config_.warm_start && slot->has_solution;
+  bool warm = config_.warm_start && slot->has_solution;
+  if (config_.warm_start && sparse_warm_.valid) {
+    if (!SameFirstStance(horizon_, sparse_warm_)) {
+      // a touchdown or liftoff at step 0: the foot plan of the whole horizon moves with it and
+      // a cold start converges faster than any warm start (h = 50 walking: 12-16 iterations
+      // against 17-22 from the mapped or the stale iterate)
+      warm = false;
+    } else if (slot != last_sparse_ || !SameStanceLayout(horizon_, sparse_warm_)) {
+      // the stance legs changed since last tick (another pattern, or the same sizes with other
+      // legs): the last solution mapped foot by foot onto this layout is a better start than
+      // this solver's own iterate (from a gait period ago, or with the feet swapped)
+      MapWarmStart(horizon_, sparse_warm_, slot->solution.get());
+      slot->solver->SetOcpWarmStart(*slot->solution);
+      warm = true;
+    }
   }
-  const qp::QpStatus status = slot->solver->SolveOcp(*slot->problem, slot->solution.get());
+  const qp::QpStatus status = slot->solver->SolveOcp(*slot->problem, warm, slot->solution.get());
   const Clock::time_point t2 = Clock::now();
   *condense_s = Seconds(t0, t1);
   *solve_s = Seconds(t1, t2);
@@ -209,8 +211,8 @@ MpcStatus ForceMpc::Update(const MpcInput& input) {
     qp_iterations_ = 0;
     plan_.objective = HorizonCost(horizon_, inputs_);
   } else {
-    qp_status_ = use_riccati_ ? SolveSparse(&condense_s, &solve_s)
-                              : SolveDense(&condense_s, &solve_s);
+    qp_status_ = ocp_form_ ? SolveSparse(&condense_s, &solve_s)
+                           : SolveDense(&condense_s, &solve_s);
   }
   if (qp_status_ == qp::QpStatus::kSolved) {
     AcceptSolution();
@@ -235,14 +237,34 @@ MpcStatus ForceMpc::Update(const MpcInput& input) {
   return status_;
 }
 
-std::filesystem::path ForceMpc::DumpQp(const std::filesystem::path& folder, std::int64_t tick) {
+MpcDumpFiles ForceMpc::DumpQp(const std::filesystem::path& folder, std::int64_t tick) {
   HECTOR_DEMAND(setup_);
+  const std::string file = "qp_" + std::to_string(tick) + ".txt";
+  MpcDumpFiles files;
   qp::QpProblem qp(qp::QpDims{horizon_.num_inputs, horizon_.num_rows});
   condenser_.BuildConstraints(horizon_, &qp);
   condenser_.BuildCost(horizon_, &qp);
-  const std::filesystem::path path = folder / ("qp_" + std::to_string(tick) + ".txt");
-  qp::WriteDumpFile(qp, path);
-  return path;
+  files.condensed = folder / file;
+  qp::WriteDumpFile(qp, files.condensed);
+  if (ocp_form_) {
+    qp::OcpDims dims;
+    dims.nx.assign(horizon_.horizon + 1, 0);
+    dims.nu.assign(horizon_.horizon + 1, 0);
+    dims.ng.assign(horizon_.horizon + 1, 0);
+    FillOcpDims(horizon_, &dims);
+    qp::OcpQp ocp(dims);
+    BuildOcpQp(horizon_, &ocp);
+    // the condensed objective is the horizon cost minus that of zero inputs; the OCP's lacks
+    // the constant reference terms: this constant makes the two objectives equal
+    ocp.objective_constant = OcpCostOffset(ocp);
+    const std::filesystem::path dir = folder / "ocp";
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw ConfigError(dir.string(), 0, "", "cannot create OCP dump folder: " + ec.message());
+    files.ocp = dir / file;
+    qp::WriteOcpDumpFile(ocp, files.ocp);
+  }
+  return files;
 }
 
 }  // namespace hector::mpc

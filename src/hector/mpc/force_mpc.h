@@ -1,10 +1,11 @@
 // Force-and-moment MPC (SPEC sections 4-6, P section Force-and-moment-based MPC).
 //
-// One object per controller. Setup() validates the config and allocates everything for the
-// configured horizon; Update() linearizes the SRBD along the reference, builds the QP in the
-// configured form and solves it:
-//   solver "dense":   condensed QP (CondensedQpBuilder) + qp::DenseSolver (dual active set)
-//   solver "riccati": stage-wise OcpQp (BuildOcpQp) + qp::RiccatiSolver (interior point)
+// One object per controller. Setup() validates the config, looks the configured solver up in
+// qp/registry.h and allocates everything for the configured horizon; Update() linearizes the
+// SRBD along the reference, builds the QP in the form the solver takes and solves it:
+//   a solver of the stage-wise form ("riccati"): stage-wise OcpQp (BuildOcpQp), solved with
+//     the Riccati stage kernels compiled for the MPC's stage shapes (sparse_qp.h);
+//   a solver of dense QPs only ("dense"): condensed QP (CondensedQpBuilder);
 // and returns the first input as world wrenches [F1; F2; M1; M2], the predicted states and a
 // status. It never hands out an unsolved QP iterate: when a solve fails (any status but
 // kSolved, including the iteration limit) it returns the previous plan shifted one step and
@@ -16,8 +17,9 @@
 // entries). The first tick that meets a new shape allocates it; afterwards Update() does not
 // touch the heap (standing has one shape, a periodic gait a fixed set of shapes).
 //
-// Warm start (config warm_start): "dense" warm-starts each shape's solver from that shape's
-// last solution. "riccati" seeds every solve with the last successful solution: when the
+// Warm start (config warm_start; the qp::Solver protocol, qp_types.h): the condensed form
+// warm-starts each shape's solver from that shape's last solution. The stage-wise form seeds
+// every solve with the last successful solution: when the
 // stance legs of every step are those of that solve (and the same cached solver solved it),
 // the solver's own iterate; otherwise that solution stored foot-indexed and mapped onto the new
 // layout (OcpWarmStart, sparse_qp.h), so a stance boundary moving inside the horizon does not
@@ -36,10 +38,9 @@
 #include "hector/mpc/mpc_config.h"
 #include "hector/mpc/mpc_horizon.h"
 #include "hector/mpc/sparse_qp.h"
-#include "hector/qp/dense_solver.h"
 #include "hector/qp/ocp_qp.h"
 #include "hector/qp/qp_types.h"
-#include "hector/qp/riccati_solver.h"
+#include "hector/qp/registry.h"
 
 namespace hector::mpc {
 
@@ -57,6 +58,12 @@ struct MpcTimings {
   double condense_s = 0.0;  // QP matrices (condensed H, g, A or the OcpQp stages)
   double solve_s = 0.0;     // QP solver
   double total_s = 0.0;     // whole Update()
+};
+
+/// Files written by ForceMpc::DumpQp().
+struct MpcDumpFiles {
+  std::filesystem::path condensed;  // folder/qp_<tick>.txt (dense dump, SPEC section 6)
+  std::filesystem::path ocp;        // folder/ocp/qp_<tick>.txt (OCP dump), or empty
 };
 
 /// The MPC's current plan.
@@ -101,17 +108,21 @@ class ForceMpc {
   /// The linearized problem of the last Update().
   const MpcHorizon& horizon() const { return horizon_; }
 
-  /// Writes the condensed QP of the last Update() to folder/qp_<tick>.txt in the SPEC
-  /// section 6 dump format (whichever solver is configured). Allocates; not for the loop.
-  /// Returns the file written. Throws hector::ConfigError if it cannot be written.
-  std::filesystem::path DumpQp(const std::filesystem::path& folder, std::int64_t tick);
+  /// Writes the QP of the last Update(): the condensed QP to folder/qp_<tick>.txt in the SPEC
+  /// section 6 dump format (whichever solver is configured) and, when the MPC solves the
+  /// stage-wise form, that OcpQp to folder/ocp/qp_<tick>.txt in the OCP dump format
+  /// (qp/qp_dump.h, docs/qp_formats.md; folder/ocp is created). Both have the same minimizer
+  /// and the same optimal objective: the OCP dump's objective constant makes the two
+  /// objectives equal. Allocates; not for the loop. Throws hector::ConfigError if a file
+  /// cannot be written.
+  MpcDumpFiles DumpQp(const std::filesystem::path& folder, std::int64_t tick);
 
  private:
   struct DenseSlot {
     qp::QpDims dims;
     qp::QpProblem problem;
     qp::QpSolution solution;
-    std::unique_ptr<qp::DenseSolver> solver;
+    std::unique_ptr<qp::Solver> solver;
     bool has_solution = false;
     std::int64_t last_used = 0;
   };
@@ -119,7 +130,7 @@ class ForceMpc {
     qp::OcpDims dims;
     std::unique_ptr<qp::OcpQp> problem;
     std::unique_ptr<qp::OcpSolution> solution;
-    std::unique_ptr<qp::RiccatiSolver> solver;
+    std::unique_ptr<qp::OcpSolver> solver;
     bool has_solution = false;
     std::int64_t last_used = 0;
   };
@@ -135,7 +146,8 @@ class ForceMpc {
   SrbdParams params_;
   std::vector<std::string> warnings_;
   qp::QpOptions qp_options_;
-  bool use_riccati_ = false;
+  const qp::SolverEntry* solver_ = nullptr;  // the configured solver (qp/registry.h)
+  bool ocp_form_ = false;  // the solver takes the stage-wise form (SolverEntry::make_ocp)
   MpcHorizon horizon_;
   CondensedQpBuilder condenser_;
   std::vector<DenseSlot> dense_slots_;

@@ -1,8 +1,40 @@
 #include "hector/mpc/sparse_qp.h"
 
+#include <array>
+
 #include "hector/common/error.h"
+#include "hector/qp/riccati_kernels.h"
+
+// This file instantiates the Riccati stage kernels (qp/riccati_kernels.h) for the MPC's stage
+// shapes; its CMakeLists.txt compiles it with -ffp-contract=off, as that header requires.
 
 namespace hector::mpc {
+
+std::span<const qp::RiccatiSolver::StageKernels> OcpStageKernels() {
+  using K = qp::RiccatiSolver::StageKernels;
+  constexpr int nx = kReducedStateSize, one = kFootInputs, two = 2 * kFootInputs;
+  static const std::array<K, 5> kernels = {
+      K::For<two, nx, nx>(),  // double stance
+      K::For<one, nx, nx>(),  // single stance
+      K::For<0, nx, nx>(),    // flight
+      K::For<two, 0, nx>(),   // first stage (x0 folded into b_0), double stance
+      K::For<one, 0, nx>(),   // first stage, single stance
+  };
+  return kernels;
+}
+
+double OcpCostOffset(const qp::OcpQp& ocp) {
+  // objective of u = 0 and the states it rolls out to: x_{k+1} = A_k x_k + b_k
+  const qp::OcpDims& d = ocp.dims;
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(d.nx[0]);
+  double objective = 0.0;
+  for (int k = 0; k <= d.N; ++k) {
+    const qp::OcpStage& s = ocp.stages[k];
+    objective += 0.5 * x.dot(s.Q * x) + s.q.dot(x);
+    if (k < d.N) x = (s.A * x + s.b).eval();
+  }
+  return -objective;
+}
 
 void FillOcpDims(const MpcHorizon& hz, qp::OcpDims* dims) {
   const int h = hz.horizon;

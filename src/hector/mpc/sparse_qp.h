@@ -19,10 +19,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <span>
 #include <vector>
 
 #include "hector/mpc/mpc_horizon.h"
 #include "hector/qp/ocp_qp.h"
+#include "hector/qp/riccati_solver.h"
 
 namespace hector::mpc {
 
@@ -32,6 +34,20 @@ void FillOcpDims(const MpcHorizon& hz, qp::OcpDims* dims);
 
 /// Writes every stage of ocp (dims must equal FillOcpDims(hz)). No heap.
 void BuildOcpQp(const MpcHorizon& hz, qp::OcpQp* ocp);
+
+/// The Riccati solver's stage kernels compiled for the stage shapes FillOcpDims produces
+/// (qp/riccati_kernels.h): nx = kReducedStateSize with nu = 0, 1 or 2 stance feet times
+/// kFootInputs, and the first stage (nx = 0) with one or two stance feet. ForceMpc hands them
+/// to the solver it makes (qp::SolverEntry::make_ocp); static storage.
+std::span<const qp::RiccatiSolver::StageKernels> OcpStageKernels();
+
+/// The constant c for which the objective of BuildOcpQp's ocp plus c equals the condensed QP's
+/// objective (CondensedQpBuilder) without its objective_constant at the same inputs, i.e. the
+/// objective of the condensed dump (the dense dump format has no constant): both are the horizon
+/// cost (HorizonCost) up to a constant, and the condensed one without its constant is 0 at zero
+/// inputs, so c is minus the OCP objective of the zero-input rollout. Written into the OCP dump
+/// (ForceMpc::DumpQp) so that both dumps of a tick report the same optimum.
+double OcpCostOffset(const qp::OcpQp& ocp);
 
 /// Foot-indexed solution of the stage-wise MPC QP (column kNumLegs k + leg for step k).
 struct OcpWarmStart {

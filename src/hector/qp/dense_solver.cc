@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "hector/common/error.h"
 #include "hector/common/simd_clones.h"
 #include "hector/qp/cholesky_panel.h"
 
@@ -17,6 +18,9 @@ using Eigen::Map;
 using Eigen::VectorXd;
 
 bool IsFinite(double b) { return std::abs(b) < kInf; }
+
+// SetWarmStart(): multipliers below this fraction of the largest (or of 1) count as inactive
+constexpr double kWarmMultiplierFraction = 1e-9;
 
 // true when no entry of x[0, n) is infinite or NaN: x * 0 is +-0 for finite x and NaN
 // otherwise, summed in four independent lanes (vectorizes; Eigen's allFinite() compares and
@@ -288,7 +292,6 @@ DenseSolver::Inner DenseSolver::RunActiveSet(const QpProblem& p, int max_iter) {
   int refined = 0;
   bool skip_dual = false;  // after a refinement, check the refined lambda directly
   for (;;) {
-    if (iterations_ >= max_iter) return Inner::kMaxIter;
     const int q = q_;
     if (!skip_dual) {
     // Dual step: minimizer of the dual on W, then a line search that keeps lambda >= 0.
@@ -315,6 +318,8 @@ DenseSolver::Inner DenseSolver::RunActiveSet(const QpProblem& p, int max_iter) {
       }
     }
     if (block >= 0) {
+      // the limit is checked where an iteration starts, so K iterations fit a limit of K
+      if (iterations_ >= max_iter) return Inner::kMaxIter;
       ++iterations_;
       lam_.head(q) += alpha * (ls - lam_.head(q));
       Remove(block);
@@ -363,6 +368,7 @@ DenseSolver::Inner DenseSolver::RunActiveSet(const QpProblem& p, int max_iter) {
       skip_dual = true;
       continue;
     }
+    if (iterations_ >= max_iter) return Inner::kMaxIter;
     ++iterations_;
     const bool equality = Lower(p, best) == Upper(p, best);
     if (Add(p, best, best_side, equality, settings_.dependency_tol)) {
@@ -587,13 +593,50 @@ void DenseSolver::Accelerate(const QpProblem& p, double gscale, double hscale) {
   if (!xk_.allFinite()) xk_ = x_;
 }
 
+void DenseSolver::SetWarmStart(const QpSolution& guess) {
+  HECTOR_DEMAND(setup_);
+  HECTOR_DEMAND(guess.x.size() == n_ && guess.y_bound.size() == n_ &&
+                guess.y_constraint.size() == m_);
+  // the working set: every bound and row whose multiplier is nonzero, on the side of its sign
+  // (an interior-point multiplier of an inactive side is tiny, not zero: below this fraction
+  // of the largest it counts as zero); Solve() skips dependent ones and drops wrong ones
+  double ymax = 1.0;
+  for (int i = 0; i < n_; ++i) {
+    if (std::isfinite(guess.y_bound(i))) ymax = std::max(ymax, std::abs(guess.y_bound(i)));
+  }
+  for (int j = 0; j < m_; ++j) {
+    if (std::isfinite(guess.y_constraint(j))) {
+      ymax = std::max(ymax, std::abs(guess.y_constraint(j)));
+    }
+  }
+  const double threshold = kWarmMultiplierFraction * ymax;
+  const int capacity = static_cast<int>(warm_act_.size());
+  warm_count_ = 0;
+  for (int c = 0; c < n_ + m_ && warm_count_ < capacity; ++c) {
+    const double y = c < n_ ? guess.y_bound(c) : guess.y_constraint(c - n_);
+    if (!std::isfinite(y) || !(std::abs(y) > threshold)) continue;
+    warm_act_[warm_count_] = c;
+    warm_side_[warm_count_] = y > 0.0 ? 1 : -1;
+    ++warm_count_;
+  }
+  // the proximal center of a semidefinite H
+  has_warm_x_ = guess.x.allFinite();
+  if (has_warm_x_) warm_x_ = guess.x;
+}
+
 QpStatus DenseSolver::Solve(const QpProblem& p, bool warm_start, QpSolution* solution) {
   const auto t0 = std::chrono::steady_clock::now();
   SolveInfo& info = solution->info;
   info = SolveInfo{};
   auto finish = [&](QpStatus st) {
     info.status = st;
+    info.solver = name();
     info.iterations = iterations_;
+    if (st != QpStatus::kSolved) {
+      // the warm-start protocol (qp_types.h): a failed solve leaves no warm-start point
+      warm_count_ = 0;
+      has_warm_x_ = false;
+    }
     info.solve_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return st;
@@ -651,7 +694,7 @@ QpStatus DenseSolver::Solve(const QpProblem& p, bool warm_start, QpSolution* sol
       options_.max_iterations > 0 ? options_.max_iterations : std::max(1000, 10 * (n + m));
 
   // Proximal center (only used for semidefinite H).
-  const bool warm = warm_start && options_.warm_start;
+  const bool warm = warm_start;
   if (eps_ > 0.0 && warm && has_warm_x_) xk_ = warm_x_;
   else xk_.setZero();
   gk_ = p.g;

@@ -76,19 +76,28 @@ struct DenseSolverSettings {
   int max_prox_iterations = 5000;  // outer proximal-point steps
   double bulk_fraction = 0.3;      // add every violated row within this fraction of the worst
   int bulk_max = 1 << 30;          // at most this many extra additions per primal solve
-  double bulk_dependency_tol = 1e-4;
+  double bulk_dependency_tol = 1e-4;  // squared sine a bulk addition needs (well conditioned)
   int max_cg_iterations = 100;     // conjugate-gradient steps per proximal step (0: off)
-  int cg_stall = 5;                // stop CG after this many steps without a smaller step  // squared sine a bulk addition needs (well conditioned)
+  int cg_stall = 5;                // stop CG after this many steps without a smaller step
 };
 
+/// Dense dual active-set solver (file comment); name() is "dense".
 class DenseSolver : public Solver {
  public:
   DenseSolver() = default;
   explicit DenseSolver(const DenseSolverSettings& settings) : settings_(settings) {}
 
   std::string_view name() const override { return "dense"; }
+  /// Allocates for dims (O(n^2 + m)); clears the warm-start point.
   void Setup(const QpDims& dims, const QpOptions& options) override;
+  /// Solves p; warm (qp::Solver protocol) from the warm-start point's working set, re-factorized
+  /// with this p's H and A, and its x as the first proximal center.
   QpStatus Solve(const QpProblem& p, bool warm_start, QpSolution* solution) override;
+  /// Warm-start point from a primal-dual guess: the working set is every bound and row whose
+  /// multiplier is nonzero (above 1e-9 of the largest), on the side of its sign; x is the
+  /// proximal center.
+  void SetWarmStart(const QpSolution& guess) override;
+  /// Clears the warm-start point.
   void Reset() override { warm_count_ = 0; has_warm_x_ = false; }
 
   /// Size of the working set at the end of the last solve (for tests and benchmarks).

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "hector/common/error.h"
 #include "hector/qp/qps_reader.h"
@@ -62,7 +64,7 @@ class TokenReader {
     return true;
   }
 
-  double Number(const char* what, bool bound) {
+  double Number(const std::string& what, bool bound) {
     std::string_view t;
     if (!Next(&t)) {
       throw ConfigError(source_, token_line_, "",
@@ -81,16 +83,32 @@ class TokenReader {
     return bound ? std::clamp(v, -kInf, kInf) : v;
   }
 
-  int Size(const char* what) {
+  // a non-negative integer; hint is appended to the error
+  int Size(const std::string& what, std::string_view hint = "") {
     std::string_view t;
     if (!Next(&t)) throw ConfigError(source_, token_line_, "", std::string("missing ") + what);
     int v = -1;
     const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
     if (ec != std::errc() || ptr != t.data() + t.size() || v < 0) {
       throw ConfigError(source_, line_, "", std::string("bad ") + what + " '" + std::string(t) +
-                                                "' (first line must be 'n m')");
+                                                "'" + std::string(hint));
     }
     return v;
+  }
+
+  // the next token must be `label` (an OCP dump block label); what names it in the error
+  void Expect(std::string_view label, const std::string& what) {
+    std::string_view t;
+    if (!Next(&t)) {
+      throw ConfigError(source_, token_line_, "",
+                        "missing " + what + " (file ends early; expected '" + std::string(label) +
+                            "')");
+    }
+    if (t != label) {
+      throw ConfigError(source_, token_line_, "",
+                        "expected '" + std::string(label) + "' (" + what + "), got '" +
+                            std::string(t) + "'");
+    }
   }
 
   int line() const { return line_; }
@@ -103,18 +121,35 @@ class TokenReader {
   int token_line_ = 1;  // line of the last token read
 };
 
-void ReadMatrix(TokenReader* r, Eigen::MatrixXd* M, const char* what) {
+void ReadMatrix(TokenReader* r, Eigen::MatrixXd* M, const std::string& what) {
   for (Eigen::Index i = 0; i < M->rows(); ++i) {
     for (Eigen::Index j = 0; j < M->cols(); ++j) (*M)(i, j) = r->Number(what, false);
   }
 }
 
-void ReadVector(TokenReader* r, Eigen::VectorXd* v, const char* what, bool bound) {
+void ReadVector(TokenReader* r, Eigen::VectorXd* v, const std::string& what, bool bound) {
   for (Eigen::Index i = 0; i < v->size(); ++i) (*v)(i) = r->Number(what, bound);
 }
 
 std::string ReadAll(std::istream& in) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// one labelled OCP block: the label on its own line, then the matrix rows (or the vector)
+void WriteBlock(std::string_view label, const Eigen::MatrixXd& M, std::ostream& out) {
+  out << label << '\n';
+  if (M.size() > 0) WriteMatrix(M, out);
+}
+
+void WriteBlock(std::string_view label, const Eigen::VectorXd& v, bool bound, std::ostream& out) {
+  out << label << '\n';
+  if (v.size() > 0) WriteVector(v, bound, out);
+}
+
+void WriteSizes(std::string_view label, const std::vector<int>& sizes, std::ostream& out) {
+  out << label;
+  for (const int s : sizes) out << ' ' << s;
+  out << '\n';
 }
 
 }  // namespace
@@ -141,8 +176,8 @@ void WriteDumpFile(const QpProblem& p, const std::filesystem::path& path) {
 
 QpProblem ParseDump(std::istream& in, const std::string& source) {
   TokenReader r(ReadAll(in), source);
-  const int n = r.Size("n");
-  const int m = r.Size("m");
+  const int n = r.Size("n", " (first line must be 'n m')");
+  const int m = r.Size("m", " (first line must be 'n m')");
   if (r.line() != 1) throw ConfigError(source, r.line(), "", "first line must be 'n m'");
   QpProblem p(QpDims{n, m});
   ReadMatrix(&r, &p.H, "H");
@@ -166,6 +201,104 @@ QpProblem ReadDumpFile(const std::filesystem::path& path) {
   return ParseDump(in, path.string());
 }
 
+void WriteOcpDump(const OcpQp& ocp, std::ostream& out) {
+  const OcpDims& d = ocp.dims;
+  out << "ocp_qp " << d.N << '\n';
+  WriteSizes("nx", d.nx, out);
+  WriteSizes("nu", d.nu, out);
+  WriteSizes("ng", d.ng, out);
+  out << "objective_constant ";
+  WriteValue(ocp.objective_constant, out);
+  out << '\n';
+  for (int k = 0; k <= d.N; ++k) {
+    const OcpStage& s = ocp.stages[k];
+    out << "stage " << k << '\n';
+    WriteBlock("A", s.A, out);
+    WriteBlock("B", s.B, out);
+    WriteBlock("b", s.b, false, out);
+    WriteBlock("Q", s.Q, out);
+    WriteBlock("S", s.S, out);
+    WriteBlock("R", s.R, out);
+    WriteBlock("q", s.q, false, out);
+    WriteBlock("r", s.r, false, out);
+    WriteBlock("lbx", s.lbx, true, out);
+    WriteBlock("ubx", s.ubx, true, out);
+    WriteBlock("lbu", s.lbu, true, out);
+    WriteBlock("ubu", s.ubu, true, out);
+    WriteBlock("C", s.C, out);
+    WriteBlock("D", s.D, out);
+    WriteBlock("lg", s.lg, true, out);
+    WriteBlock("ug", s.ug, true, out);
+  }
+}
+
+void WriteOcpDumpFile(const OcpQp& ocp, const std::filesystem::path& path) {
+  std::ofstream out(path);
+  if (!out) throw ConfigError(path.string(), 0, "", "cannot open OCP dump file for writing");
+  WriteOcpDump(ocp, out);
+  out.flush();
+  if (!out) throw ConfigError(path.string(), 0, "", "error writing OCP dump file");
+}
+
+OcpQp ParseOcpDump(std::istream& in, const std::string& source) {
+  TokenReader r(ReadAll(in), source);
+  r.Expect("ocp_qp", "format name on the first line");
+  OcpDims d;
+  d.N = r.Size("N");
+  auto sizes = [&](std::string_view label, std::vector<int>* v) {
+    r.Expect(label, std::string(label) + " sizes");
+    v->resize(static_cast<std::size_t>(d.N) + 1);
+    for (int& s : *v) s = r.Size(std::string(label));
+  };
+  sizes("nx", &d.nx);
+  sizes("nu", &d.nu);
+  sizes("ng", &d.ng);
+  OcpQp ocp(d);
+  r.Expect("objective_constant", "objective constant");
+  ocp.objective_constant = r.Number("objective_constant", false);
+  for (int k = 0; k <= d.N; ++k) {
+    OcpStage& s = ocp.stages[k];
+    const std::string stage = "stage " + std::to_string(k);
+    r.Expect("stage", stage);
+    if (r.Size("stage index") != k) {
+      throw ConfigError(source, r.line(), "", "expected '" + stage + "'");
+    }
+    auto matrix = [&](std::string_view label, Eigen::MatrixXd* M) {
+      const std::string what = std::string(label) + " of " + stage;
+      r.Expect(label, what);
+      ReadMatrix(&r, M, what);
+    };
+    auto vector = [&](std::string_view label, Eigen::VectorXd* v, bool bound) {
+      const std::string what = std::string(label) + " of " + stage;
+      r.Expect(label, what);
+      ReadVector(&r, v, what, bound);
+    };
+    matrix("A", &s.A);
+    matrix("B", &s.B);
+    vector("b", &s.b, false);
+    matrix("Q", &s.Q);
+    matrix("S", &s.S);
+    matrix("R", &s.R);
+    vector("q", &s.q, false);
+    vector("r", &s.r, false);
+    vector("lbx", &s.lbx, true);
+    vector("ubx", &s.ubx, true);
+    vector("lbu", &s.lbu, true);
+    vector("ubu", &s.ubu, true);
+    matrix("C", &s.C);
+    matrix("D", &s.D);
+    vector("lg", &s.lg, true);
+    vector("ug", &s.ug, true);
+  }
+  std::string_view extra;
+  if (r.Next(&extra)) {
+    throw ConfigError(source, r.line(), "",
+                      "trailing data '" + std::string(extra) + "' after stage " +
+                          std::to_string(d.N) + " (wrong sizes?)");
+  }
+  return ocp;
+}
+
 QpFileFormat DetectQpFileFormat(std::string_view head) {
   std::size_t pos = 0;
   // skip blank lines and QPS '*' comment lines
@@ -179,6 +312,7 @@ QpFileFormat DetectQpFileFormat(std::string_view head) {
     }
     line = line.substr(first);
     if (line.starts_with("NAME") || line.starts_with("ROWS")) return QpFileFormat::kQps;
+    if (line.starts_with("ocp_qp ") || line.starts_with("ocp_qp\t")) return QpFileFormat::kOcpDump;
     // dump: exactly two non-negative integers on the first line
     std::istringstream is{std::string(line)};
     long long n = -1, m = -1;
@@ -194,7 +328,7 @@ QpFileFormat DetectQpFileFormat(std::string_view head) {
   return QpFileFormat::kUnknown;
 }
 
-QpProblem ReadQpFile(const std::filesystem::path& path, std::string* name) {
+QpFileContent ReadAnyQpFile(const std::filesystem::path& path) {
   std::ifstream in(path);
   if (!in) throw ConfigError(path.string(), 0, "", "cannot open QP file");
   // sniff the first 4 KiB
@@ -203,14 +337,27 @@ QpProblem ReadQpFile(const std::filesystem::path& path, std::string* name) {
   head.resize(static_cast<std::size_t>(in.gcount()));
   in.clear();
   in.seekg(0);
-  if (name) *name = path.stem().string();
-  switch (DetectQpFileFormat(head)) {
-    case QpFileFormat::kDump: return ParseDump(in, path.string());
-    case QpFileFormat::kQps: return ParseQps(in, path.string());
+  QpFileContent content;
+  content.name = path.stem().string();
+  content.format = DetectQpFileFormat(head);
+  switch (content.format) {
+    case QpFileFormat::kDump: content.dense = ParseDump(in, path.string()); return content;
+    case QpFileFormat::kQps: content.dense = ParseQps(in, path.string()); return content;
+    case QpFileFormat::kOcpDump:
+      content.ocp = ParseOcpDump(in, path.string());
+      content.dense = OcpToQp(content.ocp);
+      return content;
     case QpFileFormat::kUnknown: break;
   }
   throw ConfigError(path.string(), 1, "",
-                    "unknown QP file format (expected a QPS file or a dump starting with 'n m')");
+                    "unknown QP file format (expected a QPS file, a dump starting with 'n m' or "
+                    "an OCP dump starting with 'ocp_qp N')");
+}
+
+QpProblem ReadQpFile(const std::filesystem::path& path, std::string* name) {
+  QpFileContent content = ReadAnyQpFile(path);
+  if (name) *name = content.name;
+  return std::move(content.dense);
 }
 
 }  // namespace hector::qp

@@ -58,14 +58,16 @@ struct QpOptions {
   double primal_tolerance = 1e-9;       // scaled primal residual at "solved"
   double dual_tolerance = 1e-9;         // scaled dual residual at "solved"
   double complementarity_tolerance = 1e-9;
-  int max_iterations = 1000;            // 0 = solver default
-  bool warm_start = true;               // use the previous active set / iterate if given
+  int max_iterations = 1000;            // iterations a solve may take; one that needs more
+                                        // ends kMaxIterations (0 = solver default)
   bool verbose = false;
 };
 
 /// Per-solve report.
 struct SolveInfo {
   QpStatus status = QpStatus::kNotSetUp;
+  std::string_view solver;         // registered name of the solver that produced this result
+                                   // ("dense", "riccati"; what "auto" picked), static storage
   int iterations = 0;
   double primal_residual = 0.0;    // scaled, see ComputeKkt
   double dual_residual = 0.0;      // scaled
@@ -104,19 +106,38 @@ KktResiduals ComputeKkt(const QpProblem& p, const QpSolution& s);
 /// Objective 1/2 x'Hx + g'x + objective_constant.
 double Objective(const QpProblem& p, const Eigen::VectorXd& x);
 
-/// Common interface of the project's QP solvers (STYLE.md section 10).
-/// Setup() allocates for the given dims; Solve() never touches the heap afterwards.
+/// Common interface of the project's QP solvers (STYLE.md section 10) and their one warm-start
+/// protocol. Setup() allocates for the given dims; Solve() and SetWarmStart() never touch the
+/// heap afterwards.
+///
+/// Warm start. A solver keeps at most one warm-start point, in its own form (the dense solver's
+/// working set and x, the interior point's primal-dual iterate):
+///   - every Solve() that ends kSolved makes its solution the warm-start point;
+///   - SetWarmStart(guess) makes an external primal-dual point the warm-start point (a caller
+///     that keeps several solver instances, one per problem shape, carries a solution across
+///     them this way);
+///   - Setup(), Reset() and a Solve() that ends in any other status clear it.
+/// Solve(p, warm_start = true, ...) starts from the warm-start point if there is one, even when
+/// H and A changed since, and cold otherwise; Solve(p, warm_start = false, ...) starts cold, and
+/// a cold solve's result depends on p and the options only, never on what was solved or seeded
+/// before. A warm solve meets the same tolerances and reports the same statuses as a cold one
+/// (a solver may repeat a failed warm solve cold; SolveInfo::iterations then counts both).
 class Solver {
  public:
   virtual ~Solver() = default;
   virtual std::string_view name() const = 0;
-  /// Allocates the workspace for problems of size dims. May be called again to resize.
+  /// Allocates the workspace for problems of size dims. May be called again to resize. Clears
+  /// the warm-start point.
   virtual void Setup(const QpDims& dims, const QpOptions& options) = 0;
-  /// Solves p (dims must match Setup). If warm_start is true and the solver supports it, the
-  /// previous solve's active set / iterate is reused even when H and A changed.
-  /// solution must be sized for dims (QpSolution(dims)); it is filled, never with NaN.
+  /// Solves p (dims must match Setup), warm or cold as the class comment says. solution must be
+  /// sized for dims (QpSolution(dims)); it is filled, never with NaN, and info.solver names the
+  /// solver that produced it. Returns solution->info.status.
   virtual QpStatus Solve(const QpProblem& p, bool warm_start, QpSolution* solution) = 0;
-  /// Forgets any warm-start information.
+  /// Makes guess the warm-start point of the next warm Solve(): x, and the multipliers y_bound
+  /// and y_constraint in the QpSolution sign convention (y < 0 at a lower bound, y > 0 at an
+  /// upper bound, 0 inactive), sized for the dims of Setup(). Non-finite entries count as 0.
+  virtual void SetWarmStart(const QpSolution& guess) = 0;
+  /// Clears the warm-start point.
   virtual void Reset() = 0;
 };
 

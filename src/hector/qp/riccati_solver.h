@@ -16,12 +16,13 @@
 // columns only, and the Schur complement left in the trailing block is the next cost-to-go
 // Hessian P_k (no nx x nx factorization except at stage 0 when nx[0] > 0). [B A], G = [D C]
 // and the stage Hessian are compressed (exact zeros dropped) once per solve, so the products
-// follow the data's sparsity (SRBD: A = I + dt Ac, most of B and D zero); everything runs in
-// hand-written loops on memory sized at setup. The stage step of the factorization
-// (FactorizeStage) and of the Newton sweeps (BackwardStage / ForwardStage) are compiled for the
-// SRBD sizes (nx = 12 with nu = 0, 5, 10, and the first stage nx = 0 with nu = 5, 10), so
-// their short loops, triangular solves and the Cholesky panel updates have compile-time trip
-// counts; other sizes use the same code with runtime sizes. The per-side
+// follow the data's sparsity (an MPC's A = I + dt Ac, most of B and D zero); everything runs
+// in hand-written loops on memory sized at setup. The stage step of the factorization
+// (FactorizeStage) and of the Newton sweeps (BackwardStage / ForwardStage) live in
+// riccati_kernels.h as templates on the stage sizes: the solver compiles them for runtime
+// sizes, and a caller with known stage shapes compiles them for those (StageKernels below, the
+// MPC's in mpc/sparse_qp.cc) and passes them to the constructor, so that their short loops,
+// triangular solves and Cholesky panel updates get compile-time trip counts. The per-side
 // work (barrier weights Sigma, the right-hand side rho, slack / multiplier steps and the
 // fraction-to-the-boundary step, the residuals and the iterate update) runs over compact
 // lists of the finite sides, built once per solve (the MPC's stages have 42 row slots but
@@ -52,10 +53,10 @@
 // Farkas-type certificates built from diverging dual / primal directions (heuristic, checked
 // when iterations stall or steps blow up); kMaxIterations otherwise. Output never holds NaN.
 //
-// Warm start (SolveOcp only; the dense Solve() always starts cold): interior points warm-start
-// poorly. A warm solve that does not reach kSolved is repeated cold. With warm_start (and a
-// previous solved call, or an external iterate given by SetWarmStart(), which a caller with
-// several solver instances uses to carry the last solution across shapes)
+// Warm start (the protocol of qp::Solver, qp_types.h, for Solve() and SolveOcp() alike; the
+// dense Solve() runs the single-stage OCP): interior points warm-start poorly, so a warm solve
+// that does not reach kSolved is repeated cold. From the warm-start point (the last solved
+// call's iterate, or an external point given by SetOcpWarmStart() / SetWarmStart())
 // the previous primal iterate (z, pi, equality multipliers) is the starting point, the slacks
 // are the new distances to the bounds and the multipliers the previous ones, both floored at
 // 1e-2 and scaled up together until lam s >= 0.1 (keeping the previous active set's
@@ -64,12 +65,13 @@
 // 2x fewer than cold starts); after a larger change (a stage's contact switch) it can cost
 // iterations, so time-critical callers should measure both.
 //
-// Memory: SetupOcp()/Setup() allocate every buffer; SolveOcp()/Solve() never touch the heap for
-// OCP stage sizes (for very large dense single-stage problems Eigen's GEMM may need blocking
+// Memory: the constructor copies the stage kernels; SetupOcp()/Setup() allocate every buffer;
+// SolveOcp()/Solve() never touch the heap for OCP stage sizes (for very large dense single-stage problems Eigen's GEMM may need blocking
 // buffers above its stack limit).
 #pragma once
 
 #include <Eigen/Core>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -79,32 +81,45 @@
 namespace hector::qp {
 
 /// Riccati-based interior-point QP solver; name() is "riccati".
-class RiccatiSolver : public Solver {
+class RiccatiSolver : public OcpSolver {
  public:
+  class StageKernels;
+
+  /// A solver with the generic (runtime-size) stage kernels only.
   RiccatiSolver() = default;
+  /// A solver that runs fixed_stages (kernels compiled for given stage shapes,
+  /// riccati_kernels.h) on every stage of a listed shape (the first that fits; a size of -1
+  /// fits any), the generic kernels elsewhere.
+  explicit RiccatiSolver(std::span<const StageKernels> fixed_stages);
+  RiccatiSolver(const RiccatiSolver&) = delete;
+  RiccatiSolver& operator=(const RiccatiSolver&) = delete;
 
   std::string_view name() const override { return "riccati"; }
 
   /// Dense QP as a single stage (N = 0, nx = 0, nu = n, ng = m). Allocates everything.
   void Setup(const QpDims& dims, const QpOptions& options) override;
-  /// Solves the dense QP p through the OCP path (O(n^3) per iteration). Always starts cold
-  /// (warm_start is ignored, so warm and cold solves agree exactly).
+  /// Solves the dense QP p through the OCP path (O(n^3) per iteration), warm or cold (qp::Solver
+  /// protocol).
   QpStatus Solve(const QpProblem& p, bool warm_start, QpSolution* solution) override;
-  /// Forgets the previous iterate (warm-start information).
+  /// Warm-start point for Solve(): guess.x, y_bound, y_constraint as the single stage's u, y_u,
+  /// y_g (see SetOcpWarmStart()).
+  void SetWarmStart(const QpSolution& guess) override;
+  /// Clears the warm-start point.
   void Reset() override { have_previous_ = false; }
 
-  /// Allocates the workspace for OCPs of size dims with options (tolerances, iterations).
-  void SetupOcp(const OcpDims& dims, const QpOptions& options);
-  /// Solves qp (dims must equal SetupOcp's), fills solution (constructed with the same dims).
-  /// Uses options.warm_start to decide whether the previous iterate seeds this solve.
-  QpStatus SolveOcp(const OcpQp& qp, OcpSolution* solution);
-  /// Seeds the next SolveOcp() (when options().warm_start is set) with an external iterate in
-  /// place of the previous solution: x, u, pi and the signed row multipliers y_x, y_u, y_g
-  /// (OcpSolution convention: y > 0 upper side, y < 0 lower side), all with this solver's
-  /// dims. The warm start then works as after a solved call: slacks from the new bounds, the
-  /// multipliers (|y| on the signalled side, 0 on the other) floored and scaled, and a warm
-  /// solve that fails is repeated cold. No heap allocation.
-  void SetWarmStart(const OcpSolution& guess);
+  /// Allocates the workspace for OCPs of size dims with options (tolerances, iterations) and
+  /// gives every stage its kernels (fixed where the shape is listed). Clears the warm-start
+  /// point.
+  void SetupOcp(const OcpDims& dims, const QpOptions& options) override;
+  /// Solves qp (dims must equal SetupOcp's), fills solution (constructed with the same dims),
+  /// warm or cold (qp::Solver protocol).
+  QpStatus SolveOcp(const OcpQp& qp, bool warm_start, OcpSolution* solution) override;
+  /// Makes guess the warm-start point of the next warm SolveOcp(): x, u, pi and the signed row
+  /// multipliers y_x, y_u, y_g (OcpSolution convention: y > 0 upper side, y < 0 lower side),
+  /// all with this solver's dims. The warm start then works as after a solved call: slacks
+  /// from the new bounds, the multipliers (|y| on the signalled side, 0 on the other) floored
+  /// and scaled, and a warm solve that fails is repeated cold. No heap allocation.
+  void SetOcpWarmStart(const OcpSolution& guess) override;
 
   /// Which compiled version of the solvers' hot loops (this iteration and the dense solver's
   /// factorization, hector/common/simd_clones.h) runs on this CPU: "x86-64-v3 (AVX2)" or
@@ -112,14 +127,16 @@ class RiccatiSolver : public Solver {
   /// when the build already targets a newer CPU (HECTOR_NATIVE) or the compiler has no clones.
   static std::string_view SimdPath();
 
-  /// Options given at setup (they may be changed between solves).
-  QpOptions& options() { return options_; }
+  /// Options given at setup.
+  const QpOptions& options() const { return options_; }
   const OcpDims& ocp_dims() const { return dims_; }
+  /// Number of stages of the current setup that run kernels compiled for their shape.
+  int fixed_stage_count() const;
 
  private:
   // Sparse matrix in compressed columns (or rows) with capacity fixed at setup; filled at the
   // start of every solve from the dense stage data (exact zeros are dropped), so the solve
-  // exploits whatever zero pattern the data has (SRBD: A = I + dt Ac, B and D mostly zero).
+  // exploits whatever zero pattern the data has (an MPC: A = I + dt Ac, B and D mostly zero).
   struct Compressed {
     std::vector<int> ptr;     // outer + 1
     std::vector<int> idx;     // inner index of each nonzero (ascending per outer index)
@@ -171,8 +188,8 @@ class RiccatiSolver : public Solver {
   bool CheckPrimalInfeasible(const OcpQp& qp);
   void WriteSolution(QpStatus status, int iterations, OcpSolution* sol);
   // Riccati step of stage k (Factorize's backward loop body); NU, NX, NX1 >= 0 fix the
-  // stage sizes at compile time (SRBD stages), -1 reads them from the stage; returns the
-  // number of regularized pivots
+  // stage sizes at compile time, -1 reads them from the stage; returns the number of
+  // regularized pivots (riccati_kernels.h)
   template <int NU, int NX, int NX1>
   int FactorizeStage(const OcpQp& qp, int k);
   // SolveNewton's backward (gradient p_k, input term l_u) and forward (step, pi_k, row steps)
@@ -185,16 +202,14 @@ class RiccatiSolver : public Solver {
   void BackwardStage(int k, const double* grad, const double* rdv, PrdMode prd);
   template <int NU, int NX, int NX1>
   void ForwardStage(int k, const double* rdv, double* check, bool need_pi);
-  // calls f(nu, nx, nx1) with std::integral_constant sizes for the SRBD stage sizes of
-  // stage k (as Factorize dispatches), with -1 (runtime sizes) otherwise
-  template <class F>
-  void DispatchStage(int k, F&& f) const;
 
   QpOptions options_;
   OcpDims dims_;
   bool is_setup_ = false;
   bool have_previous_ = false;
   std::vector<Stage> st_;
+  std::vector<StageKernels> fixed_stages_;  // the constructor's list
+  std::vector<StageKernels> stage_kernels_;  // per stage: fixed for its shape, else generic
   int nz_ = 0, nc_ = 0, npi_ = 0, nxs_ = 0;
 
   // iterate
@@ -256,6 +271,29 @@ class RiccatiSolver : public Solver {
   OcpQp dense_qp_;
   OcpSolution dense_sol_;
   QpDims qp_dims_;
+};
+
+/// RiccatiSolver's stage steps compiled for one stage shape: nu inputs, nx states, nx1 next
+/// states (-1: any, the generic kernels). Made by For<NU, NX, NX1>() (riccati_kernels.h, in a
+/// source file compiled as that header says); a plain value (three sizes and three function
+/// pointers), cheap to copy.
+class RiccatiSolver::StageKernels {
+ public:
+  /// The kernels compiled for NU inputs, NX states and NX1 next states (each >= 0, or -1 for a
+  /// runtime size). Defined in riccati_kernels.h.
+  template <int NU, int NX, int NX1>
+  static StageKernels For();
+
+  int nu() const { return nu_; }
+  int nx() const { return nx_; }
+  int nx1() const { return nx1_; }
+
+ private:
+  friend class RiccatiSolver;
+  int nu_ = -1, nx_ = -1, nx1_ = -1;
+  int (RiccatiSolver::*factorize_)(const OcpQp&, int) = nullptr;
+  void (RiccatiSolver::*backward_)(int, const double*, const double*, PrdMode) = nullptr;
+  void (RiccatiSolver::*forward_)(int, const double*, double*, bool) = nullptr;
 };
 
 }  // namespace hector::qp
