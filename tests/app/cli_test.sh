@@ -90,10 +90,15 @@ for key in name format solver status objective primal_residual dual_residual ite
 done
 contains "qp solved" "$tmp/qp.json" '"status": *"solved"'
 contains "qp auto picks dense" "$tmp/qp.json" '"solver": *"dense"'
-# auto on a problem only the interior point solves (the dense solver ends max_iterations)
-$hector qp solve "$qpdata/maros/qps/QSCRS8.QPS" --reps 1 > "$tmp/qscrs8.txt" 2>&1
-check "qp auto QSCRS8" 0 $?
-contains "qp auto QSCRS8 by riccati" "$tmp/qscrs8.txt" "solved *solver riccati"
+# auto on a linear program with a quadratic part (QSC205: 11 of 203 variables with curvature)
+# runs the interior point; with --max-iterations 3 it fails and the dense solver does not
+# finish either: exit 1, both attempts named
+$hector qp solve "$qpdata/maros/qps/QSC205.QPS" --reps 1 > "$tmp/qsc205.txt" 2>&1
+check "qp auto QSC205" 0 $?
+contains "qp auto QSC205 by riccati" "$tmp/qsc205.txt" "solved *solver riccati"
+$hector qp solve "$qpdata/maros/qps/QSC205.QPS" --reps 1 --max-iterations 3 > "$tmp/qsc205_3.txt" 2>&1
+check "qp auto QSC205 at 3 iterations" 1 $?
+contains "qp auto fallback named" "$tmp/qsc205_3.txt" "(after riccati max_iterations)"
 printf '2 1\n1 0 0 1\n0 0\n1 1\n-1e20 -1e20\n1e20 1e20\n3\n1\n' > "$tmp/infeasible.txt"
 $hector qp solve "$tmp/infeasible.txt" > "$tmp/inf.txt" 2>&1
 check "qp infeasible exits 1" 1 $?

@@ -51,7 +51,8 @@ fs::path DataDir() { return fs::path(HECTOR_QP_DATA_DIR); }
 //     problems, among them QPCBOEI2 (dual residual 1: the only positive definite one) and
 //     ZECEVIC2 (n = 2); VALUES has a slightly negative eigenvalue (-1.3e-5), which its
 //     convexity check reports (the dense solver's proximal shift absorbs it and solves);
-//   auto: QFFFFF80, where both fail (riccati first, then dense; the smaller residual is kept).
+//   auto: QFFFFF80, where both fail (riccati first, then dense; the smaller residual is kept);
+//     with the solvers' own iteration budgets it solves it (MarosAuto below).
 const std::map<std::string, std::map<std::string, QpStatus>>& KnownFailures() {
   static const std::map<std::string, std::map<std::string, QpStatus>> table = {
       {"dense",
@@ -132,10 +133,11 @@ struct Outcome {
   int iterations = 0;
 };
 
-Outcome SolveReference(const std::string& solver, const Reference& r) {
+Outcome SolveReference(const std::string& solver, const Reference& r,
+                       const QpOptions& options = QpOptions{}) {
   EXPECT_TRUE(fs::exists(r.file)) << "QP data file missing: " << r.file;
   const QpProblem p = ReadQpFile(r.file);
-  SolverHarness h(solver);
+  SolverHarness h(solver, options);
   QpSolution s;
   Outcome o;
   o.status = h.Solve(p, false, &s);  // the harness checks that "solved" is backed by the KKT
@@ -210,6 +212,23 @@ TEST_P(MarosTest, Solve) {
 #if HECTOR_MAROS_LARGE
 
 INSTANTIATE_TEST_SUITE_P(Large, MarosTest, ::testing::ValuesIn(Params(Maros(), IsLarge)), Name);
+
+// where "auto" fails at the default QpOptions (1000 iterations), it solves with each solver's
+// own iteration budget (max_iterations = 0: dense max(1000, 10 (n + m)), riccati 200), the
+// default of `hector qp solve`: QFFFFF80 (riccati numerical_error, then dense in 1340
+// iterations), so auto solves all 56 problems there
+TEST(MarosAuto, SolvesItsKnownFailuresWithTheSolversOwnBudgets) {
+  QpOptions own_budgets;
+  own_budgets.max_iterations = 0;
+  ASSERT_FALSE(KnownFailures().at("auto").empty());
+  for (const auto& [name, status] : KnownFailures().at("auto")) {
+    const Reference& r = Find(Maros(), name);
+    const Outcome o = SolveReference("auto", r, own_budgets);
+    Print("auto", r, o);
+    EXPECT_EQ(o.status, QpStatus::kSolved) << name << ": " << StatusName(o.status);
+    EXPECT_LE(o.error, kObjectiveTolerance) << name;
+  }
+}
 
 #else
 

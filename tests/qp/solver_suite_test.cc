@@ -368,7 +368,6 @@ std::string SolverParamName(const ::testing::TestParamInfo<std::string>& info) {
 
 INSTANTIATE_TEST_SUITE_P(AllSolvers, SolverSuite, ::testing::ValuesIn(SolverNames()),
                          SolverParamName);
-GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(SolverSuite);
 
 // random feasible QPs of MPC sizes, n from 12 to 600, one test per (solver, case)
 struct RandomCase {
@@ -432,7 +431,6 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Combine(::testing::ValuesIn(SolverNames()),
                        ::testing::Range(0, static_cast<int>(RandomCases().size()))),
     RandomParamName);
-GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(RandomQpTest);
 
 }  // namespace
 }  // namespace hector::qp::test

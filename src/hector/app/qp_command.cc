@@ -25,6 +25,7 @@ struct QpSolveArgs {
   std::vector<std::string> files;
   std::string solver = "auto";
   int reps = 20;
+  int max_iterations = 0;  // 0: each solver's own default
   bool json = false;
 };
 
@@ -82,7 +83,8 @@ std::string EarlierAttempts(const qp::Solver& solver) {
   return out;
 }
 
-QpSolveResult SolveFile(const std::string& file, const qp::SolverEntry& entry, int reps) {
+QpSolveResult SolveFile(const std::string& file, const qp::SolverEntry& entry, int reps,
+                        const qp::QpOptions& options) {
   const qp::QpFileContent content = qp::ReadAnyQpFile(file);
   QpSolveResult r;
   r.name = content.name;
@@ -93,14 +95,14 @@ QpSolveResult SolveFile(const std::string& file, const qp::SolverEntry& entry, i
   if (content.format == qp::QpFileFormat::kOcpDump && entry.make_ocp != nullptr) {
     // the stage-wise form as it is, with the MPC's compiled stage kernels where shapes fit
     const std::unique_ptr<qp::OcpSolver> solver = entry.make_ocp(mpc::OcpStageKernels());
-    solver->SetupOcp(content.ocp.dims, qp::QpOptions{});
+    solver->SetupOcp(content.ocp.dims, options);
     qp::OcpSolution ocp_solution(content.ocp.dims);
     times = TimeSolves(reps, [&] { solver->SolveOcp(content.ocp, false, &ocp_solution); });
     qp::OcpSolutionToQp(ocp_solution, &solution);
     r.attempts = EarlierAttempts(*solver);
   } else {
     const std::unique_ptr<qp::Solver> solver = entry.make();
-    solver->Setup(p.dims(), qp::QpOptions{});
+    solver->Setup(p.dims(), options);
     times = TimeSolves(reps, [&] { solver->Solve(p, false, &solution); });
     r.attempts = EarlierAttempts(*solver);
   }
@@ -141,9 +143,11 @@ void PrintResult(const QpSolveResult& r, bool json) {
 
 void RunQpSolve(const QpSolveArgs& args) {
   const qp::SolverEntry& entry = qp::FindSolver(args.solver);
+  qp::QpOptions options;  // tolerances 1e-9
+  options.max_iterations = args.max_iterations;
   int failed = 0;
   for (const std::string& file : args.files) {
-    const QpSolveResult r = SolveFile(file, entry, args.reps);
+    const QpSolveResult r = SolveFile(file, entry, args.reps, options);
     PrintResult(r, args.json);
     if (r.status != qp::QpStatus::kSolved) ++failed;
   }
@@ -174,6 +178,11 @@ void AddQpCommand(CLI::App* app) {
   solve->add_option("--reps", args->reps, "Cold solves per problem; solve_time_s is their median")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  solve->add_option("--max-iterations", args->max_iterations,
+                    "Iteration limit per solve; 0: each solver's own (dense max(1000, 10 (n + m)), "
+                    "riccati 200)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   solve->add_flag("--json", args->json, "One JSON object per problem and line");
   solve->callback([args] { RunQpSolve(*args); });
 }

@@ -1,4 +1,5 @@
-// `hector qp solve FILE... [--solver NAME] [--reps N] [--json]` (SPEC sections 6 and 12).
+// `hector qp solve FILE... [--solver NAME] [--reps N] [--max-iterations N] [--json]` (SPEC
+// sections 6 and 12).
 #pragma once
 
 namespace CLI {
@@ -15,7 +16,8 @@ namespace hector::app {
 /// (qp::ComputeKkt on the dense form), iterations and solve time. An OCP dump goes to solvers of
 /// the stage-wise form as it is (with the MPC's compiled stage kernels, mpc/sparse_qp.h) and to
 /// the others as its dense form (qp/ocp_qp.h OcpToQp). solve_time_s is the median of --reps
-/// (default 20) cold solves after one setup. --json prints one object per line with the keys
+/// (default 20) cold solves after one setup, at tolerances 1e-9 and --max-iterations (default 0:
+/// each solver's own limit). --json prints one object per line with the keys
 /// name, format, solver, status, objective, primal_residual, dual_residual, iterations,
 /// solve_time_s. Sets exit code 1 if any solve does not end "solved"; bad files and unknown
 /// solvers throw hector::ConfigError (exit 2).

@@ -55,13 +55,20 @@ class AutoSolver : public OcpSolver {
   explicit AutoSolver(std::span<const RiccatiSolver::StageKernels> fixed_stages);
 
   std::string_view name() const override { return "auto"; }
+  /// Sets up both sub-solvers for dense QPs of dims.
   void Setup(const QpDims& dims, const QpOptions& options) override;
+  /// Solves p by the rule and fallback of the file comment.
   QpStatus Solve(const QpProblem& p, bool warm_start, QpSolution* solution) override;
+  /// Seeds both sub-solvers with guess.
   void SetWarmStart(const QpSolution& guess) override;
+  /// Clears both sub-solvers' warm-start points.
   void Reset() override;
 
+  /// Sets up riccati for OCPs of dims and dense for their dense form.
   void SetupOcp(const OcpDims& dims, const QpOptions& options) override;
+  /// Solves qp by the rule and fallback of the file comment (dense on OcpToQp(qp)).
   QpStatus SolveOcp(const OcpQp& qp, bool warm_start, OcpSolution* solution) override;
+  /// Seeds riccati with guess and dense with its dense form.
   void SetOcpWarmStart(const OcpSolution& guess) override;
 
   /// The sub-solver runs of the last solve, in order (one or two).

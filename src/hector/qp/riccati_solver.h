@@ -284,6 +284,7 @@ class RiccatiSolver::StageKernels {
   template <int NU, int NX, int NX1>
   static StageKernels For();
 
+  /// The sizes the kernels are compiled for (-1: any).
   int nu() const { return nu_; }
   int nx() const { return nx_; }
   int nx1() const { return nx1_; }
