@@ -227,7 +227,7 @@ QpStatus RiccatiSolver::Solve(const QpProblem& p, bool warm_start, QpSolution* s
 }
 
 // ---------------------------------------------------------------------------------------------
-// factorization kernels
+// stage data: compressed blocks and the convexity check
 
 HECTOR_SIMD_CLONES
 void RiccatiSolver::PrepareStages(const OcpQp& qp) {
