@@ -2,6 +2,12 @@
 # control::ControllerConfig (src/hector/control/hector_controller.h), values its defaults.
 state_source: ground_truth    # ground_truth (cheater) | estimator (not available yet)
 mpc_rate_hz: 200.0            # MPC solves per second; also re-solved at every touchdown/liftoff
+# MPC compute latency (SPEC section 14): a plan is applied from the first tick at or after
+# solve + mpc_latency_s (whole ticks, rounded up), and the MPC starts from the state predicted
+# over that delay. 0.001 s = one tick: the measured solve time of this config (dense h = 20:
+# median 0.15-0.4 ms; riccati h = 50 at 1 kHz: 0.33-0.72 ms, docs/benchmarks.md) rounded up
+mpc_latency_s: 0.001          # s
+mpc_latency_prediction: true  # predict the state over the latency (false: start from now)
 start_time: 0.0               # s, passive until then, then stand up
 stand_up_time: 1.0            # s, joint blend to the nominal stance
 stand_up_kp: 500.0            # N m/rad, stand-up joint PD (legs)
@@ -23,6 +29,10 @@ max_touchdown_delay: 0.08     # s, a late foot counts as down after this long
 # walking speed integral (yaw frame): removes the MPC's ~8 % steady speed deficit
 speed_integral_gain: 1.0      # 1/s
 speed_integral_limit: 0.2     # m/s
+# yaw-rate integral: the MPC's yaw reference restarts at the measured yaw each update, so a
+# steady yaw-rate deficit (8 % turning at 2 rad/s on the model's inertia) needs it
+yaw_rate_integral_gain: 1.0   # 1/s
+yaw_rate_integral_limit: 0.4  # rad/s
 stance_com_offset_x: 0.0      # m, balance CoM set point ahead of the feet's midpoint
 # external-wrench observer (control/wrench_observer.h): a momentum observer estimates the
 # external force on the robot from the commanded stance wrenches; the MPC predicts with it and

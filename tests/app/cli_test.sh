@@ -34,7 +34,7 @@ contains "metrics verdict" "$tmp/ok/metrics.json" '"passed": true'
 $hector run "$repo/scenarios/stand.yaml" --set duration_s=2.5 --no-plots \
   --out "$tmp/mpc" > "$tmp/mpc.txt" 2>&1
 check "run mpc" 0 $?
-contains "mpc line" "$tmp/mpc.txt" "mpc:     dense h 10,"
+contains "mpc line" "$tmp/mpc.txt" "mpc:     dense h 20,"
 contains "mpc failures" "$tmp/mpc/metrics.json" '"failures": 0,'
 contains "ext wrench columns" "$tmp/mpc/log.csv" "ext_fx_W_N,ext_fy_W_N,ext_fz_W_N"
 

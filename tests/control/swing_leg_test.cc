@@ -8,6 +8,7 @@
 #include "control/control_test_util.h"
 #include "hector/common/rotation.h"
 #include "hector/control/chain_gravity.h"
+#include "hector/model/leg_motion.h"
 
 namespace hector::control {
 namespace {
@@ -240,6 +241,7 @@ TEST(SwingLegTest, StartsAtTheFootAndMapsTheForceThroughTheJacobian) {
   const model::RobotModel& m = test::Humanoid();
   SwingConfig c;
   c.gravity_compensation = false;
+  c.inertia_feedforward = false;  // the PD alone (the feed-forward has its own test)
   SwingLeg swing(m, kLeft, c);
   SwingInput in = NominalSwingInput(m, kLeft);
   model::LegKinematics kin;
@@ -349,6 +351,38 @@ TEST(SwingLegTest, ComputeDoesNotAllocate) {
   }
   EXPECT_EQ(counter.count(), 0);
   EXPECT_NE(sum, 0.0);
+}
+
+// the inertia feed-forward adds M_leg(q) qdd of the planned acceleration: the difference of
+// two swings with and without it, at a point of the swing with acceleration
+TEST(SwingLegTest, InertiaFeedForwardIsTheLegsMassMatrixTimesThePlannedAcceleration) {
+  const model::RobotModel& m = test::Humanoid();
+  SwingConfig with;
+  with.gravity_compensation = false;
+  SwingConfig without = with;
+  without.inertia_feedforward = false;
+  SwingLeg a(m, kLeft, with), b(m, kLeft, without);
+  SwingInput in = NominalSwingInput(m, kLeft);
+  in.yaw_rate_cmd = 1.5;  // the foot also turns
+  SwingOutput oa, ob;
+  a.Compute(in, &oa);
+  b.Compute(in, &ob);
+  in.swing_phase = 0.2;
+  in.time_to_touchdown = 0.8 * kT;
+  a.Compute(in, &oa);
+  b.Compute(in, &ob);
+  // the same plan: the phase within the swing and its duration as the controller sees them
+  const double s = 0.2, duration = in.swing_duration;
+  const Vec3 a_W = EvaluateSwingAcceleration(a.liftoff_W(), oa.foothold_W, with.apex_height, s,
+                                             duration);
+  const double dyaw = WrapAngle(oa.touchdown_yaw - a.liftoff_yaw());
+  const double yaw_accel = dyaw * SwingBlendAccel(s) / (duration * duration);
+  const Mat3 R_BW = in.base.R_WB.transpose();
+  const Vec5 qdd = model::LegJointAccelerations(m, kLeft, in.q, R_BW * a_W,
+                                                R_BW * Vec3(0.0, 0.0, yaw_accel));
+  const Vec5 expected = model::LegMassMatrix(m, kLeft, in.q) * qdd;
+  EXPECT_GT(expected.norm(), 0.1);
+  EXPECT_LT((oa.tau - ob.tau - expected).norm(), 1e-9 * (1.0 + expected.norm()));
 }
 
 }  // namespace

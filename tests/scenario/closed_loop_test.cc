@@ -124,8 +124,9 @@ TEST(ClosedLoopTest, LogRowsAreTheGroundTruthOfTheirTick) {
   std::string error;
   const std::vector<std::string> header = ReadCsvHeader(options.log_path, &error);
   ASSERT_FALSE(header.empty()) << error;
-  // 68 state, command, MPC and external-force columns plus 4 per joint, names from the model
-  EXPECT_EQ(header.size(), 68u + 4u * static_cast<size_t>(robot.num_joints()));
+  // 77 state, command, MPC, external-force and leg-momentum columns plus 4 per joint, names
+  // from the model
+  EXPECT_EQ(header.size(), 77u + 4u * static_cast<size_t>(robot.num_joints()));
   EXPECT_EQ(header.front(), "t_s");
   for (int j = 0; j < robot.num_joints(); ++j) {
     const std::string& name = model::JointOf(robot, j).joint_name;

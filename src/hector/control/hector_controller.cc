@@ -253,9 +253,26 @@ void HectorController::PredictOverLatency(double t, mpc::StateVector* x0) const 
     for (int leg = 0; leg < kNumLegs; ++leg) {
       si.r_foot[leg] = legs_[leg].p_WE - x0->segment<3>(mpc::kPx);
     }
+    si.m_legs_W = PlannedLegMoment(t + i * control_period_);
     mpc::LinearizeSrbdStep(params, si, control_period_, &step);
     *x0 += control_period_ * mpc::ContinuousDerivative(step, *x0, u);
   }
+}
+
+Vec3 HectorController::PlannedLegMoment(double t) const {
+  // the last plan's -dL_q/dt at time t: its first interval, then its steps
+  const mpc::LegMomentumPlan& p = leg_plan_;
+  if (p.axes.isZero() || p.steps == 0 || t < leg_plan_time_) return Vec3::Zero();
+  const double tau = t - leg_plan_time_;
+  Vec3 m;
+  if (p.first_dt > 0.0 && tau < p.first_dt) {
+    m = -(p.L_first_W - p.L_W[0]) / p.first_dt;
+  } else {
+    const int k = static_cast<int>(tau / leg_plan_dt_);
+    if (k >= p.steps) return Vec3::Zero();
+    m = -(p.L_W[k + 1] - p.L_W[k]) / leg_plan_dt_;
+  }
+  return m.cwiseProduct(p.axes);
 }
 
 void HectorController::QueueWrench(const mpc::WrenchVector& wrench) {
@@ -456,6 +473,8 @@ void HectorController::UpdateMpc(double t_now) {
     lp.apex_height = gains_.swing.apex_height;
     lp.first_dt = mpc_every_ * control_period_;
     PlanLegMomentum(model_, lp, &leg_plan_);
+    leg_plan_time_ = t;
+    leg_plan_dt_ = dt;
     in.legs = &leg_plan_;
     telemetry_.L_legs_plan_W = leg_plan_.L_W[0];
   }

@@ -205,6 +205,8 @@ class HectorController {
   void UpdateObserver(double t);
   /// The MPC's start state and time: now, or predicted over the latency.
   void PredictOverLatency(double t, mpc::StateVector* x0) const;
+  /// The legs' known moment -dL_q/dt at time t from the last plan (zero without one).
+  Vec3 PlannedLegMoment(double t) const;
   /// Queues the MPC's new first wrench for tick tick_ + delay; applies what is due.
   void QueueWrench(const mpc::WrenchVector& wrench);
   void ApplyDueWrench();
@@ -260,6 +262,8 @@ class HectorController {
   Mat3 inertia_B_ = Mat3::Identity();  // kg m^2, the MPC's SRBD inertia at the current pose
   Eigen::MatrixXd x_ref_;              // 13 x (h + 1), this update's MPC reference
   mpc::LegMomentumPlan leg_plan_;      // the legs' planned momentum over the horizon
+  double leg_plan_time_ = 0.0;         // s, the time leg_plan_.L_W[0] refers to
+  double leg_plan_dt_ = 0.02;          // s, its step
   std::array<model::LegKinematics, kNumLegs> legs_{};
   std::array<bool, kNumLegs> stance_{true, true};
   std::array<Vec3, kNumLegs> foothold_W_{Vec3::Zero(), Vec3::Zero()};

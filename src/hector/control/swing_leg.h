@@ -46,8 +46,8 @@ namespace hector::control {
 struct SwingConfig {
   Vec3 kp = Vec3(1500.0, 1500.0, 1500.0);  // N/m, foot position gain per Y axis
   Vec3 kd = Vec3(40.0, 40.0, 40.0);     // N s/m
-  double kp_orientation = 20.0;         // N m/rad, foot pitch and yaw
-  double kd_orientation = 0.5;          // N m s/rad
+  double kp_orientation = 300.0;        // N m/rad, foot pitch and yaw (config/gains.yaml: why)
+  double kd_orientation = 4.0;          // N m s/rad
   double apex_height = 0.08;            // m, above the higher of liftoff and touchdown
   double k_c = 0.05;                    // s, Raibert velocity feedback gain
   double hip_extra_width = 0.0;         // m, added to the hip's lateral offset (outward)
