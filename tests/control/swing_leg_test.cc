@@ -8,6 +8,7 @@
 #include "control/control_test_util.h"
 #include "hector/common/rotation.h"
 #include "hector/control/chain_gravity.h"
+#include "hector/model/leg_motion.h"
 
 namespace hector::control {
 namespace {
@@ -63,6 +64,28 @@ TEST(SwingTrajectoryTest, ContinuousWithVelocityMatchingFiniteDifferences) {
   EXPECT_LT(max_jump, 5e-4);
   EXPECT_LT(max_dv, 0.02);
   EXPECT_NEAR(z_max, 0.14, 1e-6);
+}
+
+TEST(SwingTrajectoryTest, AccelerationIsTheDerivativeOfTheVelocity) {
+  const Vec3 p0(0.0, 0.1, 0.02);
+  const Vec3 pf(0.25, 0.12, -0.01);
+  const double h = 1e-6;
+  for (int i = 1; i < 200; ++i) {
+    const double s = i / 200.0;
+    if (std::abs(s - 0.5) < 2 * h) continue;  // the apex joins two halves
+    Vec3 p, v_plus, v_minus;
+    EvaluateSwingTrajectory(p0, pf, 0.12, s + h, kT, &p, &v_plus);
+    EvaluateSwingTrajectory(p0, pf, 0.12, s - h, kT, &p, &v_minus);
+    const Vec3 a = EvaluateSwingAcceleration(p0, pf, 0.12, s, kT);
+    EXPECT_LT(((v_plus - v_minus) / (2 * h * kT) - a).norm(), 1e-3 * (1.0 + a.norm())) << s;
+  }
+  // at rest at both ends, and nothing outside the swing
+  EXPECT_LT(EvaluateSwingAcceleration(p0, pf, 0.12, 0.0, kT).norm(), 1e-12);
+  EXPECT_LT(EvaluateSwingAcceleration(p0, pf, 0.12, 1.0, kT).norm(), 1e-12);
+  EXPECT_EQ(EvaluateSwingAcceleration(p0, pf, 0.12, 1.5, kT), Vec3::Zero());
+  // the blend's second derivative: 60 s (1 - s) (1 - 2 s)
+  EXPECT_NEAR(SwingBlendAccel(0.25), 60 * 0.25 * 0.75 * 0.5, 1e-12);
+  EXPECT_NEAR(SwingBlendAccel(0.5), 0.0, 1e-12);
 }
 
 TEST(SwingTrajectoryTest, BlendIsSmoothstepOfOrderFive) {
@@ -218,6 +241,7 @@ TEST(SwingLegTest, StartsAtTheFootAndMapsTheForceThroughTheJacobian) {
   const model::RobotModel& m = test::Humanoid();
   SwingConfig c;
   c.gravity_compensation = false;
+  c.inertia_feedforward = false;  // the PD alone (the feed-forward has its own test)
   SwingLeg swing(m, kLeft, c);
   SwingInput in = NominalSwingInput(m, kLeft);
   model::LegKinematics kin;
@@ -327,6 +351,38 @@ TEST(SwingLegTest, ComputeDoesNotAllocate) {
   }
   EXPECT_EQ(counter.count(), 0);
   EXPECT_NE(sum, 0.0);
+}
+
+// the inertia feed-forward adds M_leg(q) qdd of the planned acceleration: the difference of
+// two swings with and without it, at a point of the swing with acceleration
+TEST(SwingLegTest, InertiaFeedForwardIsTheLegsMassMatrixTimesThePlannedAcceleration) {
+  const model::RobotModel& m = test::Humanoid();
+  SwingConfig with;
+  with.gravity_compensation = false;
+  SwingConfig without = with;
+  without.inertia_feedforward = false;
+  SwingLeg a(m, kLeft, with), b(m, kLeft, without);
+  SwingInput in = NominalSwingInput(m, kLeft);
+  in.yaw_rate_cmd = 1.5;  // the foot also turns
+  SwingOutput oa, ob;
+  a.Compute(in, &oa);
+  b.Compute(in, &ob);
+  in.swing_phase = 0.2;
+  in.time_to_touchdown = 0.8 * kT;
+  a.Compute(in, &oa);
+  b.Compute(in, &ob);
+  // the same plan: the phase within the swing and its duration as the controller sees them
+  const double s = 0.2, duration = in.swing_duration;
+  const Vec3 a_W = EvaluateSwingAcceleration(a.liftoff_W(), oa.foothold_W, with.apex_height, s,
+                                             duration);
+  const double dyaw = WrapAngle(oa.touchdown_yaw - a.liftoff_yaw());
+  const double yaw_accel = dyaw * SwingBlendAccel(s) / (duration * duration);
+  const Mat3 R_BW = in.base.R_WB.transpose();
+  const Vec5 qdd = model::LegJointAccelerations(m, kLeft, in.q, R_BW * a_W,
+                                                R_BW * Vec3(0.0, 0.0, yaw_accel));
+  const Vec5 expected = model::LegMassMatrix(m, kLeft, in.q) * qdd;
+  EXPECT_GT(expected.norm(), 0.1);
+  EXPECT_LT((oa.tau - ob.tau - expected).norm(), 1e-9 * (1.0 + expected.norm()));
 }
 
 }  // namespace

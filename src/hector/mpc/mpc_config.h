@@ -28,6 +28,15 @@ constexpr std::span<const EnumName<InputReference>> EnumNames(InputReference) {
   return kInputReferenceNames;
 }
 
+/// Which axes of the legs' joint-motion momentum the MPC predicts (mpc.leg_momentum).
+enum class LegMomentum { kOff, kYaw, kFull };
+inline constexpr EnumName<LegMomentum> kLegMomentumNames[] = {
+    {LegMomentum::kOff, "off"}, {LegMomentum::kYaw, "yaw"}, {LegMomentum::kFull, "full"}};
+/// Name table of LegMomentum (common/visit.h).
+constexpr std::span<const EnumName<LegMomentum>> EnumNames(LegMomentum) {
+  return kLegMomentumNames;
+}
+
 /// Single-rigid-body parameters (SPEC sections 3-4). The lead fills them from the MJCF-derived
 /// robot model (total robot mass, composite inertia about the CoM at the nominal stance);
 /// MpcConfig can override them (with a warning from ResolveSrbdParams).
@@ -74,6 +83,10 @@ struct MpcConfig {
   // which makes the first force of a standing robot at its set point about 12 % above its
   // weight at h = 10, dt = 0.04: the horizon's last inputs are nearly free to drop)
   InputReference input_reference = InputReference::kGravity;
+  // the legs' joint motion (issue #12, control/leg_momentum_plan.h): kOff treats the legs as
+  // welded to the trunk (the composite inertia alone); kYaw adds the reaction of their
+  // planned joint-motion momentum about z as a known moment; kFull about all three axes
+  LegMomentum leg_momentum = LegMomentum::kYaw;
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -107,6 +120,8 @@ struct MpcConfig {
              "while walking with zero yaw rate, the yaw reference holds the set point");
     a->Visit("input_reference", &input_reference,
              "R weighs u - u_nom with u_nom the static weight split ('gravity') or u ('zero')");
+    a->Visit("leg_momentum", &leg_momentum,
+             "legs' joint-motion momentum as a known moment (off: legs welded to the SRBD)");
   }
 };
 

@@ -21,7 +21,7 @@ using Clock = std::chrono::steady_clock;
 struct LogColumns {
   int t, com, com_v, trunk, rpy, w_B, foot[kNumLegs], contact[kNumLegs], grf[kNumLegs], cmd;
   int com_ref, com_ref_v, yaw_ref, yaw_rate_W, mpc_F[kNumLegs], mpc_M[kNumLegs], mpc_us, fsm,
-      stance[kNumLegs], saturated, push, f_ext, m_ext, f_ext_used;
+      stance[kNumLegs], saturated, push, f_ext, m_ext, f_ext_used, L_legs, L_plan, m_legs;
   int q, qd, tau_cmd, tau;
 };
 
@@ -59,6 +59,11 @@ void DeclareColumns(const model::RobotModel& robot, io::CsvLog* log, LogColumns*
   c->f_ext = log->AddColumns({"ext_fx_W_N", "ext_fy_W_N", "ext_fz_W_N"});
   c->m_ext = log->AddColumns({"ext_mx_W_Nm", "ext_my_W_Nm", "ext_mz_W_Nm"});
   c->f_ext_used = log->AddColumn("ext_wrench_used");
+  // the legs' joint-motion angular momentum (control/leg_momentum_plan.h): measured, as the
+  // last MPC update planned it for now, and the known moment of that update's first step
+  c->L_legs = log->AddColumns({"legs_Lx_W_Nms", "legs_Ly_W_Nms", "legs_Lz_W_Nms"});
+  c->L_plan = log->AddColumns({"legs_plan_Lx_W_Nms", "legs_plan_Ly_W_Nms", "legs_plan_Lz_W_Nms"});
+  c->m_legs = log->AddColumns({"legs_mx_W_Nm", "legs_my_W_Nm", "legs_mz_W_Nm"});
   // per joint, in the joint order of robot_interface.h
   const auto per_joint = [&](const char* prefix, const char* unit) {
     std::vector<std::string> names;
@@ -299,6 +304,9 @@ void ClosedLoop::Record() {
     Put3(row, col.f_ext, tm.f_ext_W);
     Put3(row, col.m_ext, tm.m_ext_W);
     row[col.f_ext_used] = tm.f_ext_used ? 1.0 : 0.0;
+    Put3(row, col.L_legs, tm.L_legs_W);
+    Put3(row, col.L_plan, tm.L_legs_plan_W);
+    Put3(row, col.m_legs, tm.m_legs_W);
   }
   row[col.yaw_rate_W] = s.yaw_rate_W;
   row[col.saturated] = torques.num_saturated();
