@@ -8,6 +8,8 @@ mpc_rate_hz: 200.0            # MPC solves per second; also re-solved at every t
 # median 0.15-0.4 ms; riccati h = 50 at 1 kHz: 0.33-0.72 ms, docs/benchmarks.md) rounded up
 mpc_latency_s: 0.001          # s
 mpc_latency_prediction: true  # predict the state over the latency (false: start from now)
+mpc_latency_predict_yaw_rate: false  # false: the yaw rate is held over the delay (measured,
+                              # docs/mpc_model.md section 5)
 start_time: 0.0               # s, passive until then, then stand up
 stand_up_time: 1.0            # s, joint blend to the nominal stance
 stand_up_kp: 500.0            # N m/rad, stand-up joint PD (legs)

@@ -355,7 +355,7 @@ TEST(SwingLegTest, ComputeDoesNotAllocate) {
 
 // the inertia feed-forward adds M_leg(q) qdd of the planned acceleration: the difference of
 // two swings with and without it, at a point of the swing with acceleration
-TEST(SwingLegTest, InertiaFeedForwardIsTheLegsMassMatrixTimesThePlannedAcceleration) {
+TEST(SwingLegTest, InertiaFeedForwardIsTheLegsMassMatrixWithRotorsTimesThePlannedAcceleration) {
   const model::RobotModel& m = test::Humanoid();
   SwingConfig with;
   with.gravity_compensation = false;
@@ -380,7 +380,11 @@ TEST(SwingLegTest, InertiaFeedForwardIsTheLegsMassMatrixTimesThePlannedAccelerat
   const Mat3 R_BW = in.base.R_WB.transpose();
   const Vec5 qdd = model::LegJointAccelerations(m, kLeft, in.q, R_BW * a_W,
                                                 R_BW * Vec3(0.0, 0.0, yaw_accel));
-  const Vec5 expected = model::LegMassMatrix(m, kLeft, in.q) * qdd;
+  // the links' mass matrix plus each joint's reflected rotor inertia (the MJCF armature)
+  Eigen::Matrix<double, kLegJoints, kLegJoints> M = model::LegMassMatrix(m, kLeft, in.q);
+  for (int j = 0; j < kLegJoints; ++j) M(j, j) += m.legs[kLeft].links[j].limits.armature;
+  EXPECT_GT(m.legs[kLeft].links[0].limits.armature, 0.0);
+  const Vec5 expected = M * qdd;
   EXPECT_GT(expected.norm(), 0.1);
   EXPECT_LT((oa.tau - ob.tau - expected).norm(), 1e-9 * (1.0 + expected.norm()));
 }

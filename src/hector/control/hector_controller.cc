@@ -255,7 +255,9 @@ void HectorController::PredictOverLatency(double t, mpc::StateVector* x0) const 
     }
     si.m_legs_W = PlannedLegMoment(t + i * control_period_);
     mpc::LinearizeSrbdStep(params, si, control_period_, &step);
-    *x0 += control_period_ * mpc::ContinuousDerivative(step, *x0, u);
+    mpc::StateVector dx = mpc::ContinuousDerivative(step, *x0, u);
+    if (!config_.mpc_latency_predict_yaw_rate) dx(mpc::kWz) = 0.0;  // held (see the key)
+    *x0 += control_period_ * dx;
   }
 }
 

@@ -38,6 +38,11 @@ struct ControllerConfig {
   // the state expected at that time (SRBD over the delay with the wrenches applied meanwhile)
   double mpc_latency_s = 0.001;    // s; 0.001 = one tick, the measured solve time rounded up
   bool mpc_latency_prediction = true;  // predict the state over the latency
+  // false: the yaw rate (W z) is held at its measured value over the delay, the rest is
+  // predicted. Measured at 5 ms (docs/mpc_model.md section 5): the SRBD's yaw-rate prediction
+  // is only 7 % closer than holding it (RMS error 0.062 against 0.067 rad/s, biped_turn) and
+  // costs the yaw loop 0.02 rad/s of RMSE (biped_turn 0.257 against 0.238)
+  bool mpc_latency_predict_yaw_rate = false;
   double start_time = 0.0;         // s, passive until then, then stand up
   double stand_up_time = 1.0;      // s, joint blend to the nominal stance
   double stand_up_kp = 500.0;      // N m/rad, joint PD during the stand-up (legs)
@@ -82,6 +87,8 @@ struct ControllerConfig {
              Range{0.0, 0.1});
     a->Visit("mpc_latency_prediction", &mpc_latency_prediction,
              "the MPC starts from the state predicted over the latency");
+    a->Visit("mpc_latency_predict_yaw_rate", &mpc_latency_predict_yaw_rate,
+             "the prediction over the latency includes the yaw rate (false: held)");
     a->Visit("start_time", &start_time, "passive until this time [s]", Range{0, 1e4});
     a->Visit("stand_up_time", &stand_up_time, "stand-up blend duration [s]", Range{0, 20});
     a->Visit("stand_up_kp", &stand_up_kp, "stand-up joint stiffness [N m/rad]", Range{0, 5000});

@@ -251,7 +251,11 @@ void SwingLeg::Compute(const SwingInput& in, SwingOutput* out) {
         duration > 1e-6 ? dyaw * SwingBlendAccel(s) / (duration * duration) : 0.0;
     const Vec5 qdd = model::LegJointAccelerations(*model_, leg_, in.q, R_BW * a_W,
                                                   R_BW * Vec3(0.0, 0.0, yaw_accel));
-    out->tau.noalias() += model::LegMassMatrix(*model_, leg_, in.q) * qdd;
+    // the links' inertia plus each joint's reflected rotor inertia (armature: 0.01 kg m^2 on
+    // the 9.1 joints, more than the leg's own yaw inertia about its hip axis)
+    Eigen::Matrix<double, kLegJoints, kLegJoints> M = model::LegMassMatrix(*model_, leg_, in.q);
+    for (int j = 0; j < kLegJoints; ++j) M(j, j) += model_->legs[leg_].links[j].limits.armature;
+    out->tau.noalias() += M * qdd;
   }
 }
 

@@ -86,7 +86,7 @@ struct MpcConfig {
   // the legs' joint motion (issue #12, control/leg_momentum_plan.h): kOff treats the legs as
   // welded to the trunk (the composite inertia alone); kYaw adds the reaction of their
   // planned joint-motion momentum about z as a known moment; kFull about all three axes
-  LegMomentum leg_momentum = LegMomentum::kYaw;
+  LegMomentum leg_momentum = LegMomentum::kFull;
 
   template <typename Archive>
   void Visit(Archive* a) {
