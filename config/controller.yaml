@@ -1,6 +1,5 @@
 # Product controller settings (SPEC sections 2, 7, 8, 10). Keys are the fields of
 # control::ControllerConfig (src/hector/control/hector_controller.h), values its defaults.
-state_source: ground_truth    # ground_truth (cheater) | estimator (not available yet)
 mpc_rate_hz: 200.0            # MPC solves per second; also re-solved at every touchdown/liftoff
 # MPC compute latency (SPEC section 14): a plan is applied from the first tick at or after
 # solve + mpc_latency_s (whole ticks, rounded up), and the MPC starts from the state predicted

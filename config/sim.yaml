@@ -16,6 +16,7 @@ imu:
   accel_noise: 0.05          # m/s^2 per sample
   accel_bias_init: 0.05      # m/s^2
   accel_bias_walk: 0.001     # m/s^2/sqrt(s)
+  orientation_sensor: false  # opt-in orientation sensor (off in every test and scenario)
   orientation_noise_deg: 0.5
 encoder:
   enabled: true

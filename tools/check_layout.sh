@@ -151,6 +151,18 @@ done < <(grep -rnHE '^[[:space:]]*#[[:space:]]*include[[:space:]]*[<"]hector/' "
 for pair in "${!reported[@]}"; do
   fail "src/hector/${pair%%:*} includes hector/${pair#*:}: ${reported[$pair]}"
 done
+# the controller never sees ground truth (issue #13): robot/ground_truth.h and the
+# ground-truth state source are for the plant, the scenario runner and estimation's own
+# ground-truth source only
+while IFS= read -r line; do
+  file="${line%%:*}"
+  rel="${file#"$src/"}"
+  case "$rel" in
+    estimation/ground_truth_source.h | sim/* | scenario/* | app/* | viewer/* | hw/*) ;;
+    *) fail "${line#"$root/"}: only the plant, the runner and estimation/ground_truth_source.h see ground truth" ;;
+  esac
+done < <(grep -rnHE '^[[:space:]]*#[[:space:]]*include[[:space:]]*"hector/(robot/ground_truth|estimation/ground_truth_source)\.h"' \
+           "$src" --include='*.h' --include='*.cc')
 mujoco_dirs=()
 for module in $controller; do
   [ -d "$src/$module" ] && mujoco_dirs+=("$src/$module")

@@ -2,6 +2,7 @@
 // on the real robot (stand-up from a crouch, walk and back, fall -> damping, NaN -> damping)
 // and the allocation-free control tick (SPEC sections 8, 10; STYLE.md section 5).
 #include "hector/control/hector_controller.h"
+#include "hector/estimation/ground_truth_source.h"
 
 #include <gtest/gtest.h>
 
@@ -23,6 +24,10 @@ struct Loop {
   HectorController controller;
   robot::Sensors sensors;
   robot::JointCommand command;
+  // these tests judge the controller on the simulator's state (the estimator's own closed
+  // loop is tests/estimation and the scenario suite)
+  estimation::GroundTruthSource truth_source{&plant.ground_truth()};
+  estimation::BaseState base;
 
   explicit Loop(const std::string& keyframe,
                 const std::function<void(ControllerConfig*)>& edit = nullptr)
@@ -55,7 +60,8 @@ struct Loop {
     for (int i = 0; i < ticks; ++i) {
       plant.ReadSensors(&sensors);
       if (poison) sensors.joints.q(3) = std::numeric_limits<double>::quiet_NaN();
-      controller.Compute(sensors, &command);
+      ASSERT_TRUE(truth_source.Update(sensors, controller.contact_hint(), &base));
+      controller.Compute(sensors, base, &command);
       plant.WriteCommand(command);
       ASSERT_TRUE(plant.Advance());
     }
@@ -202,7 +208,9 @@ TEST(HectorControllerTest, ControlTickDoesNotAllocate) {
     loop.plant.ReadSensors(&loop.sensors);
     {
       hector::test::AllocCounter counter;
-      loop.controller.Compute(loop.sensors, &loop.command);
+      ASSERT_TRUE(loop.truth_source.Update(loop.sensors, loop.controller.contact_hint(),
+                                           &loop.base));
+      loop.controller.Compute(loop.sensors, loop.base, &loop.command);
       allocations += counter.count();
     }
     loop.plant.WriteCommand(loop.command);

@@ -110,9 +110,10 @@ StanceRun RunStance(const Vec3& com_offset, double pitch, bool gravity_compensat
 
   robot::Sensors s;
   plant.ReadSensors(&s);
-  const Vec3 p_WC_start = s.truth.p_WC;
-  const Mat3 R_WB_start = RotationFromQuat(s.truth.quat_WB(0), s.truth.quat_WB(1),
-                                         s.truth.quat_WB(2), s.truth.quat_WB(3));
+  const robot::GroundTruth& truth = plant.ground_truth();  // the plant's state, not a sensor
+  const Vec3 p_WC_start = truth.p_WC;
+  const Mat3 R_WB_start = RotationFromQuat(truth.quat_WB(0), truth.quat_WB(1),
+                                         truth.quat_WB(2), truth.quat_WB(3));
   std::array<model::LegKinematics, kNumLegs> kin;
   // commanded wrenches of the last two ticks: the plant applies a command one tick late
   std::array<std::array<Vec6, kNumLegs>, 2> commanded{};
@@ -133,19 +134,19 @@ StanceRun RunStance(const Vec3& com_offset, double pitch, bool gravity_compensat
     p_WC_des = p_WC_start + ramp * com_offset;
     const Mat3 R_WB_des = R_WB_start * RotY(ramp * pitch);
     const hector::test::AllocCounter counter;  // the controller part of the tick
-    const Mat3 R_WB = RotationFromQuat(s.truth.quat_WB(0), s.truth.quat_WB(1),
-                                       s.truth.quat_WB(2), s.truth.quat_WB(3));
-    const Vec3 w_W = R_WB * s.truth.w_B;
+    const Mat3 R_WB = RotationFromQuat(truth.quat_WB(0), truth.quat_WB(1),
+                                       truth.quat_WB(2), truth.quat_WB(3));
+    const Vec3 w_W = R_WB * truth.w_B;
     std::array<Vec3, kNumLegs> p_WF;
     std::array<Mat3, kNumLegs> R_WF;
     for (int leg = 0; leg < kNumLegs; ++leg) {
-      model::ComputeLegKinematics(m, leg, model::LegJointsOf(s.joints.q, leg), s.truth.p_WB, R_WB,
+      model::ComputeLegKinematics(m, leg, model::LegJointsOf(s.joints.q, leg), truth.p_WB, R_WB,
                                   &kin[leg]);
       p_WF[leg] = kin[leg].p_WE;
       R_WF[leg] = kin[leg].R_WE;
     }
     const std::array<Vec6, kNumLegs> wrench =
-        split.Compute(s.truth.p_WC, s.truth.v_WC, p_WC_des, R_WB, R_WB_des, w_W, p_WF, R_WF);
+        split.Compute(truth.p_WC, truth.v_WC, p_WC_des, R_WB, R_WB_des, w_W, p_WF, R_WF);
     JointVector tau = JointVector::Zero();
     for (int leg = 0; leg < kNumLegs; ++leg) {
       tau.segment<kLegJoints>(leg * kLegJoints) =
@@ -175,7 +176,6 @@ StanceRun RunStance(const Vec3& com_offset, double pitch, bool gravity_compensat
 
     // compare the wrench applied in this tick with the measured contact wrench
     if (tick < settle) continue;
-    const robot::GroundTruth& truth = plant.ground_truth();
     ++samples;
     for (int leg = 0; leg < kNumLegs; ++leg) {
       EXPECT_TRUE(truth.foot_contact[leg]);
@@ -187,7 +187,6 @@ StanceRun RunStance(const Vec3& com_offset, double pitch, bool gravity_compensat
           max_moment_ratio, m_err.cwiseAbs().maxCoeff() / truth.contact_force_W[leg].z());
     }
   }
-  const robot::GroundTruth& truth = plant.ground_truth();
   run.mg = mg;
   run.max_force_err = max_force_err;
   run.max_moment_ratio = max_moment_ratio;

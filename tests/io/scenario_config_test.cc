@@ -69,7 +69,7 @@ TEST(ScenarioConfigTest, LoadsPushScenario) {
   EXPECT_EQ(s.robot, RobotForm::kHumanoid);
   EXPECT_EQ(s.terrain.type, sim::TerrainType::kFlat);
   EXPECT_EQ(s.initial.keyframe, InitialKeyframe::kStand);
-  EXPECT_EQ(s.control.state_source, control::StateSource::kGroundTruth);
+  EXPECT_EQ(s.control.state_source, estimation::StateSourceKind::kGroundTruth);
   ASSERT_EQ(s.control.commands.size(), 1u);
   EXPECT_EQ(s.control.commands[0].gait, gait::GaitId::kStanding);
   ASSERT_EQ(s.disturbances.size(), 3u);
@@ -98,7 +98,7 @@ TEST(ScenarioConfigTest, LoadsSlatsAndPayloads) {
   EXPECT_EQ(s.control.commands[0].gait, gait::GaitId::kWalk);
   EXPECT_FALSE(s.control.commands[1].gait.has_value());  // keeps the walk
   // default until the estimator lands
-  EXPECT_EQ(s.control.state_source, control::StateSource::kGroundTruth);
+  EXPECT_EQ(s.control.state_source, estimation::StateSourceKind::kGroundTruth);
   EXPECT_EQ(*s.pass.reach_x, 5.5);
 }
 

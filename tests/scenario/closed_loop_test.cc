@@ -18,6 +18,7 @@
 
 #include "common/alloc_counter.h"
 #include "hector/common/error.h"
+#include "hector/estimation/ground_truth_source.h"
 #include "hector/scenario/log_reader.h"
 #include "hector/scenario/runner.h"
 
@@ -206,20 +207,24 @@ TEST(ClosedLoopTest, NoRecordsWhenRecordIsOff) {
 }
 
 TEST(ClosedLoopTest, GroundTruthSourceNeedsASimulator) {
-  GroundTruthSource source;
-  robot::Sensors sensors;
-  sensors.truth.valid = false;  // what a hardware link delivers
-  EXPECT_FALSE(source.Update(&sensors));
+  robot::GroundTruth truth;
+  truth.valid = false;  // no simulator behind it
+  estimation::GroundTruthSource source(&truth);
+  const robot::Sensors sensors;
+  estimation::BaseState base;
+  EXPECT_FALSE(source.Update(sensors, {}, &base));
   EXPECT_NE(std::string(source.failure()).find("ground truth"), std::string::npos);
-  sensors.truth.valid = true;
-  sensors.truth.p_WB = Vec3(1.0, 2.0, 0.6);
-  EXPECT_TRUE(source.Update(&sensors));
-  EXPECT_EQ(sensors.truth.p_WB, Vec3(1.0, 2.0, 0.6));  // passed through unchanged
+  truth.valid = true;
+  truth.p_WB = Vec3(1.0, 2.0, 0.6);
+  truth.w_B = Vec3(0.0, 0.0, 0.5);
+  EXPECT_TRUE(source.Update(sensors, {}, &base));
+  EXPECT_EQ(base.p_WB, Vec3(1.0, 2.0, 0.6));
+  EXPECT_EQ(base.w_W, Vec3(0.0, 0.0, 0.5));
 }
 
 TEST(ClosedLoopTest, TheEstimatorIsNotAvailableYet) {
   RunConfig config = Load("stand.yaml");
-  config.scenario.control.state_source = control::StateSource::kEstimator;
+  config.scenario.control.state_source = estimation::StateSourceKind::kEstimator;
   try {
     ClosedLoop loop(config);
     FAIL() << "expected a ConfigError";

@@ -244,7 +244,9 @@ TEST(MujocoPlantTest, CtrlrangeClamp) {
 }
 
 TEST(MujocoPlantTest, AccelerometerAtRestMeasuresGravityUpInBodyFrame) {
-  MujocoPlant plant(TestBiped(), NoiselessConfig());
+  SimConfig c = NoiselessConfig();
+  c.imu.orientation_sensor = true;  // the opt-in orientation sensor, checked here too
+  MujocoPlant plant(TestBiped(), c);
   const double yaw = 0.7;
   JointVector q = plant.true_q();
   plant.Reset(q, Vec3(0.3, -0.2, 0.5262), Vec4(std::cos(yaw / 2), 0, 0, std::sin(yaw / 2)));
@@ -255,7 +257,9 @@ TEST(MujocoPlantTest, AccelerometerAtRestMeasuresGravityUpInBodyFrame) {
   EXPECT_NEAR(s.imu.accel_B.y(), 0.0, 0.3);
   EXPECT_NEAR(s.imu.accel_B.z(), 9.81, 0.3);
   EXPECT_LT(s.imu.gyro_B.norm(), 0.1);
-  const Quat q_WB(s.imu.quat_WB[0], s.imu.quat_WB[1], s.imu.quat_WB[2], s.imu.quat_WB[3]);
+  ASSERT_TRUE(s.orientation.valid);
+  const Quat q_WB(s.orientation.quat_WB[0], s.orientation.quat_WB[1], s.orientation.quat_WB[2],
+                  s.orientation.quat_WB[3]);
   const Quat expected(Eigen::AngleAxisd(yaw, Vec3::UnitZ()));
   EXPECT_LT(q_WB.angularDistance(expected), 0.05);
 }
@@ -275,22 +279,25 @@ TEST(MujocoPlantTest, GyroIsAngularVelocityInBodyFrame) {
   ASSERT_TRUE(plant.Advance());
   Sensors s1, s2;
   plant.ReadSensors(&s1);
+  EXPECT_FALSE(s1.orientation.valid);  // no orientation sensor unless asked for
+  const robot::GroundTruth t1 = plant.ground_truth();
   plant.WriteCommand(hold);
   ASSERT_TRUE(plant.Advance());
   plant.ReadSensors(&s2);
-  // body-frame finite difference of the orientation: q2 = q1 exp(w_B dt)
-  const Quat q1(s1.imu.quat_WB[0], s1.imu.quat_WB[1], s1.imu.quat_WB[2], s1.imu.quat_WB[3]);
-  const Quat q2(s2.imu.quat_WB[0], s2.imu.quat_WB[1], s2.imu.quat_WB[2], s2.imu.quat_WB[3]);
+  const robot::GroundTruth t2 = plant.ground_truth();
+  // body-frame finite difference of the true orientation: q2 = q1 exp(w_B dt)
+  const Quat q1(t1.quat_WB[0], t1.quat_WB[1], t1.quat_WB[2], t1.quat_WB[3]);
+  const Quat q2(t2.quat_WB[0], t2.quat_WB[1], t2.quat_WB[2], t2.quat_WB[3]);
   const Eigen::AngleAxisd dq(q1.conjugate() * q2);
   const Vec3 w_fd = dq.axis() * dq.angle() / plant.control_period();
   const Vec3 w_mean = 0.5 * (s1.imu.gyro_B + s2.imu.gyro_B);
   EXPECT_LT((w_fd - w_mean).norm(), 0.02 * w_B.norm()) << w_fd.transpose() << " vs "
                                                         << w_mean.transpose();
   EXPECT_LT((s1.imu.gyro_B - w_B).norm(), 0.1 * w_B.norm());
-  EXPECT_EQ(s1.imu.gyro_B, s1.truth.w_B);
+  EXPECT_EQ(s1.imu.gyro_B, t1.w_B);
   // free fall: specific force near 0
   EXPECT_LT(s2.imu.accel_B.norm(), 0.5);
-  EXPECT_FALSE(s2.truth.foot_contact[0]);
+  EXPECT_FALSE(t2.foot_contact[0]);
 }
 
 /// Stands with a joint PD hold for 2 s and checks height, contact and force balance.

@@ -60,7 +60,9 @@ TEST(SensorNoiseTest, DisabledImuNoiseLeavesTheReadingAlone) {
   r.gyro_B = Vec3(1, 2, 3);
   noise.Apply(1e-3, &r);
   EXPECT_EQ(r.gyro_B, Vec3(1, 2, 3));
-  EXPECT_EQ(r.quat_WB, Vec4(1, 0, 0, 0));
+  robot::OrientationReading o;
+  noise.MeasureOrientation(Vec4(0, 1, 0, 0), &o);
+  EXPECT_FALSE(o.valid);  // no orientation sensor unless asked for
 }
 
 TEST(SensorNoiseTest, OrientationNoiseHasTheConfiguredAngle) {

@@ -32,10 +32,6 @@ bool AllFinite(const Eigen::MatrixBase<Derived>& v) {
 void HectorController::Setup(const model::RobotModel& model, const ControllerConfig& config,
                              const mpc::MpcConfig& mpc_config, const GainsConfig& gains,
                              const gait::GaitLibrary& gaits, double control_period) {
-  if (config.state_source != StateSource::kGroundTruth) {
-    throw ConfigError("", 0, "control.state_source",
-                      "the state estimator is not available yet; use ground_truth");
-  }
   model_ = model;
   config_ = config;
   gains_ = gains;
@@ -86,20 +82,17 @@ void HectorController::Setup(const model::RobotModel& model, const ControllerCon
   tick_ = 0;
 }
 
-bool HectorController::InputsFinite(const robot::Sensors& s) const {
+bool HectorController::InputsFinite(const robot::Sensors& s,
+                                    const estimation::BaseState& base) const {
   return AllFinite(s.joints.q, num_joints_) && AllFinite(s.joints.qd, num_joints_) &&
-         AllFinite(s.imu.gyro_B) && AllFinite(s.imu.accel_B) && AllFinite(s.imu.quat_WB) &&
-         AllFinite(s.truth.p_WB) && AllFinite(s.truth.quat_WB) && AllFinite(s.truth.v_WB) &&
-         AllFinite(s.truth.w_B) && std::isfinite(s.time);
+         AllFinite(s.imu.gyro_B) && AllFinite(s.imu.accel_B) && AllFinite(base.p_WB) &&
+         AllFinite(base.R_WB) && AllFinite(base.v_WB) && AllFinite(base.w_W) &&
+         std::isfinite(s.time);
 }
 
-void HectorController::EstimateState(const robot::Sensors& s) {
-  // state source: ground truth of the base ("cheater"); the estimator replaces this block
-  base_.p_WB = s.truth.p_WB;
-  base_.R_WB = RotationFromQuat(s.truth.quat_WB(0), s.truth.quat_WB(1), s.truth.quat_WB(2),
-                                s.truth.quat_WB(3));
-  base_.v_WB = s.truth.v_WB;
-  base_.w_W = base_.R_WB * s.truth.w_B;
+void HectorController::UpdateKinematics(const robot::Sensors& s,
+                                        const estimation::BaseState& base) {
+  base_ = base;
   q_ = s.joints.q;
   qd_ = s.joints.qd;
   for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -211,6 +204,7 @@ bool HectorController::UpdateContacts(double t) {
     }
     changed = changed || next[leg] != stance_[leg];
     stance_[leg] = next[leg];
+    contact_hint_.trust[leg] = stance_[leg] ? 1.0 : 0.0;
   }
   return changed;
 }
@@ -568,10 +562,11 @@ void HectorController::CommandArms(double t, JointVector* tau) {
   }
 }
 
-void HectorController::Compute(const robot::Sensors& sensors, robot::JointCommand* cmd) {
+void HectorController::Compute(const robot::Sensors& sensors,
+                               const estimation::BaseState& base, robot::JointCommand* cmd) {
   const double t = sensors.time;
-  const bool finite = InputsFinite(sensors);
-  if (finite) EstimateState(sensors);
+  const bool finite = InputsFinite(sensors, base);
+  if (finite) UpdateKinematics(sensors, base);
   gait_.Update(t);
 
   // command limits

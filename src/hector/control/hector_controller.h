@@ -13,12 +13,12 @@
 #include "hector/common/types.h"
 #include "hector/common/visit.h"
 #include "hector/control/arm_control.h"
-#include "hector/control/base_state.h"
 #include "hector/control/fsm/fsm.h"
 #include "hector/control/gains_config.h"
 #include "hector/control/joint_limits.h"
 #include "hector/control/leg_momentum_plan.h"
 #include "hector/control/swing_leg.h"
+#include "hector/estimation/state_source.h"
 #include "hector/control/wrench_observer.h"
 #include "hector/gait/gait_scheduler.h"
 #include "hector/model/kinematics.h"
@@ -31,7 +31,6 @@ namespace hector::control {
 
 /// Controller settings (config/controller.yaml).
 struct ControllerConfig {
-  StateSource state_source = StateSource::kGroundTruth;  // ground truth (cheater) | estimator
   double mpc_rate_hz = 200.0;      // MPC solves per second (100 to 1000), plan held between
   // MPC compute latency (SPEC section 14): a plan solved at tick k is applied from the first
   // tick at or after k + mpc_latency_s (whole ticks, rounded up); the MPC then predicts from
@@ -79,8 +78,6 @@ struct ControllerConfig {
 
   template <typename Archive>
   void Visit(Archive* a) {
-    a->Visit("state_source", &state_source,
-             "state the controller uses (a scenario run takes control.state_source)");
     a->Visit("mpc_rate_hz", &mpc_rate_hz, "MPC solve rate [Hz]", Range{10, 1000});
     a->Visit("mpc_latency_s", &mpc_latency_s,
              "MPC compute latency: a plan is applied this long after its solve [s]",
@@ -186,8 +183,12 @@ class HectorController {
   void SetCommand(const OperatorCommand& command) { command_ = command; }
   void SetPayload(const PayloadState& payload) { payload_ = payload; has_payload_ = true; }
 
-  /// One 1 kHz tick: sensors in, command out. No heap allocation.
-  void Compute(const robot::Sensors& sensors, robot::JointCommand* command);
+  /// One 1 kHz tick: the sensors and the trunk state of the state source in (the estimator's
+  /// on a robot), command out. No heap allocation.
+  void Compute(const robot::Sensors& sensors, const estimation::BaseState& base,
+               robot::JointCommand* command);
+  /// The contact trust of each foot after the last tick, for the state source's next update.
+  const estimation::FootContactHint& contact_hint() const { return contact_hint_; }
 
   FsmState state() const { return state_; }
   const ControllerTelemetry& telemetry() const { return telemetry_; }
@@ -197,8 +198,9 @@ class HectorController {
   void SetQpDumpFolder(const std::string& folder) { dump_folder_ = folder; }
 
  private:
-  void EstimateState(const robot::Sensors& sensors);
-  bool InputsFinite(const robot::Sensors& sensors) const;
+  /// The pose-dependent quantities of this tick: legs, CoM, composite inertia, Euler angles.
+  void UpdateKinematics(const robot::Sensors& sensors, const estimation::BaseState& base);
+  bool InputsFinite(const robot::Sensors& sensors, const estimation::BaseState& base) const;
   /// Actual stance of each leg from the schedule and the detected touchdowns; true when a
   /// leg changed phase this tick.
   bool UpdateContacts(double t);
@@ -259,7 +261,8 @@ class HectorController {
   WrenchObserver observer_;
 
   // estimated state of this tick
-  BaseState base_;
+  estimation::BaseState base_;  // the state source's trunk state of this tick
+  estimation::FootContactHint contact_hint_;
   JointVector q_ = JointVector::Zero();
   JointVector qd_ = JointVector::Zero();
   Vec3 p_WC_ = Vec3::Zero();

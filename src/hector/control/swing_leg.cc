@@ -166,7 +166,7 @@ SwingLeg::SwingLeg(const model::RobotModel& model, int leg, const SwingConfig& c
 
 void SwingLeg::Compute(const SwingInput& in, SwingOutput* out) {
   HECTOR_ASSERT(out != nullptr);
-  const BaseState& base = in.base;
+  const estimation::BaseState& base = in.base;
   model::ComputeLegKinematics(*model_, leg_, in.q, base.p_WB, base.R_WB, &kin_);
   const Vec3& p_WF = kin_.p_WE;
   const Mat3& R_WF = kin_.R_WE;

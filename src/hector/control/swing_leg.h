@@ -36,7 +36,7 @@
 
 #include "hector/common/types.h"
 #include "hector/common/visit.h"
-#include "hector/control/base_state.h"
+#include "hector/estimation/base_state.h"
 #include "hector/model/kinematics.h"
 #include "hector/model/robot_model.h"
 
@@ -162,7 +162,7 @@ Vec3 EvaluateSwingAcceleration(const Vec3& p0, const Vec3& pf, double apex_heigh
 
 /// One tick of a swing leg.
 struct SwingInput {
-  BaseState base;
+  estimation::BaseState base;
   Vec3 v_com_W = Vec3::Zero();   // m/s, v_c for the foothold (CoM or trunk velocity)
   Vec2 v_cmd_Y = Vec2::Zero();   // m/s, commanded (vx, vy) in Y
   double yaw_rate_cmd = 0.0;     // rad/s

@@ -18,10 +18,17 @@ constexpr int LegJointIndex(int leg, int j) { return leg * kLegJoints + j; }
 /// Index of joint j (0..2) of arm `arm` (0 left, 1 right) in the joint vectors.
 constexpr int ArmJointIndex(int arm, int j) { return kLegJointsTotal + arm * kArmJoints + j; }
 
-/// IMU on the trunk (site "imu"), 1 kHz. Body frame B = trunk frame.
+/// 6-axis IMU on the trunk (site "imu"), 1 kHz. Body frame B = trunk frame. No orientation:
+/// the state estimator (src/hector/estimation) computes it.
 struct ImuReading {
   Vec3 gyro_B = Vec3::Zero();   // rad/s, angular velocity of B in W, expressed in B (+ noise, bias)
   Vec3 accel_B = Vec3::Zero();  // m/s^2, specific force (a - g) expressed in B (+ noise, bias)
+};
+
+/// An orientation sensor (an IMU with its own attitude filter). Opt-in plant option
+/// (sim.imu.orientation_sensor), off in every test and scenario: `valid` false otherwise.
+struct OrientationReading {
+  bool valid = false;
   Vec4 quat_WB = Vec4(1, 0, 0, 0);  // orientation of B in W, (w, x, y, z) (+ noise)
 };
 
@@ -42,32 +49,15 @@ struct VioReading {
   Vec3 v_WB = Vec3::Zero();       // m/s, trunk origin velocity in W
 };
 
-/// Simulator ground truth, for tests, metrics and the "cheater" state source. Hardware leaves
-/// `valid` false.
-struct GroundTruth {
-  bool valid = false;
-  Vec3 p_WB = Vec3::Zero();       // m, trunk origin
-  Vec4 quat_WB = Vec4(1, 0, 0, 0);
-  Vec3 v_WB = Vec3::Zero();       // m/s, trunk origin velocity in W
-  Vec3 w_B = Vec3::Zero();        // rad/s, trunk angular velocity in B
-  Vec3 p_WC = Vec3::Zero();       // m, whole-robot CoM
-  Vec3 v_WC = Vec3::Zero();       // m/s, whole-robot CoM velocity
-  std::array<Vec3, kNumLegs> p_WF{Vec3::Zero(), Vec3::Zero()};  // foot contact sites
-  std::array<bool, kNumLegs> foot_contact{false, false};
-  std::array<Vec3, kNumLegs> contact_force_W{Vec3::Zero(), Vec3::Zero()};   // N, ground on foot
-  std::array<Vec3, kNumLegs> contact_moment_W{Vec3::Zero(), Vec3::Zero()};  // N m, about p_WF
-  bool body_touches_ground = false;  // trunk/hip/thigh/arm geom in contact with floor/terrain
-  double terrain_height_below = 0.0; // m, height of the terrain under the trunk origin
-};
-
-/// Everything the controller may read in one tick.
+/// Everything the controller may read in one tick: what the hardware has, nothing else (the
+/// simulator's ground truth is not here: sim::MujocoPlant::ground_truth(), robot/ground_truth.h).
 struct Sensors {
   double time = 0.0;  // s since start
   int num_joints = 0; // 10 (biped) or 16 (humanoid)
   ImuReading imu;
   JointReading joints;
   VioReading vio;
-  GroundTruth truth;
+  OrientationReading orientation;  // opt-in plant option; invalid by default
 };
 
 /// One tick of joint commands, as motor boards take them:

@@ -9,6 +9,7 @@
 
 #include "hector/common/error.h"
 #include "hector/common/rotation.h"
+#include "hector/estimation/ground_truth_source.h"
 #include "hector/gait/gait_scheduler.h"
 #include "hector/scenario/command_script.h"
 #include "hector/sim/terrain.h"
@@ -108,10 +109,11 @@ std::unique_ptr<sim::MujocoPlant> BuildPlant(const RunConfig& config) {
   return plant;
 }
 
-// the state source named by the scenario (SPEC section 9)
-std::unique_ptr<StateSource> MakeStateSource(const ControlConfig& control) {
-  if (control.state_source == control::StateSource::kGroundTruth) {
-    return std::make_unique<GroundTruthSource>();
+// the state source named by the scenario (SPEC section 9); ground truth only when asked for
+std::unique_ptr<estimation::StateSource> MakeStateSource(const ControlConfig& control,
+                                                         const sim::MujocoPlant& plant) {
+  if (control.state_source == estimation::StateSourceKind::kGroundTruth) {
+    return std::make_unique<estimation::GroundTruthSource>(&plant.ground_truth());
   }
   throw ConfigError("", 0, "control.state_source",
                     "the state estimator is not available yet (issue #13); use ground_truth");
@@ -157,7 +159,7 @@ ClosedLoop::ClosedLoop(const RunConfig& config, const ClosedLoopOptions& options
     : config_(config),
       options_(options),
       plant_(BuildPlant(config)),
-      state_source_(MakeStateSource(config.scenario.control)),
+      state_source_(MakeStateSource(config.scenario.control, *plant_)),
       recorder_(config.scenario, options.record ? MaxTicks(config, options) : 1) {
   const ScenarioConfig& sc = config_.scenario;
   const model::RobotModel& robot = plant_->robot_model();
@@ -167,10 +169,8 @@ ClosedLoop::ClosedLoop(const RunConfig& config, const ClosedLoopOptions& options
   fixture_ = std::make_unique<control::StandPdController>(robot.q_nominal, plant_->num_joints(),
                                                        config_.fixture);
   if (!config_.use_fixture) {
-    control::ControllerConfig controller_config = config_.controller;
-    controller_config.state_source = sc.control.state_source;
     controller_ = std::make_unique<control::HectorController>();
-    controller_->Setup(robot, controller_config, config_.mpc, config_.gains, config_.gaits,
+    controller_->Setup(robot, config_.controller, config_.mpc, config_.gains, config_.gaits,
                        plant_->control_period());
     if (!sc.payloads.empty()) {
       const PayloadConfig& p = sc.payloads.front();
@@ -222,7 +222,9 @@ TickInfo ClosedLoop::Step() {
   TickInfo info;
   // sensors, and the state the controller is given
   plant_->ReadSensors(&sensors_);
-  if (!state_source_->Update(&sensors_)) {
+  const estimation::FootContactHint contact =
+      controller_ != nullptr ? controller_->contact_hint() : estimation::FootContactHint{};
+  if (!state_source_->Update(sensors_, contact, &base_)) {
     info.ok = false;
     stop_reason_ = state_source_->failure();
     return info;
@@ -234,7 +236,7 @@ TickInfo ClosedLoop::Step() {
   const auto t0 = Clock::now();
   if (controller_ != nullptr) {
     controller_->SetCommand(command_in_);
-    controller_->Compute(sensors_, &command_);
+    controller_->Compute(sensors_, base_, &command_);
   } else {
     fixture_->Compute(sensors_, &command_);
   }

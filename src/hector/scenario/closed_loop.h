@@ -6,7 +6,9 @@
 //
 // A ClosedLoop owns, for one run:
 //   plant          sim::MujocoPlant at the scenario's initial state (terrain, disturbances)
-//   state source   what the controller is given as the robot's state (StateSource)
+//   state source   what the controller is given as the robot's state (estimation::StateSource:
+//                  the estimator, or the plant's ground truth with control.state_source
+//                  ground_truth)
 //   controller     control::HectorController, or the PD stand fixture with use_fixture
 //   command input  the scenario's command script, or an external operator command
 //                  (SetOperatorCommand: hector drive's keyboard)
@@ -31,6 +33,7 @@
 
 #include "hector/control/stand_pd_controller.h"
 #include "hector/control/hector_controller.h"
+#include "hector/estimation/state_source.h"
 #include "hector/io/csv_log.h"
 #include "hector/model/robot_model.h"
 #include "hector/robot/robot_interface.h"
@@ -39,32 +42,6 @@
 #include "hector/sim/mujoco_plant.h"
 
 namespace hector::scenario {
-
-/// What the controller is given as the robot's state each tick (SPEC section 9: ground truth,
-/// the "cheater" mode, or the state estimator). The closed loop calls Update() between
-/// ReadSensors() and the controller. Issue #13's estimator is a second implementation: it
-/// reads the IMU, encoders and VIO of `sensors` and hands the controller its estimate.
-class StateSource {
- public:
-  virtual ~StateSource() = default;
-  /// `sensors`: what the robot interface read this tick; on return, what the controller is
-  /// given. Returns false when there is no state for the controller this tick (the loop
-  /// stops with stop_reason()). No heap allocation.
-  virtual bool Update(robot::Sensors* sensors) = 0;
-  /// Why the last Update() returned false (a static string).
-  virtual const char* failure() const = 0;
-};
-
-/// The simulator's ground truth as the controller's state (the controller reads
-/// sensors.truth). A robot interface without ground truth (hardware: truth.valid false) gives
-/// no state.
-class GroundTruthSource final : public StateSource {
- public:
-  bool Update(robot::Sensors* sensors) override { return sensors->truth.valid; }
-  const char* failure() const override {
-    return "control.state_source ground_truth: the robot gives no ground truth (simulator only)";
-  }
-};
 
 /// Options of a closed loop.
 struct ClosedLoopOptions {
@@ -132,7 +109,9 @@ class ClosedLoop {
   /// The product controller; nullptr with use_fixture.
   control::HectorController* controller() { return controller_.get(); }
   const control::HectorController* controller() const { return controller_.get(); }
-  StateSource& state_source() { return *state_source_; }
+  estimation::StateSource& state_source() { return *state_source_; }
+  /// The trunk state the controller was given in the last tick.
+  const estimation::BaseState& base_state() const { return base_; }
   const MetricsRecorder& recorder() const { return recorder_; }
   /// The log (not open without a log path).
   const io::CsvLog& log() const { return log_; }
@@ -154,7 +133,7 @@ class ClosedLoop {
   RunConfig config_;
   ClosedLoopOptions options_;
   std::unique_ptr<sim::MujocoPlant> plant_;
-  std::unique_ptr<StateSource> state_source_;
+  std::unique_ptr<estimation::StateSource> state_source_;
   std::unique_ptr<control::StandPdController> fixture_;
   std::unique_ptr<control::HectorController> controller_;  // null with use_fixture
   JointVector peak_torque_ = JointVector::Ones();  // N m, the model's, for the metrics
@@ -164,6 +143,7 @@ class ClosedLoop {
   std::vector<float> mpc_us_;         // us per MPC update, capacity fixed at setup
 
   robot::Sensors sensors_;
+  estimation::BaseState base_;
   robot::JointCommand command_;
   control::OperatorCommand command_in_;
   bool external_command_ = false;

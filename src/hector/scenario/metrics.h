@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "hector/common/types.h"
+#include "hector/robot/ground_truth.h"
 #include "hector/robot/robot_interface.h"
 #include "hector/scenario/scenario_config.h"
 

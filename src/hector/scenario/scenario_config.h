@@ -16,7 +16,7 @@
 
 #include "hector/common/types.h"
 #include "hector/common/visit.h"
-#include "hector/control/base_state.h"
+#include "hector/estimation/base_state.h"
 #include "hector/gait/gait_scheduler.h"
 #include "hector/sim/disturbance_config.h"
 #include "hector/sim/terrain_config.h"
@@ -99,7 +99,7 @@ struct PayloadConfig {
 struct ControlConfig {
   // what the controller sees (the estimator is not available yet); the same choice as
   // controller.state_source, which this one replaces for the run
-  control::StateSource state_source = control::StateSource::kGroundTruth;
+  estimation::StateSourceKind state_source = estimation::StateSourceKind::kGroundTruth;
   std::vector<CommandEntry> commands;       // timed command script, sorted by t
 
   template <typename Archive>

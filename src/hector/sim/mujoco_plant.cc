@@ -406,13 +406,13 @@ void MujocoPlant::UpdateSensors() {
   const double dt = config_.control_period;
   sensors_.time = d->time;
   sensors_.num_joints = num_joints_;
-  ComputeGroundTruth(&sensors_.truth);
-  const robot::GroundTruth& truth = sensors_.truth;
+  ComputeGroundTruth(&truth_);
+  const robot::GroundTruth& truth = truth_;
 
-  // IMU: gyro and specific force in B (the trunk frame), orientation of B
+  // IMU: gyro and specific force in B (the trunk frame); orientation only from the opt-in
+  // orientation sensor
   robot::ImuReading& imu = sensors_.imu;
   imu.gyro_B = truth.w_B;
-  imu.quat_WB = truth.quat_WB;
   mjtNum acc[6];  // [angular; linear] at the IMU point, world orientation, includes -gravity
   if (imu_site_ >= 0) {
     mj_objectAcceleration(m, d, mjOBJ_SITE, imu_site_, acc, 0);
@@ -423,6 +423,7 @@ void MujocoPlant::UpdateSensors() {
       d->xmat + 9 * trunk_body_);
   imu.accel_B.noalias() = R_WB.transpose() * Vec3(acc[3], acc[4], acc[5]);
   imu_noise_.Apply(dt, &imu);
+  imu_noise_.MeasureOrientation(truth.quat_WB, &sensors_.orientation);
 
   // encoders and torques
   encoders_.Measure(true_q(), true_qd(), dt, &sensors_.joints.q, &sensors_.joints.qd);

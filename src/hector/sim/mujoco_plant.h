@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "hector/model/robot_model.h"
+#include "hector/robot/ground_truth.h"
 #include "hector/robot/robot_interface.h"
 #include "hector/sim/disturbance.h"
 #include "hector/sim/mujoco_util.h"
@@ -101,8 +102,9 @@ class MujocoPlant : public robot::RobotInterface {
   /// The robot's model, built from the MJCF: joint names, limits, peak torques and speeds,
   /// chains and mass properties (what the controller is set up with).
   const model::RobotModel& robot_model() const { return robot_; }
-  /// Ground truth of the current state (same as in ReadSensors()).
-  const robot::GroundTruth& ground_truth() const { return sensors_.truth; }
+  /// Ground truth of the current state, updated with the sensors (not part of the robot
+  /// interface: for the scenario runner, the metrics and the ground-truth state source).
+  const robot::GroundTruth& ground_truth() const { return truth_; }
   /// Torques of the last tick.
   const TorqueRecord& torque_record() const { return torque_record_; }
   /// True joint positions [rad] and velocities [rad/s] (no encoder model).
@@ -176,6 +178,7 @@ class MujocoPlant : public robot::RobotInterface {
   VioModel vio_;
   TorqueRecord torque_record_;
   robot::Sensors sensors_;
+  robot::GroundTruth truth_;
 };
 
 }  // namespace hector::sim

@@ -49,6 +49,7 @@ Vec4 PerturbQuat(const Vec4& quat_WB, double sigma, std::mt19937_64* rng) {
 void ImuNoise::Reset(const ImuNoiseConfig& config, std::uint64_t seed) {
   config_ = config;
   rng_.seed(seed);
+  orientation_rng_.seed(seed ^ 0x9e3779b97f4a7c15ULL);
   normal_.reset();
   gyro_bias_B_ = config_.gyro_bias_init * Normal3(&normal_, &rng_);
   accel_bias_B_ = config_.accel_bias_init * Normal3(&normal_, &rng_);
@@ -63,8 +64,14 @@ void ImuNoise::Apply(double dt, robot::ImuReading* reading) {
   // white noise on top of the bias
   reading->gyro_B += gyro_bias_B_ + config_.gyro_noise * Normal3(&normal_, &rng_);
   reading->accel_B += accel_bias_B_ + config_.accel_noise * Normal3(&normal_, &rng_);
-  reading->quat_WB = PerturbQuat(reading->quat_WB, config_.orientation_noise_deg * kDegToRad,
-                                 &rng_);
+}
+
+void ImuNoise::MeasureOrientation(const Vec4& quat_WB, robot::OrientationReading* reading) {
+  reading->valid = config_.orientation_sensor;
+  if (!reading->valid) return;
+  reading->quat_WB = config_.enabled ? PerturbQuat(quat_WB, config_.orientation_noise_deg *
+                                                                kDegToRad, &orientation_rng_)
+                                     : quat_WB;
 }
 
 // ---------------------------------------------------------------- encoders

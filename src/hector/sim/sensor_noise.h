@@ -29,12 +29,16 @@ class ImuNoise {
   void Reset(const ImuNoiseConfig& config, std::uint64_t seed);
   /// Corrupts a true reading in place; `dt` is the sample period [s].
   void Apply(double dt, robot::ImuReading* reading);
+  /// The opt-in orientation sensor (ImuNoiseConfig::orientation_sensor): the true orientation
+  /// with noise, or an invalid reading when the sensor is off.
+  void MeasureOrientation(const Vec4& quat_WB, robot::OrientationReading* reading);
   const Vec3& gyro_bias_B() const { return gyro_bias_B_; }
   const Vec3& accel_bias_B() const { return accel_bias_B_; }
 
  private:
   ImuNoiseConfig config_;
   std::mt19937_64 rng_;
+  std::mt19937_64 orientation_rng_;  // its own stream: the sensor does not change the others
   std::normal_distribution<double> normal_{0.0, 1.0};
   Vec3 gyro_bias_B_ = Vec3::Zero();
   Vec3 accel_bias_B_ = Vec3::Zero();

@@ -39,6 +39,9 @@ struct ImuNoiseConfig {
   double accel_noise = 0.05;         // m/s^2, white, per sample
   double accel_bias_init = 0.05;     // m/s^2, std of the initial bias per axis
   double accel_bias_walk = 1e-3;     // m/s^2/sqrt(s)
+  // an orientation sensor (an IMU with its own attitude filter): opt-in, off in every test
+  // and scenario (the controller's orientation is the state estimator's)
+  bool orientation_sensor = false;
   double orientation_noise_deg = 0.5;  // deg, std per axis of the orientation sensor
 
   template <typename Archive>
@@ -54,6 +57,8 @@ struct ImuNoiseConfig {
              Range{0, 100});
     a->Visit("accel_bias_walk", &accel_bias_walk,
              "accelerometer bias random walk [m/s^2/sqrt(s)]", Range{0, 100});
+    a->Visit("orientation_sensor", &orientation_sensor,
+             "deliver an orientation reading (opt-in; off in every test and scenario)");
     a->Visit("orientation_noise_deg", &orientation_noise_deg,
              "orientation sensor noise std per axis [deg]", Range{0, 90});
   }
