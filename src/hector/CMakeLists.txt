@@ -1,4 +1,4 @@
-# Modules in dependency order. model qp mpc gait control robot never link MuJoCo.
+# Modules in dependency order. model qp mpc gait estimation control robot never link MuJoCo.
 add_subdirectory(common)
 add_subdirectory(model)
 add_subdirectory(qp)
@@ -6,6 +6,7 @@ add_subdirectory(robot)
 add_subdirectory(io)
 add_subdirectory(mpc)
 add_subdirectory(gait)
+add_subdirectory(estimation)
 add_subdirectory(control)
 add_subdirectory(sim)
 add_subdirectory(scenario)
