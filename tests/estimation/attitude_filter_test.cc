@@ -69,7 +69,7 @@ double YawRun(double latency, bool stamp_as_arrival, double* bias_z) {
   const double bias = 0.01;
   const int delay = static_cast<int>(std::lround(latency / kDt));
   double yaw_err = 0.0;
-  for (int k = 1; k <= 10000; ++k) {
+  for (int k = 1; k <= 30000; ++k) {
     const double t = k * kDt;
     filter.Update(t, Vec3(0, 0, rate + bias), Vec3(0, 0, kGravity), false);
     if (k > delay && (k - delay) % 5 == 0) {

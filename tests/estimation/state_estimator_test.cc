@@ -55,14 +55,18 @@ TEST(StateEstimatorTest, ConvergesFromWrongInitialState) {
   EXPECT_GT(std::abs(r.rpy_err.front().z()), 14 * kDeg);
   // after 5 s (walking since 2 s): attitude, position and velocity have converged
   const double from = 5.0;
-  const double p_max = MaxNorm(r, r.p_err, from);
+  // position against the VIO's reference (the fused position follows the VIO's drift)
+  double p_max = 0.0;
+  for (std::size_t i = test::TickAt(r, from); i < r.t.size(); ++i) {
+    p_max = std::max(p_max, (r.p_err[i] - r.vio_drift[i]).norm());
+  }
   const double v_rms = test::Rms(r, r.v_err, from);
   double tilt_max = 0.0, yaw_max = 0.0;
   for (std::size_t i = test::TickAt(r, from); i < r.t.size(); ++i) {
     tilt_max = std::max({tilt_max, std::abs(r.rpy_err[i].x()), std::abs(r.rpy_err[i].y())});
     yaw_max = std::max(yaw_max, std::abs(r.rpy_err[i].z()));
   }
-  std::printf("converged (t >= 5 s): |p err| max %.4f m, v rms %.4f m/s, tilt max %.3f deg, "
+  std::printf("converged (t >= 5 s): |p err - VIO drift| max %.4f m, v rms %.4f m/s, tilt max %.3f deg, "
               "yaw max %.3f deg\n", p_max, v_rms, tilt_max / kDeg, yaw_max / kDeg);
   EXPECT_LT(p_max, 0.03);
   EXPECT_LT(v_rms, 0.05);
@@ -129,6 +133,7 @@ TEST(StateEstimatorTest, LateVioFusedAtItsStampBeatsFusedAsCurrent) {
   w.duration = 12.0;
   SensorOptions so;
   so.vio_latency = 0.04;
+  so.vio_drift = 0.0;  // the lag alone: no drift to confound the position error
   SensorOptions as_current = so;
   as_current.vio_stamp_as_arrival = true;
   const RunRecord right = RunSynthetic(w, so, EstimatorConfig{});

@@ -76,6 +76,7 @@ void StateEstimator::Reset(double time, const Vec3& p_WB, const Mat3& R_WB,
   still_since_ = -1.0;
   still_ = false;
   for (Vec3& v : v_BF_lp_) v.setZero();
+  slip_latched_ = {false, false};
   w_B_lp_.setZero();
   v_prev_W_.setZero();
   a_lin_W_.setZero();
@@ -266,14 +267,23 @@ void StateEstimator::Update(const EstimatorInput& in, Estimate* out) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     LegMeasurement& m = tick.legs[static_cast<std::size_t>(leg)];
     bool slipping = false;
+    const double before = m.noise_scale;
     if (!m.free) {
       Mat3 S = tick.P.block<3, 3>(kVel, kVel);
       S.diagonal().array() += kc.leg_velocity_noise * kc.leg_velocity_noise * m.noise_scale;
       const Vec3 nu = m.z_v_W - tick.x.segment<3>(kVel);
       const double d2 = nu.dot(S.llt().solve(nu));
-      slipping = d2 > kc.slip_gate;
-      if (slipping) m.noise_scale *= kc.slip_inflation;
+      // hysteresis: a flagged foot stays flagged until its innovation is plausible again
+      slipping = d2 > (slip_latched_[static_cast<std::size_t>(leg)] ? kc.slip_release
+                                                                    : kc.slip_gate);
+      if (slipping) {
+        m.noise_scale *= kc.slip_inflation;
+        // release the foot state now (the replay's Predict adds the same from noise_scale)
+        const double qf = kc.foot_noise * kc.foot_noise * dt_ * (m.noise_scale - before);
+        tick.P.block<3, 3>(FootIndex(leg), FootIndex(leg)).diagonal().array() += qf;
+      }
     }
+    slip_latched_[static_cast<std::size_t>(leg)] = slipping;
     estimate_.slipping[static_cast<std::size_t>(leg)] = slipping;
   }
   UpdateLegs(tick, &tick.x, &tick.P);

@@ -16,6 +16,7 @@
 //      slip     a stance foot whose leg-odometry velocity innovation fails a chi-square gate
 //               (3 dof, against the prior of this tick) is flagged, its measurement noise is
 //               inflated by slip_inflation and its foot state is released like a swing foot;
+//               it stays flagged until its innovation passes the lower slip_release gate;
 //      VIO      pose and velocity at their stamp: the filter keeps, per tick, its posterior and
 //               the inputs of that tick (ring buffer sized at Setup); a sample rewinds to the
 //               tick of its stamp, is fused there and the ticks since are re-propagated (exact
@@ -75,7 +76,7 @@ struct Estimate {
 
 /// Noise and gains of the position/velocity filter (config/estimator.yaml).
 struct KalmanConfig {
-  double accel_noise = 0.3;          // m/s^1.5, process noise density on v (IMU + tilt error)
+  double accel_noise = 0.1;          // m/s^1.5, process noise density on v (IMU + tilt error)
   double position_noise = 1e-3;      // m/s^0.5, process noise density on p
   double accel_bias_walk = 1e-3;     // m/s^2/s^0.5, bias random walk
   double accel_bias_init = 0.2;      // m/s^2, 1-sigma of the initial bias
@@ -85,6 +86,7 @@ struct KalmanConfig {
   double leg_position_noise = 0.003; // m, kinematic foot position 1-sigma per axis
   double leg_velocity_noise = 0.05;  // m/s, leg-odometry velocity 1-sigma per axis
   double slip_gate = 16.27;          // chi-square (3 dof) gate on the velocity innovation
+  double slip_release = 6.25;        // a flagged foot is released below this (95 %, 3 dof)
   double slip_inflation = 1e4;       // noise factor on a slipping foot
   double initial_position_std = 0.02;  // m
   double initial_velocity_std = 0.05;  // m/s
@@ -109,6 +111,8 @@ struct KalmanConfig {
              Range{1e-6, 10});
     a->Visit("slip_gate", &slip_gate, "chi-square gate (3 dof) of the slip test",
              Range{0, 1e12});
+    a->Visit("slip_release", &slip_release,
+             "chi-square value below which a flagged foot is trusted again", Range{0, 1e12});
     a->Visit("slip_inflation", &slip_inflation, "noise factor on a slipping foot",
              Range{1, 1e12});
     a->Visit("initial_position_std", &initial_position_std, "initial position 1-sigma [m]",
@@ -155,7 +159,7 @@ struct EstimatorConfig {
   double still_rate = 0.02;      // rad/s, bias-corrected rate below which it stands still
   double still_time = 0.2;       // s, how long both must hold
   bool compensate_linear_acceleration = true;  // tilt reference: accel minus R^T a_W (filter)
-  double linear_acceleration_tau = 0.05;       // s, low-pass of the filter's acceleration
+  double linear_acceleration_tau = 0.01;       // s, low-pass of the filter's acceleration
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -241,7 +245,8 @@ class StateEstimator {
   double still_since_ = -1.0;  // s, time the standing-still condition began (-1: not still)
   bool still_ = false;
   std::array<Vec3, kNumLegs> v_BF_lp_{Vec3::Zero(), Vec3::Zero()};  // low-passed leg speeds
-  Vec3 w_B_lp_ = Vec3::Zero();  // low-passed bias-corrected rate [rad/s]
+  Vec3 w_B_lp_ = Vec3::Zero();
+  std::array<bool, kNumLegs> slip_latched_{false, false};  // slip flag of the last tick  // low-passed bias-corrected rate [rad/s]
   Vec3 v_prev_W_ = Vec3::Zero();
   Vec3 a_lin_W_ = Vec3::Zero();  // low-passed trunk acceleration from the filter [m/s^2]
   double last_vio_stamp_ = -std::numeric_limits<double>::infinity();
