@@ -86,7 +86,7 @@ TEST(StateEstimatorTest, EstimatesGyroAndAccelBias) {
               r.final_gyro_bias.z(), r.final_estimate.gyro_bias_B.x(),
               r.final_estimate.gyro_bias_B.y(), r.final_estimate.gyro_bias_B.z(),
               r.final_accel_bias.z(), r.final_estimate.accel_bias_B.z());
-  // each gyro axis to a fifth of its bias, accel z to a fifth
+  // each gyro axis within 1.5 mrad/s (biases of 6-10 mrad/s), accel z within 0.04 of 0.2 m/s^2
   for (int i = 0; i < 3; ++i) EXPECT_LT(std::abs(gyro_err[i]), 0.0015) << "axis " << i;
   EXPECT_LT(std::abs(accel_z_err), 0.04);
 }
