@@ -6,7 +6,7 @@ duration_s: 15.0
 initial:
   keyframe: stand
 control:
-  state_source: ground_truth
+  state_source: estimator
   commands:
     - {t: 0.0}
     - {t: 1.5, vx: 0.6, gait: walk, ramp_s: 1.0}

@@ -10,7 +10,7 @@ duration_s: 22.0
 initial:
   keyframe: stand
 control:
-  state_source: ground_truth
+  state_source: estimator
 disturbances:
   - {t: 2.0, duration: 0.1, force: [30, 0, 0]}
   - {t: 6.0, duration: 0.1, force: [-30, 0, 0]}

@@ -7,7 +7,7 @@ duration_s: 14.0
 initial:
   keyframe: stand
 control:
-  state_source: ground_truth
+  state_source: estimator
 disturbances:
   - {t: 2.0, duration: 1.0, force: [0, 20, 0]}
   - {t: 6.0, duration: 1.0, force: [0, -20, 0]}

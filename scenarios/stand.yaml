@@ -6,7 +6,7 @@ duration_s: 20.0
 initial:
   keyframe: stand
 control:
-  state_source: ground_truth
+  state_source: estimator
 pass:
   must_not_fall: true
   max_com_drift: 0.01

@@ -7,7 +7,7 @@ duration_s: 16.0
 initial:
   keyframe: stand
 control:
-  state_source: ground_truth
+  state_source: estimator
   commands:
     - {t: 0.0}
     - {t: 1.5, gait: step_in_place}

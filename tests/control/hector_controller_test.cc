@@ -2,7 +2,6 @@
 // on the real robot (stand-up from a crouch, walk and back, fall -> damping, NaN -> damping)
 // and the allocation-free control tick (SPEC sections 8, 10; STYLE.md section 5).
 #include "hector/control/hector_controller.h"
-#include "hector/estimation/ground_truth_source.h"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +12,7 @@
 
 #include "common/alloc_counter.h"
 #include "control/control_test_util.h"
+#include "hector/estimation/ground_truth_source.h"
 #include "hector/io/config_io.h"
 #include "hector/sim/mujoco_plant.h"
 

@@ -97,8 +97,8 @@ TEST(ScenarioConfigTest, LoadsSlatsAndPayloads) {
   EXPECT_EQ(s.control.commands[1].ramp_s, 1.0);
   EXPECT_EQ(s.control.commands[0].gait, gait::GaitId::kWalk);
   EXPECT_FALSE(s.control.commands[1].gait.has_value());  // keeps the walk
-  // default until the estimator lands
-  EXPECT_EQ(s.control.state_source, estimation::StateSourceKind::kGroundTruth);
+  // the default: the controller runs on the estimate
+  EXPECT_EQ(s.control.state_source, estimation::StateSourceKind::kEstimator);
   EXPECT_EQ(*s.pass.reach_x, 5.5);
 }
 

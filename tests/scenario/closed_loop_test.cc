@@ -18,6 +18,7 @@
 
 #include "common/alloc_counter.h"
 #include "hector/common/error.h"
+#include "hector/estimation/estimator_source.h"
 #include "hector/estimation/ground_truth_source.h"
 #include "hector/scenario/log_reader.h"
 #include "hector/scenario/runner.h"
@@ -222,15 +223,14 @@ TEST(ClosedLoopTest, GroundTruthSourceNeedsASimulator) {
   EXPECT_EQ(base.w_W, Vec3(0.0, 0.0, 0.5));
 }
 
-TEST(ClosedLoopTest, TheEstimatorIsNotAvailableYet) {
+TEST(ClosedLoopTest, TheScenariosRunOnTheEstimatorByDefault) {
   RunConfig config = Load("stand.yaml");
-  config.scenario.control.state_source = estimation::StateSourceKind::kEstimator;
-  try {
-    ClosedLoop loop(config);
-    FAIL() << "expected a ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "control.state_source");
-  }
+  EXPECT_EQ(config.scenario.control.state_source, estimation::StateSourceKind::kEstimator);
+  ClosedLoop loop(config);
+  EXPECT_NE(dynamic_cast<estimation::EstimatorSource*>(&loop.state_source()), nullptr);
+  config.scenario.control.state_source = estimation::StateSourceKind::kGroundTruth;
+  ClosedLoop truth_loop(config);
+  EXPECT_NE(dynamic_cast<estimation::GroundTruthSource*>(&truth_loop.state_source()), nullptr);
 }
 
 TEST(ClosedLoopTest, BadDumpFolderIsAConfigError) {

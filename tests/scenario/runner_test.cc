@@ -54,6 +54,7 @@ TEST(RunnerTest, EveryConfigFileListsEveryKeyOfItsSection) {
   hector::test::ExpectEveryKeyPresent(c.sim, kConfigDir + "/sim.yaml");
   hector::test::ExpectEveryKeyPresent(c.fixture, kConfigDir + "/fixture.yaml");
   hector::test::ExpectEveryKeyPresent(c.controller, kConfigDir + "/controller.yaml");
+  hector::test::ExpectEveryKeyPresent(c.estimator, kConfigDir + "/estimator.yaml");
   hector::test::ExpectEveryKeyPresent(c.mpc, kConfigDir + "/mpc.yaml");
   hector::test::ExpectEveryKeyPresent(c.gains, kConfigDir + "/gains.yaml");
   hector::test::ExpectEveryKeyPresent(c.gaits, kConfigDir + "/gaits.yaml");
@@ -72,7 +73,8 @@ TEST(RunnerTest, MissingConfigFolderIsAnError) {
 
 TEST(RunnerTest, EachMissingConfigFileIsAnError) {
   for (const char* file :
-       {"sim.yaml", "fixture.yaml", "controller.yaml", "mpc.yaml", "gains.yaml", "gaits.yaml"}) {
+       {"sim.yaml", "fixture.yaml", "controller.yaml", "estimator.yaml", "mpc.yaml", "gains.yaml",
+        "gaits.yaml"}) {
     const fs::path dir = CopyConfigDir("hector_runner_test_partial");
     fs::remove(dir / file);
     try {

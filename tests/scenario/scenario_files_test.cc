@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 
 // sections that hold the controller's tuning (config/*.yaml besides the plant's sim.yaml)
 const std::vector<std::string> kTuningSections = {"mpc", "gains", "gaits", "controller",
-                                                  "fixture"};
+                                                  "estimator", "fixture"};
 
 std::vector<fs::path> ScenarioFiles() {
   std::vector<fs::path> files;
@@ -64,6 +64,7 @@ TEST(ScenarioFilesTest, EffectiveTuningIsTheDefaults) {
   const std::string gaits = io::WriteYaml(defaults.gaits);
   const std::string controller = io::WriteYaml(defaults.controller);
   const std::string fixture = io::WriteYaml(defaults.fixture);
+  const std::string estimator = io::WriteYaml(defaults.estimator);
   for (const fs::path& file : ScenarioFiles()) {
     const RunConfig c = LoadRunConfig(file.string(), LoadOptions{});
     EXPECT_EQ(io::WriteYaml(c.mpc), mpc) << file;
@@ -71,6 +72,7 @@ TEST(ScenarioFilesTest, EffectiveTuningIsTheDefaults) {
     EXPECT_EQ(io::WriteYaml(c.gaits), gaits) << file;
     EXPECT_EQ(io::WriteYaml(c.controller), controller) << file;
     EXPECT_EQ(io::WriteYaml(c.fixture), fixture) << file;
+    EXPECT_EQ(io::WriteYaml(c.estimator), estimator) << file;
   }
 }
 

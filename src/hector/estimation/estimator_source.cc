@@ -39,13 +39,12 @@ bool EstimatorSource::Update(const robot::Sensors& sensors, const FootContactHin
     in.v_BF.noalias() = kin.J_B.topRows<3>() * qd;
     in.trust = contact.trust[leg];
   }
-  if (!input_.gyro_B.allFinite() || !input_.accel_B.allFinite() ||
-      !input_.legs[0].p_BF.allFinite() || !input_.legs[1].p_BF.allFinite() ||
-      !input_.legs[0].v_BF.allFinite() || !input_.legs[1].v_BF.allFinite()) {
-    failure_ = "state estimator: non-finite IMU or joint readings";
-    return false;
-  }
-  estimator_.Update(input_, &estimate_);
+  // a non-finite reading is not fused: the last estimate stands (the controller sees the
+  // reading itself and goes to damping)
+  const bool finite = input_.gyro_B.allFinite() && input_.accel_B.allFinite() &&
+                      input_.legs[0].p_BF.allFinite() && input_.legs[1].p_BF.allFinite() &&
+                      input_.legs[0].v_BF.allFinite() && input_.legs[1].v_BF.allFinite();
+  if (finite) estimator_.Update(input_, &estimate_);
   state->p_WB = estimate_.p_WB;
   state->R_WB = estimate_.R_WB;
   state->v_WB = estimate_.v_WB;

@@ -21,7 +21,8 @@ class EstimatorSource final : public StateSource {
   void Reset(double time, const Vec3& p_WB, const Mat3& R_WB, const JointVector& q);
   bool Update(const robot::Sensors& sensors, const FootContactHint& contact,
               BaseState* state) override;
-  const char* failure() const override { return failure_; }
+  /// Never fails: a tick with non-finite readings keeps the last estimate.
+  const char* failure() const override { return "state estimator"; }
   /// The estimator's last output (biases, feet, VIO age, covariances).
   const Estimate& estimate() const { return estimator_.estimate(); }
   const StateEstimator& estimator() const { return estimator_; }
@@ -31,7 +32,6 @@ class EstimatorSource final : public StateSource {
   StateEstimator estimator_;
   EstimatorInput input_;
   Estimate estimate_;
-  const char* failure_ = "";
 };
 
 }  // namespace hector::estimation

@@ -4,11 +4,13 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <span>
 
 #include "hector/common/error.h"
 #include "hector/common/rotation.h"
+#include "hector/estimation/estimator_source.h"
 #include "hector/estimation/ground_truth_source.h"
 #include "hector/gait/gait_scheduler.h"
 #include "hector/scenario/command_script.h"
@@ -23,6 +25,7 @@ struct LogColumns {
   int t, com, com_v, trunk, rpy, w_B, foot[kNumLegs], contact[kNumLegs], grf[kNumLegs], cmd;
   int com_ref, com_ref_v, yaw_ref, yaw_rate_W, mpc_F[kNumLegs], mpc_M[kNumLegs], mpc_us, fsm,
       stance[kNumLegs], saturated, push, f_ext, m_ext, f_ext_used, L_legs, L_plan, m_legs;
+  int trunk_v, est_p, est_v, est_rpy, vio_fresh, vio_age, est_slip[kNumLegs];
   int q, qd, tau_cmd, tau;
 };
 
@@ -65,6 +68,17 @@ void DeclareColumns(const model::RobotModel& robot, io::CsvLog* log, LogColumns*
   c->L_legs = log->AddColumns({"legs_Lx_W_Nms", "legs_Ly_W_Nms", "legs_Lz_W_Nms"});
   c->L_plan = log->AddColumns({"legs_plan_Lx_W_Nms", "legs_plan_Ly_W_Nms", "legs_plan_Lz_W_Nms"});
   c->m_legs = log->AddColumns({"legs_mx_W_Nm", "legs_my_W_Nm", "legs_mz_W_Nm"});
+  // the trunk state the controller ran on (the estimator's, or the truth read at the tick's
+  // start with ground truth), the true trunk velocity, the VIO samples and the slip flags
+  c->trunk_v = log->AddColumns({"trunk_vx_W_mps", "trunk_vy_W_mps", "trunk_vz_W_mps"});
+  c->est_p = log->AddColumns({"est_trunk_x_m", "est_trunk_y_m", "est_trunk_z_m"});
+  c->est_v = log->AddColumns({"est_trunk_vx_W_mps", "est_trunk_vy_W_mps", "est_trunk_vz_W_mps"});
+  c->est_rpy = log->AddColumns({"est_roll_rad", "est_pitch_rad", "est_yaw_rad"});
+  c->vio_fresh = log->AddColumn("vio_fresh");
+  c->vio_age = log->AddColumn("est_vio_age_s");
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    c->est_slip[leg] = log->AddColumn(std::string("est_") + model::kSideNames[leg] + "_slip");
+  }
   // per joint, in the joint order of robot_interface.h
   const auto per_joint = [&](const char* prefix, const char* unit) {
     std::vector<std::string> names;
@@ -110,13 +124,21 @@ std::unique_ptr<sim::MujocoPlant> BuildPlant(const RunConfig& config) {
 }
 
 // the state source named by the scenario (SPEC section 9); ground truth only when asked for
-std::unique_ptr<estimation::StateSource> MakeStateSource(const ControlConfig& control,
-                                                         const sim::MujocoPlant& plant) {
+std::unique_ptr<estimation::StateSource> MakeStateSource(
+    const ControlConfig& control, const estimation::EstimatorConfig& estimator,
+    const sim::MujocoPlant& plant) {
   if (control.state_source == estimation::StateSourceKind::kGroundTruth) {
     return std::make_unique<estimation::GroundTruthSource>(&plant.ground_truth());
   }
-  throw ConfigError("", 0, "control.state_source",
-                    "the state estimator is not available yet (issue #13); use ground_truth");
+  // the estimator starts at the robot's initial pose, at rest: where it was placed (the start
+  // frame on hardware)
+  auto source = std::make_unique<estimation::EstimatorSource>(plant.robot_model(), estimator,
+                                                              plant.control_period());
+  const robot::GroundTruth& t0 = plant.ground_truth();
+  source->Reset(plant.time(), t0.p_WB,
+                RotationFromQuat(t0.quat_WB(0), t0.quat_WB(1), t0.quat_WB(2), t0.quat_WB(3)),
+                plant.true_q());
+  return source;
 }
 
 // ticks the per-tick records hold: the run's duration in control periods, plus the first
@@ -159,10 +181,11 @@ ClosedLoop::ClosedLoop(const RunConfig& config, const ClosedLoopOptions& options
     : config_(config),
       options_(options),
       plant_(BuildPlant(config)),
-      state_source_(MakeStateSource(config.scenario.control, *plant_)),
+      state_source_(MakeStateSource(config.scenario.control, config.estimator, *plant_)),
       recorder_(config.scenario, options.record ? MaxTicks(config, options) : 1) {
   const ScenarioConfig& sc = config_.scenario;
   const model::RobotModel& robot = plant_->robot_model();
+  estimator_ = dynamic_cast<const estimation::EstimatorSource*>(state_source_.get());
   for (int j = 0; j < robot.num_joints(); ++j) peak_torque_(j) = model::JointLimitsOf(robot, j).tau_max;
 
   // controller: the PD fixture, or the product controller on the plant's robot model
@@ -224,6 +247,7 @@ TickInfo ClosedLoop::Step() {
   plant_->ReadSensors(&sensors_);
   const estimation::FootContactHint contact =
       controller_ != nullptr ? controller_->contact_hint() : estimation::FootContactHint{};
+  truth_at_read_ = plant_->ground_truth();  // for the estimator's metrics (copy, no heap)
   if (!state_source_->Update(sensors_, contact, &base_)) {
     info.ok = false;
     stop_reason_ = state_source_->failure();
@@ -274,6 +298,17 @@ void ClosedLoop::Record() {
   s.cmd_vx = command_in_.vx;
   s.cmd_vy = command_in_.vy;
   s.cmd_yaw_rate = command_in_.yaw_rate;
+  if (estimator_ != nullptr) {
+    // the estimate of this tick against the truth its sensors were read at
+    const robot::GroundTruth& at_read = truth_at_read_;
+    const Mat3 R_true = RotationFromQuat(at_read.quat_WB(0), at_read.quat_WB(1),
+                                         at_read.quat_WB(2), at_read.quat_WB(3));
+    s.has_estimate = true;
+    s.est_p_WB = base_.p_WB;
+    s.true_p_WB = at_read.p_WB;
+    s.est_v_err_W = base_.v_WB - at_read.v_WB;
+    s.est_rpy_err = EulerZyxFromRotation(R_true.transpose() * base_.R_WB);
+  }
   recorder_.Record(s, truth);
 
   if (columns_ == nullptr || tick_ % config_.scenario.log_decimation != 0) return;
@@ -309,6 +344,17 @@ void ClosedLoop::Record() {
     Put3(row, col.L_legs, tm.L_legs_W);
     Put3(row, col.L_plan, tm.L_legs_plan_W);
     Put3(row, col.m_legs, tm.m_legs_W);
+  }
+  Put3(row, col.trunk_v, truth.v_WB);
+  Put3(row, col.est_p, base_.p_WB);
+  Put3(row, col.est_v, base_.v_WB);
+  Put3(row, col.est_rpy, EulerZyxFromRotation(base_.R_WB));
+  row[col.vio_fresh] = sensors_.vio.fresh ? 1.0 : 0.0;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  row[col.vio_age] = estimator_ != nullptr ? estimator_->estimate().vio_age_s : nan;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    row[col.est_slip[leg]] =
+        estimator_ != nullptr ? (estimator_->estimate().slipping[leg] ? 1.0 : 0.0) : nan;
   }
   row[col.yaw_rate_W] = s.yaw_rate_W;
   row[col.saturated] = torques.num_saturated();

@@ -33,7 +33,9 @@
 
 #include "hector/control/stand_pd_controller.h"
 #include "hector/control/hector_controller.h"
+#include "hector/estimation/estimator_source.h"
 #include "hector/estimation/state_source.h"
+#include "hector/robot/ground_truth.h"
 #include "hector/io/csv_log.h"
 #include "hector/model/robot_model.h"
 #include "hector/robot/robot_interface.h"
@@ -134,6 +136,8 @@ class ClosedLoop {
   ClosedLoopOptions options_;
   std::unique_ptr<sim::MujocoPlant> plant_;
   std::unique_ptr<estimation::StateSource> state_source_;
+  const estimation::EstimatorSource* estimator_ = nullptr;  // the source, when the estimator
+  robot::GroundTruth truth_at_read_;  // the truth of this tick's sensors
   std::unique_ptr<control::StandPdController> fixture_;
   std::unique_ptr<control::HectorController> controller_;  // null with use_fixture
   JointVector peak_torque_ = JointVector::Ones();  // N m, the model's, for the metrics

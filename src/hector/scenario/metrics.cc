@@ -61,6 +61,33 @@ ScenarioMetrics MetricsRecorder::Finish() const {
   const MetricsSample& first = samples_[0];
   m.duration = samples_[n - 1].t;
   m.final_height = samples_[n - 1].p_WB.z();
+  // the estimator against ground truth
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  m.est_position_error_final = m.est_position_error_max = m.est_distance = nan;
+  m.est_drift_percent = m.est_velocity_rmse = nan;
+  m.est_roll_error_max = m.est_pitch_error_max = m.est_yaw_error_max = nan;
+  if (samples_[0].has_estimate) {
+    double v_sq = 0.0, dist = 0.0, e_max = 0.0, roll = 0.0, pitch = 0.0, yaw = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const MetricsSample& s = samples_[i];
+      e_max = std::max(e_max, (s.est_p_WB - s.true_p_WB).norm());
+      v_sq += s.est_v_err_W.squaredNorm();
+      roll = std::max(roll, std::abs(s.est_rpy_err.x()));
+      pitch = std::max(pitch, std::abs(s.est_rpy_err.y()));
+      yaw = std::max(yaw, std::abs(s.est_rpy_err.z()));
+      if (i > 0) dist += (s.true_p_WB - samples_[i - 1].true_p_WB).head<2>().norm();
+    }
+    const MetricsSample& last = samples_[n - 1];
+    m.est_position_error_final = (last.est_p_WB - last.true_p_WB).norm();
+    m.est_position_error_max = e_max;
+    m.est_distance = dist;
+    m.est_drift_percent =
+        dist >= 0.5 ? 100.0 * (last.est_p_WB - last.true_p_WB).head<2>().norm() / dist : nan;
+    m.est_velocity_rmse = std::sqrt(v_sq / n);
+    m.est_roll_error_max = roll;
+    m.est_pitch_error_max = pitch;
+    m.est_yaw_error_max = yaw;
+  }
 
   auto index_at = [&](double t) {
     int lo = 0, hi = n - 1;

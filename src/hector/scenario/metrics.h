@@ -35,6 +35,13 @@ struct MetricsSample {
   double max_torque_fraction = 0.0;  // max_j |commanded tau_j| / peak_j this tick
   bool saturated = false;            // any joint saturated this tick
   double cmd_vx = 0.0, cmd_vy = 0.0, cmd_yaw_rate = 0.0;
+  // the controller's trunk state of this tick against the truth the sensors were read at
+  // (issue #13): filled when the state estimator runs, has_estimate false otherwise
+  bool has_estimate = false;
+  Vec3 est_p_WB = Vec3::Zero();    // m, estimate - truth of the trunk origin
+  Vec3 est_v_err_W = Vec3::Zero(); // m/s, estimate - truth of the trunk origin velocity
+  Vec3 est_rpy_err = Vec3::Zero(); // rad, roll, pitch, yaw of R_true^T R_est
+  Vec3 true_p_WB = Vec3::Zero();   // m, the truth the estimate is judged against
 };
 
 /// Metrics of a run (SI units). Values not applicable to the scenario are NaN (JSON null).
@@ -61,6 +68,15 @@ struct ScenarioMetrics {
   double saturation_fraction = 0.0; // fraction of ticks with any joint saturated
   double max_x = 0.0;               // m, furthest trunk x
   double final_height = 0.0;        // m, trunk origin z at the end
+  // the state estimator against ground truth (issue #13); NaN when the run is on ground truth
+  double est_position_error_final = 0.0;  // m, |p_WB estimate - truth| at the end
+  double est_position_error_max = 0.0;    // m, its maximum over the run
+  double est_distance = 0.0;              // m, horizontal path length of the true trunk
+  double est_drift_percent = 0.0;         // final horizontal error / distance, % (NaN < 0.5 m)
+  double est_velocity_rmse = 0.0;         // m/s, RMS of |v_WB estimate - truth|
+  double est_roll_error_max = 0.0;        // rad
+  double est_pitch_error_max = 0.0;       // rad
+  double est_yaw_error_max = 0.0;         // rad
 };
 
 /// One line of the verdict.

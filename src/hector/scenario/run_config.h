@@ -7,6 +7,7 @@
 #include "hector/control/stand_pd_controller.h"
 #include "hector/control/gains_config.h"
 #include "hector/control/hector_controller.h"
+#include "hector/estimation/state_estimator.h"
 #include "hector/gait/gait_scheduler.h"
 #include "hector/mpc/mpc_config.h"
 #include "hector/scenario/scenario_config.h"
@@ -20,6 +21,7 @@ struct RunConfig {
   control::StandPdConfig fixture;
   bool use_fixture = false;  // true: the PD stand controller instead of the MPC controller
   control::ControllerConfig controller;
+  estimation::EstimatorConfig estimator;
   mpc::MpcConfig mpc;
   control::GainsConfig gains;
   gait::GaitLibrary gaits;
@@ -31,6 +33,7 @@ struct RunConfig {
              "drive the robot with the PD stand controller instead of the MPC controller");
     a->Visit("sim", &sim, "simulation: physics step, latency, sensor noise (config/sim.yaml)");
     a->Visit("controller", &controller, "state machine and MPC rate (config/controller.yaml)");
+    a->Visit("estimator", &estimator, "state estimator (config/estimator.yaml)");
     a->Visit("mpc", &mpc, "force-and-moment MPC (config/mpc.yaml)");
     a->Visit("gains", &gains, "swing, stance, arm and limit gains (config/gains.yaml)");
     a->Visit("gaits", &gaits, "gait library (config/gaits.yaml)");

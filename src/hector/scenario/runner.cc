@@ -53,7 +53,8 @@ void LoadDefaults(const fs::path& dir, const char* file, T* section) {
   if (!fs::is_regular_file(path)) {
     throw ConfigError(path.string(), 0, "",
                       "default config file missing (a config folder holds sim.yaml, "
-                      "fixture.yaml, controller.yaml, mpc.yaml, gains.yaml and gaits.yaml)");
+                      "fixture.yaml, controller.yaml, estimator.yaml, mpc.yaml, gains.yaml and"
+                      " gaits.yaml)");
   }
   io::ReadOptions options;
   options.check_required = false;
@@ -90,6 +91,17 @@ void WriteMetricsJson(const RunConfig& config, const RunResult& r, const std::st
   json.Key("saturation_fraction").Value(m.saturation_fraction);
   json.Key("max_trunk_x_m").Value(m.max_x);
   json.Key("final_trunk_height_m").Value(m.final_height);
+  // the state estimator against ground truth (null on ground truth)
+  json.Key("estimator").BeginObject();
+  json.Key("position_error_final_m").Value(m.est_position_error_final);
+  json.Key("position_error_max_m").Value(m.est_position_error_max);
+  json.Key("distance_m").Value(m.est_distance);
+  json.Key("drift_percent_of_distance").Value(m.est_drift_percent);
+  json.Key("velocity_rmse_mps").Value(m.est_velocity_rmse);
+  json.Key("roll_error_max_rad").Value(m.est_roll_error_max);
+  json.Key("pitch_error_max_rad").Value(m.est_pitch_error_max);
+  json.Key("yaw_error_max_rad").Value(m.est_yaw_error_max);
+  json.EndObject();
   json.EndObject();
   json.Key("criteria").BeginArray();
   for (const CriterionResult& c : r.verdict.criteria) {
@@ -126,6 +138,7 @@ RunConfig LoadDefaultConfig(const std::string& config_dir) {
   LoadDefaults(dir, "sim.yaml", &config.sim);
   LoadDefaults(dir, "fixture.yaml", &config.fixture);
   LoadDefaults(dir, "controller.yaml", &config.controller);
+  LoadDefaults(dir, "estimator.yaml", &config.estimator);
   LoadDefaults(dir, "mpc.yaml", &config.mpc);
   LoadDefaults(dir, "gains.yaml", &config.gains);
   LoadDefaults(dir, "gaits.yaml", &config.gaits);

@@ -97,15 +97,15 @@ struct PayloadConfig {
 
 /// Control options of the run.
 struct ControlConfig {
-  // what the controller sees (the estimator is not available yet); the same choice as
-  // controller.state_source, which this one replaces for the run
-  estimation::StateSourceKind state_source = estimation::StateSourceKind::kGroundTruth;
+  // the trunk state the controller runs on: the state estimator (what a robot has), or the
+  // simulator's ground truth for comparisons (`--set control.state_source=ground_truth`)
+  estimation::StateSourceKind state_source = estimation::StateSourceKind::kEstimator;
   std::vector<CommandEntry> commands;       // timed command script, sorted by t
 
   template <typename Archive>
   void Visit(Archive* a) {
     a->Visit("state_source", &state_source,
-             "state the controller uses (replaces controller.state_source)");
+             "trunk state the controller runs on: estimator | ground_truth (simulator only)");
     a->Visit("commands", &commands, "timed command script (sorted by t)");
   }
 };
