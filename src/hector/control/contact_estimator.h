@@ -155,7 +155,7 @@ class ContactEstimator {
   struct FootState {
     bool contact = true;
     bool early = false;             // contact began before its scheduled stance
-    bool was_scheduled = true;      // scheduled_contact of the last tick
+    bool late_active = false;       // the scheduled stance has begun without contact
     double time_in_contact = 0.0;   // s
     double late_s = 0.0;            // s
     int cue_ticks = 0;              // consecutive ticks of the force-based touchdown cue
