@@ -2,14 +2,20 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "common/alloc_counter.h"
 #include "control/control_test_util.h"
+#include "hector/common/rotation.h"
 #include "hector/control/chain_gravity.h"
 #include "hector/control/stance_leg.h"
+#include "hector/control/stand_pd_controller.h"
 #include "hector/model/kinematics.h"
+#include "hector/robot/robot_interface.h"
+#include "hector/sim/mujoco_plant.h"
 
 namespace hector::control {
 namespace {
@@ -513,6 +519,48 @@ TEST(FootForceFromTorquesTest, TheLegsOwnWeightIsNoGroundForce) {
     EXPECT_GT(F.z(), 0.0);
     EXPECT_LT(F.z(), leg_mass * kGravity);
   }
+}
+
+// in MuJoCo: the humanoid held standing by a joint PD; the force implied by the torques the
+// actuators applied matches the plant's measured contact force of each foot
+TEST(FootForceFromTorquesTest, MatchesTheMeasuredContactForceInMujoco) {
+  const model::RobotModel& m = test::Humanoid();
+  sim::SimConfig config;
+  config.imu.enabled = false;
+  config.encoder.enabled = false;
+  config.vio.enabled = false;
+  sim::MujocoPlant plant(test::ModelFile("hector_humanoid.xml"), config);
+  plant.Reset("stand");
+  StandPdController pd(m.q_nominal, plant.num_joints(), StandPdConfig{});
+  robot::Sensors s;
+  robot::JointCommand cmd;
+  const double mg = m.total_mass * kGravity;
+  double max_error = 0.0;
+  int samples = 0;
+  for (int tick = 0; tick < 600; ++tick) {
+    plant.ReadSensors(&s);
+    if (tick >= 300) {
+      // joints.tau is the torque applied over the last tick, the contact force its result
+      const robot::GroundTruth& truth = plant.ground_truth();
+      const Mat3 R_WB = RotationFromQuat(truth.quat_WB(0), truth.quat_WB(1), truth.quat_WB(2),
+                                         truth.quat_WB(3));
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        ASSERT_TRUE(truth.foot_contact[leg]);
+        const Vec3 F = FootForceFromTorques(m, leg, model::LegJointsOf(s.joints.q, leg),
+                                            model::LegJointsOf(s.joints.tau, leg), R_WB);
+        max_error = std::max(max_error, (F - truth.contact_force_W[leg]).cwiseAbs().maxCoeff());
+        ++samples;
+      }
+    }
+    pd.Compute(s, &cmd);
+    plant.WriteCommand(cmd);
+    ASSERT_TRUE(plant.Advance());
+  }
+  std::printf("[contact] torque-implied foot force vs measured: max error %.2f N (m g %.1f N)\n",
+              max_error, mg);
+  EXPECT_GT(samples, 0);
+  // SPEC section 7's tolerance for commanded against measured contact forces
+  EXPECT_LT(max_error, 0.05 * mg);
 }
 
 }  // namespace
