@@ -9,7 +9,8 @@
 //   force     the torque-implied normal force (FootForceFromTorques, its W z component) against
 //             contact_force_fraction of the robot's weight share m g / 2.
 // Decisions (the state is the foot's `contact`; hysteresis comes from the rules themselves: a
-// contact ends only by the schedule, a touchdown needs its cue for debounce_ticks ticks):
+// contact ends only by the schedule, a force-based touchdown needs its cue for debounce_ticks
+// consecutive ticks, and a swing foot never touches down on height alone):
 //   late touchdown   a scheduled stance begins only once the foot is down: height below
 //                    contact_height, or force above the threshold with the foot still (for
 //                    debounce_ticks), or max_touchdown_delay after the scheduled touchdown;
