@@ -78,6 +78,13 @@ void HectorController::Setup(const model::RobotModel& model, const ControllerCon
   }
   limiter_ = std::make_unique<JointLimiter>(model_, gains_.limits);
   com_height_ = config.com_height > 0.0 ? config.com_height : model_.nominal_com_height;
+  ContactEstimatorConfig contact_config;
+  contact_config.detection = config.touchdown_detection;
+  contact_config.contact_height = config.contact_height;
+  contact_config.max_touchdown_delay = config.max_touchdown_delay;
+  contact_config.robot_mass = model_.total_mass;
+  contact_.Setup(contact_config, control_period);
+  contact_hint_ = estimation::FootContactHint{};
   state_ = FsmState::kPassive;
   tick_ = 0;
 }
@@ -95,6 +102,7 @@ void HectorController::UpdateKinematics(const robot::Sensors& s,
   base_ = base;
   q_ = s.joints.q;
   qd_ = s.joints.qd;
+  tau_applied_ = s.joints.tau;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     model::ComputeLegKinematics(model_, leg, model::LegJointsOf(q_, leg), base_.p_WB,
                                 base_.R_WB, &legs_[leg]);
@@ -120,6 +128,7 @@ void HectorController::EnterBalance() {
                        mid.y() + std::sin(yaw) * config_.stance_com_offset_x, mid.z() + height);
   setpoint_.rpy = Vec3(0.0, 0.0, rpy_.z());
   balance_p_W_ = setpoint_.p_W;
+  contact_.Reset(stance_, {legs_[kLeft].p_WE, legs_[kRight].p_WE});
   for (int leg = 0; leg < kNumLegs; ++leg) swing_[leg]->Reset();
   // the observer starts (again) at the current momentum with a zero estimate
   const Mat3 inertia_W = base_.R_WB * mpc_->params().inertia_B * base_.R_WB.transpose();
@@ -175,36 +184,32 @@ Vec3 HectorController::MeasuredLegMomentum() const {
 }
 
 bool HectorController::UpdateContacts(double t) {
-  std::array<bool, kNumLegs> next = stance_;
-  for (int leg = 0; leg < kNumLegs; ++leg) phase_[leg] = gait_.PhaseOf(leg, t);
-  // touchdowns: scheduled, and the foot is down (or it is too late to wait)
+  // one observation per foot: the schedule, the foot's motion from the state and the
+  // encoders, the force its joint torques imply (contact_estimator.h)
+  std::array<FootObservation, kNumLegs> obs;
+  const bool standing = gait_.GaitAt(t) == gait::GaitId::kStanding;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    if (!phase_[leg].contact || stance_[leg]) continue;
-    if (late_start_[leg] < 0.0) late_start_[leg] = t;
-    late_s_[leg] = t - late_start_[leg];
-    const int other = 1 - leg;
-    const double ground = legs_[other].p_WE.z();
-    const bool down = !config_.touchdown_detection ||
-                      legs_[leg].p_WE.z() - ground < config_.contact_height ||
-                      late_s_[leg] >= config_.max_touchdown_delay;
-    if (down) next[leg] = true;
+    phase_[leg] = gait_.PhaseOf(leg, t);
+    const gait::LegPhase& ph = phase_[leg];
+    FootObservation& o = obs[leg];
+    o.scheduled_contact = ph.contact;
+    o.phase = ph.contact ? ph.stance_phase : ph.swing_phase;
+    o.phase_duration = standing ? 0.0 : (ph.contact ? ph.stance_duration : ph.swing_duration);
+    o.p_WF = legs_[leg].p_WE;
+    o.v_WF = base_.v_WB + base_.w_W.cross(legs_[leg].p_WE - base_.p_WB) +
+             legs_[leg].J_W.topRows<3>() * model::LegJointsOf(qd_, leg);
+    o.f_W = FootForceFromTorques(model_, leg, model::LegJointsOf(q_, leg),
+                                 model::LegJointsOf(tau_applied_, leg), base_.R_WB);
   }
-  // liftoffs: scheduled, and the other foot is down
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    if (phase_[leg].contact || !stance_[leg]) continue;
-    const int other = 1 - leg;
-    if (!config_.touchdown_detection || next[other]) next[leg] = false;
-  }
+  contact_.Update(obs, &contacts_);
   bool changed = false;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    liftoff_[leg] = stance_[leg] && !next[leg];
-    if (next[leg]) {
-      late_start_[leg] = -1.0;
-      late_s_[leg] = 0.0;
-    }
-    changed = changed || next[leg] != stance_[leg];
-    stance_[leg] = next[leg];
-    contact_hint_.trust[leg] = stance_[leg] ? 1.0 : 0.0;
+    liftoff_[leg] = contacts_[leg].liftoff;
+    late_s_[leg] = contacts_[leg].late_s;
+    changed = changed || contacts_[leg].contact != stance_[leg];
+    stance_[leg] = contacts_[leg].contact;
+    // the state estimator trusts a foot only in firm contact (ramps at touchdown and liftoff)
+    contact_hint_.trust[leg] = contacts_[leg].contact ? contacts_[leg].trust : 0.0;
   }
   return changed;
 }

@@ -13,6 +13,7 @@
 #include "hector/common/types.h"
 #include "hector/common/visit.h"
 #include "hector/control/arm_control.h"
+#include "hector/control/contact_estimator.h"
 #include "hector/control/fsm/fsm.h"
 #include "hector/control/gains_config.h"
 #include "hector/control/joint_limits.h"
@@ -280,8 +281,10 @@ class HectorController {
   std::array<double, kNumLegs> touchdown_yaw_{0.0, 0.0};
   std::array<gait::LegPhase, kNumLegs> phase_{};
   std::array<double, kNumLegs> late_s_{0.0, 0.0};       // s, past a scheduled touchdown
-  std::array<double, kNumLegs> late_start_{-1.0, -1.0};  // s, time of the missed touchdown
   std::array<bool, kNumLegs> liftoff_{false, false};     // lifted off this tick
+  ContactEstimator contact_;                             // touchdown and liftoff of each foot
+  std::array<FootContact, kNumLegs> contacts_;
+  JointVector tau_applied_ = JointVector::Zero();        // N m, the torques of the last tick
   Vec2 speed_correction_Y_ = Vec2::Zero();  // m/s, integral of the walking speed error
   double yaw_rate_correction_ = 0.0;        // rad/s, integral of the walking yaw-rate error
   double last_mpc_time_ = -1.0;             // s, time of the last MPC update

@@ -270,6 +270,7 @@ void MujocoPlant::ResetCommon() {
   warning_count_ = {d->warning[mjWARN_BADQPOS].number, d->warning[mjWARN_BADQVEL].number,
                     d->warning[mjWARN_BADQACC].number};
   encoders_.Reset(config_.encoder, true_q(), StreamSeed(config_.seed, kEncoderStream));
+  imu_have_prev_ = false;
   UpdateSensors();
 }
 
@@ -413,15 +414,30 @@ void MujocoPlant::UpdateSensors() {
   // orientation sensor
   robot::ImuReading& imu = sensors_.imu;
   imu.gyro_B = truth.w_B;
-  mjtNum acc[6];  // [angular; linear] at the IMU point, world orientation, includes -gravity
-  if (imu_site_ >= 0) {
-    mj_objectAcceleration(m, d, mjOBJ_SITE, imu_site_, acc, 0);
+  // specific force: the mean over the last tick, (v_IMU(t) - v_IMU(t - dt)) / dt - g, as a real
+  // IMU delivers it (its samples integrate the acceleration between outputs: delta velocity,
+  // anti-aliasing); a point sample of MuJoCo's acceleration would alias the foot impacts,
+  // which last a physics substep, into velocity errors of 0.1 m/s. The first sample after a
+  // reset is the instantaneous acceleration.
+  const int imu_obj = imu_site_ >= 0 ? mjOBJ_SITE : mjOBJ_XBODY;
+  const int imu_id = imu_site_ >= 0 ? imu_site_ : trunk_body_;
+  mjtNum vel[6];  // [angular; linear] at the IMU point, world orientation
+  mj_objectVelocity(m, d, imu_obj, imu_id, vel, 0);
+  const Vec3 v_imu_W(vel[3], vel[4], vel[5]);
+  Vec3 f_W;
+  if (imu_have_prev_) {
+    f_W = (v_imu_W - imu_v_prev_W_) / dt -
+          Vec3(m->opt.gravity[0], m->opt.gravity[1], m->opt.gravity[2]);
   } else {
-    mj_objectAcceleration(m, d, mjOBJ_XBODY, trunk_body_, acc, 0);
+    mjtNum acc[6];  // [angular; linear], world orientation, includes -gravity
+    mj_objectAcceleration(m, d, imu_obj, imu_id, acc, 0);
+    f_W = Vec3(acc[3], acc[4], acc[5]);
   }
+  imu_v_prev_W_ = v_imu_W;
+  imu_have_prev_ = true;
   const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R_WB(
       d->xmat + 9 * trunk_body_);
-  imu.accel_B.noalias() = R_WB.transpose() * Vec3(acc[3], acc[4], acc[5]);
+  imu.accel_B.noalias() = R_WB.transpose() * f_W;
   imu_noise_.Apply(dt, &imu);
   imu_noise_.MeasureOrientation(truth.quat_WB, &sensors_.orientation);
 

@@ -151,6 +151,8 @@ class MujocoPlant : public robot::RobotInterface {
   int trunk_qpos_ = 0;  // qpos address of the trunk free joint
   int trunk_dof_ = 0;   // qvel address of the trunk free joint
   int imu_site_ = -1;
+  Vec3 imu_v_prev_W_ = Vec3::Zero();  // m/s, IMU point velocity of the last tick
+  bool imu_have_prev_ = false;
   double robot_mass_ = 0.0;
   std::array<int, kMaxJoints> qpos_adr_{};
   std::array<int, kMaxJoints> dof_adr_{};
