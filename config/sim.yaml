@@ -33,3 +33,6 @@ vio:
   orientation_noise_deg: 0.2
   drift_per_distance: 0.01   # 1 % of the distance travelled
   dropout_probability: 0.01
+  dropouts: []               # scheduled outages, e.g. [{t: 6.0, duration: 2.0}]
+  outage_rate_hz: 0.0        # 1/s, mean rate of random outages (0: none)
+  outage_duration: 2.0       # s, length of a random outage

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "common/alloc_counter.h"
 #include "hector/common/rotation.h"
@@ -53,9 +54,12 @@ struct Errors {
 };
 
 // Stands 2 s, walks at vx for walk_s, with the plant's default sensor noise and VIO.
-Errors RunOnTheEstimate(double vx, double walk_s, bool vio) {
+Errors RunOnTheEstimate(double vx, double walk_s, bool vio,
+                        const std::vector<sim::VioDropout>& dropouts = {},
+                        std::vector<double>* error_m = nullptr) {
   scenario::RunConfig config = scenario::LoadDefaultConfig("");
   config.sim.vio.enabled = vio;
+  config.sim.vio.dropouts = dropouts;
   config.estimator.vio.enabled = vio;
   InterfaceOnly robot(config);
   robot::RobotInterface& iface = robot;
@@ -100,6 +104,7 @@ Errors RunOnTheEstimate(double vx, double walk_s, bool vio) {
     e.max_tilt_rad = std::max({e.max_tilt_rad, std::abs(rpy_err.x()), std::abs(rpy_err.y())});
     e.max_yaw_rad = std::max(e.max_yaw_rad, std::abs(rpy_err.z()));
     e.max_position_m = std::max(e.max_position_m, (base.p_WB - truth.p_WB).norm());
+    if (error_m != nullptr) error_m->push_back((base.p_WB - truth.p_WB).norm());
     v_sq += (base.v_WB - truth.v_WB).squaredNorm();
     ++n;
   }
@@ -125,6 +130,27 @@ TEST(EstimatorSourceTest, WithoutVioThePositionFollowsLegOdometry) {
   EXPECT_GT(e.walked_m, 1.5);
   EXPECT_LT(e.max_position_m, 0.02 * e.walked_m + 0.02) << "walked " << e.walked_m << " m";
   EXPECT_LT(e.velocity_rmse_mps, 0.05);
+}
+
+TEST(EstimatorSourceTest, ATwoSecondVioDropoutIsSurvivedWithoutAJump) {
+  // VIO lost from 4 s to 6 s of a walk at 0.5 m/s (the walk starts at 2 s)
+  std::vector<double> with_dropout, without_vio;
+  const Errors e = RunOnTheEstimate(0.5, 6.0, true, {{4.0, 2.0}}, &with_dropout);
+  RunOnTheEstimate(0.5, 6.0, false, {}, &without_vio);
+  EXPECT_FALSE(e.fell);
+  ASSERT_GT(with_dropout.size(), 7000u);
+  ASSERT_GT(without_vio.size(), 7000u);
+  // during the dropout the error grows no faster than with legs and IMU alone (+5 mm for the
+  // VIO's noise at the start)
+  const double growth = with_dropout[6000] - with_dropout[4000];
+  const double growth_no_vio = without_vio[6000] - without_vio[4000];
+  EXPECT_LT(growth, std::abs(growth_no_vio) + 0.005) << growth << " vs " << growth_no_vio;
+  // when VIO returns, no jump: the error moves by less than 2 cm in any 0.1 s
+  double max_move = 0.0;
+  for (std::size_t k = 6000; k + 100 < with_dropout.size(); ++k) {
+    max_move = std::max(max_move, std::abs(with_dropout[k + 100] - with_dropout[k]));
+  }
+  EXPECT_LT(max_move, 0.02);
 }
 
 }  // namespace

@@ -146,5 +146,54 @@ TEST(SensorNoiseTest, VioDropsSamples) {
   EXPECT_NEAR(fresh / 20000.0, 0.7, 0.02);
 }
 
+TEST(SensorNoiseTest, VioOutagesLastTheirWindow) {
+  VioConfig c;
+  c.dropout_probability = 0.0;
+  c.dropouts = {{2.0, 1.5}};
+  VioModel vio;
+  vio.Setup(c, 1e-3);
+  vio.Reset(5);
+  robot::VioReading r;
+  double last_before = -1.0, first_after = -1.0;
+  int fresh = 0;
+  for (int tick = 0; tick < 5000; ++tick) {
+    vio.Update(tick, Vec3::Zero(), Vec4(1, 0, 0, 0), Vec3::Zero(), &r);
+    if (!r.fresh) continue;
+    ++fresh;
+    EXPECT_FALSE(r.stamp >= 2.0 && r.stamp < 3.5) << r.stamp;
+    if (r.stamp < 2.0) last_before = r.stamp;
+    if (r.stamp >= 3.5 && first_after < 0.0) first_after = r.stamp;
+  }
+  EXPECT_NEAR(last_before, 1.995, 1e-9);  // samples every 5 ms up to the outage
+  EXPECT_NEAR(first_after, 3.5, 1e-9);    // and again from its end
+  EXPECT_EQ(fresh, 998 - 300);  // stamps 0 .. 4.985 s every 5 ms, 1.5 s of them missing
+}
+
+TEST(SensorNoiseTest, RandomVioOutagesHaveTheirRateAndLength) {
+  VioConfig c;
+  c.dropout_probability = 0.0;
+  c.outage_rate_hz = 0.1;  // one outage per 10 s on average
+  c.outage_duration = 2.0;
+  VioModel vio;
+  vio.Setup(c, 1e-3);
+  vio.Reset(6);
+  robot::VioReading r;
+  int outages = 0;
+  double last_stamp = 0.0;
+  for (std::int64_t tick = 0; tick < 2000000; ++tick) {  // 2000 s
+    vio.Update(tick, Vec3::Zero(), Vec4(1, 0, 0, 0), Vec3::Zero(), &r);
+    if (!r.fresh) continue;
+    const double gap = r.stamp - last_stamp;
+    if (gap > 0.1) {
+      ++outages;
+      EXPECT_NEAR(gap, 2.0, 0.006);  // the outage, plus at most one sample period
+    }
+    last_stamp = r.stamp;
+  }
+  // outages start at rate 0.1 Hz while VIO is up (2000 s, 2 s each: ~167 expected)
+  EXPECT_GT(outages, 130);
+  EXPECT_LT(outages, 210);
+}
+
 }  // namespace
 }  // namespace hector::sim

@@ -139,6 +139,15 @@ void VioModel::Reset(std::uint64_t seed) {
   drift_direction_W_ = dir.normalized();
   drift_W_.setZero();
   have_last_sample_ = false;
+  outage_until_ = -1.0;
+}
+
+bool VioModel::InOutage(double t) const {
+  if (t < outage_until_) return true;
+  for (const VioDropout& d : config_.dropouts) {
+    if (t >= d.t && t < d.t + d.duration) return true;
+  }
+  return false;
 }
 
 void VioModel::Update(std::int64_t tick, const Vec3& p_WB, const Vec4& quat_WB,
@@ -166,9 +175,13 @@ void VioModel::Update(std::int64_t tick, const Vec3& p_WB, const Vec4& quat_WB,
   const Vec3 v_noise = config_.velocity_noise * Normal3(&normal_, &rng_);
   const Vec4 q_noisy = PerturbQuat(s.quat_WB, config_.orientation_noise_deg * kDegToRad, &rng_);
   const bool dropped = uniform_(rng_) < config_.dropout_probability;
-  if (dropped) return;
+  const double t_sample = static_cast<double>(sample_tick) * control_period_;
+  if (uniform_(rng_) < config_.outage_rate_hz / config_.rate_hz && !InOutage(t_sample)) {
+    outage_until_ = t_sample + config_.outage_duration;
+  }
+  if (dropped || InOutage(t_sample)) return;
   reading->fresh = true;
-  reading->stamp = static_cast<double>(sample_tick) * control_period_;
+  reading->stamp = t_sample;
   reading->p_WB = s.p_WB + drift_W_ + p_noise;
   reading->v_WB = s.v_WB + v_noise;
   reading->quat_WB = q_noisy;

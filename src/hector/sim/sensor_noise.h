@@ -82,6 +82,9 @@ class VioModel {
   int period_ticks() const { return period_ticks_; }
   /// Accumulated drift [m] added to the position.
   const Vec3& drift_W() const { return drift_W_; }
+  /// Whether the VIO delivers no sample measured at time t [s] (a scheduled or random
+  /// outage).
+  bool InOutage(double t) const;
 
  private:
   struct Sample {
@@ -101,6 +104,7 @@ class VioModel {
   Vec3 drift_W_ = Vec3::Zero();
   Vec3 last_sample_p_WB_ = Vec3::Zero();
   bool have_last_sample_ = false;
+  double outage_until_ = -1.0;  // s, end of the random outage under way
 };
 
 }  // namespace hector::sim

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "hector/common/visit.h"
 
@@ -84,6 +85,18 @@ struct EncoderConfig {
   }
 };
 
+/// A VIO outage: no sample measured in [t, t + duration) (tracking lost).
+struct VioDropout {
+  double t = 0.0;         // s, start
+  double duration = 2.0;  // s
+
+  template <typename Archive>
+  void Visit(Archive* a) {
+    a->VisitRequired("t", &t, "start of the outage [s]", Range{0, 1e6});
+    a->Visit("duration", &duration, "length of the outage [s]", Range{0, 1e6});
+  }
+};
+
 /// Visual-inertial odometry (T265-like) of the trunk pose (SPEC section 14).
 struct VioConfig {
   bool enabled = true;
@@ -94,6 +107,11 @@ struct VioConfig {
   double orientation_noise_deg = 0.2;    // deg, white, per axis
   double drift_per_distance = 0.01;      // position drift per metre travelled (1 %)
   double dropout_probability = 0.01;     // probability that a measurement is lost
+  // outages of seconds (tracking lost): scheduled windows, and random ones starting at any
+  // sample with probability outage_rate_hz / rate_hz, each outage_duration long
+  std::vector<VioDropout> dropouts;
+  double outage_rate_hz = 0.0;           // 1/s, mean rate of random outages (0: none)
+  double outage_duration = 2.0;          // s, length of a random outage
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -108,6 +126,11 @@ struct VioConfig {
              Range{0, 1});
     a->Visit("dropout_probability", &dropout_probability, "probability of a lost measurement",
              Range{0, 1});
+    a->Visit("dropouts", &dropouts, "scheduled outages (no samples) [{t, duration}]");
+    a->Visit("outage_rate_hz", &outage_rate_hz, "mean rate of random outages [1/s]",
+             Range{0, 100});
+    a->Visit("outage_duration", &outage_duration, "length of a random outage [s]",
+             Range{0, 1e6});
   }
 };
 
