@@ -7,7 +7,9 @@
 
 #include "hector/common/error.h"
 #include "hector/common/rotation.h"
+#include "hector/control/balance_setpoint.h"
 #include "hector/control/stance_leg.h"
+#include "hector/control/yaw_frame.h"
 #include "hector/model/leg_motion.h"
 #include "hector/model/srbd_params.h"
 #include "hector/mpc/reference.h"
@@ -121,11 +123,9 @@ void HectorController::UpdateKinematics(const robot::Sensors& s,
 
 void HectorController::EnterBalance() {
   // stance set point: CoM above the middle of the feet at the commanded height, current yaw
-  const Vec3 mid = 0.5 * (legs_[kLeft].p_WE + legs_[kRight].p_WE);
   const double height = command_.height > 0.0 ? command_.height : com_height_;
-  const double yaw = rpy_.z();
-  setpoint_.p_W = Vec3(mid.x() + std::cos(yaw) * config_.stance_com_offset_x,
-                       mid.y() + std::sin(yaw) * config_.stance_com_offset_x, mid.z() + height);
+  setpoint_.p_W = StanceComSetpoint({legs_[kLeft].p_WE, legs_[kRight].p_WE}, rpy_.z(), height,
+                                    config_.stance_com_offset_x);
   setpoint_.rpy = Vec3(0.0, 0.0, rpy_.z());
   balance_p_W_ = setpoint_.p_W;
   contact_.Reset(stance_, {legs_[kLeft].p_WE, legs_[kRight].p_WE});
@@ -328,8 +328,9 @@ void HectorController::UpdateMpc(double t_now) {
   const double yaw = rpy_.z();
   const gait::ContactSchedule& cs = gait_.ScheduleAt(t);
   const double period = cs.gait().standing ? 0.0 : cs.gait().period;
-  const Vec3 v_cmd_W(std::cos(yaw) * command_.vx - std::sin(yaw) * command_.vy,
-                     std::sin(yaw) * command_.vx + std::cos(yaw) * command_.vy, 0.0);
+  const YawFrame yaw_frame(yaw);
+  const Vec2 v_cmd_xy_W = yaw_frame.ToWorld(Vec2(command_.vx, command_.vy));
+  const Vec3 v_cmd_W(v_cmd_xy_W.x(), v_cmd_xy_W.y(), 0.0);
   const Vec3 step_W = v_cmd_W * period;
   const double step_yaw = command_.yaw_rate * period;
   std::array<Vec3, kNumLegs> p_now, next;
@@ -355,8 +356,7 @@ void HectorController::UpdateMpc(double t_now) {
   in.command.walking = state_ == FsmState::kWalk;
   if (in.command.walking) {
     // speed integral in the yaw frame (only while a speed is commanded)
-    const Vec2 v_Y(std::cos(yaw) * v_WC_.x() + std::sin(yaw) * v_WC_.y(),
-                   -std::sin(yaw) * v_WC_.x() + std::cos(yaw) * v_WC_.y());
+    const Vec2 v_Y = yaw_frame.ToYaw(v_WC_);
     const Vec2 v_cmd_Y(command_.vx, command_.vy);
     if (v_cmd_Y.norm() > config_.walk_speed_deadband) {
       const double mpc_period = mpc_every_ * control_period_;
@@ -402,40 +402,13 @@ void HectorController::UpdateMpc(double t_now) {
     in.m_ext_W = observer_.moment_W();
   }
   if (state_ == FsmState::kBalance) {
-    // lean into a sustained horizontal push: the static CoM shift -h f_xy / (m g) that keeps
-    // the centre of pressure where it was without the push
+    // lean into a sustained horizontal push, inside the feet's support (balance_setpoint.h)
     Vec2 lean = Vec2::Zero();
-    const ExternalWrenchConfig& ew = config_.external_wrench;
-    if (use_ext && ew.lean_gain > 0.0) {
+    if (use_ext) {
       const double h_com = setpoint_.p_W.z() - 0.5 * (p_now[kLeft].z() + p_now[kRight].z());
-      lean = -ew.lean_gain * h_com / (mpc_->params().mass * kGravity) *
-             observer_.force_W().head<2>();
-      const double n = lean.norm();
-      if (n > ew.lean_max) lean *= ew.lean_max / n;
-      // keep the leaned CoM inside the feet's support (yaw frame: from the heel to the toe of
-      // the feet, between the two foot lines) shrunk by lean_margin, so that it can still come
-      // back when the push stops
-      const double c = std::cos(yaw), sn = std::sin(yaw);
-      auto to_yaw = [&](const Vec3& p) { return Vec2(c * p.x() + sn * p.y(), -sn * p.x() + c * p.y()); };
-      const Vec2 f0 = to_yaw(p_now[kLeft]), f1 = to_yaw(p_now[kRight]);
-      const Vec2 sp = to_yaw(balance_p_W_);
-      const Vec2 lean_Y = Vec2(c * lean.x() + sn * lean.y(), -sn * lean.x() + c * lean.y());
       const mpc::SrbdParams& pr = mpc_->params();
-      const Vec2 lo(std::min(f0.x(), f1.x()) - pr.heel_length + ew.lean_margin,
-                    std::min(f0.y(), f1.y()) + ew.lean_margin);
-      const Vec2 hi(std::max(f0.x(), f1.x()) + pr.toe_length - ew.lean_margin,
-                    std::max(f0.y(), f1.y()) - ew.lean_margin);
-      Vec2 target = sp + lean_Y;
-      for (int i = 0; i < 2; ++i) {
-        // no lean along an axis whose shrunk support is empty or excludes the set point
-        if (lo[i] > hi[i] || sp[i] < lo[i] || sp[i] > hi[i]) {
-          target[i] = sp[i];
-        } else {
-          target[i] = std::clamp(target[i], lo[i], hi[i]);
-        }
-      }
-      const Vec2 d = target - sp;
-      lean = Vec2(c * d.x() - sn * d.y(), sn * d.x() + c * d.y());
+      lean = PushLean(balance_p_W_, p_now, yaw, observer_.force_W(), pr.mass, h_com,
+                      pr.heel_length, pr.toe_length, config_.external_wrench);
     }
     setpoint_.p_W.x() = balance_p_W_.x() + lean.x();
     setpoint_.p_W.y() = balance_p_W_.y() + lean.y();

@@ -9,19 +9,11 @@
 #include "hector/common/rotation.h"
 #include "hector/common/types.h"
 #include "hector/control/chain_gravity.h"
+#include "hector/control/yaw_frame.h"
 #include "hector/model/leg_motion.h"
 
 namespace hector::control {
 namespace {
-
-// 2-D rotation by yaw
-Eigen::Matrix2d Rot2(double yaw) {
-  const double c = std::cos(yaw);
-  const double s = std::sin(yaw);
-  Eigen::Matrix2d r;
-  r << c, -s, s, c;
-  return r;
-}
 
 }  // namespace
 
@@ -91,21 +83,21 @@ Vec3 RaibertFoothold(const SwingConfig& config, int leg, const Vec2& hip_offset_
   // trunk at touchdown, moved with the commanded velocity and yaw rate (midpoint heading)
   const double yaw_td = in.yaw + in.yaw_rate_cmd * t_td;
   const double yaw_mid = in.yaw + 0.5 * in.yaw_rate_cmd * t_td;
-  const Vec2 p_WB_td = in.p_WB.head<2>() + Rot2(yaw_mid) * in.v_cmd_Y * t_td;
-  const Eigen::Matrix2d R_WY_td = Rot2(yaw_td);
+  const Vec2 p_WB_td = in.p_WB.head<2>() + YawFrame(yaw_mid).ToWorld(in.v_cmd_Y) * t_td;
+  const YawFrame td_frame(yaw_td);
   // Raibert offset in W: v_c T_stance / 2 + k_c (v_c - v_cmd), v_cmd in W at the current yaw
   const Vec2 v_c = in.v_W.head<2>();
-  const Vec2 v_cmd_W = Rot2(in.yaw) * in.v_cmd_Y;
+  const Vec2 v_cmd_W = YawFrame(in.yaw).ToWorld(in.v_cmd_Y);
   const Vec2 offset_W = 0.5 * in.stance_duration * v_c + config.k_c * (v_c - v_cmd_W);
   // clamp in the touchdown yaw frame (reachable step)
-  Vec2 offset_Y = R_WY_td.transpose() * offset_W;
+  Vec2 offset_Y = td_frame.ToYaw(offset_W);
   offset_Y.x() = std::clamp(offset_Y.x(), -config.max_step_x, config.max_step_x);
   offset_Y.y() = std::clamp(offset_Y.y(), -config.max_step_y, config.max_step_y);
   // keep the foot on its own side of the trunk's centre line
   Vec2 rel_Y = hip_offset_Y + offset_Y;  // foothold relative to the trunk at touchdown, in Y
   const double side = leg == kLeft ? 1.0 : -1.0;
   if (side * rel_Y.y() < config.min_foot_width) rel_Y.y() = side * config.min_foot_width;
-  const Vec2 p_xy = p_WB_td + R_WY_td * rel_Y;
+  const Vec2 p_xy = p_WB_td + td_frame.ToWorld(rel_Y);
   return Vec3(p_xy.x(), p_xy.y(), in.ground_height);
 }
 
@@ -116,18 +108,18 @@ Vec3 CaptureFoothold(const SwingConfig& config, int leg, const Vec2& hip_offset_
   const double omega = std::sqrt(kGravity / h);
   // CoM at touchdown in the current yaw frame, relative to the stance foot: LIP laterally,
   // constant velocity forward (the MPC tracks the forward speed)
-  const Eigen::Matrix2d R_WY = Rot2(in.yaw);
-  const Vec2 rel_Y = R_WY.transpose() * (in.p_WC - in.p_WS).head<2>();
-  const Vec2 v_Y = R_WY.transpose() * in.v_W.head<2>();
+  const YawFrame now_frame(in.yaw);
+  const Vec2 rel_Y = now_frame.ToYaw(in.p_WC - in.p_WS);
+  const Vec2 v_Y = now_frame.ToYaw(in.v_W);
   const double ch = std::cosh(omega * t_td);
   const double sh = std::sinh(omega * t_td);
   const Vec2 rel_td(rel_Y.x() + v_Y.x() * t_td, rel_Y.y() * ch + v_Y.y() / omega * sh);
   const Vec2 v_td_Y(v_Y.x(), rel_Y.y() * omega * sh + v_Y.y() * ch);
-  const Vec2 c_td = in.p_WS.head<2>() + R_WY * rel_td;
+  const Vec2 c_td = in.p_WS.head<2>() + now_frame.ToWorld(rel_td);
   // everything else in the touchdown yaw frame
   const double yaw_td = in.yaw + in.yaw_rate_cmd * t_td;
-  const Eigen::Matrix2d R_WT = Rot2(yaw_td);
-  const Vec2 v = R_WT.transpose() * (R_WY * v_td_Y);
+  const YawFrame td_frame(yaw_td);
+  const Vec2 v = td_frame.ToYaw(now_frame.ToWorld(v_td_Y));
   const Vec2& v_cmd = in.v_cmd_Y;
   const double side = leg == kLeft ? 1.0 : -1.0;
   const double T = std::max(in.step_duration, 0.05);
@@ -140,17 +132,17 @@ Vec3 CaptureFoothold(const SwingConfig& config, int leg, const Vec2& hip_offset_
                           -config.max_step_x, config.max_step_x) +
                hip_offset_Y.x();
   offset.y() = side * (w - K * v_star) + K * (v.y() - v_cmd.y()) + 0.5 * T * v_cmd.y();
-  Vec2 p_xy = c_td + R_WT * offset;
+  Vec2 p_xy = c_td + td_frame.ToWorld(offset);
   // lateral limits in the touchdown yaw frame: from the stance foot, and the centre line
   const Vec2 c_now = in.p_WC.head<2>();
-  Vec2 from_stance = R_WT.transpose() * (p_xy - in.p_WS.head<2>());
+  Vec2 from_stance = td_frame.ToYaw(p_xy - in.p_WS.head<2>());
   from_stance.y() = side * std::clamp(side * from_stance.y(), config.min_step_width,
                                       config.max_step_width);
-  p_xy = in.p_WS.head<2>() + R_WT * from_stance;
-  Vec2 from_trunk = R_WT.transpose() * (p_xy - c_now);
+  p_xy = in.p_WS.head<2>() + td_frame.ToWorld(from_stance);
+  Vec2 from_trunk = td_frame.ToYaw(p_xy - c_now);
   if (side * from_trunk.y() < config.min_foot_width) {
     from_trunk.y() = side * config.min_foot_width;
-    p_xy = c_now + R_WT * from_trunk;
+    p_xy = c_now + td_frame.ToWorld(from_trunk);
   }
   return Vec3(p_xy.x(), p_xy.y(), in.ground_height);
 }
