@@ -27,8 +27,8 @@ kalman:                       # linear KF: trunk position, velocity, feet, accel
   initial_velocity_std: 0.05  # m/s
 vio:                          # VIO fusion at the sample's stamp (rewind and re-propagation)
   enabled: true
-  position_noise: 0.005       # m
-  velocity_noise: 0.02        # m/s
+  position_noise: 0.02        # m, 4x the plant's white noise: see state_estimator.h
+  velocity_noise: 0.1         # m/s, 5x (closed-loop walk: velocity RMSE 0.013 -> 0.0056)
   drift_per_distance: 0.01    # m/m, VIO drift rate (adds to the position noise)
   drift_horizon_s: 1.0        # s, drift counted over this much travel at the current speed
   max_position_step: 0.002    # m, largest position correction of one sample (no jumps)

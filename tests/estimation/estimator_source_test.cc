@@ -124,12 +124,18 @@ TEST(EstimatorSourceTest, TheControllerWalksOnTheEstimateThroughTheRobotInterfac
   EXPECT_EQ(e.allocations, 0);
 }
 
-TEST(EstimatorSourceTest, WithoutVioThePositionFollowsLegOdometry) {
-  const Errors e = RunOnTheEstimate(0.5, 5.0, /*vio=*/false);
-  EXPECT_FALSE(e.fell);
-  EXPECT_GT(e.walked_m, 1.5);
-  EXPECT_LT(e.max_position_m, 0.02 * e.walked_m + 0.02) << "walked " << e.walked_m << " m";
-  EXPECT_LT(e.velocity_rmse_mps, 0.05);
+TEST(EstimatorSourceTest, WithoutVioThePositionFollowsLegOdometryAndVioImprovesTheVelocity) {
+  const Errors legs = RunOnTheEstimate(0.5, 5.0, /*vio=*/false);
+  EXPECT_FALSE(legs.fell);
+  EXPECT_GT(legs.walked_m, 1.5);
+  EXPECT_LT(legs.max_position_m, 0.02 * legs.walked_m + 0.02) << "walked " << legs.walked_m;
+  EXPECT_LT(legs.velocity_rmse_mps, 0.05);
+  // with VIO (0.02 m/s white velocity noise, 1 % drift): the fused velocity is better than the
+  // legs' and IMU's alone (and than VIO's own 0.02), the position within VIO's drift + 3 cm
+  const Errors fused = RunOnTheEstimate(0.5, 5.0, /*vio=*/true);
+  EXPECT_LT(fused.velocity_rmse_mps, legs.velocity_rmse_mps);
+  EXPECT_LT(fused.velocity_rmse_mps, 0.02);
+  EXPECT_LT(fused.max_position_m, 0.01 * fused.walked_m + 0.03);
 }
 
 TEST(EstimatorSourceTest, ATwoSecondVioDropoutIsSurvivedWithoutAJump) {

@@ -125,8 +125,11 @@ struct KalmanConfig {
 /// How VIO samples are fused (config/estimator.yaml, key `estimator.vio`).
 struct VioFusionConfig {
   bool enabled = true;               // fuse VIO samples (false: legs and IMU only)
-  double position_noise = 0.005;     // m, white noise 1-sigma per axis
-  double velocity_noise = 0.02;      // m/s, white noise 1-sigma per axis
+  // 1-sigma per axis as the filter takes them: 4x and 5x the plant's white noise (5 mm,
+  // 0.02 m/s), measured in closed loop (walk): with the plant's values VIO pulled the velocity
+  // RMSE from 0.006 (legs and IMU alone) to 0.013 m/s; with these 0.0056
+  double position_noise = 0.02;      // m
+  double velocity_noise = 0.1;       // m/s
   double drift_per_distance = 0.01;  // m/m, VIO drift rate (adds to the position noise)
   double drift_horizon_s = 1.0;      // s, drift counted over this much travel at current speed
   double max_position_step = 0.002;  // m, largest position correction of one sample
