@@ -47,8 +47,10 @@ fs::path FreshDir(const std::string& name) {
   return dir;
 }
 
-// Column names of the runner's log (SPEC section 12), with or without the MPC columns.
-std::vector<std::string> LogColumns(bool with_mpc) {
+// Column names of the runner's log (SPEC section 12), with or without the MPC columns and the
+// state estimator's columns (closed_loop.cc; a ground-truth run logs est_* as the truth it
+// read but no VIO age or slip flags).
+std::vector<std::string> LogColumns(bool with_mpc, bool with_estimator = false) {
   std::vector<std::string> c = {"t_s"};
   for (const char* a : {"x", "y", "z"}) c.push_back(std::string("com_") + a + "_m");
   for (const char* a : {"x", "y", "z"}) c.push_back(std::string("com_v") + a + "_mps");
@@ -76,6 +78,16 @@ std::vector<std::string> LogColumns(bool with_mpc) {
     }
     c.push_back("mpc_solve_us");
     c.push_back("fsm_state");
+  }
+  for (const char* a : {"x", "y", "z"}) c.push_back(std::string("trunk_v") + a + "_W_mps");
+  for (const char* a : {"x", "y", "z"}) c.push_back(std::string("est_trunk_") + a + "_m");
+  for (const char* a : {"x", "y", "z"}) c.push_back(std::string("est_trunk_v") + a + "_W_mps");
+  for (const char* a : {"roll", "pitch", "yaw"}) c.push_back(std::string("est_") + a + "_rad");
+  c.push_back("vio_fresh");
+  if (with_estimator) {
+    c.push_back("est_vio_age_s");
+    c.push_back("est_left_slip");
+    c.push_back("est_right_slip");
   }
   return c;
 }
@@ -127,11 +139,26 @@ double Value(const std::string& name, double t) {
     return name.find("tau_cmd_") == 0 ? v : std::clamp(v, -33.5, 33.5);
   }
   if (name == "mpc_solve_us") return 30.0;
+  // the estimate: the truth plus a drift that grows in the VIO dropout from t = 6 s to 8 s
+  const bool dropout = t >= 6.0 && t < 8.0;
+  const double drift = 0.05 * std::clamp(t - 6.0, 0.0, 2.0);
+  if (name.find("est_") == 0 && name != "est_vio_age_s" && name.find("_slip") == std::string::npos) {
+    const std::string truth = name.substr(4);
+    return Value(truth == "trunk_vx_W_mps" ? "com_vx_mps" : truth, t) + drift;
+  }
+  if (name == "trunk_x_m") return Value("com_x_m", t);
+  if (name == "trunk_z_m") return 0.52 + 0.004 * std::sin(2 * kPi * t / 0.3);
+  if (name == "trunk_vx_W_mps") return Value("com_vx_mps", t);
+  if (name == "vio_fresh") return !dropout && std::fmod(t, 0.04) < 0.01 ? 1.0 : 0.0;
+  if (name == "est_vio_age_s") return dropout ? t - 6.0 : std::fmod(t, 0.04);
+  if (name == "est_left_slip") return t > 3.0 && t < 3.2 ? 1.0 : 0.0;
+  if (name == "est_right_slip") return t > 5.0 && t < 5.1 ? 1.0 : 0.0;
   return 0.0;
 }
 
-void WriteLog(const fs::path& dir, bool with_mpc, bool nan_mpc = false) {
-  const std::vector<std::string> columns = LogColumns(with_mpc);
+// nan_estimator: the estimator's VIO age and slip columns hold NaN (a ground-truth run)
+void WriteLog(const fs::path& dir, bool with_mpc, bool nan_mpc = false, bool nan_estimator = false) {
+  const std::vector<std::string> columns = LogColumns(with_mpc, true);
   std::ofstream out(dir / "log.csv");
   for (size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
   out << "\n";
@@ -140,7 +167,9 @@ void WriteLog(const fs::path& dir, bool with_mpc, bool nan_mpc = false) {
     for (size_t i = 0; i < columns.size(); ++i) {
       const bool mpc = columns[i].find("mpc_") == 0 || columns[i].find("_ref") != std::string::npos;
       char buffer[32];
-      if (nan_mpc && mpc) {
+      const bool estimator =
+          columns[i] == "est_vio_age_s" || columns[i].find("_slip") != std::string::npos;
+      if ((nan_mpc && mpc) || (nan_estimator && estimator)) {
         std::snprintf(buffer, sizeof(buffer), "nan");
       } else {
         std::snprintf(buffer, sizeof(buffer), "%.9g", Value(columns[i], t));
@@ -213,6 +242,30 @@ TEST(PlotsTest, ScriptFallsBackToMeasuredForcesAndComputedYawRate) {
                                     "*column(\"wz_B_radps\")"));
 }
 
+TEST(PlotsTest, ScriptDrawsTheEstimatorFigureOnlyForEstimatorRuns) {
+  const PlotScript script = BuildPlotScript(LogColumns(true, true), "walk", PlotOptions{});
+  EXPECT_EQ(script.figures, (std::vector<std::string>{"com.png", "forces.png", "torques.png",
+                                                       "yaw.png", "attitude.png",
+                                                       "estimator.png"}));
+  EXPECT_TRUE(Contains(script.text, "walk: state estimate against ground truth (W)"));
+  for (const char* column : {"est_trunk_x_m", "trunk_z_m", "est_trunk_vy_W_mps",
+                             "trunk_vz_W_mps", "est_pitch_rad"}) {
+    EXPECT_TRUE(Contains(script.text, std::string("\"") + column + "\"")) << column;
+  }
+  EXPECT_TRUE(Contains(script.text, "unwrap(column(\"est_yaw_rad\"))"));
+  // the dropouts shaded on a fixed second axis, the slip flags as marks
+  EXPECT_TRUE(Contains(script.text, "(column(\"est_vio_age_s\") > 0.05 ? 1 : 0) axes x1y2"));
+  EXPECT_TRUE(Contains(script.text, "set y2range [0:1]"));
+  EXPECT_TRUE(Contains(script.text, "column(\"est_right_slip\") > 0.5"));
+  // a ground-truth run logs est_* (the truth it read) but no VIO age: no estimator figure
+  const PlotScript truth = BuildPlotScript(LogColumns(true, false), "walk", PlotOptions{});
+  EXPECT_EQ(truth.figures.size(), 5u);
+  EXPECT_FALSE(Contains(truth.text, "estimator.png"));
+  EXPECT_FALSE(Contains(truth.text, "est_"));
+  // the VIO age alone (no estimate columns) has nothing to draw
+  EXPECT_TRUE(BuildPlotScript({"t_s", "est_vio_age_s"}, "x", PlotOptions{}).figures.empty());
+}
+
 TEST(PlotsTest, ScriptLeavesOutFiguresWithoutColumns) {
   const PlotScript script =
       BuildPlotScript({"t_s", "roll_rad", "pitch_rad", "tau_cmd_left_knee_Nm"}, "x", PlotOptions{});
@@ -249,9 +302,14 @@ TEST(PlotsTest, MissingLogIsAnError) {
   EXPECT_TRUE(Contains(error, "log.csv")) << error;
 }
 
-void ExpectFigures(const fs::path& dir, const std::vector<std::string>& written) {
-  ASSERT_EQ(written.size(), 5u);
-  for (const char* name : {"com.png", "forces.png", "torques.png", "yaw.png", "attitude.png"}) {
+void ExpectFigures(const fs::path& dir, const std::vector<std::string>& written,
+                   bool estimator) {
+  std::vector<std::string> names = {"com.png", "forces.png", "torques.png", "yaw.png",
+                                    "attitude.png"};
+  if (estimator) names.push_back("estimator.png");
+  ASSERT_EQ(written.size(), names.size());
+  EXPECT_EQ(fs::exists(dir / "estimator.png"), estimator);
+  for (const std::string& name : names) {
     const fs::path png = dir / name;
     ASSERT_TRUE(fs::exists(png)) << png;
     // a blank 1200x800 PNG is about 5 kB; curves, labels and legends make it much larger
@@ -271,18 +329,19 @@ TEST(PlotsTest, RendersPngFiguresWithMpcColumns) {
   const std::vector<std::string> written =
       WritePlots(dir.string(), HumanoidOptions("walk_turn_synthetic"), &error);
   EXPECT_TRUE(error.empty()) << error;
-  ExpectFigures(dir, written);
+  ExpectFigures(dir, written, true);
 }
 
 TEST(PlotsTest, RendersPngFiguresWithoutMpcColumns) {
   ASSERT_TRUE(OnPath("gnuplot")) << "gnuplot is not on PATH (setup.sh installs gnuplot-nox)";
-  // no MPC columns at all: measured forces, yaw rate computed from w_B and roll/pitch
+  // no MPC columns at all: measured forces, yaw rate computed from w_B and roll/pitch; a
+  // ground-truth run (VIO age and slip flags NaN): no estimator figure
   const fs::path dir = FreshDir("render_plain");
-  WriteLog(dir, false);
+  WriteLog(dir, false, false, true);
   std::string error;
   const std::vector<std::string> written = WritePlots(dir.string(), &error);
   EXPECT_TRUE(error.empty()) << error;
-  ExpectFigures(dir, written);
+  ExpectFigures(dir, written, false);
 }
 
 }  // namespace

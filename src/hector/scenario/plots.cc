@@ -27,6 +27,13 @@ constexpr int kStylePeak = 6;       // +-peak torque
 constexpr int kStyleLimit = 7;      // +-90 % of peak
 constexpr int kStyleLeftThin = 8;   // measured force, left (under the MPC force)
 constexpr int kStyleRightThin = 9;  // measured force, right
+constexpr int kStyleDropout = 10;   // shaded VIO dropout interval
+constexpr int kStyleSlipLeft = 11;  // left foot slip marks
+constexpr int kStyleSlipRight = 12; // right foot slip marks
+
+// VIO sample age above which the estimator is shown as running without VIO [s]; the VIO
+// rate is 20-30 Hz, so a fused sample is at most ~0.05 s old while VIO works
+constexpr double kVioDropoutAge = 0.05;
 
 // One curve of a panel: a column of log.csv against t_s, or a constant.
 struct Curve {
@@ -34,6 +41,10 @@ struct Curve {
   double constant = 0.0;
   std::string title;  // empty: notitle
   int style = kStyleLeft;
+  // gnuplot plot style; empty: "lines". A curve with a style on the flag axis (on_flags) is
+  // drawn against the panel's second y axis, fixed to [0, 1] without tics
+  std::string with = {};
+  bool on_flags = false;
 };
 
 struct Panel {
@@ -41,6 +52,11 @@ struct Panel {
   std::string ylabel;
   std::vector<Curve> curves;
 };
+
+bool HasFlagCurve(const Panel& panel) {
+  return std::any_of(panel.curves.begin(), panel.curves.end(),
+                     [](const Curve& c) { return c.on_flags; });
+}
 
 struct Figure {
   std::string file;
@@ -273,6 +289,76 @@ Figure ExternalForceFigure(const ColumnSet& cols) {
   return figure;
 }
 
+// shades the intervals where the estimator has gone without a VIO sample for longer than
+// kVioDropoutAge (behind the curves: call before adding them)
+void AddVioDropouts(const ColumnSet& cols, bool with_title, Panel* panel) {
+  if (!cols.Has("est_vio_age_s")) return;
+  panel->curves.push_back({"(column(\"est_vio_age_s\") > " + FormatNumber(kVioDropoutAge) +
+                               " ? 1 : 0)",
+                           0.0,
+                           with_title ? "no VIO (age > " + FormatNumber(kVioDropoutAge) + " s)" : "",
+                           kStyleDropout, "filledcurves y=0", true});
+}
+
+// marks the ticks where the estimator flags a foot as slipping (bottom of the panel: the
+// legend covers the top)
+void AddSlipMarks(const ColumnSet& cols, bool with_title, Panel* panel) {
+  for (int side = 0; side < kNumLegs; ++side) {
+    const std::string s = kSideNames[side];
+    const std::string name = "est_" + s + "_slip";
+    if (!cols.Has(name)) continue;
+    panel->curves.push_back({"(column(" + Col(name) + ") > 0.5 ? " + (side == 0 ? "0.06" : "0.02") +
+                                 " : NaN)",
+                             0.0, with_title ? s + " slip" : "",
+                             side == 0 ? kStyleSlipLeft : kStyleSlipRight, "points", true});
+  }
+}
+
+// a panel of one quantity's estimate against its truth (dashed, over the estimate) on the
+// shaded VIO dropouts; no curves when either column is missing. unwrap: angles in (-pi, pi]
+// drawn unwrapped. legend: name the dropouts (the slips instead on a panel with slip marks)
+Panel EstimatePanel(const ColumnSet& cols, const std::string& title, const std::string& ylabel,
+                    const std::string& estimate, const std::string& truth, bool unwrap,
+                    bool slips, bool legend) {
+  Panel panel{title, ylabel, {}};
+  if (!cols.Has(estimate) || !cols.Has(truth)) return panel;
+  AddVioDropouts(cols, legend && !slips, &panel);
+  if (slips) AddSlipMarks(cols, legend, &panel);
+  auto y = [&](const std::string& name) {
+    return unwrap ? "(unwrap(column(" + Col(name) + ")))" : Col(name);
+  };
+  panel.curves.push_back({y(estimate), 0.0, "estimate", kStyleLeft});
+  panel.curves.push_back({y(truth), 0.0, "truth", kStyleReference});
+  return panel;
+}
+
+// (g) the controller's state estimate against the ground truth, with the VIO dropouts and
+// the slip flags; only for runs on the estimator (est_vio_age_s has data; it is NaN when the
+// controller reads ground truth)
+Figure EstimatorFigure(const ColumnSet& cols) {
+  Figure figure{"estimator.png", "state estimate against ground truth (W)", {}, 3};
+  if (!cols.Has("est_vio_age_s")) return figure;
+  // filled column by column: one column per axis, position / velocity / attitude as rows
+  const char* axes[] = {"x", "y", "z"};
+  const char* angles[] = {"roll", "pitch", "yaw"};
+  for (int i = 0; i < 3; ++i) {
+    const std::string a = axes[i];
+    const std::string angle = angles[i];
+    AddPanel(EstimatePanel(cols, "trunk " + a, a + " [m]", "est_trunk_" + a + "_m",
+                           "trunk_" + a + "_m", false, false, i == 0),
+             &figure);
+    AddPanel(EstimatePanel(cols, "trunk velocity v" + a + " (W)", "v" + a + " [m/s]",
+                           "est_trunk_v" + a + "_W_mps", "trunk_v" + a + "_W_mps", false, true,
+                           i == 0),
+             &figure);
+    AddPanel(EstimatePanel(cols, "trunk " + angle + (i == 2 ? " (unwrapped)" : ""),
+                           angle + " [rad]", "est_" + angle + "_rad", angle + "_rad", i == 2,
+                           false, false),
+             &figure);
+  }
+  return figure;
+}
+
 // (e) trunk roll and pitch
 Figure AttitudeFigure(const ColumnSet& cols) {
   Figure figure{"attitude.png", "trunk attitude", {}};
@@ -305,6 +391,8 @@ void WriteFigure(const Figure& figure, const std::string& title, const PlotOptio
     s << (bottom ? "set xlabel \"t [s]\"\n" : "unset xlabel\n");
     s << "set title " << Quote(panel.title) << "\n";
     s << "set ylabel " << Quote(panel.ylabel) << "\n";
+    const bool flags = HasFlagCurve(panel);
+    if (flags) s << "set y2range [0:1]\nunset y2tics\n";
     s << "plot ";
     bool first = true;
     for (const Curve& curve : panel.curves) {
@@ -315,10 +403,13 @@ void WriteFigure(const Figure& figure, const std::string& title, const PlotOptio
       } else {
         s << "\"log.csv\" using \"t_s\":" << curve.y;
       }
-      s << " with lines ls " << curve.style << " "
+      if (curve.on_flags) s << " axes x1y2";
+      s << " with " << (curve.with.empty() ? std::string("lines") : curve.with) << " ls "
+        << curve.style << " "
         << (curve.title.empty() ? std::string("notitle") : "title " + Quote(curve.title));
     }
     s << "\n";
+    if (flags) s << "set autoscale y2\n";
   }
   s << "unset multiplot\nset output\n";
 }
@@ -366,6 +457,11 @@ PlotScript BuildPlotScript(const std::vector<std::string>& columns, const std::s
        "set style line 7 lc rgb \"#909090\" lw 1 dt 3\n"
        "set style line 8 lc rgb \"#8fc1e6\" lw 1\n"
        "set style line 9 lc rgb \"#f0b497\" lw 1\n"
+       "# VIO dropout shading, left and right slip marks\n"
+       "set style line 10 lc rgb \"#e0a0a0\" lw 0\n"
+       "set style line 11 lc rgb \"#0072bd\" pt 7 ps 0.4\n"
+       "set style line 12 lc rgb \"#d95319\" pt 7 ps 0.4\n"
+       "set style fill transparent solid 0.35 noborder\n"
        "set grid xtics ytics lt 1 lc rgb \"#dddddd\" lw 1\n"
        "# legends in one row at the top of each panel, above the curves (headroom of the\n"
        "# autoscaled y range)\n"
@@ -380,7 +476,8 @@ PlotScript BuildPlotScript(const std::vector<std::string>& columns, const std::s
        "uw_offset = uw_offset + (uw_step > pi ? -2*pi : (uw_step < -pi ? 2*pi : 0)), "
        "uw_prev = a, a + uw_offset)\n";
   const Figure figures[] = {ComFigure(cols), ForcesFigure(cols), TorquesFigure(cols, options),
-                            YawFigure(cols), AttitudeFigure(cols), ExternalForceFigure(cols)};
+                            YawFigure(cols), AttitudeFigure(cols), ExternalForceFigure(cols),
+                            EstimatorFigure(cols)};
   for (const Figure& figure : figures) {
     if (figure.panels.empty()) continue;
     WriteFigure(figure, title, options, &s);

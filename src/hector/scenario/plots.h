@@ -8,6 +8,10 @@
 //   yaw.png       yaw rate against the commanded yaw rate, yaw against the reference yaw
 //   attitude.png  trunk roll and pitch
 //   external.png  the applied push against the controller's external-force estimate
+//   estimator.png the state estimate (trunk position, velocity in W, roll/pitch/yaw) against
+//                 the ground truth, with the intervals without VIO (fused sample older than
+//                 0.05 s) shaded and the feet's slip flags marked; only for runs on the
+//                 estimator (est_vio_age_s has data)
 // Only columns present in the header with at least one finite value are drawn, so the same
 // code serves logs with and without the MPC columns. The gnuplot script is written next to
 // the log as plots.gp, so a user can edit it and rerun `cd RUN_DIR && gnuplot plots.gp`.
