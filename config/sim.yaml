@@ -16,6 +16,7 @@ imu:
   accel_noise: 0.05          # m/s^2 per sample
   accel_bias_init: 0.05      # m/s^2
   accel_bias_walk: 0.001     # m/s^2/sqrt(s)
+  orientation_sensor: false  # opt-in orientation sensor (off in every test and scenario)
   orientation_noise_deg: 0.5
 encoder:
   enabled: true
@@ -32,3 +33,6 @@ vio:
   orientation_noise_deg: 0.2
   drift_per_distance: 0.01   # 1 % of the distance travelled
   dropout_probability: 0.01
+  dropouts: []               # scheduled outages, e.g. [{t: 6.0, duration: 2.0}]
+  outage_rate_hz: 0.0        # 1/s, mean rate of random outages (0: none)
+  outage_duration: 2.0       # s, length of a random outage

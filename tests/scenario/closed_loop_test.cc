@@ -18,6 +18,8 @@
 
 #include "common/alloc_counter.h"
 #include "hector/common/error.h"
+#include "hector/estimation/estimator_source.h"
+#include "hector/estimation/ground_truth_source.h"
 #include "hector/scenario/log_reader.h"
 #include "hector/scenario/runner.h"
 
@@ -124,9 +126,10 @@ TEST(ClosedLoopTest, LogRowsAreTheGroundTruthOfTheirTick) {
   std::string error;
   const std::vector<std::string> header = ReadCsvHeader(options.log_path, &error);
   ASSERT_FALSE(header.empty()) << error;
-  // 77 state, command, MPC, external-force and leg-momentum columns plus 4 per joint, names
+  // 77 state, command, MPC, external-force and leg-momentum columns, 16 of the state the
+  // controller ran on (estimate, true trunk velocity, VIO, slip), plus 4 per joint, names
   // from the model
-  EXPECT_EQ(header.size(), 77u + 4u * static_cast<size_t>(robot.num_joints()));
+  EXPECT_EQ(header.size(), 93u + 4u * static_cast<size_t>(robot.num_joints()));
   EXPECT_EQ(header.front(), "t_s");
   for (int j = 0; j < robot.num_joints(); ++j) {
     const std::string& name = model::JointOf(robot, j).joint_name;
@@ -206,26 +209,29 @@ TEST(ClosedLoopTest, NoRecordsWhenRecordIsOff) {
 }
 
 TEST(ClosedLoopTest, GroundTruthSourceNeedsASimulator) {
-  GroundTruthSource source;
-  robot::Sensors sensors;
-  sensors.truth.valid = false;  // what a hardware link delivers
-  EXPECT_FALSE(source.Update(&sensors));
+  robot::GroundTruth truth;
+  truth.valid = false;  // no simulator behind it
+  estimation::GroundTruthSource source(&truth);
+  const robot::Sensors sensors;
+  estimation::BaseState base;
+  EXPECT_FALSE(source.Update(sensors, {}, &base));
   EXPECT_NE(std::string(source.failure()).find("ground truth"), std::string::npos);
-  sensors.truth.valid = true;
-  sensors.truth.p_WB = Vec3(1.0, 2.0, 0.6);
-  EXPECT_TRUE(source.Update(&sensors));
-  EXPECT_EQ(sensors.truth.p_WB, Vec3(1.0, 2.0, 0.6));  // passed through unchanged
+  truth.valid = true;
+  truth.p_WB = Vec3(1.0, 2.0, 0.6);
+  truth.w_B = Vec3(0.0, 0.0, 0.5);
+  EXPECT_TRUE(source.Update(sensors, {}, &base));
+  EXPECT_EQ(base.p_WB, Vec3(1.0, 2.0, 0.6));
+  EXPECT_EQ(base.w_W, Vec3(0.0, 0.0, 0.5));
 }
 
-TEST(ClosedLoopTest, TheEstimatorIsNotAvailableYet) {
+TEST(ClosedLoopTest, TheScenariosRunOnTheEstimatorByDefault) {
   RunConfig config = Load("stand.yaml");
-  config.scenario.control.state_source = control::StateSource::kEstimator;
-  try {
-    ClosedLoop loop(config);
-    FAIL() << "expected a ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "control.state_source");
-  }
+  EXPECT_EQ(config.scenario.control.state_source, estimation::StateSourceKind::kEstimator);
+  ClosedLoop loop(config);
+  EXPECT_NE(dynamic_cast<estimation::EstimatorSource*>(&loop.state_source()), nullptr);
+  config.scenario.control.state_source = estimation::StateSourceKind::kGroundTruth;
+  ClosedLoop truth_loop(config);
+  EXPECT_NE(dynamic_cast<estimation::GroundTruthSource*>(&truth_loop.state_source()), nullptr);
 }
 
 TEST(ClosedLoopTest, BadDumpFolderIsAConfigError) {

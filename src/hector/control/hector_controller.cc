@@ -7,7 +7,9 @@
 
 #include "hector/common/error.h"
 #include "hector/common/rotation.h"
+#include "hector/control/balance_setpoint.h"
 #include "hector/control/stance_leg.h"
+#include "hector/control/yaw_frame.h"
 #include "hector/model/leg_motion.h"
 #include "hector/model/srbd_params.h"
 #include "hector/mpc/reference.h"
@@ -32,10 +34,6 @@ bool AllFinite(const Eigen::MatrixBase<Derived>& v) {
 void HectorController::Setup(const model::RobotModel& model, const ControllerConfig& config,
                              const mpc::MpcConfig& mpc_config, const GainsConfig& gains,
                              const gait::GaitLibrary& gaits, double control_period) {
-  if (config.state_source != StateSource::kGroundTruth) {
-    throw ConfigError("", 0, "control.state_source",
-                      "the state estimator is not available yet; use ground_truth");
-  }
   model_ = model;
   config_ = config;
   gains_ = gains;
@@ -82,26 +80,31 @@ void HectorController::Setup(const model::RobotModel& model, const ControllerCon
   }
   limiter_ = std::make_unique<JointLimiter>(model_, gains_.limits);
   com_height_ = config.com_height > 0.0 ? config.com_height : model_.nominal_com_height;
+  ContactEstimatorConfig contact_config;
+  contact_config.detection = config.touchdown_detection;
+  contact_config.contact_height = config.contact_height;
+  contact_config.max_touchdown_delay = config.max_touchdown_delay;
+  contact_config.robot_mass = model_.total_mass;
+  contact_.Setup(contact_config, control_period);
+  contact_hint_ = estimation::FootContactHint{};
   state_ = FsmState::kPassive;
   tick_ = 0;
 }
 
-bool HectorController::InputsFinite(const robot::Sensors& s) const {
+bool HectorController::InputsFinite(const robot::Sensors& s,
+                                    const estimation::BaseState& base) const {
   return AllFinite(s.joints.q, num_joints_) && AllFinite(s.joints.qd, num_joints_) &&
-         AllFinite(s.imu.gyro_B) && AllFinite(s.imu.accel_B) && AllFinite(s.imu.quat_WB) &&
-         AllFinite(s.truth.p_WB) && AllFinite(s.truth.quat_WB) && AllFinite(s.truth.v_WB) &&
-         AllFinite(s.truth.w_B) && std::isfinite(s.time);
+         AllFinite(s.imu.gyro_B) && AllFinite(s.imu.accel_B) && AllFinite(base.p_WB) &&
+         AllFinite(base.R_WB) && AllFinite(base.v_WB) && AllFinite(base.w_W) &&
+         std::isfinite(s.time);
 }
 
-void HectorController::EstimateState(const robot::Sensors& s) {
-  // state source: ground truth of the base ("cheater"); the estimator replaces this block
-  base_.p_WB = s.truth.p_WB;
-  base_.R_WB = RotationFromQuat(s.truth.quat_WB(0), s.truth.quat_WB(1), s.truth.quat_WB(2),
-                                s.truth.quat_WB(3));
-  base_.v_WB = s.truth.v_WB;
-  base_.w_W = base_.R_WB * s.truth.w_B;
+void HectorController::UpdateKinematics(const robot::Sensors& s,
+                                        const estimation::BaseState& base) {
+  base_ = base;
   q_ = s.joints.q;
   qd_ = s.joints.qd;
+  tau_applied_ = s.joints.tau;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     model::ComputeLegKinematics(model_, leg, model::LegJointsOf(q_, leg), base_.p_WB,
                                 base_.R_WB, &legs_[leg]);
@@ -120,13 +123,12 @@ void HectorController::EstimateState(const robot::Sensors& s) {
 
 void HectorController::EnterBalance() {
   // stance set point: CoM above the middle of the feet at the commanded height, current yaw
-  const Vec3 mid = 0.5 * (legs_[kLeft].p_WE + legs_[kRight].p_WE);
   const double height = command_.height > 0.0 ? command_.height : com_height_;
-  const double yaw = rpy_.z();
-  setpoint_.p_W = Vec3(mid.x() + std::cos(yaw) * config_.stance_com_offset_x,
-                       mid.y() + std::sin(yaw) * config_.stance_com_offset_x, mid.z() + height);
+  setpoint_.p_W = StanceComSetpoint({legs_[kLeft].p_WE, legs_[kRight].p_WE}, rpy_.z(), height,
+                                    config_.stance_com_offset_x);
   setpoint_.rpy = Vec3(0.0, 0.0, rpy_.z());
   balance_p_W_ = setpoint_.p_W;
+  contact_.Reset(stance_, {legs_[kLeft].p_WE, legs_[kRight].p_WE});
   for (int leg = 0; leg < kNumLegs; ++leg) swing_[leg]->Reset();
   // the observer starts (again) at the current momentum with a zero estimate
   const Mat3 inertia_W = base_.R_WB * mpc_->params().inertia_B * base_.R_WB.transpose();
@@ -182,35 +184,32 @@ Vec3 HectorController::MeasuredLegMomentum() const {
 }
 
 bool HectorController::UpdateContacts(double t) {
-  std::array<bool, kNumLegs> next = stance_;
-  for (int leg = 0; leg < kNumLegs; ++leg) phase_[leg] = gait_.PhaseOf(leg, t);
-  // touchdowns: scheduled, and the foot is down (or it is too late to wait)
+  // one observation per foot: the schedule, the foot's motion from the state and the
+  // encoders, the force its joint torques imply (contact_estimator.h)
+  std::array<FootObservation, kNumLegs> obs;
+  const bool standing = gait_.GaitAt(t) == gait::GaitId::kStanding;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    if (!phase_[leg].contact || stance_[leg]) continue;
-    if (late_start_[leg] < 0.0) late_start_[leg] = t;
-    late_s_[leg] = t - late_start_[leg];
-    const int other = 1 - leg;
-    const double ground = legs_[other].p_WE.z();
-    const bool down = !config_.touchdown_detection ||
-                      legs_[leg].p_WE.z() - ground < config_.contact_height ||
-                      late_s_[leg] >= config_.max_touchdown_delay;
-    if (down) next[leg] = true;
+    phase_[leg] = gait_.PhaseOf(leg, t);
+    const gait::LegPhase& ph = phase_[leg];
+    FootObservation& o = obs[leg];
+    o.scheduled_contact = ph.contact;
+    o.phase = ph.contact ? ph.stance_phase : ph.swing_phase;
+    o.phase_duration = standing ? 0.0 : (ph.contact ? ph.stance_duration : ph.swing_duration);
+    o.p_WF = legs_[leg].p_WE;
+    o.v_WF = base_.v_WB + base_.w_W.cross(legs_[leg].p_WE - base_.p_WB) +
+             legs_[leg].J_W.topRows<3>() * model::LegJointsOf(qd_, leg);
+    o.f_W = FootForceFromTorques(model_, leg, model::LegJointsOf(q_, leg),
+                                 model::LegJointsOf(tau_applied_, leg), base_.R_WB);
   }
-  // liftoffs: scheduled, and the other foot is down
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    if (phase_[leg].contact || !stance_[leg]) continue;
-    const int other = 1 - leg;
-    if (!config_.touchdown_detection || next[other]) next[leg] = false;
-  }
+  contact_.Update(obs, &contacts_);
   bool changed = false;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    liftoff_[leg] = stance_[leg] && !next[leg];
-    if (next[leg]) {
-      late_start_[leg] = -1.0;
-      late_s_[leg] = 0.0;
-    }
-    changed = changed || next[leg] != stance_[leg];
-    stance_[leg] = next[leg];
+    liftoff_[leg] = contacts_[leg].liftoff;
+    late_s_[leg] = contacts_[leg].late_s;
+    changed = changed || contacts_[leg].contact != stance_[leg];
+    stance_[leg] = contacts_[leg].contact;
+    // the state estimator trusts a foot only in firm contact (ramps at touchdown and liftoff)
+    contact_hint_.trust[leg] = contacts_[leg].contact ? contacts_[leg].trust : 0.0;
   }
   return changed;
 }
@@ -329,8 +328,9 @@ void HectorController::UpdateMpc(double t_now) {
   const double yaw = rpy_.z();
   const gait::ContactSchedule& cs = gait_.ScheduleAt(t);
   const double period = cs.gait().standing ? 0.0 : cs.gait().period;
-  const Vec3 v_cmd_W(std::cos(yaw) * command_.vx - std::sin(yaw) * command_.vy,
-                     std::sin(yaw) * command_.vx + std::cos(yaw) * command_.vy, 0.0);
+  const YawFrame yaw_frame(yaw);
+  const Vec2 v_cmd_xy_W = yaw_frame.ToWorld(Vec2(command_.vx, command_.vy));
+  const Vec3 v_cmd_W(v_cmd_xy_W.x(), v_cmd_xy_W.y(), 0.0);
   const Vec3 step_W = v_cmd_W * period;
   const double step_yaw = command_.yaw_rate * period;
   std::array<Vec3, kNumLegs> p_now, next;
@@ -356,8 +356,7 @@ void HectorController::UpdateMpc(double t_now) {
   in.command.walking = state_ == FsmState::kWalk;
   if (in.command.walking) {
     // speed integral in the yaw frame (only while a speed is commanded)
-    const Vec2 v_Y(std::cos(yaw) * v_WC_.x() + std::sin(yaw) * v_WC_.y(),
-                   -std::sin(yaw) * v_WC_.x() + std::cos(yaw) * v_WC_.y());
+    const Vec2 v_Y = yaw_frame.ToYaw(v_WC_);
     const Vec2 v_cmd_Y(command_.vx, command_.vy);
     if (v_cmd_Y.norm() > config_.walk_speed_deadband) {
       const double mpc_period = mpc_every_ * control_period_;
@@ -403,40 +402,13 @@ void HectorController::UpdateMpc(double t_now) {
     in.m_ext_W = observer_.moment_W();
   }
   if (state_ == FsmState::kBalance) {
-    // lean into a sustained horizontal push: the static CoM shift -h f_xy / (m g) that keeps
-    // the centre of pressure where it was without the push
+    // lean into a sustained horizontal push, inside the feet's support (balance_setpoint.h)
     Vec2 lean = Vec2::Zero();
-    const ExternalWrenchConfig& ew = config_.external_wrench;
-    if (use_ext && ew.lean_gain > 0.0) {
+    if (use_ext) {
       const double h_com = setpoint_.p_W.z() - 0.5 * (p_now[kLeft].z() + p_now[kRight].z());
-      lean = -ew.lean_gain * h_com / (mpc_->params().mass * kGravity) *
-             observer_.force_W().head<2>();
-      const double n = lean.norm();
-      if (n > ew.lean_max) lean *= ew.lean_max / n;
-      // keep the leaned CoM inside the feet's support (yaw frame: from the heel to the toe of
-      // the feet, between the two foot lines) shrunk by lean_margin, so that it can still come
-      // back when the push stops
-      const double c = std::cos(yaw), sn = std::sin(yaw);
-      auto to_yaw = [&](const Vec3& p) { return Vec2(c * p.x() + sn * p.y(), -sn * p.x() + c * p.y()); };
-      const Vec2 f0 = to_yaw(p_now[kLeft]), f1 = to_yaw(p_now[kRight]);
-      const Vec2 sp = to_yaw(balance_p_W_);
-      const Vec2 lean_Y = Vec2(c * lean.x() + sn * lean.y(), -sn * lean.x() + c * lean.y());
       const mpc::SrbdParams& pr = mpc_->params();
-      const Vec2 lo(std::min(f0.x(), f1.x()) - pr.heel_length + ew.lean_margin,
-                    std::min(f0.y(), f1.y()) + ew.lean_margin);
-      const Vec2 hi(std::max(f0.x(), f1.x()) + pr.toe_length - ew.lean_margin,
-                    std::max(f0.y(), f1.y()) - ew.lean_margin);
-      Vec2 target = sp + lean_Y;
-      for (int i = 0; i < 2; ++i) {
-        // no lean along an axis whose shrunk support is empty or excludes the set point
-        if (lo[i] > hi[i] || sp[i] < lo[i] || sp[i] > hi[i]) {
-          target[i] = sp[i];
-        } else {
-          target[i] = std::clamp(target[i], lo[i], hi[i]);
-        }
-      }
-      const Vec2 d = target - sp;
-      lean = Vec2(c * d.x() - sn * d.y(), sn * d.x() + c * d.y());
+      lean = PushLean(balance_p_W_, p_now, yaw, observer_.force_W(), pr.mass, h_com,
+                      pr.heel_length, pr.toe_length, config_.external_wrench);
     }
     setpoint_.p_W.x() = balance_p_W_.x() + lean.x();
     setpoint_.p_W.y() = balance_p_W_.y() + lean.y();
@@ -568,10 +540,11 @@ void HectorController::CommandArms(double t, JointVector* tau) {
   }
 }
 
-void HectorController::Compute(const robot::Sensors& sensors, robot::JointCommand* cmd) {
+void HectorController::Compute(const robot::Sensors& sensors,
+                               const estimation::BaseState& base, robot::JointCommand* cmd) {
   const double t = sensors.time;
-  const bool finite = InputsFinite(sensors);
-  if (finite) EstimateState(sensors);
+  const bool finite = InputsFinite(sensors, base);
+  if (finite) UpdateKinematics(sensors, base);
   gait_.Update(t);
 
   // command limits

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "hector/model/robot_model.h"
+#include "hector/robot/ground_truth.h"
 #include "hector/robot/robot_interface.h"
 #include "hector/sim/disturbance.h"
 #include "hector/sim/mujoco_util.h"
@@ -101,8 +102,9 @@ class MujocoPlant : public robot::RobotInterface {
   /// The robot's model, built from the MJCF: joint names, limits, peak torques and speeds,
   /// chains and mass properties (what the controller is set up with).
   const model::RobotModel& robot_model() const { return robot_; }
-  /// Ground truth of the current state (same as in ReadSensors()).
-  const robot::GroundTruth& ground_truth() const { return sensors_.truth; }
+  /// Ground truth of the current state, updated with the sensors (not part of the robot
+  /// interface: for the scenario runner, the metrics and the ground-truth state source).
+  const robot::GroundTruth& ground_truth() const { return truth_; }
   /// Torques of the last tick.
   const TorqueRecord& torque_record() const { return torque_record_; }
   /// True joint positions [rad] and velocities [rad/s] (no encoder model).
@@ -149,6 +151,8 @@ class MujocoPlant : public robot::RobotInterface {
   int trunk_qpos_ = 0;  // qpos address of the trunk free joint
   int trunk_dof_ = 0;   // qvel address of the trunk free joint
   int imu_site_ = -1;
+  Vec3 imu_v_prev_W_ = Vec3::Zero();  // m/s, IMU point velocity of the last tick
+  bool imu_have_prev_ = false;
   double robot_mass_ = 0.0;
   std::array<int, kMaxJoints> qpos_adr_{};
   std::array<int, kMaxJoints> dof_adr_{};
@@ -176,6 +180,7 @@ class MujocoPlant : public robot::RobotInterface {
   VioModel vio_;
   TorqueRecord torque_record_;
   robot::Sensors sensors_;
+  robot::GroundTruth truth_;
 };
 
 }  // namespace hector::sim

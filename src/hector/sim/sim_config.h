@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "hector/common/visit.h"
 
@@ -39,6 +40,9 @@ struct ImuNoiseConfig {
   double accel_noise = 0.05;         // m/s^2, white, per sample
   double accel_bias_init = 0.05;     // m/s^2, std of the initial bias per axis
   double accel_bias_walk = 1e-3;     // m/s^2/sqrt(s)
+  // an orientation sensor (an IMU with its own attitude filter): opt-in, off in every test
+  // and scenario (the controller's orientation is the state estimator's)
+  bool orientation_sensor = false;
   double orientation_noise_deg = 0.5;  // deg, std per axis of the orientation sensor
 
   template <typename Archive>
@@ -54,6 +58,8 @@ struct ImuNoiseConfig {
              Range{0, 100});
     a->Visit("accel_bias_walk", &accel_bias_walk,
              "accelerometer bias random walk [m/s^2/sqrt(s)]", Range{0, 100});
+    a->Visit("orientation_sensor", &orientation_sensor,
+             "deliver an orientation reading (opt-in; off in every test and scenario)");
     a->Visit("orientation_noise_deg", &orientation_noise_deg,
              "orientation sensor noise std per axis [deg]", Range{0, 90});
   }
@@ -79,6 +85,18 @@ struct EncoderConfig {
   }
 };
 
+/// A VIO outage: no sample measured in [t, t + duration) (tracking lost).
+struct VioDropout {
+  double t = 0.0;         // s, start
+  double duration = 2.0;  // s
+
+  template <typename Archive>
+  void Visit(Archive* a) {
+    a->VisitRequired("t", &t, "start of the outage [s]", Range{0, 1e6});
+    a->Visit("duration", &duration, "length of the outage [s]", Range{0, 1e6});
+  }
+};
+
 /// Visual-inertial odometry (T265-like) of the trunk pose (SPEC section 14).
 struct VioConfig {
   bool enabled = true;
@@ -89,6 +107,11 @@ struct VioConfig {
   double orientation_noise_deg = 0.2;    // deg, white, per axis
   double drift_per_distance = 0.01;      // position drift per metre travelled (1 %)
   double dropout_probability = 0.01;     // probability that a measurement is lost
+  // outages of seconds (tracking lost): scheduled windows, and random ones starting at any
+  // sample with probability outage_rate_hz / rate_hz, each outage_duration long
+  std::vector<VioDropout> dropouts;
+  double outage_rate_hz = 0.0;           // 1/s, mean rate of random outages (0: none)
+  double outage_duration = 2.0;          // s, length of a random outage
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -103,6 +126,11 @@ struct VioConfig {
              Range{0, 1});
     a->Visit("dropout_probability", &dropout_probability, "probability of a lost measurement",
              Range{0, 1});
+    a->Visit("dropouts", &dropouts, "scheduled outages (no samples) [{t, duration}]");
+    a->Visit("outage_rate_hz", &outage_rate_hz, "mean rate of random outages [1/s]",
+             Range{0, 100});
+    a->Visit("outage_duration", &outage_duration, "length of a random outage [s]",
+             Range{0, 1e6});
   }
 };
 
