@@ -14,6 +14,7 @@
 #                          [-- extra run args]
 # Example (the long run of docs/mpc_model.md):
 #   tools/push_set.sh build/hector out/push_set 20 1 1.75
+#   tools/push_set.sh build/hector out/push_set_gt 20 1 1 -- --set control.state_source=ground_truth
 set -euo pipefail
 bin="$1"
 out="$2"
@@ -41,50 +42,43 @@ draws=$(awk -v n="$n" -v seed="$seed" -v scale="$scale" 'BEGIN {
 
 passed_stand=0
 passed_walk=0
+# one trial's scenario: the state source is the scenario default (the estimator); pass
+# `-- --set control.state_source=ground_truth` to run the set on ground truth
+write_trial() {  # file set_name i duration commands_yaml pass_yaml
+  cat > "$1" <<EOF
+name: push_set_$2_$3
+description: random push set, $2 trial $3
+robot: humanoid
+duration_s: $4
+initial:
+  keyframe: stand
+control:
+  commands:
+$5
+disturbances:
+  - {t: $t_push, duration: 0.1, force: [$fx, $fy, 0]}
+pass:
+  must_not_fall: true
+$6
+EOF
+}
+
 while read -r i deg f fx fy u; do
   if (( i < n )); then
     set_name=stand
     # standing: any time in [2, 4) s, judged over the next 3 s
     t_push=$(awk -v u="$u" 'BEGIN { printf "%.4f", 2 + 2 * u }')
     dur=$(awk -v t="$t_push" 'BEGIN { printf "%.2f", t + 3.5 }')
-    cat > "$out/trial_$i.yaml" <<EOF
-name: push_set_stand_$i
-description: random push set, standing trial $i
-robot: humanoid
-duration_s: $dur
-initial:
-  keyframe: stand
-control:
-  state_source: ground_truth
-disturbances:
-  - {t: $t_push, duration: 0.1, force: [$fx, $fy, 0]}
-pass:
-  must_not_fall: true
-  max_recovery_error: 0.02
-  recovery_time: 2
-EOF
+    write_trial "$out/trial_$i.yaml" stand "$i" "$dur" "    - {t: 0.0}" \
+      "  max_recovery_error: 0.02
+  recovery_time: 2"
   else
     set_name=walk
     # walking at 0.6 m/s: a uniform phase of the 0.4 s gait period, 4 s after the start
     t_push=$(awk -v u="$u" 'BEGIN { printf "%.4f", 6.0 + 0.4 * u }')
     dur=$(awk -v t="$t_push" 'BEGIN { printf "%.2f", t + 3.0 }')
-    cat > "$out/trial_$i.yaml" <<EOF
-name: push_set_walk_$i
-description: random push set, walking trial $i
-robot: humanoid
-duration_s: $dur
-initial:
-  keyframe: stand
-control:
-  state_source: ground_truth
-  commands:
-    - {t: 0.0}
-    - {t: 1.5, vx: 0.6, gait: walk, ramp_s: 1.0}
-disturbances:
-  - {t: $t_push, duration: 0.1, force: [$fx, $fy, 0]}
-pass:
-  must_not_fall: true
-EOF
+    write_trial "$out/trial_$i.yaml" walk "$i" "$dur" "    - {t: 0.0}
+    - {t: 1.5, vx: 0.6, gait: walk, ramp_s: 1.0}" ""
   fi
   rc=0
   "$bin" run "$out/trial_$i.yaml" --out "$out/run_$i" --no-plots --quiet "${extra[@]}" \

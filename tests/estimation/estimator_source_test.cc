@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -157,6 +158,40 @@ TEST(EstimatorSourceTest, ATwoSecondVioDropoutIsSurvivedWithoutAJump) {
     max_move = std::max(max_move, std::abs(with_dropout[k + 100] - with_dropout[k]));
   }
   EXPECT_LT(max_move, 0.02);
+}
+
+TEST(EstimatorSourceTest, NonFiniteReadingsKeepTheLastEstimate) {
+  const scenario::RunConfig config = scenario::LoadDefaultConfig("");
+  const model::RobotModel robot =
+      sim::LoadRobotModel(std::string(HECTOR_SOURCE_DIR) + "/models/hector_humanoid.xml");
+  EstimatorSource source(robot, config.estimator, 1e-3);
+  source.Reset(0.0, Vec3(0.0, 0.0, 0.59), Mat3::Identity(), robot.q_nominal);
+  robot::Sensors sensors;
+  sensors.num_joints = robot.num_joints();
+  sensors.joints.q = robot.q_nominal;
+  sensors.imu.accel_B = Vec3(0.0, 0.0, kGravity);  // at rest
+  BaseState base;
+  for (int k = 0; k < 100; ++k) {
+    sensors.time = 1e-3 * (k + 1);
+    ASSERT_TRUE(source.Update(sensors, {}, &base));
+  }
+  const BaseState before = base;
+  EXPECT_LT((before.p_WB - Vec3(0.0, 0.0, 0.59)).norm(), 1e-3);
+  // a NaN gyro, then a NaN encoder: not fused, the estimate stands (the controller sees the
+  // readings themselves and goes to damping)
+  sensors.imu.gyro_B.x() = std::numeric_limits<double>::quiet_NaN();
+  ASSERT_TRUE(source.Update(sensors, {}, &base));
+  sensors.imu.gyro_B.setZero();
+  sensors.joints.q(3) = std::numeric_limits<double>::quiet_NaN();
+  ASSERT_TRUE(source.Update(sensors, {}, &base));
+  EXPECT_TRUE(base.p_WB.allFinite() && base.v_WB.allFinite() && base.R_WB.allFinite() &&
+              base.w_W.allFinite());
+  EXPECT_EQ(base.p_WB, before.p_WB);
+  EXPECT_EQ(base.v_WB, before.v_WB);
+  // and the filter goes on from there once the readings are finite again
+  sensors.joints.q = robot.q_nominal;
+  ASSERT_TRUE(source.Update(sensors, {}, &base));
+  EXPECT_LT((base.p_WB - before.p_WB).norm(), 1e-3);
 }
 
 }  // namespace
