@@ -47,3 +47,17 @@ external_wrench:
   lean_gain: 1.0              # fraction of the static lean -h f_xy / (m g)
   lean_max: 0.06              # m
   lean_margin: 0.03           # m, the leaned CoM stays this far inside the support
+# ground plane under the feet (control/ground_plane.h), estimated blind from the stance feet:
+# the slope along the heading from the soles in firm contact, the lateral slope from the feet
+# side by side; the walking height reference follows it (and rises along the path on a slope),
+# the trunk pitches with part of it, swing feet land on it, tilted with it
+ground_plane:
+  use: true
+  settle_time: 0.03           # s in contact before a sole counts as lying on the ground
+  time_constant: 0.05         # s, low pass of the slope along the heading
+  lateral_time_constant: 0.5  # s, low pass of the lateral slope
+  lateral_min_dy: 0.1         # m, feet this far apart sideways tell the lateral slope
+  lateral_max_dx: 0.05        # m, ... when at most this far apart along the heading
+  max_slope_deg: 30.0         # deg, largest slope believed
+  pitch_gain: 0.5             # fraction of the ground pitch the trunk pitch reference follows
+  foot_gain: 1.0              # fraction of the ground tilt the swing foot lands with

@@ -26,6 +26,19 @@ Mat3 RotZ(double a) {
   return R;
 }
 
+Mat3 PlaneFrame(double yaw, const Vec3& normal_W) {
+  const Vec3 z = normal_W.normalized();
+  const Vec3 heading(std::cos(yaw), std::sin(yaw), 0.0);
+  // x: the heading tilted up or down into the plane (its yaw stays the heading's)
+  const Vec3 x = z.z() > 1e-9 ? Vec3((heading - heading.dot(z) / z.z() * Vec3::UnitZ()).normalized())
+                               : heading;
+  Mat3 R;
+  R.col(0) = x;
+  R.col(1) = z.cross(x);
+  R.col(2) = z;
+  return R;
+}
+
 Mat3 RotationFromEulerZyx(const Vec3& rpy) {
   return RotZ(rpy.z()) * RotY(rpy.y()) * RotX(rpy.x());
 }

@@ -28,6 +28,10 @@ Mat3 Skew(const Vec3& a);
 Mat3 RotationFromQuat(double w, double x, double y, double z);
 /// Yaw angle (Z-Y-X) of a rotation matrix.
 double YawOf(const Mat3& R_WB);
+/// A frame lying on a plane with normal n (W, z up): z = n, x = the heading (cos yaw, sin yaw,
+/// 0) tilted vertically into the plane (its yaw stays `yaw`), y = z x x. With n = W z it is
+/// RotZ(yaw).
+Mat3 PlaneFrame(double yaw, const Vec3& normal_W);
 /// Wraps an angle to (-pi, pi].
 double WrapAngle(double angle);
 

@@ -86,6 +86,7 @@ void HectorController::Setup(const model::RobotModel& model, const ControllerCon
   contact_config.max_touchdown_delay = config.max_touchdown_delay;
   contact_config.robot_mass = model_.total_mass;
   contact_.Setup(contact_config, control_period);
+  ground_.Setup(config.ground_plane);
   contact_hint_ = estimation::FootContactHint{};
   state_ = FsmState::kPassive;
   tick_ = 0;
@@ -126,7 +127,10 @@ void HectorController::EnterBalance() {
   const double height = command_.height > 0.0 ? command_.height : com_height_;
   setpoint_.p_W = StanceComSetpoint({legs_[kLeft].p_WE, legs_[kRight].p_WE}, rpy_.z(), height,
                                     config_.stance_com_offset_x);
-  setpoint_.rpy = Vec3(0.0, 0.0, rpy_.z());
+  // from the stand-up the ground starts at the feet; from walking it is kept (a slope)
+  if (state_ != FsmState::kWalk) ground_.Reset({legs_[kLeft].p_WE, legs_[kRight].p_WE});
+  setpoint_.rpy = Vec3(0.0, GroundPitchReference(rpy_.z()), rpy_.z());
+  setpoint_.ground_gradient.setZero();
   balance_p_W_ = setpoint_.p_W;
   contact_.Reset(stance_, {legs_[kLeft].p_WE, legs_[kRight].p_WE});
   for (int leg = 0; leg < kNumLegs; ++leg) swing_[leg]->Reset();
@@ -163,6 +167,21 @@ void HectorController::UpdateObserver(double t) {
   const Mat3 inertia_W = base_.R_WB * params.inertia_B * base_.R_WB.transpose();
   observer_.Update(config_.external_wrench, control_period_, v_WC_, inertia_W, base_.w_W, force,
                    moment);
+}
+
+Vec3 HectorController::FootGroundNormal() const {
+  const Vec2 g = config_.ground_plane.foot_gain * ground_.plane().gradient;
+  return Vec3(-g.x(), -g.y(), 1.0).normalized();
+}
+
+double HectorController::GroundPitchReference(double yaw) const {
+  // ground rising ahead: nose up, a negative Z-Y-X pitch
+  return -config_.ground_plane.pitch_gain * ground_.plane().RiseAlong(yaw);
+}
+
+double HectorController::SwingApex(double t) const {
+  const double h = gait_.ScheduleAt(t).gait().swing_height;
+  return h > 0.0 ? h : gains_.swing.apex_height;
 }
 
 Vec3 HectorController::MeasuredLegMomentum() const {
@@ -202,6 +221,10 @@ bool HectorController::UpdateContacts(double t) {
                                  model::LegJointsOf(tau_applied_, leg), base_.R_WB);
   }
   contact_.Update(obs, &contacts_);
+  std::array<bool, kNumLegs> contact{};
+  for (int leg = 0; leg < kNumLegs; ++leg) contact[leg] = contacts_[leg].contact;
+  ground_.Update(control_period_, contact, {legs_[kLeft].p_WE, legs_[kRight].p_WE},
+                 {legs_[kLeft].R_WE, legs_[kRight].R_WE});
   bool changed = false;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     liftoff_[leg] = contacts_[leg].liftoff;
@@ -331,8 +354,12 @@ void HectorController::UpdateMpc(double t_now) {
   const YawFrame yaw_frame(yaw);
   const Vec2 v_cmd_xy_W = yaw_frame.ToWorld(Vec2(command_.vx, command_.vy));
   const Vec3 v_cmd_W(v_cmd_xy_W.x(), v_cmd_xy_W.y(), 0.0);
-  const Vec3 step_W = v_cmd_W * period;
+  const Vec2& grad = ground_.plane().gradient;
+  const Vec3 step_xy_W = v_cmd_W * period;
+  // later footholds follow the ground plane
+  const Vec3 step_W(step_xy_W.x(), step_xy_W.y(), grad.dot(step_xy_W.head<2>()));
   const double step_yaw = command_.yaw_rate * period;
+  const Vec3 foot_normal = FootGroundNormal();
   std::array<Vec3, kNumLegs> p_now, next;
   std::array<Mat3, kNumLegs> R_now;
   std::array<double, kNumLegs> td_yaw;
@@ -340,7 +367,8 @@ void HectorController::UpdateMpc(double t_now) {
     // a late foot is planned at its foothold, not in the air
     const bool late = !stance_[leg] && phase_[leg].contact;
     p_now[leg] = late ? foothold_W_[leg] : legs_[leg].p_WE;
-    R_now[leg] = legs_[leg].R_WE;
+    // a foot in the air lands on the estimated ground (reference.h keeps R_now's tilt)
+    R_now[leg] = stance_[leg] ? legs_[leg].R_WE : PlaneFrame(YawOf(legs_[leg].R_WE), foot_normal);
     if (stance_[leg]) {
       next[leg] = p_now[leg] + step_W;
       td_yaw[leg] = yaw + step_yaw;
@@ -391,10 +419,13 @@ void HectorController::UpdateMpc(double t_now) {
     setpoint_.p_W.y() = p_WC_.y();
     if (std::abs(command_.yaw_rate) > 1e-6) setpoint_.rpy.z() = yaw;
     const double height = command_.height > 0.0 ? command_.height : com_height_;
-    const double ground = stance_[kLeft] && stance_[kRight]
-                              ? 0.5 * (p_now[kLeft].z() + p_now[kRight].z())
-                              : (stance_[kLeft] ? p_now[kLeft].z() : p_now[kRight].z());
+    double ground = stance_[kLeft] && stance_[kRight]
+                        ? 0.5 * (p_now[kLeft].z() + p_now[kRight].z())
+                        : (stance_[kLeft] ? p_now[kLeft].z() : p_now[kRight].z());
+    if (config_.ground_plane.use) ground = ground_.plane().HeightAt(p_WC_.x(), p_WC_.y());
     setpoint_.p_W.z() = ground + height;
+    setpoint_.rpy.y() = GroundPitchReference(yaw);
+    setpoint_.ground_gradient = grad;
   }
   const bool use_ext = UseExternalWrench();
   if (use_ext) {
@@ -444,7 +475,7 @@ void HectorController::UpdateMpc(double t_now) {
     }
     lp.step_W = step_W;
     lp.step_yaw = step_yaw;
-    lp.apex_height = gains_.swing.apex_height;
+    lp.apex_height = SwingApex(t);
     lp.first_dt = mpc_every_ * control_period_;
     PlanLegMomentum(model_, lp, &leg_plan_);
     leg_plan_time_ = t;
@@ -505,6 +536,9 @@ void HectorController::CommandLegs(double t, JointVector* tau) {
       in.late_s = late ? late_s_[leg] : 0.0;
       const int other = 1 - leg;
       in.ground_height = legs_[other].p_WE.z();
+      in.ground = config_.ground_plane.use ? &ground_.plane() : nullptr;
+      in.ground_normal_W = FootGroundNormal();
+      in.apex_height = SwingApex(t);
       in.p_WC = p_WC_;
       in.p_WS = legs_[other].p_WE;
       in.step_duration = 0.5 * (phase.stance_duration + phase.swing_duration);
@@ -654,12 +688,17 @@ void HectorController::Compute(const robot::Sensors& sensors,
   }
   telemetry_.f_ext_W = observer_.force_W();
   telemetry_.m_ext_W = observer_.moment_W();
+  telemetry_.ground_gradient = ground_.plane().gradient;
+  telemetry_.ground_height = ground_.plane().HeightAt(p_WC_.x(), p_WC_.y());
   telemetry_.p_WC = p_WC_;
   telemetry_.v_WC = v_WC_;
   telemetry_.L_legs_W = MeasuredLegMomentum();
   telemetry_.rpy = rpy_;
   telemetry_.yaw_rate_W = base_.w_W.z();
-  for (int leg = 0; leg < kNumLegs; ++leg) telemetry_.p_WF[leg] = legs_[leg].p_WE;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    telemetry_.p_WF[leg] = legs_[leg].p_WE;
+    telemetry_.foot_pitch[leg] = EulerZyxFromRotation(legs_[leg].R_WE).y();
+  }
   ++tick_;
 }
 

@@ -16,6 +16,7 @@
 #include "hector/control/contact_estimator.h"
 #include "hector/control/fsm/fsm.h"
 #include "hector/control/gains_config.h"
+#include "hector/control/ground_plane.h"
 #include "hector/control/joint_limits.h"
 #include "hector/control/leg_momentum_plan.h"
 #include "hector/control/swing_leg.h"
@@ -76,6 +77,8 @@ struct ControllerConfig {
   double stance_com_offset_x = 0.0;  // m
   // external-wrench observer (sustained pushes): estimate, MPC use and balance lean
   ExternalWrenchConfig external_wrench;
+  // the ground under the feet, estimated blind from the footholds (slopes, slats)
+  GroundPlaneConfig ground_plane;
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -123,6 +126,8 @@ struct ControllerConfig {
              "balance CoM set point ahead of the feet's midpoint [m]", Range{-0.2, 0.2});
     a->Visit("external_wrench", &external_wrench,
              "external-wrench observer: estimate, use in the MPC, lean into pushes");
+    a->Visit("ground_plane", &ground_plane,
+             "ground plane estimated from the footholds: height and pitch reference, foot tilt");
   }
 };
 
@@ -156,10 +161,13 @@ struct ControllerTelemetry {
   std::array<bool, kNumLegs> stance{true, true};
   std::array<Vec3, kNumLegs> foothold_W{Vec3::Zero(), Vec3::Zero()};
   std::array<Vec3, kNumLegs> p_WF{Vec3::Zero(), Vec3::Zero()};
+  std::array<double, kNumLegs> foot_pitch{0.0, 0.0};  // rad, Z-Y-X pitch of each foot (W)
   Vec3 L_legs_W = Vec3::Zero();   // legs' joint-motion angular momentum (leg_momentum_plan.h),
                                   // measured [kg m^2/s]
   Vec3 L_legs_plan_W = Vec3::Zero();  // the same, as planned for now by the last MPC update
   Vec3 m_legs_W = Vec3::Zero();   // known leg moment of the last MPC's first step [N m]
+  Vec2 ground_gradient = Vec2::Zero();  // estimated ground dz/dx, dz/dy (W)
+  double ground_height = 0.0;     // m, estimated ground height under the CoM
   Vec3 f_ext_W = Vec3::Zero();    // observer's external force estimate [N] (0 when off)
   Vec3 m_ext_W = Vec3::Zero();    // observer's external moment estimate [N m]
   bool f_ext_used = false;        // the estimate entered this tick's MPC
@@ -222,6 +230,12 @@ class HectorController {
   void ApplyDueWrench();
   /// The legs' measured joint-motion angular momentum about the CoM (telemetry).
   Vec3 MeasuredLegMomentum() const;
+  /// The ground normal the feet land with (the plane's, scaled by foot_gain) and the trunk
+  /// pitch reference on the estimated ground at heading yaw.
+  Vec3 FootGroundNormal() const;
+  double GroundPitchReference(double yaw) const;
+  /// Swing apex of the gait in effect at t [m].
+  double SwingApex(double t) const;
 
   model::RobotModel model_;
   ControllerConfig config_;
@@ -283,6 +297,7 @@ class HectorController {
   std::array<double, kNumLegs> late_s_{0.0, 0.0};       // s, past a scheduled touchdown
   std::array<bool, kNumLegs> liftoff_{false, false};     // lifted off this tick
   ContactEstimator contact_;                             // touchdown and liftoff of each foot
+  GroundPlaneEstimator ground_;                          // the ground plane under the feet
   std::array<FootContact, kNumLegs> contacts_;
   JointVector tau_applied_ = JointVector::Zero();        // N m, the torques of the last tick
   Vec2 speed_correction_Y_ = Vec2::Zero();  // m/s, integral of the walking speed error

@@ -197,12 +197,16 @@ void SwingLeg::Compute(const SwingInput& in, SwingOutput* out) {
   fh.step_duration = in.step_duration;
   out->foothold_W = config_.lip_foothold ? CaptureFoothold(config_, leg_, hip_offset_Y_, fh)
                                          : RaibertFoothold(config_, leg_, hip_offset_Y_, fh);
+  if (in.ground != nullptr) {
+    out->foothold_W.z() = in.ground->HeightAt(out->foothold_W.x(), out->foothold_W.y());
+  }
+  const double apex = in.apex_height >= 0.0 ? in.apex_height : config_.apex_height;
   out->touchdown_yaw =
       TouchdownYaw(yaw, in.yaw_rate_cmd, in.time_to_touchdown, in.stance_duration);
 
   // trajectory point
-  EvaluateSwingTrajectory(p0_W_, out->foothold_W, config_.apex_height, s, duration,
-                          &out->p_des_W, &out->v_des_W);
+  EvaluateSwingTrajectory(p0_W_, out->foothold_W, apex, s, duration, &out->p_des_W,
+                          &out->v_des_W);
   // missed touchdown: keep reaching down for the ground
   if (in.late_s > 0.0) {
     out->p_des_W.z() -= config_.late_descent_speed * in.late_s;
@@ -218,8 +222,8 @@ void SwingLeg::Compute(const SwingInput& in, SwingOutput* out) {
   const Vec3 e_v_Y = R_WY.transpose() * (out->v_des_W - v_WF);
   out->F_W = R_WY * (config_.kp.cwiseProduct(e_p_Y) + config_.kd.cwiseProduct(e_v_Y));
 
-  // flat foot aimed at yaw_des: pitch (y) and yaw (z) rows only, in the foot frame
-  const Mat3 R_des = RotZ(out->yaw_des);
+  // foot on the ground plane aimed at yaw_des: pitch (y) and yaw (z) rows only, foot frame
+  const Mat3 R_des = PlaneFrame(out->yaw_des, in.ground_normal_W);
   const Eigen::AngleAxisd err(R_WF.transpose() * R_des);
   const Vec3 e_R_F = err.angle() * err.axis();
   const Vec3 e_w_F = R_WF.transpose() * (Vec3(0.0, 0.0, yaw_rate_des) - w_WF);
@@ -237,8 +241,7 @@ void SwingLeg::Compute(const SwingInput& in, SwingOutput* out) {
   // acceleration and the velocity products are left to the PD)
   if (config_.inertia_feedforward && in.late_s <= 0.0) {
     const Mat3 R_BW = base.R_WB.transpose();
-    const Vec3 a_W = EvaluateSwingAcceleration(p0_W_, out->foothold_W, config_.apex_height, s,
-                                               duration);
+    const Vec3 a_W = EvaluateSwingAcceleration(p0_W_, out->foothold_W, apex, s, duration);
     const double yaw_accel =
         duration > 1e-6 ? dyaw * SwingBlendAccel(s) / (duration * duration) : 0.0;
     const Vec5 qdd = model::LegJointAccelerations(*model_, leg_, in.q, R_BW * a_W,

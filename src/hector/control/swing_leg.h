@@ -36,6 +36,7 @@
 
 #include "hector/common/types.h"
 #include "hector/common/visit.h"
+#include "hector/control/ground_plane.h"
 #include "hector/estimation/base_state.h"
 #include "hector/model/kinematics.h"
 #include "hector/model/robot_model.h"
@@ -172,7 +173,12 @@ struct SwingInput {
   double swing_duration = 0.2;   // s
   double stance_duration = 0.2;  // s, of the coming stance
   double time_to_touchdown = 0.2;  // s
-  double ground_height = 0.0;    // m, current stance foot height
+  double ground_height = 0.0;    // m, current stance foot height (used without `ground`)
+  // the estimated ground (ground_plane.h): the foothold's height is the plane's at the
+  // foothold, and the foot lands aligned with ground_normal_W (pitch and yaw are controlled)
+  const GroundPlane* ground = nullptr;
+  Vec3 ground_normal_W = Vec3::UnitZ();
+  double apex_height = -1.0;     // m, this gait's swing apex (< 0: config apex_height)
   Vec3 p_WC = Vec3::Zero();      // m, CoM (CaptureFoothold)
   Vec3 p_WS = Vec3::Zero();      // m, the stance foot (CaptureFoothold)
   double step_duration = 0.2;    // s, touchdown to the other leg's next touchdown

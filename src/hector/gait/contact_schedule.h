@@ -26,6 +26,8 @@ struct GaitConfig {
   double duty = 0.5;                      // stance fraction of the period per leg, (0, 1]
   Vec2 phase_offset = Vec2(0.0, 0.5);     // per leg (left, right), fraction of the period
   bool standing = true;                   // both feet in contact, period and duty ignored
+  double swing_height = 0.0;              // m, swing apex above the higher of liftoff and
+                                          // touchdown; 0: the swing gains' apex_height
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -34,6 +36,9 @@ struct GaitConfig {
     a->Visit("phase_offset", &phase_offset, "phase offset per leg (left, right)",
              Range{0.0, 1.0});
     a->Visit("standing", &standing, "both feet in contact (no stepping)");
+    a->Visit("swing_height", &swing_height,
+             "swing apex above the higher of liftoff and touchdown [m] (0: gains swing.apex_height)",
+             Range{0.0, 0.4});
   }
 };
 

@@ -70,17 +70,20 @@ void BuildReference(const StateVector& x0, const MpcCommand& command,
   const bool turning = std::abs(command.yaw_rate) > 1e-6;
   double yaw = (hold_yaw && !turning) ? yaw_sp : x0[kYaw];
   Vec2 p_xy = x0.segment<2>(kPx);
+  const Vec2 p_xy0 = p_xy;
+  const Vec2& g = setpoint.ground_gradient;
   for (int k = 0; k <= steps; ++k) {
     auto x = x_ref.col(k);
     const double c = std::cos(yaw), s = std::sin(yaw);
     const Vec2 v_xy(c * command.vx - s * command.vy, s * command.vx + c * command.vy);
     x.setZero();
     x.segment<2>(kPx) = p_xy;
-    x[kPz] = setpoint.p_W.z();
+    x[kPz] = setpoint.p_W.z() + g.dot(p_xy - p_xy0);
     x[kRoll] = setpoint.rpy.x();
     x[kPitch] = setpoint.rpy.y();
     x[kYaw] = yaw;
     x.segment<2>(kVx) = v_xy;
+    x[kVz] = g.dot(v_xy);
     x[kWz] = command.yaw_rate;
     x[kOne] = 1.0;
     p_xy += dt * v_xy;

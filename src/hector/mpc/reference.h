@@ -27,6 +27,9 @@ struct MpcCommand {
 struct StanceSetpoint {
   Vec3 p_W = Vec3(0.0, 0.0, 0.46);  // CoM position in W [m] (z = commanded height)
   Vec3 rpy = Vec3::Zero();          // roll, pitch, yaw [rad]
+  // ground gradient (dz/dx, dz/dy in W): walking, the height reference rises with the ground
+  // along the commanded path, z_k = p_W.z + g . (p_xy,k - p_xy,0), and v_z = g . v_xy
+  Vec2 ground_gradient = Vec2::Zero();
 };
 
 /// Foot positions and orientations per leg and horizon step (fixed capacity, no heap).

@@ -24,7 +24,8 @@ using Clock = std::chrono::steady_clock;
 struct LogColumns {
   int t, com, com_v, trunk, rpy, w_B, foot[kNumLegs], contact[kNumLegs], grf[kNumLegs], cmd;
   int com_ref, com_ref_v, yaw_ref, yaw_rate_W, mpc_F[kNumLegs], mpc_M[kNumLegs], mpc_us, fsm,
-      stance[kNumLegs], saturated, push, f_ext, m_ext, f_ext_used, L_legs, L_plan, m_legs;
+      stance[kNumLegs], saturated, push, f_ext, m_ext, f_ext_used, L_legs, L_plan, m_legs,
+      ground, foot_pitch;
   int trunk_v, est_p, est_v, est_rpy, vio_fresh, vio_age, est_slip[kNumLegs];
   int q, qd, tau_cmd, tau;
 };
@@ -68,6 +69,9 @@ void DeclareColumns(const model::RobotModel& robot, io::CsvLog* log, LogColumns*
   c->L_legs = log->AddColumns({"legs_Lx_W_Nms", "legs_Ly_W_Nms", "legs_Lz_W_Nms"});
   c->L_plan = log->AddColumns({"legs_plan_Lx_W_Nms", "legs_plan_Ly_W_Nms", "legs_plan_Lz_W_Nms"});
   c->m_legs = log->AddColumns({"legs_mx_W_Nm", "legs_my_W_Nm", "legs_mz_W_Nm"});
+  // the controller's ground plane (control/ground_plane.h): gradient and height under the CoM
+  c->ground = log->AddColumns({"ground_dzdx", "ground_dzdy", "ground_z_m"});
+  c->foot_pitch = log->AddColumns({"left_foot_pitch_rad", "right_foot_pitch_rad"});
   // the trunk state the controller ran on (the estimator's, or the truth read at the tick's
   // start with ground truth), the true trunk velocity, the VIO samples and the slip flags
   c->trunk_v = log->AddColumns({"trunk_vx_W_mps", "trunk_vy_W_mps", "trunk_vz_W_mps"});
@@ -344,6 +348,9 @@ void ClosedLoop::Record() {
     Put3(row, col.L_legs, tm.L_legs_W);
     Put3(row, col.L_plan, tm.L_legs_plan_W);
     Put3(row, col.m_legs, tm.m_legs_W);
+    Put3(row, col.ground, Vec3(tm.ground_gradient.x(), tm.ground_gradient.y(), tm.ground_height));
+    row[col.foot_pitch] = tm.foot_pitch[kLeft];
+    row[col.foot_pitch + 1] = tm.foot_pitch[kRight];
   }
   Put3(row, col.trunk_v, truth.v_WB);
   Put3(row, col.est_p, base_.p_WB);

@@ -43,7 +43,7 @@ void Box(std::ostringstream* xml, const std::string& name, const std::string& po
          const std::string& quat, const std::string& half_size, const TerrainConfig& t) {
   *xml << "    <geom name=\"" << name << "\" type=\"box\" pos=\"" << pos << "\" quat=\"" << quat
        << "\" size=\"" << half_size << "\" friction=\"" << Friction(t)
-       << "\" condim=\"3\" contype=\"1\" conaffinity=\"1\" material=\"terrain_material\"/>\n";
+       << "\" condim=\"3\" contype=\"1\" conaffinity=\"1\" solref=\"0.005 1\" material=\"terrain_material\"/>\n";
 }
 
 void SlopeXml(const TerrainConfig& t, std::ostringstream* xml) {
