@@ -59,5 +59,7 @@ ground_plane:
   lateral_min_dy: 0.1         # m, feet this far apart sideways tell the lateral slope
   lateral_max_dx: 0.05        # m, ... when at most this far apart along the heading
   max_slope_deg: 30.0         # deg, largest slope believed
-  pitch_gain: 0.5             # fraction of the ground pitch the trunk pitch reference follows
+  pitch_gain: 0.0             # fraction of the ground pitch the trunk pitch reference follows
+                              # (0: level trunk; measured best on the 18 deg slope at 0.6 m/s:
+                              # 0 crossed 2/2 robots, 0.25 1/2, 0.5 and 1 0/2; docs/terrain.md)
   foot_gain: 1.0              # fraction of the ground tilt the swing foot lands with

@@ -36,7 +36,7 @@ struct GroundPlaneConfig {
   double lateral_min_dy = 0.1;       // m, feet this far apart sideways tell the lateral slope
   double lateral_max_dx = 0.05;      // m, ... when at most this far apart along the heading
   double max_slope_deg = 30.0;       // deg, largest slope believed
-  double pitch_gain = 0.5;           // fraction of the ground pitch along the heading that the
+  double pitch_gain = 0.0;           // fraction of the ground pitch along the heading that the
                                      // trunk pitch reference follows
   double foot_gain = 1.0;            // fraction of the ground tilt the swing foot lands with
 
