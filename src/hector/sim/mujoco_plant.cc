@@ -186,12 +186,13 @@ void MujocoPlant::ClassifyGeoms() {
   for (int g = 0; g < m->ngeom; ++g) {
     const int b = m->geom_bodyid[g];
     if (b == 0 || m->body_rootid[b] != root) {
-      // world, static bodies and bodies named terrain* are ground
+      // world, static bodies and bodies named terrain* are ground for contacts
       const std::string_view name = NameOf(m, mjOBJ_BODY, b);
-      if (b == 0 || m->body_weldid[b] == 0 || name.rfind("terrain", 0) == 0) {
-        geom_class_[g] = kGround;
-        ground_geoms_.push_back(g);
-      }
+      const bool is_static = b == 0 || m->body_weldid[b] == 0 || m->body_mocapid[b] >= 0;
+      if (is_static || name.rfind("terrain", 0) == 0) geom_class_[g] = kGround;
+      // the terrain height below the trunk (scenario fall check) is measured to static
+      // terrain only (floor, ramps, pads, the mocap seesaw plate), never to a loose board
+      if (is_static) ground_geoms_.push_back(g);
       continue;
     }
     // foot: the foot site's body or a body below it

@@ -165,7 +165,7 @@ class MujocoPlant : public robot::RobotInterface {
   // geom classes, by geom id
   enum GeomClass : unsigned char { kOther = 0, kGround, kFootLeft, kFootRight, kFallBody, kRobot };
   std::vector<unsigned char> geom_class_;
-  std::vector<int> ground_geoms_;
+  std::vector<int> ground_geoms_;  // static terrain geoms, for TerrainHeightBelow
 
   // command history for the latency: slot tick % size
   std::vector<robot::JointCommand> command_history_;

@@ -18,6 +18,8 @@ namespace {
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kTerrainWidth = 2.0;      // m, y extent of ramps and plateaus
 constexpr double kRampThickness = 0.1;     // m
+constexpr double kGrassSolmix = 1e3;       // floor's solmix weight on wet grass
+constexpr double kPileGap = 0.001;         // m, gap left under each loose board at the start
 
 std::string Num(double v) {
   std::ostringstream s;
@@ -70,12 +72,42 @@ void SlopeXml(const TerrainConfig& t, std::ostringstream* xml) {
       QuatY(th), half, t);
 }
 
+// a loose board: a free body with one box geom. `full_size` is the full length (x), width (y)
+// and thickness (z) in the body frame. models/hector_common.xml sets inertiafromgeom="false"
+// for the robot, and that compiler setting also applies to bodies generated here (SPEC section
+// 13): the inertia is given explicitly, that of a solid box, I_xx = m (w^2 + t^2) / 12 etc.
+void LooseBox(std::ostringstream* xml, const std::string& name, const std::string& pos,
+              const std::string& quat, const Vec3& full_size, double mass,
+              const TerrainConfig& t) {
+  const double xx = full_size[0] * full_size[0];
+  const double yy = full_size[1] * full_size[1];
+  const double zz = full_size[2] * full_size[2];
+  *xml << "    <body name=\"" << name << "\" pos=\"" << pos << "\" quat=\"" << quat
+       << "\">\n      <freejoint/>\n      <inertial pos=\"0 0 0\" mass=\"" << Num(mass)
+       << "\" diaginertia=\""
+       << Vec(mass * (yy + zz) / 12.0, mass * (xx + zz) / 12.0, mass * (xx + yy) / 12.0)
+       << "\"/>\n      <geom type=\"box\" size=\""
+       << Vec(0.5 * full_size[0], 0.5 * full_size[1], 0.5 * full_size[2]) << "\" friction=\""
+       << Friction(t)
+       << "\" condim=\"3\" contype=\"1\" conaffinity=\"1\" material=\"terrain_material\"/>\n"
+       << "    </body>\n";
+}
+
+// the paper's slat terrains are wooden boards laid on the ground, and "all wood slat terrains
+// are unstable": each slat is a stack of loose boards (free bodies), not a fixed step
 void SlatsXml(const TerrainConfig& t, std::ostringstream* xml) {
   for (std::size_t i = 0; i < t.slat_heights.size(); ++i) {
     const double h = t.slat_heights[i];
     const double x = t.slats_start_x + static_cast<double>(i) * t.slat_spacing;
-    Box(xml, "terrain_slat_" + std::to_string(i), Vec(x + 0.5 * t.slat_depth, 0, 0.5 * h),
-        "1 0 0 0", Vec(0.5 * t.slat_depth, 0.5 * t.slat_width, 0.5 * h), t);
+    const int boards = SlatBoardCount(t, h);
+    const double thick = h / boards;
+    const Vec3 size(t.slat_depth, t.slat_width, thick);
+    const double mass = t.slat_board_mass.value_or(t.slat_board_density * size.prod());
+    for (int k = 0; k < boards; ++k) {
+      const double z = (k + 0.5) * thick + (k + 1) * kPileGap;
+      LooseBox(xml, "terrain_slat_" + std::to_string(i) + "_board_" + std::to_string(k),
+               Vec(x + 0.5 * t.slat_depth, 0, z), "1 0 0 0", size, mass, t);
+    }
   }
 }
 
@@ -87,8 +119,10 @@ void RandomSlatsXml(const TerrainConfig& t, std::ostringstream* xml) {
   const double len = t.random_slat_size[0];
   const double wid = t.random_slat_size[1];
   const double thick = t.random_slat_size[2];
+  // x, y centre, half extents of the footprint's bounding box along W x, y, layer in the pile
   struct Placed {
     double x, y, ex, ey;
+    int layer;
   };
   std::vector<Placed> placed;
   for (int i = 0; i < t.random_slat_count; ++i) {
@@ -97,19 +131,18 @@ void RandomSlatsXml(const TerrainConfig& t, std::ostringstream* xml) {
     const double yaw = uyaw(rng);
     const double c = std::abs(std::cos(yaw));
     const double s = std::abs(std::sin(yaw));
-    const Placed p{x, y, 0.5 * (c * len + s * wid), 0.5 * (s * len + c * wid)};
-    // a slat whose footprint overlaps earlier ones is laid on top of them (a loose pile)
-    int layer = 0;
+    Placed p{x, y, 0.5 * (c * len + s * wid), 0.5 * (s * len + c * wid), 0};
+    // a slat whose footprint overlaps earlier ones is laid on top of the highest of them (a
+    // loose pile; it drops at most a few mm when the boxes only overlap as bounding boxes)
     for (const Placed& q : placed) {
-      if (std::abs(p.x - q.x) < p.ex + q.ex && std::abs(p.y - q.y) < p.ey + q.ey) ++layer;
+      if (std::abs(p.x - q.x) < p.ex + q.ex && std::abs(p.y - q.y) < p.ey + q.ey) {
+        p.layer = std::max(p.layer, q.layer + 1);
+      }
     }
     placed.push_back(p);
-    const double z = 0.5 * thick + layer * (thick + 0.002) + 0.001;
-    *xml << "    <body name=\"terrain_slat_" << i << "\" pos=\"" << Vec(x, y, z) << "\" quat=\""
-         << QuatZ(yaw) << "\">\n      <freejoint/>\n      <geom type=\"box\" size=\""
-         << Vec(0.5 * len, 0.5 * wid, 0.5 * thick) << "\" mass=\"" << Num(t.random_slat_mass)
-         << "\" friction=\"" << Friction(t)
-         << "\" condim=\"3\" contype=\"1\" conaffinity=\"1\" material=\"terrain_material\"/>\n    </body>\n";
+    const double z = 0.5 * thick + p.layer * (thick + kPileGap) + kPileGap;
+    LooseBox(xml, "terrain_slat_" + std::to_string(i), Vec(x, y, z), QuatZ(yaw),
+             t.random_slat_size, t.random_slat_mass, t);
   }
 }
 
@@ -183,6 +216,30 @@ void PutFile(mjVFS* vfs, const std::string& name, const std::string& contents,
 }
 
 }  // namespace
+
+int SlatBoardCount(const TerrainConfig& terrain, double height) {
+  return std::max(1, static_cast<int>(std::lround(height / terrain.slat_board_thickness)));
+}
+
+std::optional<double> TerrainFieldEndX(const TerrainConfig& t) {
+  switch (t.type) {
+    case TerrainType::kFlat:
+    case TerrainType::kSeesaw:
+      return std::nullopt;
+    case TerrainType::kSlope: {
+      const double run = t.slope_length * std::cos(t.slope_deg * kDegToRad);
+      return t.slope_start_x + 2.0 * run + t.plateau_length;
+    }
+    case TerrainType::kSlats:
+      if (t.slat_heights.empty()) return std::nullopt;
+      return t.slats_start_x + static_cast<double>(t.slat_heights.size() - 1) * t.slat_spacing +
+             t.slat_depth;
+    case TerrainType::kRandomSlats:
+    case TerrainType::kWetGrass:
+      return t.random_x_max + 0.5 * t.random_slat_size[0];
+  }
+  return std::nullopt;
+}
 
 std::string ExpandIncludes(const std::string& xml, const std::string& dir, int depth) {
   if (depth > 20) throw ConfigError(dir, 0, "", "<include> nested too deeply");
@@ -263,6 +320,7 @@ std::string TerrainSceneXml(const TerrainConfig& terrain, const std::string& rob
       SlatsXml(terrain, &xml);
       break;
     case TerrainType::kRandomSlats:
+    case TerrainType::kWetGrass:
       RandomSlatsXml(terrain, &xml);
       break;
     case TerrainType::kSeesaw:
@@ -350,6 +408,14 @@ Scene BuildScene(const TerrainConfig& terrain, const std::string& robot_file,
   // terrain.friction by lowering robot geoms above it
   const int floor = mj_name2id(m, mjOBJ_GEOM, "floor");
   if (floor >= 0) m->geom_friction[3 * floor] = terrain.friction;
+  // wet grass: a softer floor; its solmix dominates the mix with every geom touching it
+  if (terrain.type == TerrainType::kWetGrass) {
+    if (floor < 0) throw ConfigError(scene_name, 0, "terrain.type", "wet_grass needs a floor");
+    m->geom_solref[mjNREF * floor] = terrain.grass_solref[0];
+    m->geom_solref[mjNREF * floor + 1] = terrain.grass_solref[1];
+    for (int k = 0; k < 3; ++k) m->geom_solimp[mjNIMP * floor + k] = terrain.grass_solimp[k];
+    m->geom_solmix[floor] = kGrassSolmix;
+  }
   const int trunk = mj_name2id(m, mjOBJ_BODY, "trunk");
   for (int g = 0; g < m->ngeom; ++g) {
     const int b = m->geom_bodyid[g];

@@ -1,4 +1,6 @@
-// Terrain scenes (SPEC section 10: flat, slope, stacked slats, random loose slats, seesaw).
+// Terrain scenes (SPEC section 10: flat, slope, stacked slats, random loose slats, seesaw, wet
+// grass). Slats of every kind are loose boards (free bodies), as the paper's wooden slats are;
+// everything else (floor, ramps, plateau, pads, the seesaw plate) is static terrain.
 // MuJoCo 2.2.2 has no mjSpec, so a scene is MJCF text holding the robot file (its <include>s
 // expanded here, because 2.2.2 looks for includes nested in a VFS file on disk) plus the floor
 // and the terrain; it is loaded through a VFS holding the models/ folder (SPEC section 13). The robot's keyframes are taken from the robot file alone and padded with the
@@ -6,7 +8,8 @@
 // rejects keyframes whose size does not match the scene.
 //
 // Every terrain geom is on the world body or on a body whose name starts with "terrain"; the
-// plant counts contacts with these as ground contacts.
+// plant counts contacts with these as ground contacts, and measures the trunk height above the
+// static ones only (the scenario fall check: never above a loose board).
 #pragma once
 
 #include <optional>
@@ -48,6 +51,17 @@ struct Scene {
   std::optional<SeesawMotion> seesaw;
   double start_height_offset = 0.0;  // m
 };
+
+/// Number of loose boards a slat stack of height `height` [m] is made of:
+/// round(height / terrain.slat_board_thickness), at least 1. Each board is height / count thick.
+int SlatBoardCount(const TerrainConfig& terrain, double height);
+
+/// W x [m] of the end of the terrain field, for the crossing criterion (SPEC section 10,
+/// "crosses"): slope, the foot of the down ramp; slats, the back edge of the last slat;
+/// random slats and wet grass, random_x_max plus half a slat length (the furthest a slat
+/// centred in the area reaches); none for flat ground and the seesaw (and for slats without
+/// any slat).
+std::optional<double> TerrainFieldEndX(const TerrainConfig& terrain);
 
 /// MJCF text of the scene: the robot plus floor and terrain. The robot is
 /// <include file="robot_file"/>, or, when `robot_inner` is given, that text (the children of

@@ -2,6 +2,7 @@
 // scenario files can name it; sim/terrain.h turns it into a MuJoCo scene.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -11,15 +12,17 @@
 
 namespace hector::sim {
 
-/// Kind of ground (terrain.type): a flat floor, an up-plateau-down ramp, fixed slats across the
-/// path, loose randomly placed slats, or a tilting plate under one foot.
-enum class TerrainType { kFlat, kSlope, kSlats, kRandomSlats, kSeesaw };
+/// Kind of ground (terrain.type): a flat floor, an up-plateau-down ramp, stacks of loose boards
+/// across the path (slats), loose randomly placed slats, a tilting plate under one foot, or wet
+/// grass (a low-friction, slightly soft floor with loose random slats on it).
+enum class TerrainType { kFlat, kSlope, kSlats, kRandomSlats, kSeesaw, kWetGrass };
 inline constexpr EnumName<TerrainType> kTerrainTypeNames[] = {
     {TerrainType::kFlat, "flat"},
     {TerrainType::kSlope, "slope"},
     {TerrainType::kSlats, "slats"},
     {TerrainType::kRandomSlats, "random_slats"},
-    {TerrainType::kSeesaw, "seesaw"}};
+    {TerrainType::kSeesaw, "seesaw"},
+    {TerrainType::kWetGrass, "wet_grass"}};
 /// Name table of TerrainType (common/visit.h).
 constexpr std::span<const EnumName<TerrainType>> EnumNames(TerrainType) {
   return kTerrainTypeNames;
@@ -48,12 +51,17 @@ struct TerrainConfig {
   double slope_start_x = 0.8;  // m, foot of the up ramp
   double slope_length = 1.5;   // m, along each ramp surface
   double plateau_length = 1.0; // m
-  // slats: boxes across the path, one per height
-  std::vector<double> slat_heights{0.02, 0.04, 0.06};  // m
+  // slats: one stack of loose boards across the path per height
+  std::vector<double> slat_heights{0.02, 0.04, 0.06};  // m, height of each stack
   double slats_start_x = 0.6;  // m, front edge of the first slat
   double slat_depth = 0.15;    // m, along x
   double slat_width = 1.2;     // m, along y
   double slat_spacing = 0.6;   // m, front edge to front edge
+  // m, nominal board thickness: a stack of height h has round(h / thickness) boards (at least
+  // one), each h / count thick
+  double slat_board_thickness = 0.02;
+  double slat_board_density = 600.0;     // kg/m^3, board mass = density x volume (wood)
+  std::optional<double> slat_board_mass; // kg per board; set: replaces the density
   // random loose slats (free bodies)
   int random_slat_count = 12;
   int random_seed = 0;
@@ -62,6 +70,12 @@ struct TerrainConfig {
   double random_y_half_width = 0.4;  // m
   Vec3 random_slat_size{0.5, 0.05, 0.02};  // m, full length, width, thickness
   double random_slat_mass = 0.3;           // kg
+  // wet grass: the floor's contact softness (MuJoCo solref: time constant [s], damping
+  // ratio; solimp: dmin, dmax, width [m]). The floor dominates the mix with the robot's and
+  // the slats' geoms (its solmix is raised). Sinkage under the 16 kg humanoid: see
+  // docs/terrain.md
+  Vec2 grass_solref{0.03, 1.0};
+  Vec3 grass_solimp{0.8, 0.9, 0.005};
   // seesaw: a mocap plate under one foot tilting about its top centre, on a pad; a pad of the same height under
   // the other foot
   SeesawSide seesaw_side = SeesawSide::kLeft;
@@ -85,6 +99,13 @@ struct TerrainConfig {
     a->Visit("slat_depth", &slat_depth, "slat size along x [m]", Range{0.01, 5});
     a->Visit("slat_width", &slat_width, "slat size along y [m]", Range{0.01, 10});
     a->Visit("slat_spacing", &slat_spacing, "slat pitch along x [m]", Range{0.01, 10});
+    a->Visit("slat_board_thickness", &slat_board_thickness,
+             "nominal thickness of the loose boards a slat is stacked from [m]",
+             Range{0.001, 0.5});
+    a->Visit("slat_board_density", &slat_board_density, "board density [kg/m^3]",
+             Range{1, 20000});
+    a->Visit("slat_board_mass", &slat_board_mass, "mass per board [kg] (none: from density)",
+             Range{0.001, 100});
     a->Visit("random_slat_count", &random_slat_count, "number of loose slats", Range{0, 200});
     a->Visit("random_seed", &random_seed, "seed of the slat layout", Range{0, 2147483647.0});
     a->Visit("random_x_min", &random_x_min, "slat area start [m]", Range{-100, 100});
@@ -94,6 +115,10 @@ struct TerrainConfig {
     a->Visit("random_slat_size", &random_slat_size, "slat length, width, thickness [m]",
              Range{0.001, 5});
     a->Visit("random_slat_mass", &random_slat_mass, "slat mass [kg]", Range{0.001, 100});
+    a->Visit("grass_solref", &grass_solref,
+             "wet grass floor solref: time constant [s], damping ratio", Range{0.001, 10});
+    a->Visit("grass_solimp", &grass_solimp, "wet grass floor solimp: dmin, dmax, width [m]",
+             Range{0.0001, 0.9999});
     a->Visit("seesaw_side", &seesaw_side, "foot on the seesaw");
     a->Visit("seesaw_axis", &seesaw_axis, "tilt axis (pitch: about y, roll: about x)");
     a->Visit("seesaw_amplitude_deg", &seesaw_amplitude_deg, "tilt amplitude [deg]",
