@@ -8,6 +8,7 @@
 #include <limits>
 #include <string>
 
+#include "hector/common/error.h"
 #include "hector/common/rotation.h"
 
 namespace hector::scenario {
@@ -572,6 +573,77 @@ TEST(MetricsTest, ReachXUsesTheFurthestTrunkPosition) {
   const Verdict v = JudgeOnly(m, pass);
   EXPECT_FALSE(v.passed);
   EXPECT_NEAR(Find(v, "reach_x")->value, 2.0, 1e-9);
+}
+
+TEST(MetricsTest, CrossingIsPassingTheEndOfTheTerrainFieldPlusTheMargin) {
+  // stacked slats 0.6 + 2 x 0.6 + 0.15 = 1.95 m long; with the 0.5 m margin the trunk must
+  // pass x = 2.45 m. It walks at 0.5 m/s: there at t = 4.9 s
+  ScenarioConfig scenario;
+  scenario.terrain.type = sim::TerrainType::kSlats;
+  scenario.pass.cross = true;
+  const auto walk = [](double t) {
+    Tick k = Standing();
+    k.sample.p_WB.x() = 0.5 * t;
+    k.truth.p_WB = k.sample.p_WB;
+    return k;
+  };
+  ScenarioMetrics m = Metrics(scenario, 6.0, walk);
+  EXPECT_NEAR(m.cross_x, 2.45, 1e-9);
+  EXPECT_NEAR(m.cross_time, 4.9, kDt + 1e-9);
+  Verdict v = JudgeOnly(m, scenario.pass);
+  EXPECT_TRUE(v.passed);
+  ASSERT_NE(Find(v, "cross"), nullptr);
+  EXPECT_NEAR(Find(v, "cross")->value, 3.0, 1e-9);
+  EXPECT_NEAR(Find(v, "cross")->threshold, 2.45, 1e-9);
+  // a run that ends at 4.5 s has not crossed
+  m = Metrics(scenario, 4.5, walk);
+  EXPECT_TRUE(std::isnan(m.cross_time));
+  EXPECT_FALSE(JudgeOnly(m, scenario.pass).passed);
+  // a larger margin moves the line: at 5.8 s the trunk is at 2.9 m, short of 2.95 m
+  scenario.pass.cross_margin = 1.0;
+  m = Metrics(scenario, 5.8, walk);
+  EXPECT_NEAR(m.cross_x, 2.95, 1e-9);
+  EXPECT_TRUE(std::isnan(m.cross_time));
+}
+
+TEST(MetricsTest, CrossingAfterAFallDoesNotCount) {
+  // random slats up to x = 3 m, half a 0.5 m slat further: the line is at 3.75 m. The trunk
+  // falls (too low) at 2 s and slides on past the line: no crossing
+  ScenarioConfig scenario;
+  scenario.terrain.type = sim::TerrainType::kRandomSlats;
+  scenario.pass.cross = true;
+  const auto tumble = [](double t) {
+    Tick k = Standing();
+    k.sample.p_WB.x() = 1.0 * t;
+    k.truth.p_WB = k.sample.p_WB;
+    if (t >= 2.0) k.truth.p_WB.z() = 0.2;
+    return k;
+  };
+  const ScenarioMetrics m = Metrics(scenario, 5.0, tumble);
+  EXPECT_NEAR(m.cross_x, 3.75, 1e-9);
+  EXPECT_TRUE(m.fell);
+  EXPECT_GT(m.max_x, m.cross_x);
+  EXPECT_TRUE(std::isnan(m.cross_time));
+  EXPECT_FALSE(JudgeOnly(m, scenario.pass).passed);
+}
+
+TEST(MetricsTest, CrossingOnTerrainWithoutAFieldIsAConfigError) {
+  ScenarioConfig scenario;
+  scenario.name = "flat_cross";
+  scenario.pass.cross = true;
+  for (const sim::TerrainType type : {sim::TerrainType::kFlat, sim::TerrainType::kSeesaw}) {
+    scenario.terrain.type = type;
+    try {
+      MetricsRecorder recorder(scenario, 10);
+      ADD_FAILURE() << "no ConfigError for " << EnumToName(type);
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), "pass.cross");
+      EXPECT_NE(std::string(e.what()).find(EnumToName(type)), std::string::npos) << e.what();
+    }
+  }
+  // without pass.cross the crossing line is not defined there
+  scenario.pass.cross = false;
+  EXPECT_TRUE(std::isnan(Metrics(scenario, 1.0, [](double) { return Standing(); }).cross_x));
 }
 
 TEST(MetricsTest, NonFiniteValueNeverPasses) {

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "hector/common/error.h"
 #include "hector/common/rotation.h"
+#include "hector/sim/terrain.h"
 
 namespace hector::scenario {
 namespace {
@@ -17,7 +19,14 @@ double Horizontal(const Vec3& a, const Vec3& b) { return (a - b).head<2>().norm(
 
 MetricsRecorder::MetricsRecorder(const ScenarioConfig& scenario, int max_ticks,
                                  const FallCheck& fall)
-    : scenario_(scenario), fall_(fall), samples_(std::max(max_ticks, 1)) {}
+    : scenario_(scenario), fall_(fall), samples_(std::max(max_ticks, 1)) {
+  if (scenario.pass.cross && !sim::TerrainFieldEndX(scenario.terrain)) {
+    throw ConfigError("scenario '" + scenario.name + "'", 0, "pass.cross",
+                      "terrain.type " + std::string(EnumToName(scenario.terrain.type)) +
+                          " has no terrain field to cross (slope, slats, random_slats, "
+                          "wet_grass have one)");
+  }
+}
 
 bool MetricsRecorder::Record(const MetricsSample& in, const robot::GroundTruth& truth) {
   if (num_samples_ >= static_cast<int>(samples_.size())) return !fell_;
@@ -113,6 +122,22 @@ ScenarioMetrics MetricsRecorder::Finish() const {
     m.max_x = std::max(m.max_x, s.p_WB.x());
   }
   m.saturation_fraction = static_cast<double>(saturated_ticks) / n;
+
+  // crossing: the first tick the trunk is past the end of the terrain field plus the margin,
+  // before any fall
+  const std::optional<double> field_end = sim::TerrainFieldEndX(scenario_.terrain);
+  m.cross_x = field_end ? *field_end + scenario_.pass.cross_margin : kNaN;
+  m.cross_time = kNaN;
+  if (field_end) {
+    for (int i = 0; i < n; ++i) {
+      const MetricsSample& s = samples_[i];
+      if (fell_ && s.t >= fall_time_) break;
+      if (s.p_WB.x() >= m.cross_x) {
+        m.cross_time = s.t;
+        break;
+      }
+    }
+  }
 
   // stance-foot slip: displacement from where each contact phase started
   for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -254,6 +279,11 @@ Verdict Judge(const ScenarioMetrics& m, const PassCriteria& pass) {
   check_max("saturation_fraction", m.saturation_fraction, pass.saturation_fraction);
   if (pass.reach_x) {
     CriterionResult r{"reach_x", m.max_x, *pass.reach_x, m.max_x >= *pass.reach_x};
+    v.passed = v.passed && r.passed;
+    v.criteria.push_back(r);
+  }
+  if (pass.cross) {
+    CriterionResult r{"cross", m.max_x, m.cross_x, std::isfinite(m.cross_time)};
     v.passed = v.passed && r.passed;
     v.criteria.push_back(r);
   }

@@ -67,6 +67,10 @@ struct ScenarioMetrics {
   double max_torque_fraction = 0.0; // commanded |tau| / peak, before saturation
   double saturation_fraction = 0.0; // fraction of ticks with any joint saturated
   double max_x = 0.0;               // m, furthest trunk x
+  // crossing: W x the trunk must pass (end of the terrain field + pass.cross_margin; NaN on
+  // terrain without a field) and the first time it did, before any fall (NaN if never)
+  double cross_x = 0.0;             // m
+  double cross_time = 0.0;          // s
   double final_height = 0.0;        // m, trunk origin z at the end
   // the state estimator against ground truth (issue #13); NaN when the run is on ground truth
   double est_position_error_final = 0.0;  // m, |p_WB estimate - truth| at the end
@@ -95,6 +99,7 @@ struct Verdict {
 class MetricsRecorder {
  public:
   /// max_ticks: capacity (duration / control period + 1); peak torque per joint [N m].
+  /// Throws ConfigError when pass.cross is set on terrain without a field to cross.
   MetricsRecorder(const ScenarioConfig& scenario, int max_ticks, const FallCheck& fall = {});
 
   /// Adds one tick; returns true while the robot has not fallen. No heap allocation.
@@ -120,6 +125,7 @@ class MetricsRecorder {
 };
 
 /// Compares metrics with the pass criteria; each set criterion gives one CriterionResult.
+/// `cross`: value max_x, threshold cross_x; passes when the trunk crossed (finite cross_time).
 Verdict Judge(const ScenarioMetrics& metrics, const PassCriteria& pass);
 
 }  // namespace hector::scenario

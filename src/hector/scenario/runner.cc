@@ -90,6 +90,8 @@ void WriteMetricsJson(const RunConfig& config, const RunResult& r, const std::st
   json.Key("max_torque_fraction").Value(m.max_torque_fraction);
   json.Key("saturation_fraction").Value(m.saturation_fraction);
   json.Key("max_trunk_x_m").Value(m.max_x);
+  json.Key("cross_x_m").Value(m.cross_x);
+  json.Key("cross_time_s").Value(m.cross_time);
   json.Key("final_trunk_height_m").Value(m.final_height);
   // the state estimator against ground truth (null on ground truth)
   json.Key("estimator").BeginObject();

@@ -129,6 +129,10 @@ struct PassCriteria {
   std::optional<double> torque_fraction;        // commanded |tau| / peak before saturation
   std::optional<double> saturation_fraction;    // fraction of ticks with a saturated joint
   std::optional<double> reach_x;                // m, trunk must reach this W x ("crosses")
+  // crosses (SPEC section 10): the trunk passes the end of the terrain field
+  // (sim::TerrainFieldEndX) plus cross_margin within duration_s, before any fall
+  bool cross = false;
+  double cross_margin = 0.5;                    // m past the end of the terrain field
   std::optional<double> min_duration;           // s, must run at least this long balanced
 
   template <typename Archive>
@@ -162,6 +166,11 @@ struct PassCriteria {
     a->Visit("saturation_fraction", &saturation_fraction,
              "max fraction of ticks with a saturated command", Range{0.0, 1.0});
     a->Visit("reach_x", &reach_x, "trunk must reach this W x [m] (crossing)", Range{-1e3, 1e3});
+    a->Visit("cross", &cross,
+             "trunk must pass the end of the terrain field plus cross_margin within duration_s "
+             "(slope, slats, random_slats, wet_grass)");
+    a->Visit("cross_margin", &cross_margin, "distance past the end of the terrain field [m]",
+             Range{0.0, 100.0});
     a->Visit("min_duration", &min_duration, "must stay balanced at least this long [s]",
              Range{0.0, 1e6});
   }
