@@ -16,7 +16,7 @@ contains() {  # contains NAME FILE TEXT
 }
 
 # --help everywhere
-for sub in "" run suite config drive qp "qp solve"; do
+for sub in "" run suite config drive render qp "qp solve"; do
   $hector $sub --help > "$tmp/help.txt" 2>&1; check "help $sub" 0 $?
 done
 
@@ -133,7 +133,7 @@ check "run --quiet" 0 $?
 # `hector NAME --help` for a subcommand that does not exist is an error, not the main help
 $hector bogus --help > "$tmp/bogus.txt" 2>&1
 check "unknown subcommand --help" 2 $?
-contains "unknown subcommand message" "$tmp/bogus.txt" "unknown subcommand 'bogus' of hector (one of: run, qp, suite, config, drive)"
+contains "unknown subcommand message" "$tmp/bogus.txt" "unknown subcommand 'bogus' of hector (one of: run, qp, suite, config, drive, render)"
 $hector qp bogus --help > "$tmp/bogus2.txt" 2>&1
 check "unknown qp subcommand --help" 2 $?
 $hector bogus > /dev/null 2>&1
@@ -233,6 +233,34 @@ else
   echo "FAIL: --dump-qp wrote no ocp/qp_<tick>.txt next to qp_<tick>.txt"; ls -R "$tmp/qps"
   fails=$((fails + 1))
 fi
+
+# hector render: a PNG of a scenario's scene with its terrain, on a virtual display
+# (tools/with_xvfb.sh, as CI renders); without a display exit 2 and the hint to use xvfb-run
+"$repo/tools/with_xvfb.sh" $hector render "$repo/scenarios/walk.yaml" \
+  --set terrain.type=random_slats --width 320 --height 180 --out "$tmp/render.png" \
+  > "$tmp/render.txt" 2>&1
+check "render random slats" 0 $?
+contains "render message" "$tmp/render.txt" "terrain random_slats, t = 0.000 s"
+if [ "$(head -c 4 "$tmp/render.png" 2>/dev/null | tail -c 3)" = "PNG" ] &&
+   [ "$(stat -c %s "$tmp/render.png")" -gt 5000 ]; then passes=$((passes + 1)); else
+  echo "FAIL: render: $tmp/render.png is no PNG with a picture"; fails=$((fails + 1)); fi
+# --time steps the closed loop before the frame
+"$repo/tools/with_xvfb.sh" $hector render "$repo/scenarios/walk.yaml" --set terrain.type=slats \
+  --time 0.5 --width 320 --height 180 --out "$tmp/render_t.png" > "$tmp/render_t.txt" 2>&1
+check "render at a time" 0 $?
+contains "render time" "$tmp/render_t.txt" "t = 0.500 s"
+env -u DISPLAY $hector render "$repo/scenarios/walk.yaml" --out "$tmp/nodisp.png" \
+  > "$tmp/render_nodisp.txt" 2>&1
+check "render without display" 2 $?
+contains "render without display hint" "$tmp/render_nodisp.txt" "xvfb-run"
+$hector render "$repo/scenarios/walk.yaml" --set terrain.type=rocks > "$tmp/render_bad.txt" 2>&1
+check "render bad terrain" 2 $?
+contains "render bad terrain names the key" "$tmp/render_bad.txt" "terrain.type"
+# the crossing criterion needs a terrain field: pass.cross on flat ground is bad input
+$hector run "$repo/scenarios/walk.yaml" --set pass.cross=true --set duration_s=0.1 --no-plots \
+  --out "$tmp/cross_flat" > "$tmp/cross_flat.txt" 2>&1
+check "pass.cross on flat ground" 2 $?
+contains "pass.cross message" "$tmp/cross_flat.txt" "pass.cross"
 
 echo "$passes passed, $fails failed"
 [ "$fails" = 0 ]

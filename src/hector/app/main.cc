@@ -10,6 +10,9 @@
 #include "hector/app/drive_command.h"
 #include "hector/app/exit_code.h"
 #include "hector/app/qp_command.h"
+#ifdef HECTOR_WITH_VIEWER
+#include "hector/app/render_command.h"
+#endif
 #include "hector/app/run_command.h"
 #include "hector/app/suite_command.h"
 #include "hector/common/error.h"
@@ -54,6 +57,9 @@ int main(int argc, char** argv) {
   hector::app::AddSuiteCommand(&app);
   hector::app::AddConfigCommand(&app);
   hector::app::AddDriveCommand(&app);
+#ifdef HECTOR_WITH_VIEWER
+  hector::app::AddRenderCommand(&app);
+#endif
   try {
     CheckSubcommandNames(app, argc, argv);
     app.parse(argc, argv);

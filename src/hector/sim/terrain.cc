@@ -415,6 +415,10 @@ Scene BuildScene(const TerrainConfig& terrain, const std::string& robot_file,
     m->geom_solref[mjNREF * floor + 1] = terrain.grass_solref[1];
     for (int k = 0; k < 3; ++k) m->geom_solimp[mjNIMP * floor + k] = terrain.grass_solimp[k];
     m->geom_solmix[floor] = kGrassSolmix;
+    // drawn plain green, so a picture tells it from the hard floor
+    m->geom_matid[floor] = -1;
+    const float green[4] = {0.25f, 0.42f, 0.2f, 1.0f};
+    std::copy(green, green + 4, m->geom_rgba + 4 * floor);
   }
   const int trunk = mj_name2id(m, mjOBJ_BODY, "trunk");
   for (int g = 0; g < m->ngeom; ++g) {

@@ -79,7 +79,7 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height
   }
 
   // tracking camera on the trunk, free camera when the body does not exist
-  const int body = options.track_body.empty()
+  const int body = options.track_body.empty() || options.lookat_W
                        ? -1
                        : mj_name2id(model, mjOBJ_BODY, options.track_body.c_str());
   if (body > 0) {
@@ -87,7 +87,9 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height
     camera_.trackbodyid = body;
   } else {
     camera_.type = mjCAMERA_FREE;
-    for (int i = 0; i < 3; ++i) camera_.lookat[i] = model->stat.center[i];
+    for (int i = 0; i < 3; ++i) {
+      camera_.lookat[i] = options.lookat_W ? (*options.lookat_W)[i] : model->stat.center[i];
+    }
   }
   camera_.distance = options.distance;
   camera_.azimuth = options.azimuth;

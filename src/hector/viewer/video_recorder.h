@@ -16,7 +16,9 @@
 
 #include <mujoco/mujoco.h>
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +31,9 @@ namespace hector::viewer {
 /// Camera and scene settings of the offscreen renderer.
 struct RenderOptions {
   std::string track_body = "trunk";  // tracking camera target; empty or absent: free camera
+  // free camera looking at this W point [m] (track_body is then ignored); none: the tracked
+  // body, or the model's centre
+  std::optional<std::array<double, 3>> lookat_W;
   double distance = 2.2;             // m, camera distance from the target
   double azimuth = 135.0;            // deg, about W z (MuJoCo's convention)
   double elevation = -15.0;          // deg, negative looks down
