@@ -20,6 +20,9 @@ void GroundPlaneEstimator::Setup(const GroundPlaneConfig& config) {
 void GroundPlaneEstimator::Reset(const std::array<Vec3, kNumLegs>& p_WF) {
   last_p_W_ = p_WF;
   in_contact_s_ = {0.0, 0.0};
+  reading_sum_ = {0.0, 0.0};
+  reading_count_ = {0, 0};
+  finished_ = {0.0, 0.0};
   g_fwd_ = 0.0;
   g_lat_ = 0.0;
   plane_.gradient.setZero();
@@ -36,11 +39,17 @@ void GroundPlaneEstimator::Update(double dt, const std::array<bool, kNumLegs>& c
   const Vec2 h(std::cos(heading_), std::sin(heading_));
   const Vec2 l(-h.y(), h.x());
 
-  // soles in firm contact: the slope along each one's x axis
+  // soles in firm contact: the slope along each one's x axis, one reading per stance
   std::array<bool, kNumLegs> firm{};
-  double slope_sum = 0.0;
-  int n_firm = 0;
+  bool new_reading = false;
   for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (!contact[leg] && reading_count_[leg] > 0) {
+      // a stance ended: its reading joins the finished ones
+      finished_[1] = finished_[0];
+      finished_[0] = reading_sum_[leg] / reading_count_[leg];
+      reading_sum_[leg] = 0.0;
+      reading_count_[leg] = 0;
+    }
     in_contact_s_[leg] = contact[leg] ? in_contact_s_[leg] + dt : 0.0;
     firm[leg] = contact[leg] && in_contact_s_[leg] >= config_.settle_time;
     if (!firm[leg]) continue;
@@ -48,18 +57,29 @@ void GroundPlaneEstimator::Update(double dt, const std::array<bool, kNumLegs>& c
     const Vec3 f = R_WF[leg].col(0);
     const double f_xy = f.head<2>().norm();
     if (f_xy < 1e-6) continue;
-    // the slope along f, turned into the slope along h: f's horizontal direction is within a
-    // few degrees of h, so its slope is taken as the slope along h
-    slope_sum += f.z() / f_xy;
-    ++n_firm;
+    // the slope along f, taken as the slope along h: f's horizontal direction is within a few
+    // degrees of h
+    reading_sum_[leg] += f.z() / f_xy;
+    ++reading_count_[leg];
+    new_reading = true;
+  }
+  // the stance in progress: the newer of the legs' readings in progress (double stance: mean)
+  double current = 0.0;
+  int n_current = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (reading_count_[leg] > 0) {
+      current += reading_sum_[leg] / reading_count_[leg];
+      ++n_current;
+    }
   }
   const double max_g = std::tan(config_.max_slope_deg * std::numbers::pi / 180.0);
   auto low_pass = [dt](double y, double u, double tc) {
     return tc > 0.0 ? y + std::min(1.0, dt / tc) * (u - y) : u;
   };
-  if (config_.use && n_firm > 0) {
-    const double target = std::clamp(slope_sum / n_firm, -max_g, max_g);
-    g_fwd_ = low_pass(g_fwd_, target, config_.time_constant);
+  if (config_.use && new_reading && n_current > 0) {
+    const double a = current / n_current, b = finished_[0], c = finished_[1];
+    const double median = std::max(std::min(a, b), std::min(std::max(a, b), c));
+    g_fwd_ = low_pass(g_fwd_, std::clamp(median, -max_g, max_g), config_.time_constant);
   }
   if (config_.use && firm[kLeft] && firm[kRight]) {
     const Vec3 d = last_p_W_[kLeft] - last_p_W_[kRight];

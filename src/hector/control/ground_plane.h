@@ -7,9 +7,11 @@
 // of the feet's heading as g = g_fwd h + g_lat l (h forward, l left).
 //  - g_fwd, the slope along the heading, is read off the soles: a line foot in firm contact
 //    (in contact for settle_time) lies on the ground, so its x axis f gives the slope along
-//    it, f_z / |f_xy|. The mean over the feet in firm contact is low-passed (time_constant).
-//    Footholds at different heights (slats) do not tilt it: a flat slat top keeps the sole
-//    level.
+//    it, f_z / |f_xy|. Each stance gives one reading (the mean over its firm part); the
+//    estimate follows the median of the stance in progress and the last two finished ones,
+//    low-passed (time_constant). So one foot rocking on the edge of a slat (a sole tilted by
+//    30 deg for one stance) does not tilt the plane, a slope is believed from its second step,
+//    and footholds at different heights (slats) do not tilt it: a flat top keeps the sole level.
 //  - g_lat is not seen by a line foot (it rolls freely about its x axis): it comes from the
 //    height difference of the two feet when both are in firm contact side by side (|dx| <
 //    lateral_max_dx along h, |dy| > lateral_min_dy), (dz - g_fwd dx) / dy, low-passed with
@@ -92,6 +94,11 @@ class GroundPlaneEstimator {
   GroundPlaneConfig config_;
   std::array<Vec3, kNumLegs> last_p_W_{};        // m, last firm stance position of each foot
   std::array<double, kNumLegs> in_contact_s_{};  // s, time in the current contact
+  // sole slope readings: the stance in progress of each leg (sum, count) and the last two
+  // finished stances of either leg (newest first)
+  std::array<double, kNumLegs> reading_sum_{};
+  std::array<int, kNumLegs> reading_count_{};
+  std::array<double, 2> finished_{0.0, 0.0};
   double g_fwd_ = 0.0, g_lat_ = 0.0;             // slope along and across the heading
   double heading_ = 0.0;                         // rad, yaw of the feet's mean heading
   GroundPlane plane_;
