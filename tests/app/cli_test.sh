@@ -162,6 +162,66 @@ contains "MuJoCo error message" "$tmp/overflow.txt" "error: MuJoCo error: Stack 
 contains "MuJoCo error in metrics" "$tmp/overflow/metrics.json" '"error_message": "MuJoCo error: Stack overflow"'
 # ---- end of the bad-input block ----
 
+# ---- trial sets (issue 14): a scenario run once per value of one key ----
+# three PD stands of 0.2, 0.4 and 0.6 s that must stay balanced 0.3 s: the 0.2 s trial fails
+cat > "$tmp/trials.yaml" <<'YAML'
+name: trials
+robot: humanoid
+use_fixture: true
+duration_s: 0.5
+log_decimation: 50
+pass:
+  min_duration: 0.3
+trials:
+  key: duration_s
+  values: [0.2, 0.4, 0.6]
+YAML
+$hector run "$tmp/trials.yaml" --no-plots --quiet --out "$tmp/trials" > "$tmp/trials.txt" 2>&1
+check "trials: 2 of 3 short of the default fraction 1" 1 $?
+contains "trials: verdict per trial" "$tmp/trials.txt" "^scenario trials trial duration_s=0.2: FAIL$"
+contains "trials: passing trial" "$tmp/trials.txt" "^scenario trials trial duration_s=0.6: PASS$"
+contains "trials: summary" "$tmp/trials.txt" "^scenario trials: FAIL (2/3 trials passed (duration_s, need 100 %), failed: 0.2)$"
+for v in 0.2 0.4 0.6; do
+  for f in log.csv metrics.json config.yaml; do
+    [ -s "$tmp/trials/trial_$v/$f" ] && passes=$((passes + 1)) || { echo "FAIL: trials: trial_$v/$f missing"; fails=$((fails + 1)); }
+  done
+done
+contains "trials: set metrics" "$tmp/trials/metrics.json" '"pass_fraction": 0.6666666666666666'
+contains "trials: failed values" "$tmp/trials/metrics.json" '"failed_values": \["0.2"\]'
+$hector run "$tmp/trials.yaml" --no-plots --quiet --set trials.min_pass_fraction=0.6 \
+  --out "$tmp/trials_06" > "$tmp/trials_06.txt" 2>&1
+check "trials: 2 of 3 meet 0.6" 0 $?
+# one trial again, alone
+$hector run "$tmp/trials.yaml" --no-plots --quiet --set trials.values=[0.6] \
+  --out "$tmp/trials_one" > "$tmp/trials_one.txt" 2>&1
+check "trials: rerun one value" 0 $?
+[ "$(ls "$tmp/trials_one" | grep -c '^trial_')" = 1 ] && [ -d "$tmp/trials_one/trial_0.6" ] && passes=$((passes + 1)) || { echo "FAIL: trials: one value ran other trials"; ls "$tmp/trials_one"; fails=$((fails + 1)); }
+# bad trial blocks: exit 2, the file and the key named, nothing run
+$hector run "$tmp/trials.yaml" --set trials.values=[] --out "$tmp/tx" > "$tmp/t_empty.txt" 2>&1
+check "trials: empty values" 2 $?
+contains "trials: empty values message" "$tmp/t_empty.txt" "trials.yaml: key 'trials.values': empty"
+$hector run "$tmp/trials.yaml" --set trials.key=duration --out "$tmp/tx" > "$tmp/t_key.txt" 2>&1
+check "trials: unknown key" 2 $?
+contains "trials: unknown key message" "$tmp/t_key.txt" "trials.yaml: key 'trials.key': unknown key 'duration' (did you mean 'duration_s'?)"
+$hector run "$tmp/trials.yaml" --set trials.min_pass_fraction=1.5 --out "$tmp/tx" > "$tmp/t_frac.txt" 2>&1
+check "trials: fraction out of [0, 1]" 2 $?
+contains "trials: fraction message" "$tmp/t_frac.txt" "key 'trials.min_pass_fraction': must be in \[0, 1\]"
+$hector run "$tmp/trials.yaml" --set trials.key=mpc.horizon --out "$tmp/tx" > "$tmp/t_mpc.txt" 2>&1
+check "trials: a tuning key" 2 $?
+contains "trials: tuning key message" "$tmp/t_mpc.txt" "key 'trials.key': 'mpc.horizon' is in the controller's tuning"
+[ ! -e "$tmp/tx" ] && passes=$((passes + 1)) || { echo "FAIL: trials: a bad block started a run"; fails=$((fails + 1)); }
+# the suite: the set is one row, counted by its fraction; single runs keep their row
+mkdir -p "$tmp/trial_suite"
+sed 's/^  values: .*/  values: [0.2, 0.4, 0.6]\n  min_pass_fraction: 0.6/' "$tmp/trials.yaml" > "$tmp/trial_suite/trials.yaml"
+cp "$repo/scenarios/fixtures/stand_pd.yaml" "$tmp/trial_suite/"
+$hector suite --dir "$tmp/trial_suite" --set log_decimation=50 --set duration_s=0.5 --no-plots \
+  --out "$tmp/trial_suite_out" > "$tmp/trial_suite.txt" 2>&1
+check "trials: suite" 0 $?
+contains "trials: suite row" "$tmp/trial_suite_out/suite.md" "^| trials | PASS | .* | 2/3 trials passed (duration_s, need 60 %); failed: 0.2 (min_duration 0.2 (FAIL)) |$"
+contains "trials: suite single row" "$tmp/trial_suite_out/suite.md" "^| stand_pd | PASS | .* | max_com_drift "
+contains "trials: suite json" "$tmp/trial_suite_out/suite.json" '"failed_values": \["0.2"\]'
+# ---- end of the trial-set block ----
+
 # keyboard driving without a terminal: keys from a pipe, then the time limit ends it
 printf 'www' | $hector drive --max-time 1.5 --speed 100 > "$tmp/drive.txt" 2>&1
 # keyboard driving without a terminal: keys from a pipe, then the time limit ends it; the

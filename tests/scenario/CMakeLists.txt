@@ -6,9 +6,9 @@ hector_add_test(scenario_test
   DEPS hector_scenario LABELS unit)
 # the closed-loop tick (MuJoCo plant + controller), loading a run's configuration (the config
 # folder, the scenario, --set), the runner and the suite on short runs of the baseline PD
-# stand controller in MuJoCo
+# stand controller in MuJoCo, trial sets (a scenario run once per value of one key)
 hector_add_test(scenario_runner_test
-  SOURCES closed_loop_test.cc runner_test.cc suite_test.cc
+  SOURCES closed_loop_test.cc runner_test.cc suite_test.cc trials_test.cc
   DEPS hector_scenario hector_io hector_test_support LABELS sim)
 
 # Short closed-loop scenarios in MuJoCo, judged on ground truth (SPEC section 10). Each runs

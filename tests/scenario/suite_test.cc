@@ -118,5 +118,98 @@ TEST(SuiteTest, RunsEachScenarioAndReportsABadFileWithoutStopping) {
   EXPECT_NE(json.str().find("\"num_scenarios\": 3"), std::string::npos) << json.str();
 }
 
+
+TEST(SuiteTest, ATrialSetIsOneRowWithItsPassCountAndFailedValues) {
+  SuiteEntry set;
+  set.name = "random_slats";
+  TrialSetResult trials;
+  trials.key = "terrain.random_seed";
+  trials.min_pass_fraction = 0.9;
+  trials.num_trials = 3;
+  trials.num_passed = 2;
+  trials.simulated_s = 30.0;
+  trials.wall_time_s = 10.0;
+  TrialResult ok;
+  ok.value = "0";
+  ok.passed = true;
+  TrialResult fell;
+  fell.value = "1";
+  fell.result.verdict.criteria = {{"no_fall", 1.0, 0.0, false}, {"reach_x", 2.1, 3.5, false},
+                                  {"max_lateral_drift", 0.05, 0.2, true}};
+  fell.result.metrics.fell = true;
+  fell.result.metrics.fall_time = 4.25;
+  fell.result.metrics.fall_reason = "tilt";
+  TrialResult broken;
+  broken.value = "2";
+  broken.setup_error = "terrain does not build";
+  trials.trials = {ok, fell, broken};
+  trials.num_trials = 4;  // an interrupt left the last one out
+  trials.interrupted = true;
+  set.trials = trials;
+  SuiteEntry single;
+  single.name = "stand";
+  single.passed = true;
+  single.result.realtime_factor = 4.2;
+  single.result.verdict.criteria = {{"max_com_drift", 0.004, 0.01, true}};
+  const std::string md = SuiteMarkdown({set, single});
+  std::istringstream lines(md);
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(lines, line);) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 4u) << md;
+  EXPECT_EQ(rows[2],
+            "| random_slats | FAIL | 3x | 2/4 trials passed (terrain.random_seed, need 90 %); "
+            "failed: 1 (reach_x 2.1 (FAIL), fell at 4.25 s (tilt)); 2 (error: terrain does not "
+            "build); interrupted |");
+  EXPECT_EQ(rows[3], "| stand | PASS | 4.2x | max_com_drift 0.004 |");
+}
+
+TEST(SuiteTest, RunsATrialSetAndCountsItAsPassedWhenItsFractionIsMet) {
+  const fs::path dir = FreshDir("trials");
+  // 0.2 s cannot show 0.3 s of balance: one of three fails, and 2/3 >= 0.6 passes the set
+  WriteStandScenario(dir, "a_trials.yaml", "a_trials", 0.5,
+                     "pass: {min_duration: 0.3}\n"
+                     "trials: {key: duration_s, values: [0.2, 0.4, 0.6], min_pass_fraction: "
+                     "0.6}\n");
+  WriteStandScenario(dir, "b_stand.yaml", "b_stand", 0.3);
+  SuiteOptions options;
+  options.scenario_dir = dir.string();
+  options.out_dir = (dir / "out").string();
+  options.plots = false;
+  options.overrides = {"log_decimation=50"};
+  const std::vector<SuiteEntry> entries = RunSuite(options);
+  ASSERT_EQ(entries.size(), 2u);
+  ASSERT_TRUE(entries[0].trials.has_value());
+  EXPECT_EQ(entries[0].trials->num_passed, 2);
+  EXPECT_TRUE(entries[0].passed);
+  EXPECT_FALSE(entries[1].trials.has_value());
+  EXPECT_TRUE(entries[1].passed);
+  EXPECT_TRUE(fs::exists(dir / "out" / "a_trials" / "trial_0.2" / "log.csv"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "a_trials" / "metrics.json"));
+  std::ifstream json_file(dir / "out" / "suite.json");
+  std::stringstream json;
+  json << json_file.rdbuf();
+  EXPECT_NE(json.str().find("\"num_passed\": 2"), std::string::npos) << json.str();
+  EXPECT_NE(json.str().find("\"failed_values\": [\"0.2\"]"), std::string::npos) << json.str();
+  EXPECT_NE(json.str().find("\"value\": \"0.6\""), std::string::npos) << json.str();
+  std::ifstream md_file(dir / "out" / "suite.md");
+  std::stringstream md;
+  md << md_file.rdbuf();
+  EXPECT_NE(md.str().find("| a_trials | PASS |"), std::string::npos) << md.str();
+  EXPECT_NE(md.str().find("2/3 trials passed (duration_s, need 60 %); failed: 0.2 "
+                          "(min_duration 0.2 (FAIL))"),
+            std::string::npos)
+      << md.str();
+
+  // --only with an override for the chosen set alone (b_stand has no trials to set)
+  options.only = {"a_trials"};
+  options.overrides = {"log_decimation=50", "trials.values=[0.4]"};
+  const std::vector<SuiteEntry> one = RunSuite(options);
+  ASSERT_EQ(one.size(), 1u);
+  ASSERT_TRUE(one[0].trials.has_value());
+  ASSERT_EQ(one[0].trials->trials.size(), 1u);
+  EXPECT_EQ(one[0].trials->trials[0].value, "0.4");
+  EXPECT_TRUE(one[0].passed);
+}
+
 }  // namespace
 }  // namespace hector::scenario

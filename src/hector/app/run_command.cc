@@ -8,6 +8,7 @@
 #include "hector/app/exit_code.h"
 #include "hector/common/error.h"
 #include "hector/scenario/runner.h"
+#include "hector/scenario/trials.h"
 
 namespace hector::app {
 namespace {
@@ -22,31 +23,16 @@ struct RunArgs {
   bool no_plots = false;
 };
 
-void Run(const RunArgs& args) {
-  scenario::LoadOptions load;
-  load.overrides = args.overrides;
-  load.config_dir = args.config_dir;
-  const scenario::RunConfig config = scenario::LoadRunConfig(args.scenario, load);
-  scenario::RunOptions options;
-  options.out_dir = args.out_dir;
-  options.dump_qp_dir = args.dump_qp_dir;
-  options.plots = !args.no_plots;
-  const scenario::RunResult r = scenario::RunScenario(config, options);
-  PrintRunResult(config, r, args.quiet);
-}
-
-}  // namespace
-
-void PrintRunResult(const scenario::RunConfig& config, const scenario::RunResult& r,
-                    bool quiet) {
+// the verdict line "scenario NAME[ trial KEY=VALUE]: PASS" and, unless quiet, the details
+void PrintRun(const scenario::RunConfig& config, const scenario::RunResult& r,
+              const std::string& label, bool quiet) {
   const char* outcome = r.passed ? "PASS"
                         : r.error ? "ERROR"
                         : r.interrupted ? "INTERRUPTED"
                                         : "FAIL";
-  std::printf("scenario %s: %s%s\n", config.scenario.name.c_str(), outcome,
+  std::printf("scenario %s%s: %s%s\n", config.scenario.name.c_str(), label.c_str(), outcome,
               r.stopped ? " (ended early)" : "");
   if (r.error) std::printf("  error: %s\n", r.error_message.c_str());
-  SetExitCode(r.exit_code());
   if (quiet) return;
   for (const scenario::CriterionResult& c : r.verdict.criteria) {
     std::printf("  %-22s %12.6g  (limit %.6g)  %s\n", c.name.c_str(), c.value, c.threshold,
@@ -63,12 +49,61 @@ void PrintRunResult(const scenario::RunConfig& config, const scenario::RunResult
   }
   std::printf("  log:     %s\n  metrics: %s\n", r.log_path.c_str(), r.metrics_path.c_str());
   for (const std::string& p : r.plots) std::printf("  plot:    %s\n", p.c_str());
+  std::fflush(stdout);
+}
+
+// a trial set (trials.h): one verdict line per trial as it ends, then the summary
+void RunTrialSet(const scenario::RunConfig& config, const scenario::RunOptions& options,
+                 const RunArgs& args) {
+  const std::string& key = config.scenario.trials.key;
+  const scenario::TrialSetResult set = scenario::RunTrials(
+      config, options, args.scenario, [&](const scenario::TrialResult& t) {
+        const std::string label = " trial " + key + "=" + t.value;
+        if (!t.setup_error.empty()) {
+          std::printf("scenario %s%s: ERROR\n  error: %s\n", config.scenario.name.c_str(),
+                      label.c_str(), t.setup_error.c_str());
+          std::fflush(stdout);
+          return;
+        }
+        PrintRun(config, t.result, label, args.quiet);
+      });
+  std::printf("scenario %s: %s (%s)\n", config.scenario.name.c_str(),
+              set.passed ? "PASS" : set.interrupted ? "INTERRUPTED" : "FAIL",
+              scenario::TrialSummary(set).c_str());
+  if (!args.quiet) std::printf("  metrics: %s\n", set.metrics_path.c_str());
+  SetExitCode(set.exit_code());
+}
+
+void Run(const RunArgs& args) {
+  scenario::LoadOptions load;
+  load.overrides = args.overrides;
+  load.config_dir = args.config_dir;
+  const scenario::RunConfig config = scenario::LoadRunConfig(args.scenario, load);
+  scenario::RunOptions options;
+  options.out_dir = args.out_dir;
+  options.dump_qp_dir = args.dump_qp_dir;
+  options.plots = !args.no_plots;
+  if (scenario::HasTrials(config.scenario)) {
+    RunTrialSet(config, options, args);
+    return;
+  }
+  const scenario::RunResult r = scenario::RunScenario(config, options);
+  PrintRunResult(config, r, args.quiet);
+}
+
+}  // namespace
+
+void PrintRunResult(const scenario::RunConfig& config, const scenario::RunResult& r,
+                    bool quiet) {
+  PrintRun(config, r, "", quiet);
+  SetExitCode(r.exit_code());
 }
 
 void AddRunCommand(CLI::App* app) {
   auto args = std::make_shared<RunArgs>();
-  CLI::App* cmd = app->add_subcommand("run", "Run one scenario headless; writes log.csv, "
-                                             "metrics.json and config.yaml");
+  CLI::App* cmd = app->add_subcommand(
+      "run", "Run one scenario headless; writes log.csv, metrics.json and config.yaml (a "
+             "scenario with a trials: block runs once per value into OUT/trial_<value>/)");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("--set", args->overrides,
                   "Override any key, e.g. --set duration_s=5 --set sim.seed=3 (repeatable)");

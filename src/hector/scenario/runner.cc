@@ -12,6 +12,7 @@
 #include "hector/io/json_writer.h"
 #include "hector/scenario/command_script.h"
 #include "hector/scenario/plots.h"
+#include "hector/scenario/trials.h"
 
 namespace hector::scenario {
 namespace fs = std::filesystem;
@@ -103,16 +104,7 @@ void WriteMetricsJson(const RunConfig& config, const RunResult& r, const std::st
   json.Key("yaw_error_max_rad").Value(m.est_yaw_error_max);
   json.EndObject();
   json.EndObject();
-  json.Key("criteria").BeginArray();
-  for (const CriterionResult& c : r.verdict.criteria) {
-    json.BeginObject();
-    json.Key("name").Value(c.name);
-    json.Key("value").Value(c.value);
-    json.Key("threshold").Value(c.threshold);
-    json.Key("passed").Value(c.passed);
-    json.EndObject();
-  }
-  json.EndArray();
+  WriteCriteriaJson(r.verdict, &json);
   json.Key("mpc").BeginObject();
   json.Key("updates").Value(r.mpc.updates);
   json.Key("failures").Value(r.mpc.failures);
@@ -150,6 +142,8 @@ RunConfig LoadRunConfig(const std::string& scenario_path, const LoadOptions& opt
   io::LoadYamlFile(scenario_path, &config);
   io::ApplyOverrides(options.overrides, &config);
   ValidateCommandScript(config.scenario.control.commands, scenario_path);
+  // a trial set's key and values are checked before anything runs (exit 2)
+  if (HasTrials(config.scenario)) ExpandTrials(config, scenario_path);
   return config;
 }
 
@@ -214,6 +208,19 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
     if (!plot_error.empty()) std::fprintf(stderr, "warning: plots: %s\n", plot_error.c_str());
   }
   return result;
+}
+
+void WriteCriteriaJson(const Verdict& verdict, io::JsonWriter* json) {
+  json->Key("criteria").BeginArray();
+  for (const CriterionResult& c : verdict.criteria) {
+    json->BeginObject();
+    json->Key("name").Value(c.name);
+    json->Key("value").Value(c.value);
+    json->Key("threshold").Value(c.threshold);
+    json->Key("passed").Value(c.passed);
+    json->EndObject();
+  }
+  json->EndArray();
 }
 
 }  // namespace hector::scenario

@@ -13,6 +13,10 @@
 #include "hector/scenario/metrics.h"
 #include "hector/scenario/run_config.h"
 
+namespace hector::io {
+class JsonWriter;
+}
+
 namespace hector::scenario {
 
 /// Where the defaults live and what to override.
@@ -27,8 +31,9 @@ struct LoadOptions {
 /// ConfigError, never a silent fall back to the compiled-in values.
 RunConfig LoadDefaultConfig(const std::string& config_dir);
 
-/// Loads the defaults (LoadDefaultConfig), the scenario file on top, then the overrides.
-/// Throws ConfigError (file, line, key, reason) on bad input.
+/// Loads the defaults (LoadDefaultConfig), the scenario file on top, then the overrides, and
+/// checks a trial set's key and values (trials.h ExpandTrials). Throws ConfigError (file,
+/// line, key, reason) on bad input.
 RunConfig LoadRunConfig(const std::string& scenario_path, const LoadOptions& options);
 
 /// How a run is carried out and what it writes.
@@ -70,5 +75,9 @@ struct RunResult {
 /// names) throw ConfigError before anything runs; errors during the run are caught, the log is
 /// flushed, and the result says so.
 RunResult RunScenario(const RunConfig& config, const RunOptions& options);
+
+/// Writes `"criteria": [{name, value, threshold, passed}, ...]` of verdict into the JSON
+/// object open in *json (metrics.json, a trial set's metrics.json, suite.json).
+void WriteCriteriaJson(const Verdict& verdict, io::JsonWriter* json);
 
 }  // namespace hector::scenario

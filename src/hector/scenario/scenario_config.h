@@ -167,6 +167,27 @@ struct PassCriteria {
   }
 };
 
+/// A trial set (trials): the scenario runs once per value of one key, each trial the scenario
+/// with `--set key=value` and everything else the same (SPEC section 10 "several seeds";
+/// scenario/trials.h). The set passes when at least min_pass_fraction of its trials pass.
+/// No key and no values: one run.
+struct TrialsConfig {
+  std::string key;                  // a key --set accepts (terrain.random_seed, sim.seed, ...)
+  std::vector<std::string> values;  // one trial per value, YAML scalars as written
+  double min_pass_fraction = 1.0;   // share of the trials that must pass, in [0, 1]
+
+  template <typename Archive>
+  void Visit(Archive* a) {
+    a->Visit("key", &key,
+             "key each trial sets, as --set takes it (e.g. terrain.random_seed); never a key "
+             "of the controller's tuning (mpc, gains, gaits, controller, estimator, fixture); "
+             "empty: one run");
+    a->Visit("values", &values, "the key's value of each trial (scalars; one trial each)");
+    a->Visit("min_pass_fraction", &min_pass_fraction,
+             "share of the trials that must pass for the scenario to pass", Range{0.0, 1.0});
+  }
+};
+
 /// A whole scenario (the `scenario` keys of a scenario YAML).
 struct ScenarioConfig {
   std::string name;                  // short id, e.g. "walk"
@@ -182,6 +203,7 @@ struct ScenarioConfig {
   int seed = 0;                      // sensor-noise seed; 0 keeps sim.seed
   int log_decimation = 10;           // log one row every N control ticks
   PassCriteria pass;
+  TrialsConfig trials;               // none: one run
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -202,6 +224,8 @@ struct ScenarioConfig {
     a->Visit("log_decimation", &log_decimation, "CSV row every N control ticks",
              Range{1, 1e6});
     a->Visit("pass", &pass, "pass criteria (none = not checked)");
+    a->Visit("trials", &trials,
+             "run the scenario once per value of one key (out/<name>/trial_<value>/)");
   }
 };
 

@@ -21,24 +21,65 @@ std::string Num(double v, int precision = 3) {
   return buf;
 }
 
-// The metrics a reader wants per scenario: the criteria values, compactly.
-std::string KeyMetrics(const SuiteEntry& e) {
-  if (!e.error.empty()) return e.error;
+// The metrics of one run, compactly: the criteria values (only the failed ones when
+// failed_only), the fall and the error.
+std::string RunMetrics(const RunResult& r, bool failed_only) {
   std::ostringstream os;
   bool first = true;
-  for (const CriterionResult& c : e.result.verdict.criteria) {
-    if (c.name == "no_fall") continue;
+  for (const CriterionResult& c : r.verdict.criteria) {
+    if (c.name == "no_fall" || (failed_only && c.passed)) continue;
     if (!first) os << ", ";
     os << c.name << " " << Num(c.value) << (c.passed ? "" : " (FAIL)");
     first = false;
   }
-  if (e.result.metrics.fell) {
+  if (r.metrics.fell) {
     if (!first) os << ", ";
-    os << "fell at " << Num(e.result.metrics.fall_time) << " s (" << e.result.metrics.fall_reason
-       << ")";
+    os << "fell at " << Num(r.metrics.fall_time) << " s (" << r.metrics.fall_reason << ")";
+    first = false;
   }
-  if (e.result.error) os << (first ? "" : ", ") << "error: " << e.result.error_message;
+  if (r.error) os << (first ? "" : ", ") << "error: " << r.error_message;
   return os.str();
+}
+
+// A trial set: "k/n trials passed (key, need p %)", then each failed value with its reason.
+std::string TrialSetMetrics(const TrialSetResult& set) {
+  std::ostringstream os;
+  os << std::to_string(set.num_passed) << "/" << std::to_string(set.num_trials)
+     << " trials passed (" << set.key << ", need " << Num(100.0 * set.min_pass_fraction, 4)
+     << " %)";
+  bool first = true;
+  for (const TrialResult& t : set.trials) {
+    if (t.passed) continue;
+    os << (first ? "; failed: " : "; ") << t.value << " ("
+       << (t.setup_error.empty() ? RunMetrics(t.result, true) : "error: " + t.setup_error)
+       << ")";
+    first = false;
+  }
+  if (set.interrupted) os << "; interrupted";
+  return os.str();
+}
+
+// The metrics a reader wants per scenario: the criteria values, compactly.
+std::string KeyMetrics(const SuiteEntry& e) {
+  if (!e.error.empty()) return e.error;
+  if (e.trials) return TrialSetMetrics(*e.trials);
+  return RunMetrics(e.result, false);
+}
+
+double RealtimeFactor(const SuiteEntry& e) {
+  return e.trials ? e.trials->realtime_factor() : e.result.realtime_factor;
+}
+
+// whether --only names the scenario of file (its name as the file gives it, without the
+// suite's overrides; a file that does not load is selected by its stem and reports its error)
+bool IsSelected(const std::string& file, const std::vector<std::string>& only) {
+  std::string name = fs::path(file).stem().string();
+  try {
+    name = LoadRunConfig(file, LoadOptions{}).scenario.name;
+  } catch (const std::exception&) {
+    // the row of this file is decided by the load with the overrides below
+  }
+  return std::find(only.begin(), only.end(), name) != only.end();
 }
 
 }  // namespace
@@ -60,7 +101,7 @@ std::string SuiteMarkdown(const std::vector<SuiteEntry>& entries) {
   os << "| scenario | pass | realtime factor | key metrics |\n|---|---|---|---|\n";
   for (const SuiteEntry& e : entries) {
     os << "| " << e.name << " | " << (e.passed ? "PASS" : "FAIL") << " | "
-       << (e.error.empty() ? Num(e.result.realtime_factor, 3) + "x" : "-") << " | "
+       << (e.error.empty() ? Num(RealtimeFactor(e), 3) + "x" : "-") << " | "
        << KeyMetrics(e) << " |\n";
   }
   return os.str();
@@ -80,6 +121,9 @@ std::vector<SuiteEntry> RunSuite(const SuiteOptions& options) {
     SuiteEntry e;
     e.file = file;
     e.name = fs::path(file).stem().string();
+    // --only: a scenario left out is not loaded with the overrides (an override meant for the
+    // chosen ones, e.g. trials.values=[3], may not apply to the others)
+    if (!options.only.empty() && !IsSelected(file, options.only)) continue;
     try {
       LoadOptions load;
       load.overrides = options.overrides;
@@ -92,8 +136,20 @@ std::vector<SuiteEntry> RunSuite(const SuiteOptions& options) {
       RunOptions run;
       run.out_dir = (fs::path(options.out_dir) / e.name).string();
       run.plots = options.plots;
-      e.result = RunScenario(config, run);
-      e.passed = e.result.passed;
+      if (HasTrials(config.scenario)) {
+        e.trials = RunTrials(config, run, file, [&](const TrialResult& t) {
+          std::printf("  %-14s trial %s=%s %s  %s\n", e.name.c_str(),
+                      config.scenario.trials.key.c_str(), t.value.c_str(),
+                      t.passed ? "PASS" : "FAIL",
+                      t.setup_error.empty() ? RunMetrics(t.result, false).c_str()
+                                            : ("error: " + t.setup_error).c_str());
+          std::fflush(stdout);
+        });
+        e.passed = e.trials->passed;
+      } else {
+        e.result = RunScenario(config, run);
+        e.passed = e.result.passed;
+      }
     } catch (const std::exception& ex) {
       e.error = ex.what();
       e.passed = false;
@@ -120,18 +176,16 @@ std::vector<SuiteEntry> RunSuite(const SuiteOptions& options) {
     json.Key("file").Value(e.file);
     json.Key("passed").Value(e.passed);
     if (!e.error.empty()) json.Key("error").Value(e.error);
-    json.Key("realtime_factor").Value(e.result.realtime_factor);
-    json.Key("metrics_file").Value(e.result.metrics_path);
-    json.Key("criteria").BeginArray();
-    for (const CriterionResult& c : e.result.verdict.criteria) {
-      json.BeginObject();
-      json.Key("name").Value(c.name);
-      json.Key("value").Value(c.value);
-      json.Key("threshold").Value(c.threshold);
-      json.Key("passed").Value(c.passed);
+    json.Key("realtime_factor").Value(RealtimeFactor(e));
+    if (e.trials) {
+      json.Key("metrics_file").Value(e.trials->metrics_path);
+      json.Key("trials").BeginObject();
+      WriteTrialSetJson(*e.trials, &json);
       json.EndObject();
+    } else {
+      json.Key("metrics_file").Value(e.result.metrics_path);
+      WriteCriteriaJson(e.result.verdict, &json);
     }
-    json.EndArray();
     json.EndObject();
   }
   json.EndArray();

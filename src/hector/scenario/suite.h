@@ -1,11 +1,16 @@
 // `hector suite`: every scenario under a folder (fixtures/ excluded), run one after another,
 // summarized as a table (scenario, pass, key metrics) on stdout, in suite.md and suite.json.
+// A trial set (trials.h) is one row, "k/n trials passed" with the failed values, passed when
+// its pass fraction is met; suite.json carries its per-trial results.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include <optional>
+
 #include "hector/scenario/runner.h"
+#include "hector/scenario/trials.h"
 
 namespace hector::scenario {
 
@@ -22,7 +27,8 @@ struct SuiteEntry {
   std::string name;
   bool passed = false;
   std::string error;   // setup error (bad file), empty otherwise
-  RunResult result;
+  RunResult result;    // a single run (default for a trial set)
+  std::optional<TrialSetResult> trials;  // a trial set: its trials (passed: the set passed)
 };
 
 /// Scenario files of the suite: *.yaml directly in dir, sorted, fixtures excluded.
@@ -31,7 +37,7 @@ std::vector<std::string> ListSuiteScenarios(const std::string& dir);
 /// Runs the suite; progress goes to stdout. Writes out_dir/suite.md and suite.json.
 std::vector<SuiteEntry> RunSuite(const SuiteOptions& options);
 
-/// Markdown table of the results.
+/// Markdown table of the results: one row per entry, a trial set as one row.
 std::string SuiteMarkdown(const std::vector<SuiteEntry>& entries);
 
 }  // namespace hector::scenario
