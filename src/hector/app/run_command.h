@@ -1,4 +1,5 @@
-// `hector run SCENARIO.yaml [--set k=v]... [--out DIR]`: one scenario, headless.
+// `hector run SCENARIO.yaml [--set k=v]... [--out DIR]`: one scenario headless, or its trial set
+// (scenario/trials.h: one run per value of trials.key into OUT/trial_<value>/).
 #pragma once
 
 #include <CLI/CLI.hpp>
