@@ -189,7 +189,11 @@ void MujocoPlant::ClassifyGeoms() {
       // world, static bodies and bodies named terrain* are ground for contacts
       const std::string_view name = NameOf(m, mjOBJ_BODY, b);
       const bool is_static = b == 0 || m->body_weldid[b] == 0 || m->body_mocapid[b] >= 0;
-      if (is_static || name.rfind("terrain", 0) == 0) geom_class_[g] = kGround;
+      if (is_static) {
+        geom_class_[g] = kGround;
+      } else if (name.rfind("terrain", 0) == 0) {
+        geom_class_[g] = kLooseGround;
+      }
       // the terrain height below the trunk (scenario fall check) is measured to static
       // terrain only (floor, ramps, pads, the mocap seesaw plate), never to a loose board
       if (is_static) ground_geoms_.push_back(g);
@@ -481,19 +485,24 @@ void MujocoPlant::ComputeGroundTruth(robot::GroundTruth* truth) {
     const unsigned char c2 = geom_class_[c.geom2];
     unsigned char robot_class = kOther;
     double sign = 0.0;
+    auto ground = [](unsigned char k) { return k == kGround || k == kLooseGround; };
+    auto robot = [&](unsigned char k) { return !ground(k) && k != kOther; };
     // MuJoCo: the contact force (normal along frame row 0, from geom1 to geom2) acts on
     // geom2 with + and on geom1 with -
-    if (c1 == kGround && c2 != kGround && c2 != kOther) {
+    unsigned char ground_class = kOther;
+    if (ground(c1) && robot(c2)) {
       robot_class = c2;
+      ground_class = c1;
       sign = 1.0;
-    } else if (c2 == kGround && c1 != kGround && c1 != kOther) {
+    } else if (ground(c2) && robot(c1)) {
       robot_class = c1;
+      ground_class = c2;
       sign = -1.0;
     } else {
       continue;
     }
     if (robot_class == kFallBody) {
-      truth->body_touches_ground = true;
+      if (ground_class == kGround) truth->body_touches_ground = true;
       continue;
     }
     if (robot_class != kFootLeft && robot_class != kFootRight) continue;

@@ -163,7 +163,11 @@ class MujocoPlant : public robot::RobotInterface {
   std::array<int, kNumLegs> foot_site_{};
 
   // geom classes, by geom id
-  enum GeomClass : unsigned char { kOther = 0, kGround, kFootLeft, kFootRight, kFallBody, kRobot };
+  // kGround: static terrain (world, welded and mocap bodies); kLooseGround: loose terrain
+  // bodies (slats): feet stand on both, but a fall body touching a loose slat (one kicked up
+  // against a thigh) is not a fall, only touching static terrain is
+  enum GeomClass : unsigned char {
+    kOther = 0, kGround, kLooseGround, kFootLeft, kFootRight, kFallBody, kRobot };
   std::vector<unsigned char> geom_class_;
   std::vector<int> ground_geoms_;  // static terrain geoms, for TerrainHeightBelow
 
