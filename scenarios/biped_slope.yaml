@@ -1,6 +1,6 @@
 # SPEC section 10 "slope": up and down an 18 deg slope (mu 0.7), walking blind at 0.4 m/s:
 # up ramp from x = 0.8 m, 1 m plateau, down ramp to x = 4.65 m; crosses = the trunk passes the
-# bottom of the down ramp + 0.5 m (reach_x 5.15 m) without a fall.
+# bottom of the down ramp + 0.5 m without a fall.
 name: biped_slope
 description: biped walking up and down an 18 deg slope (mu 0.7) at 0.4 m/s, blind
 robot: biped
@@ -18,4 +18,4 @@ control:
     - {t: 1.5, vx: 0.4, gait: walk, ramp_s: 1.0}
 pass:
   must_not_fall: true
-  reach_x: 5.15
+  cross: true                # past the bottom of the down ramp (4.65 m) + 0.5 m

@@ -32,3 +32,10 @@ hector_scenario_test(demo demo.yaml 12.0)
 # pushes in balance (SPEC section 10), full length: every impulse and sustained push
 hector_scenario_test(push push.yaml 22.0)
 hector_scenario_test(push_sustained push_sustained.yaml 14.0)
+# terrain (issue #14), one per terrain, walked blind on the estimate: the full sets (both
+# forms, every layout seed) run in `hector suite` (docs/terrain.md)
+hector_scenario_test(biped_slope biped_slope.yaml 20.0)
+hector_scenario_test(slats slats.yaml 10.0)
+hector_scenario_test(biped_random_slats biped_random_slats.yaml 10.0 --set trials.values=[4])
+hector_scenario_test(biped_wet_grass biped_wet_grass.yaml 10.0 --set trials.values=[1])
+hector_scenario_test(seesaw_roll seesaw_roll.yaml 6.0)
