@@ -42,8 +42,8 @@ std::optional<GaitId> GaitIdFromName(std::string_view name);
 /// velocity while it is active (GaitScheduler::stepping_in_place()).
 struct GaitLibrary {
   GaitConfig standing{0.4, 1.0, Vec2(0.0, 0.0), true};
-  GaitConfig walk{0.4, 0.5, Vec2(0.0, 0.5), false};
-  GaitConfig step_in_place{0.5, 0.6, Vec2(0.0, 0.5), false};
+  GaitConfig walk{0.4, 0.5, Vec2(0.0, 0.5), false, 0.10};
+  GaitConfig step_in_place{0.5, 0.6, Vec2(0.0, 0.5), false, 0.08};
   double min_period = 0.3;    // s, walking periods allowed (SPEC section 8: 0.3 to 0.7 s)
   double max_period = 0.7;    // s
   int first_swing_leg = kLeft;  // leg that lifts first when walking starts (0 left, 1 right)

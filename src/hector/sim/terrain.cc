@@ -40,7 +40,11 @@ std::string QuatZ(double angle) {
 
 std::string Friction(const TerrainConfig& t) { return Num(t.friction) + " 0.005 0.0001"; }
 
-// a static box on the world body
+// a static box on the world body. Its contacts are stiffer than MuJoCo's default (solref
+// time constant 0.005 s, not 0.02 s): under a loaded 1 cm capsule foot a default box lets the
+// foot sink 1.5 cm, and on an 18 deg ramp up to 4.4 cm, where the capsule's axis enters the
+// box and the contact normal flips (the ground pulls the foot in); the floor plane's two
+// contacts per capsule keep it at 0.4 cm with the default
 void Box(std::ostringstream* xml, const std::string& name, const std::string& pos,
          const std::string& quat, const std::string& half_size, const TerrainConfig& t) {
   *xml << "    <geom name=\"" << name << "\" type=\"box\" pos=\"" << pos << "\" quat=\"" << quat
