@@ -149,3 +149,37 @@ TEST(GroundPlaneTest, SlopeIsClampedAndOffMeansFlat) {
 
 }  // namespace
 }  // namespace hector::control
+
+namespace hector::control {
+namespace {
+
+TEST(GroundPlaneTest, OneSoleRockingOnAnEdgeDoesNotTiltThePlane) {
+  // level ground; one stance of one foot reads a 30 deg sole (on a slat edge): the median of
+  // the stance readings keeps the slope at zero
+  GroundPlaneEstimator est;
+  est.Setup(GroundPlaneConfig{});
+  const Vec3 l(0.0, 0.09, 0.0), r(0.0, -0.09, 0.0);
+  est.Reset({l, r});
+  const Mat3 level = RotZ(0.0);
+  const Mat3 tilted = RotY(-30.0 * std::numbers::pi / 180.0);  // toe up 30 deg
+  auto stance = [&](int leg, const Mat3& R) {
+    for (int i = 0; i < 200; ++i) {
+      std::array<bool, kNumLegs> contact{false, false};
+      contact[leg] = true;
+      est.Update(kDt, contact, {l, r}, {R, R});
+    }
+  };
+  stance(kLeft, level);
+  stance(kRight, level);
+  stance(kLeft, tilted);
+  EXPECT_LT(est.plane().gradient.norm(), 1e-9);
+  stance(kRight, level);
+  EXPECT_LT(est.plane().gradient.norm(), 1e-9);
+  // two tilted stances in a row are a slope
+  stance(kLeft, tilted);
+  stance(kRight, tilted);
+  EXPECT_NEAR(est.plane().gradient.x(), std::tan(30.0 * std::numbers::pi / 180.0), 1e-3);
+}
+
+}  // namespace
+}  // namespace hector::control

@@ -391,3 +391,75 @@ TEST(SwingLegTest, InertiaFeedForwardIsTheLegsMassMatrixWithRotorsTimesThePlanne
 
 }  // namespace
 }  // namespace hector::control
+
+namespace hector::control {
+namespace {
+
+// rough ground (issue #14): the foothold on the estimated plane, the sole tilted with it, the
+// gait's apex, and a late foot reaching down
+TEST(SwingLegTest, LandsOnTheGroundPlaneTiltedWithIt) {
+  const model::RobotModel& m = test::Humanoid();
+  SwingConfig c;
+  c.gravity_compensation = false;
+  SwingLeg swing(m, kLeft, c);
+  SwingInput in = NominalSwingInput(m, kLeft);
+  in.v_cmd_Y = Vec2(0.5, 0.0);
+  in.v_com_W = Vec3(0.5, 0.0, 0.0);
+  GroundPlane plane;
+  plane.point_W = Vec3(0.0, 0.0, 0.0);
+  plane.gradient = Vec2(0.3, 0.0);  // rising ahead
+  in.ground = &plane;
+  in.ground_normal_W = plane.Normal();
+  SwingOutput out;
+  swing.Reset();
+  swing.Compute(in, &out);
+  // the foothold's height is the plane's at the foothold
+  EXPECT_NEAR(out.foothold_W.z(), 0.3 * out.foothold_W.x(), 1e-12);
+  EXPECT_GT(out.foothold_W.x(), 0.0);
+  // at touchdown the target frame is the plane's: with the foot held level, a pitch moment
+  // turns the toe up (negative about the foot's y) towards the slope
+  in.swing_phase = 0.999;
+  in.time_to_touchdown = 0.0;
+  swing.Compute(in, &out);
+  EXPECT_LT(out.M_F.y(), 0.0);
+  // the same foot on flat ground: no pitch moment to speak of
+  SwingLeg flat_swing(m, kLeft, c);
+  SwingInput flat = in;
+  flat.ground = nullptr;
+  flat.ground_normal_W = Vec3::UnitZ();
+  flat.swing_phase = 0.0;
+  flat_swing.Compute(flat, &out);
+  flat.swing_phase = 0.999;
+  flat_swing.Compute(flat, &out);
+  EXPECT_LT(std::abs(out.M_F.y()), 0.2 * c.kp_orientation * std::atan(0.3));
+}
+
+TEST(SwingLegTest, GaitApexAndALateFootReachingDown) {
+  const model::RobotModel& m = test::Humanoid();
+  SwingConfig c;
+  SwingLeg swing(m, kLeft, c);
+  SwingInput in = NominalSwingInput(m, kLeft);
+  model::LegKinematics kin;
+  model::ComputeLegKinematics(m, kLeft, in.q, in.base.p_WB, in.base.R_WB, &kin);
+  in.ground_height = kin.p_WE.z();
+  SwingOutput out;
+  swing.Reset();
+  swing.Compute(in, &out);
+  // mid-swing the target is the gait's apex above the (level) ends
+  in.apex_height = 0.12;
+  in.swing_phase = 0.5;
+  in.time_to_touchdown = 0.5 * kT;
+  swing.Compute(in, &out);
+  EXPECT_NEAR(out.p_des_W.z(), kin.p_WE.z() + 0.12, 1e-9);
+  // past the scheduled touchdown without contact: the target keeps going down at
+  // late_descent_speed, below the expected ground
+  in.swing_phase = 1.0;
+  in.time_to_touchdown = 0.0;
+  in.late_s = 0.05;
+  swing.Compute(in, &out);
+  EXPECT_NEAR(out.p_des_W.z(), out.foothold_W.z() - c.late_descent_speed * 0.05, 1e-9);
+  EXPECT_NEAR(out.v_des_W.z(), -c.late_descent_speed, 1e-12);
+}
+
+}  // namespace
+}  // namespace hector::control

@@ -72,3 +72,33 @@ TEST(ReferenceTest, PlannedFootRotationKeepsSlope) {
 
 }  // namespace
 }  // namespace hector::mpc
+
+namespace hector::mpc {
+namespace {
+
+TEST(ReferenceTest, WalkingReferenceRisesWithTheGroundGradient) {
+  StateVector x0 = StateVector::Zero();
+  x0(kPx) = 1.0;
+  x0(kOne) = 1.0;
+  MpcCommand cmd;
+  cmd.walking = true;
+  cmd.vx = 0.5;
+  StanceSetpoint sp;
+  sp.p_W = Vec3(1.0, 0.0, 0.6);
+  sp.ground_gradient = Vec2(0.3, -0.1);
+  Eigen::MatrixXd x_ref(kStateSize, 11);
+  BuildReference(x0, cmd, sp, 0.02, 10, true, x_ref);
+  for (int k = 0; k <= 10; ++k) {
+    const double dx = x_ref(kPx, k) - 1.0;
+    EXPECT_NEAR(x_ref(kPz, k), 0.6 + 0.3 * dx, 1e-12) << k;
+    EXPECT_NEAR(x_ref(kVz, k), 0.3 * 0.5, 1e-12) << k;
+  }
+  // standing keeps the set point
+  cmd.walking = false;
+  BuildReference(x0, cmd, sp, 0.02, 10, true, x_ref);
+  EXPECT_NEAR(x_ref(kPz, 10), 0.6, 1e-12);
+  EXPECT_EQ(x_ref(kVz, 10), 0.0);
+}
+
+}  // namespace
+}  // namespace hector::mpc
