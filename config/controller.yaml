@@ -63,3 +63,18 @@ ground_plane:
                               # (0: level trunk; measured best on the 18 deg slope at 0.6 m/s:
                               # 0 crossed 2/2 robots, 0.25 1/2, 0.5 and 1 0/2; docs/terrain.md)
   foot_gain: 1.0              # fraction of the ground tilt the swing foot lands with
+# friction estimate (control/friction_estimator.h): the MPC plans with mpc.mu until a stance
+# foot slides; each slip lowers its mu (x decrease, down to mu_min), then it recovers
+# Off by default: with it on, humanoid wet_grass crosses 8 of 10 layouts (4 of 10 off), but
+# a sole rotating onto the foot of the 18 deg ramp reads as a slip and both slope scenarios
+# fall (docs/terrain.md)
+friction:
+  use: false
+  slip_speed: 0.2             # m/s, stance foot horizontal speed counted as slip
+  slip_ticks: 5               # consecutive ticks above slip_speed
+  settle_time: 0.03           # s in contact before a foot can slip (touchdown impact)
+  decrease: 0.8               # factor on the estimate at each slip
+  mu_min: 0.4                 # lowest estimate
+  recovery_time: 5.0          # s, time constant back towards mpc.mu
+  slope_margin: 1.15          # the estimate stays >= sqrt(2) x this x the ground slope (a robot
+                              # standing on a slope proves that much friction)

@@ -127,9 +127,9 @@ TEST(ClosedLoopTest, LogRowsAreTheGroundTruthOfTheirTick) {
   const std::vector<std::string> header = ReadCsvHeader(options.log_path, &error);
   ASSERT_FALSE(header.empty()) << error;
   // 77 state, command, MPC, external-force and leg-momentum columns, 5 of the ground plane and
-  // the feet's pitch, 16 of the state the controller ran on (estimate, true trunk velocity,
+  // the feet's pitch, the MPC's friction coefficient, 16 of the state the controller ran on (estimate, true trunk velocity,
   // VIO, slip), plus 4 per joint, names from the model
-  EXPECT_EQ(header.size(), 98u + 4u * static_cast<size_t>(robot.num_joints()));
+  EXPECT_EQ(header.size(), 99u + 4u * static_cast<size_t>(robot.num_joints()));
   EXPECT_EQ(header.front(), "t_s");
   for (int j = 0; j < robot.num_joints(); ++j) {
     const std::string& name = model::JointOf(robot, j).joint_name;

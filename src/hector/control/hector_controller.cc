@@ -87,6 +87,7 @@ void HectorController::Setup(const model::RobotModel& model, const ControllerCon
   contact_config.robot_mass = model_.total_mass;
   contact_.Setup(contact_config, control_period);
   ground_.Setup(config.ground_plane);
+  friction_.Setup(config.friction, mpc_config.mu);
   contact_hint_ = estimation::FootContactHint{};
   state_ = FsmState::kPassive;
   tick_ = 0;
@@ -225,6 +226,8 @@ bool HectorController::UpdateContacts(double t) {
   for (int leg = 0; leg < kNumLegs; ++leg) contact[leg] = contacts_[leg].contact;
   ground_.Update(control_period_, contact, {legs_[kLeft].p_WE, legs_[kRight].p_WE},
                  {legs_[kLeft].R_WE, legs_[kRight].R_WE});
+  friction_.Update(control_period_, contact, {obs[kLeft].v_WF, obs[kRight].v_WF},
+                   ground_.plane().gradient.norm());
   bool changed = false;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     liftoff_[leg] = contacts_[leg].liftoff;
@@ -483,6 +486,8 @@ void HectorController::UpdateMpc(double t_now) {
     in.legs = &leg_plan_;
     telemetry_.L_legs_plan_W = leg_plan_.L_W[0];
   }
+  in.mu = friction_.mu();
+  telemetry_.mu = in.mu;
   in.payload_mass = holding ? payload_.schedule.mass : 0.0;
   in.r_payload_W = base_.R_WB * payload_.r_o_B;
   const mpc::MpcStatus status = mpc_->Update(in);

@@ -14,6 +14,7 @@
 #include "hector/common/visit.h"
 #include "hector/control/arm_control.h"
 #include "hector/control/contact_estimator.h"
+#include "hector/control/friction_estimator.h"
 #include "hector/control/fsm/fsm.h"
 #include "hector/control/gains_config.h"
 #include "hector/control/ground_plane.h"
@@ -79,6 +80,8 @@ struct ControllerConfig {
   ExternalWrenchConfig external_wrench;
   // the ground under the feet, estimated blind from the footholds (slopes, slats)
   GroundPlaneConfig ground_plane;
+  // the MPC's friction coefficient, lowered when stance feet slip (wet grass)
+  FrictionEstimatorConfig friction;
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -126,6 +129,8 @@ struct ControllerConfig {
              "balance CoM set point ahead of the feet's midpoint [m]", Range{-0.2, 0.2});
     a->Visit("external_wrench", &external_wrench,
              "external-wrench observer: estimate, use in the MPC, lean into pushes");
+    a->Visit("friction", &friction,
+             "friction estimate: the MPC's mu drops when stance feet slip, then recovers");
     a->Visit("ground_plane", &ground_plane,
              "ground plane estimated from the footholds: height and pitch reference, foot tilt");
   }
@@ -168,6 +173,7 @@ struct ControllerTelemetry {
   Vec3 m_legs_W = Vec3::Zero();   // known leg moment of the last MPC's first step [N m]
   Vec2 ground_gradient = Vec2::Zero();  // estimated ground dz/dx, dz/dy (W)
   double ground_height = 0.0;     // m, estimated ground height under the CoM
+  double mu = 0.0;                // friction coefficient of the last MPC update
   Vec3 f_ext_W = Vec3::Zero();    // observer's external force estimate [N] (0 when off)
   Vec3 m_ext_W = Vec3::Zero();    // observer's external moment estimate [N m]
   bool f_ext_used = false;        // the estimate entered this tick's MPC
@@ -298,6 +304,7 @@ class HectorController {
   std::array<bool, kNumLegs> liftoff_{false, false};     // lifted off this tick
   ContactEstimator contact_;                             // touchdown and liftoff of each foot
   GroundPlaneEstimator ground_;                          // the ground plane under the feet
+  FrictionEstimator friction_;                           // the MPC's friction coefficient
   std::array<FootContact, kNumLegs> contacts_;
   JointVector tau_applied_ = JointVector::Zero();        // N m, the torques of the last tick
   Vec2 speed_correction_Y_ = Vec2::Zero();  // m/s, integral of the walking speed error

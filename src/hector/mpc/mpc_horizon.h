@@ -47,6 +47,9 @@ struct MpcInput {
   // optional SRBD inertia about the CoM in B for this tick (the model's at the current pose;
   // ignored when the config overrides the inertia); else the SrbdParams one
   const Mat3* inertia_B = nullptr;                  // kg m^2
+  // friction coefficient of this update's contact constraints (the controller's estimate,
+  // control/friction_estimator.h); 0: the config's mu
+  double mu = 0.0;
 };
 
 /// Linearized problem over the horizon. Allocate(h_max) once; Build...() reuses memory.

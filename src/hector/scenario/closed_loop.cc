@@ -25,7 +25,7 @@ struct LogColumns {
   int t, com, com_v, trunk, rpy, w_B, foot[kNumLegs], contact[kNumLegs], grf[kNumLegs], cmd;
   int com_ref, com_ref_v, yaw_ref, yaw_rate_W, mpc_F[kNumLegs], mpc_M[kNumLegs], mpc_us, fsm,
       stance[kNumLegs], saturated, push, f_ext, m_ext, f_ext_used, L_legs, L_plan, m_legs,
-      ground, foot_pitch;
+      ground, foot_pitch, mu;
   int trunk_v, est_p, est_v, est_rpy, vio_fresh, vio_age, est_slip[kNumLegs];
   int q, qd, tau_cmd, tau;
 };
@@ -72,6 +72,7 @@ void DeclareColumns(const model::RobotModel& robot, io::CsvLog* log, LogColumns*
   // the controller's ground plane (control/ground_plane.h): gradient and height under the CoM
   c->ground = log->AddColumns({"ground_dzdx", "ground_dzdy", "ground_z_m"});
   c->foot_pitch = log->AddColumns({"left_foot_pitch_rad", "right_foot_pitch_rad"});
+  c->mu = log->AddColumn("mpc_mu");  // friction coefficient the MPC planned with
   // the trunk state the controller ran on (the estimator's, or the truth read at the tick's
   // start with ground truth), the true trunk velocity, the VIO samples and the slip flags
   c->trunk_v = log->AddColumns({"trunk_vx_W_mps", "trunk_vy_W_mps", "trunk_vz_W_mps"});
@@ -351,6 +352,7 @@ void ClosedLoop::Record() {
     Put3(row, col.ground, Vec3(tm.ground_gradient.x(), tm.ground_gradient.y(), tm.ground_height));
     row[col.foot_pitch] = tm.foot_pitch[kLeft];
     row[col.foot_pitch + 1] = tm.foot_pitch[kRight];
+    row[col.mu] = tm.mu;
   }
   Put3(row, col.trunk_v, truth.v_WB);
   Put3(row, col.est_p, base_.p_WB);

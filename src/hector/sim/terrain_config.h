@@ -75,7 +75,7 @@ struct TerrainConfig {
   // the slats' geoms (its solmix is raised). Sinkage under the 16 kg humanoid: see
   // docs/terrain.md
   Vec2 grass_solref{0.03, 1.0};
-  Vec3 grass_solimp{0.8, 0.9, 0.005};
+  Vec3 grass_solimp{0.9, 0.95, 0.001};
   // seesaw: a mocap plate under one foot tilting about its top centre, on a pad; a pad of the same height under
   // the other foot
   SeesawSide seesaw_side = SeesawSide::kLeft;

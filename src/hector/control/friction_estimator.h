@@ -1,0 +1,73 @@
+// Friction estimate from slipping stance feet (issue #14: wet grass, mu 0.4, walked blind).
+// The MPC's friction pyramid starts at the configured mu (mpc.mu, 0.6); a stance foot that
+// slides (in contact for at least settle_time, its horizontal speed above slip_speed for
+// slip_ticks consecutive ticks) is evidence of less friction: the estimate drops to
+// max(mu_min, decrease * estimate), at most once per stance of each foot. Without slips it
+// recovers towards the configured mu with time constant recovery_time, so one slippery patch
+// does not make the robot timid for good. A robot walking on a slope of gradient g without
+// sliding down proves friction of at least |g|: the estimate never drops below
+// sqrt(2) slope_margin |g| (the MPC's inscribed pyramid then still holds the robot on it).
+//
+// Frames and units: W world, m/s, s. No heap.
+#pragma once
+
+#include <array>
+
+#include "hector/common/types.h"
+#include "hector/common/visit.h"
+
+namespace hector::control {
+
+/// Friction estimate settings (config/controller.yaml, key friction).
+struct FrictionEstimatorConfig {
+  bool use = false;             // false: the MPC keeps mpc.mu (off by default: docs/terrain.md)
+  double slip_speed = 0.2;      // m/s, stance foot horizontal speed counted as slip
+  int slip_ticks = 5;           // consecutive ticks above slip_speed
+  double settle_time = 0.03;    // s in contact before a foot can slip (touchdown impact)
+  double decrease = 0.8;        // factor on the estimate at each slip
+  double mu_min = 0.4;          // lowest estimate
+  double recovery_time = 5.0;   // s, time constant back towards mpc.mu
+  double slope_margin = 1.15;   // the estimate stays >= sqrt(2) slope_margin |slope gradient|
+
+  template <typename Archive>
+  void Visit(Archive* a) {
+    a->Visit("use", &use, "lower the MPC's friction coefficient when stance feet slip");
+    a->Visit("slip_speed", &slip_speed, "stance foot speed counted as slip [m/s]",
+             Range{0.01, 10});
+    a->Visit("slip_ticks", &slip_ticks, "consecutive ticks of slip speed", Range{1, 1000});
+    a->Visit("settle_time", &settle_time, "time in contact before a foot can slip [s]",
+             Range{0, 1});
+    a->Visit("decrease", &decrease, "factor on the estimate at each slip", Range{0.1, 1});
+    a->Visit("mu_min", &mu_min, "lowest friction estimate", Range{0.05, 2});
+    a->Visit("recovery_time", &recovery_time,
+             "time constant of the recovery towards mpc.mu [s]", Range{0.01, 1e4});
+    a->Visit("slope_margin", &slope_margin,
+             "the estimate stays above sqrt(2) x this x the ground slope", Range{0, 10});
+  }
+};
+
+/// The friction coefficient the MPC plans with (see the file comment).
+class FrictionEstimator {
+ public:
+  /// nominal_mu: the configured friction (mpc.mu).
+  void Setup(const FrictionEstimatorConfig& config, double nominal_mu);
+  void Reset();
+  /// One tick of dt seconds: each foot's contact and horizontal velocity in W, and the
+  /// ground's slope |gradient| (ground_plane.h) the robot stands on.
+  void Update(double dt, const std::array<bool, kNumLegs>& contact,
+              const std::array<Vec3, kNumLegs>& v_WF, double slope = 0.0);
+  double mu() const { return mu_; }
+  /// Slips counted since Setup (for logs and tests).
+  int slips() const { return slips_; }
+
+ private:
+  FrictionEstimatorConfig config_;
+  double nominal_ = 0.6;
+  double mu_ = 0.6;
+  int slips_ = 0;
+  std::array<double, kNumLegs> in_contact_s_{};
+  std::array<int, kNumLegs> fast_ticks_{};
+  std::array<bool, kNumLegs> slipped_this_stance_{};
+};
+
+}  // namespace hector::control
