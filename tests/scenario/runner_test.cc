@@ -106,14 +106,8 @@ TEST(RunnerTest, ScenarioAndOverridesGoOnTopOfTheFolder) {
 
 // --- building and running (a short PD-baseline stand) ---
 using test::FreshDir;
+using test::ReadFile;
 using test::WriteStandScenario;
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 int CountLines(const std::string& text) {
   int n = 0;

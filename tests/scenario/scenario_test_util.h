@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 namespace hector::scenario::test {
@@ -32,6 +33,14 @@ inline std::string WriteStandScenario(const std::filesystem::path& dir, const st
                       << "duration_s: " << duration_s << "\n"
                       << extra;
   return path.string();
+}
+
+/// The whole text of a file ("" when it cannot be read).
+inline std::string ReadFile(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 }  // namespace hector::scenario::test

@@ -21,14 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using test::FreshDir;
+using test::ReadFile;
 using test::WriteStandScenario;
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 int CountCsvRows(const fs::path& csv) {
   std::ifstream in(csv);
