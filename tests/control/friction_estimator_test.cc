@@ -12,10 +12,10 @@ namespace {
 
 constexpr double kDt = 0.001;
 
-// `ticks` ticks with the left foot in stance moving at v_left, the right foot in the air
-void LeftStance(FrictionEstimator* f, int ticks, const Vec3& v_left) {
+// `ticks` ticks with the left foot in stance slipping at v_left [m/s], the right foot in the air
+void LeftStance(FrictionEstimator* f, int ticks, double v_left) {
   for (int i = 0; i < ticks; ++i) {
-    f->Update(kDt, {true, false}, {v_left, Vec3(2.0, 0.0, 0.0)});
+    f->Update(kDt, {true, false}, {v_left, 2.0});
   }
 }
 
@@ -25,7 +25,7 @@ TEST(FrictionEstimatorTest, HoldsTheNominalWhileFeetStayPut) {
   c.use = true;
   f.Setup(c, 0.6);
   // the swing foot moves fast, the stance foot creeps slowly: no slip
-  LeftStance(&f, 1000, Vec3(0.05, 0.0, 0.0));
+  LeftStance(&f, 1000, 0.05);
   EXPECT_EQ(f.mu(), 0.6);
   EXPECT_EQ(f.slips(), 0);
 }
@@ -35,15 +35,15 @@ TEST(FrictionEstimatorTest, ASlipLowersItOncePerStanceDownToTheMinimum) {
   c.use = true;
   FrictionEstimator f;
   f.Setup(c, 0.6);
-  LeftStance(&f, 40, Vec3::Zero());
-  LeftStance(&f, 100, Vec3(0.0, 0.5, 0.0));  // sliding sideways for 0.1 s
+  LeftStance(&f, 40, 0.0);
+  LeftStance(&f, 100, 0.5);  // sliding sideways for 0.1 s
   EXPECT_EQ(f.slips(), 1);
   EXPECT_NEAR(f.mu(), c.decrease * 0.6, 3e-3);  // less the recovery since
   // the next stance slips again: lower, but never below mu_min
   for (int stance = 0; stance < 5; ++stance) {
-    f.Update(kDt, {false, true}, {Vec3::Zero(), Vec3::Zero()});  // left lifts off
-    LeftStance(&f, 40, Vec3::Zero());
-    LeftStance(&f, 50, Vec3(0.5, 0.0, 0.0));
+    f.Update(kDt, {false, true}, {0.0, 0.0});  // left lifts off
+    LeftStance(&f, 40, 0.0);
+    LeftStance(&f, 50, 0.5);
   }
   EXPECT_EQ(f.slips(), 6);
   EXPECT_NEAR(f.mu(), c.mu_min, 3e-3);
@@ -55,11 +55,11 @@ TEST(FrictionEstimatorTest, TouchdownImpactsAndShortBlipsAreNoSlip) {
   FrictionEstimator f;
   f.Setup(c, 0.6);
   // fast during the first settle_time of the stance (the impact), then still
-  LeftStance(&f, static_cast<int>(c.settle_time / kDt) - 1, Vec3(1.0, 0.0, 0.0));
-  LeftStance(&f, 100, Vec3::Zero());
+  LeftStance(&f, static_cast<int>(c.settle_time / kDt) - 1, 1.0);
+  LeftStance(&f, 100, 0.0);
   // a blip shorter than slip_ticks
-  LeftStance(&f, c.slip_ticks - 1, Vec3(1.0, 0.0, 0.0));
-  LeftStance(&f, 100, Vec3::Zero());
+  LeftStance(&f, c.slip_ticks - 1, 1.0);
+  LeftStance(&f, 100, 0.0);
   EXPECT_EQ(f.slips(), 0);
   EXPECT_NEAR(f.mu(), 0.6, 1e-12);
 }
@@ -69,17 +69,17 @@ TEST(FrictionEstimatorTest, RecoversWithoutSlipsAndOffKeepsTheNominal) {
   c.use = true;
   FrictionEstimator f;
   f.Setup(c, 0.6);
-  LeftStance(&f, 40, Vec3::Zero());
-  LeftStance(&f, 20, Vec3(0.5, 0.0, 0.0));
+  LeftStance(&f, 40, 0.0);
+  LeftStance(&f, 20, 0.5);
   const double low = f.mu();
   ASSERT_LT(low, 0.6);
   // one recovery time constant later: 1 - 1/e of the way back
-  LeftStance(&f, static_cast<int>(c.recovery_time / kDt), Vec3::Zero());
+  LeftStance(&f, static_cast<int>(c.recovery_time / kDt), 0.0);
   EXPECT_NEAR(f.mu(), 0.6 - (0.6 - low) * std::exp(-1.0), 2e-3);
   c.use = false;
   f.Setup(c, 0.6);
-  LeftStance(&f, 40, Vec3::Zero());
-  LeftStance(&f, 50, Vec3(0.5, 0.0, 0.0));
+  LeftStance(&f, 40, 0.0);
+  LeftStance(&f, 50, 0.5);
   EXPECT_EQ(f.mu(), 0.6);
 }
 
@@ -90,9 +90,9 @@ TEST(FrictionEstimatorTest, StandingOnASlopeBoundsItFromBelow) {
   f.Setup(c, 0.6);
   const double slope = 0.3;
   for (int stance = 0; stance < 5; ++stance) {
-    f.Update(kDt, {false, true}, {Vec3::Zero(), Vec3::Zero()}, slope);
+    f.Update(kDt, {false, true}, {0.0, 0.0}, slope);
     for (int i = 0; i < 90; ++i) {
-      f.Update(kDt, {true, false}, {i < 40 ? Vec3::Zero() : Vec3(0.5, 0.0, 0.0), Vec3::Zero()},
+      f.Update(kDt, {true, false}, {i < 40 ? 0.0 : 0.5, 0.0},
                slope);
     }
   }
@@ -102,6 +102,25 @@ TEST(FrictionEstimatorTest, StandingOnASlopeBoundsItFromBelow) {
   EXPECT_GE(f.mu(), bound - 1e-12);
   EXPECT_LT(f.mu(), bound + 0.005);
   EXPECT_GT(bound, c.mu_min + 0.05);
+}
+
+// a sole rolling about its heel or its toe (a foot settling onto a slope, a heel lift) moves its
+// centre but not the end it turns about: no slip; sliding moves both ends
+TEST(FrictionEstimatorTest, SoleSlipSpeedTellsRollingFromSliding) {
+  const double toe = 0.1, heel = 0.05;
+  const Mat3 R_WF = Mat3::Identity();
+  const Vec3 w_W(0.0, 2.0, 0.0);  // rad/s, pitching the toe down
+  // about the heel: the foot point is heel ahead of it
+  const Vec3 v_about_heel = w_W.cross(Vec3(heel, 0.0, 0.0));
+  EXPECT_NEAR(SoleSlipSpeed(v_about_heel, w_W, R_WF, toe, heel), 0.0, 1e-12);
+  const Vec3 v_about_toe = w_W.cross(Vec3(-toe, 0.0, 0.0));
+  EXPECT_NEAR(SoleSlipSpeed(v_about_toe, w_W, R_WF, toe, heel), 0.0, 1e-12);
+  // pure slide, rotated foot (yaw 90 deg): the horizontal speed
+  const Mat3 R_yaw = Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()).toRotationMatrix();
+  EXPECT_NEAR(SoleSlipSpeed(Vec3(0.3, 0.4, 0.1), Vec3::Zero(), R_yaw, toe, heel), 0.5, 1e-12);
+  // sliding while rolling: the slower end's speed
+  const Vec3 v = v_about_heel + Vec3(0.0, 0.3, 0.0);
+  EXPECT_NEAR(SoleSlipSpeed(v, w_W, R_WF, toe, heel), 0.3, 1e-12);
 }
 
 }  // namespace

@@ -5,6 +5,14 @@
 
 namespace hector::control {
 
+double SoleSlipSpeed(const Vec3& v_WF, const Vec3& w_W, const Mat3& R_WF, double toe_length,
+                     double heel_length) {
+  const Vec3 x_W = R_WF.col(0);
+  const Vec3 v_toe = v_WF + w_W.cross(toe_length * x_W);
+  const Vec3 v_heel = v_WF - w_W.cross(heel_length * x_W);
+  return std::min(v_toe.head<2>().norm(), v_heel.head<2>().norm());
+}
+
 void FrictionEstimator::Setup(const FrictionEstimatorConfig& config, double nominal_mu) {
   config_ = config;
   nominal_ = nominal_mu;
@@ -20,7 +28,8 @@ void FrictionEstimator::Reset() {
 }
 
 void FrictionEstimator::Update(double dt, const std::array<bool, kNumLegs>& contact,
-                               const std::array<Vec3, kNumLegs>& v_WF, double slope) {
+                               const std::array<double, kNumLegs>& slip_speed,
+                               double slope) {
   if (!config_.use) {
     mu_ = nominal_;
     return;
@@ -35,7 +44,7 @@ void FrictionEstimator::Update(double dt, const std::array<bool, kNumLegs>& cont
     }
     in_contact_s_[leg] += dt;
     const bool fast = in_contact_s_[leg] >= config_.settle_time &&
-                      v_WF[leg].head<2>().norm() > config_.slip_speed;
+                      slip_speed[leg] > config_.slip_speed;
     fast_ticks_[leg] = fast ? fast_ticks_[leg] + 1 : 0;
     if (fast_ticks_[leg] >= config_.slip_ticks && !slipped_this_stance_[leg]) {
       slipped_this_stance_[leg] = true;

@@ -8,7 +8,12 @@
 // sliding down proves friction of at least |g|: the estimate never drops below
 // sqrt(2) slope_margin |g| (the MPC's inscribed pyramid then still holds the robot on it).
 //
-// Frames and units: W world, m/s, s. No heap.
+// A line foot that rolls onto a slope (heel strike, then the sole pitches down about the heel)
+// or lifts its heel moves its centre while one end stays put: that is not a slip. The speed
+// that counts is SoleSlipSpeed: the horizontal speed of the slower of the two sole ends (toe and
+// heel). Both ends move only when the sole slides.
+//
+// Frames and units: W world, F foot (x forward along the sole), m/s, s. No heap.
 #pragma once
 
 #include <array>
@@ -46,16 +51,22 @@ struct FrictionEstimatorConfig {
   }
 };
 
+/// Horizontal speed in W [m/s] of the slower end of a line foot: the toe at +toe_length and the
+/// heel at -heel_length along the foot's x axis from the foot point p_WF, with v_WF the foot
+/// point's velocity, w_W the foot's angular velocity and R_WF its orientation.
+double SoleSlipSpeed(const Vec3& v_WF, const Vec3& w_W, const Mat3& R_WF, double toe_length,
+                     double heel_length);
+
 /// The friction coefficient the MPC plans with (see the file comment).
 class FrictionEstimator {
  public:
   /// nominal_mu: the configured friction (mpc.mu).
   void Setup(const FrictionEstimatorConfig& config, double nominal_mu);
   void Reset();
-  /// One tick of dt seconds: each foot's contact and horizontal velocity in W, and the
-  /// ground's slope |gradient| (ground_plane.h) the robot stands on.
+  /// One tick of dt seconds: each foot's contact and sole slip speed (SoleSlipSpeed) [m/s],
+  /// and the ground's slope |gradient| (ground_plane.h) the robot stands on.
   void Update(double dt, const std::array<bool, kNumLegs>& contact,
-              const std::array<Vec3, kNumLegs>& v_WF, double slope = 0.0);
+              const std::array<double, kNumLegs>& slip_speed, double slope = 0.0);
   double mu() const { return mu_; }
   /// Slips counted since Setup (for logs and tests).
   int slips() const { return slips_; }

@@ -226,8 +226,13 @@ bool HectorController::UpdateContacts(double t) {
   for (int leg = 0; leg < kNumLegs; ++leg) contact[leg] = contacts_[leg].contact;
   ground_.Update(control_period_, contact, {legs_[kLeft].p_WE, legs_[kRight].p_WE},
                  {legs_[kLeft].R_WE, legs_[kRight].R_WE});
-  friction_.Update(control_period_, contact, {obs[kLeft].v_WF, obs[kRight].v_WF},
-                   ground_.plane().gradient.norm());
+  std::array<double, kNumLegs> slip_speed{};
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3 w_WF = base_.w_W + legs_[leg].J_W.bottomRows<3>() * model::LegJointsOf(qd_, leg);
+    slip_speed[leg] = SoleSlipSpeed(obs[leg].v_WF, w_WF, legs_[leg].R_WE, model_.toe_length,
+                                    model_.heel_length);
+  }
+  friction_.Update(control_period_, contact, slip_speed, ground_.plane().gradient.norm());
   bool changed = false;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     liftoff_[leg] = contacts_[leg].liftoff;
