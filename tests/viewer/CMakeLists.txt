@@ -9,3 +9,12 @@ add_test(NAME render_frame_test
                  ${HECTOR_SOURCE_DIR}/tests/viewer/render_frame_test.sh
                  $<TARGET_FILE:hector_render_frame> ${HECTOR_SOURCE_DIR})
 set_tests_properties(render_frame_test PROPERTIES LABELS sim RESOURCE_LOCK display TIMEOUT 120)
+# keyboard map and gamepad mapping, fed key codes and gamepad states (no display)
+hector_add_test(operator_input_test SOURCES operator_input_test.cc
+                DEPS hector_viewer_input LABELS unit)
+# hector view in a real X server: screenshot with the robot drawn, clean exit, bad input, no display
+add_test(NAME viewer_window_test
+         COMMAND ${HECTOR_SOURCE_DIR}/tools/with_xvfb.sh
+                 ${HECTOR_SOURCE_DIR}/tests/viewer/viewer_window_test.sh
+                 $<TARGET_FILE:hector> ${HECTOR_SOURCE_DIR})
+set_tests_properties(viewer_window_test PROPERTIES LABELS sim RESOURCE_LOCK display TIMEOUT 120)

@@ -2,11 +2,12 @@
 add_executable(hector main.cc exit_code.cc run_command.cc qp_command.cc suite_command.cc
                config_command.cc drive_command.cc)
 target_link_libraries(hector PRIVATE hector_common hector_qp hector_io hector_control
-                      hector_scenario CLI11::CLI11)
+                      hector_scenario hector_viewer_input CLI11::CLI11)
 target_include_directories(hector PRIVATE ${HECTOR_SOURCE_DIR}/src)
 # `hector render` draws a scene offscreen: only with the viewer module
 if(HECTOR_BUILD_VIEWER)
   target_sources(hector PRIVATE render_command.cc)
+  target_sources(hector PRIVATE view_command.cc)
   target_link_libraries(hector PRIVATE hector_viewer)
   target_compile_definitions(hector PRIVATE HECTOR_WITH_VIEWER=1)
 endif()

@@ -16,6 +16,7 @@
 #include "hector/common/rotation.h"
 #include "hector/control/fsm/fsm.h"
 #include "hector/scenario/runner.h"
+#include "hector/viewer/operator_input.h"
 
 namespace hector::app {
 namespace {
@@ -54,29 +55,6 @@ class RawTerminal {
   termios old_{};
 };
 
-// Applies one key to the command, within the controller's command limits (controller.max_vx,
-// max_vy, max_yaw_rate); returns false on quit.
-bool ApplyKey(char key, const control::ControllerConfig& limits, control::OperatorCommand* cmd) {
-  switch (key) {
-    case 'w': case 'W': cmd->vx += 0.1; break;
-    case 's': case 'S': cmd->vx -= 0.1; break;
-    case 'a': case 'A': cmd->yaw_rate += 0.25; break;
-    case 'd': case 'D': cmd->yaw_rate -= 0.25; break;
-    case 'j': case 'J': cmd->vy += 0.05; break;
-    case 'l': case 'L': cmd->vy -= 0.05; break;
-    case ' ': *cmd = control::OperatorCommand{}; break;
-    case 'x': case 'X': cmd->damp = true; break;
-    case 'q': case 'Q': return false;
-    default: break;
-  }
-  cmd->vx = std::clamp(cmd->vx, -limits.max_vx, limits.max_vx);
-  cmd->vy = std::clamp(cmd->vy, -limits.max_vy, limits.max_vy);
-  cmd->yaw_rate = std::clamp(cmd->yaw_rate, -limits.max_yaw_rate, limits.max_yaw_rate);
-  const bool moving = cmd->vx != 0.0 || cmd->vy != 0.0 || cmd->yaw_rate != 0.0;
-  cmd->gait = moving ? gait::GaitId::kWalk : gait::GaitId::kStanding;
-  return true;
-}
-
 // One line of state, rewritten in place.
 void PrintState(scenario::ClosedLoop& loop, const control::OperatorCommand& cmd) {
   const robot::GroundTruth& t = loop.plant().ground_truth();
@@ -100,8 +78,7 @@ void Drive(const DriveArgs& args) {
   config.scenario.pass = scenario::PassCriteria{};
   config.scenario.description = "driven from the keyboard (hector drive) on the terrain, "
                                 "robot and configs of scenario " + config.scenario.name;
-  std::printf("hector drive: W/S forward speed, A/D turn, J/L lateral, space stop, X damping, "
-              "Q quit\n");
+  std::printf("hector drive: %s\n", viewer::DriveKeyHelp());
   RawTerminal terminal;
   control::OperatorCommand cmd;
   const double dt = config.sim.control_period;
@@ -116,7 +93,10 @@ void Drive(const DriveArgs& args) {
     // keys typed since the last tick, then the state line, then the pacing
     char key = 0;
     while (read(STDIN_FILENO, &key, 1) == 1) {
-      if (!ApplyKey(key, config.controller, &cmd)) return false;
+      // the one drive key map (viewer/operator_input.h), shared with hector view
+      if (viewer::ApplyDriveKey(key, config.controller, &cmd) == viewer::KeyEffect::kQuit) {
+        return false;
+      }
     }
     loop.SetOperatorCommand(cmd);
     if (loop.tick() % 100 == 0) PrintState(loop, cmd);

@@ -12,6 +12,7 @@
 #include "hector/app/qp_command.h"
 #ifdef HECTOR_WITH_VIEWER
 #include "hector/app/render_command.h"
+#include "hector/app/view_command.h"
 #endif
 #include "hector/app/run_command.h"
 #include "hector/app/suite_command.h"
@@ -59,6 +60,7 @@ int main(int argc, char** argv) {
   hector::app::AddDriveCommand(&app);
 #ifdef HECTOR_WITH_VIEWER
   hector::app::AddRenderCommand(&app);
+  hector::app::AddViewCommand(&app);
 #endif
   try {
     CheckSubcommandNames(app, argc, argv);

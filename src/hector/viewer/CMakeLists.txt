@@ -1,9 +1,16 @@
 # Rendering: offscreen video/snapshots (video_recorder), GLFW viewer. Links MuJoCo and GLFW
 # (the only module besides sim/ that includes mujoco.h). Off with -DHECTOR_BUILD_VIEWER=OFF.
+# hector_viewer_input: the keyboard map and the gamepad mapping (operator_input.h), pure code
+# without GLFW or MuJoCo, built always: `hector drive` uses the key map without the viewer.
+hector_add_library(viewer_input SOURCES operator_input.cc
+                   DEPS hector_common hector_io hector_control)
 if(HECTOR_BUILD_VIEWER)
   find_package(glfw3 REQUIRED)
   hector_add_library(viewer SOURCES video_recorder.cc
                      DEPS hector_common hector_io mujoco::mujoco glfw)
+  # the interactive window of `hector view` (camera, mouse, keys, gamepad, text panel)
+  target_sources(hector_viewer PRIVATE viewer_window.cc)
+  target_link_libraries(hector_viewer PUBLIC hector_viewer_input)
 
   # hector_render_frame MODEL.xml OUT.png [--key stand]: PNG snapshot of a model (xvfb-run -a)
   add_executable(hector_render_frame render_frame.cc)
