@@ -9,3 +9,6 @@ add_test(NAME render_frame_test
                  ${HECTOR_SOURCE_DIR}/tests/viewer/render_frame_test.sh
                  $<TARGET_FILE:hector_render_frame> ${HECTOR_SOURCE_DIR})
 set_tests_properties(render_frame_test PROPERTIES LABELS sim RESOURCE_LOCK display TIMEOUT 120)
+# the overlays: geoms on an abstract mjvScene and the frame filled from a closed loop (no GL)
+hector_add_test(overlays_test SOURCES overlays_test.cc overlay_source_test.cc
+                DEPS hector_viewer hector_sim LABELS sim)

@@ -2,8 +2,8 @@
 # (the only module besides sim/ that includes mujoco.h). Off with -DHECTOR_BUILD_VIEWER=OFF.
 if(HECTOR_BUILD_VIEWER)
   find_package(glfw3 REQUIRED)
-  hector_add_library(viewer SOURCES video_recorder.cc
-                     DEPS hector_common hector_io mujoco::mujoco glfw)
+  hector_add_library(viewer SOURCES video_recorder.cc overlays.cc overlay_source.cc
+                     DEPS hector_common hector_io hector_scenario mujoco::mujoco glfw)
 
   # hector_render_frame MODEL.xml OUT.png [--key stand]: PNG snapshot of a model (xvfb-run -a)
   add_executable(hector_render_frame render_frame.cc)

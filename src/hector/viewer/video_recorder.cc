@@ -107,12 +107,19 @@ OffscreenRenderer::~OffscreenRenderer() {
 }
 
 const std::vector<std::uint8_t>& OffscreenRenderer::Render(const mjData* data) {
+  return Render(data, nullptr);
+}
+
+const std::vector<std::uint8_t>& OffscreenRenderer::Render(const mjData* data,
+                                                           const OverlayFrame* overlay) {
   glfwMakeContextCurrent(window_);
   // mjv_updateScene only reads d in 2.2.2, but is declared with a non-const mjData*
   mjv_updateScene(model_, const_cast<mjData*>(data), &option_, nullptr, &camera_, mjCAT_ALL,
                   &scene_);
+  if (overlay != nullptr) AddOverlayGeoms(*overlay, options_.overlay_style, &scene_);
   const mjrRect viewport{0, 0, width_, height_};
   mjr_render(viewport, &scene_, &context_);
+  if (overlay != nullptr) DrawOverlayText(*overlay, options_.overlay_style, viewport, &context_);
   mjr_readPixels(rgb_.data(), nullptr, viewport, &context_);
   return rgb_;
 }
@@ -193,8 +200,8 @@ bool VideoRecorder::FrameDue(double t) {
   return true;
 }
 
-bool VideoRecorder::AddFrame(const mjData* data) {
-  if (!pipe_.Write(renderer_.Render(data))) return false;
+bool VideoRecorder::AddFrame(const mjData* data, const OverlayFrame* overlay) {
+  if (!pipe_.Write(renderer_.Render(data, overlay))) return false;
   ++frame_count_;
   return true;
 }

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "hector/io/subprocess.h"
+#include "hector/viewer/overlays.h"
 
 struct GLFWwindow;
 
@@ -38,6 +39,7 @@ struct RenderOptions {
   double azimuth = 135.0;            // deg, about W z (MuJoCo's convention)
   double elevation = -15.0;          // deg, negative looks down
   bool show_contact_forces = false;  // MuJoCo's contact force arrows
+  OverlayStyle overlay_style;        // the project's overlays (Render with an OverlayFrame)
 };
 
 /// Renders an mjModel into an offscreen buffer of a hidden GLFW window (one GL context per
@@ -58,6 +60,10 @@ class OffscreenRenderer {
   /// bottom to top as OpenGL reads them). mjv_updateScene reads data only (MuJoCo 2.2.2
   /// declares it non-const). The buffer is reused; valid until the next Render().
   const std::vector<std::uint8_t>& Render(const mjData* data);
+  /// The same with the project's overlays (overlays.h) drawn over the scene: overlay's geoms
+  /// added after mjv_updateScene, its panel and caption after mjr_render, in
+  /// options.overlay_style. overlay nullptr: as Render(data).
+  const std::vector<std::uint8_t>& Render(const mjData* data, const OverlayFrame* overlay);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -122,8 +128,9 @@ class VideoRecorder {
   /// at the first call); advances the frame clock by 1/fps per true. The runner calls
   /// AddFrame() when it says so.
   bool FrameDue(double t);
-  /// Renders data and appends the frame. Returns false when ffmpeg failed (error()).
-  bool AddFrame(const mjData* data);
+  /// Renders data (with overlay drawn over it, when not nullptr) and appends the frame.
+  /// Returns false when ffmpeg failed (error()).
+  bool AddFrame(const mjData* data, const OverlayFrame* overlay = nullptr);
   /// Finishes the MP4. True on success. Idempotent.
   bool Close();
 
