@@ -4,7 +4,9 @@
 # of the window and checks that the robot is drawn in the middle of it (the tracking camera
 # keeps the trunk there; the robot's orange links, hector_common.xml material hector_link,
 # appear nowhere in the blue sky and floor) and that the process closed cleanly with exit 0;
-# then the exit code 2 on bad input and without a display.
+# that an overlay is drawn (the MPC force arrows' green, viewer/overlays.h mpc_force_rgba,
+# which nothing else in the scene has); then the exit code 2 on bad input and without a
+# display.
 # Usage (ctest runs it under tools/with_xvfb.sh): viewer_window_test.sh HECTOR_BINARY REPO
 set -u
 hector="$1"; repo="$2"
@@ -24,6 +26,7 @@ count_pixels() {
     od -An -v -tu1 -w3 | awk "{ r = \$1; g = \$2; b = \$3; if ($6) n++ } END { print n + 0 }"
 }
 orange='r > g + 40 && r > b + 80'
+green='g > r + 80 && g > b + 80'
 
 # the stand scenario, standing on the MPC after the 1 s stand-up
 shot="$tmp/view.png"
@@ -37,6 +40,10 @@ if [ "$size" = "$width,$height" ]; then ok; else bad "screenshot size '$size', e
 # the robot: orange link pixels in the middle third of the window
 robot=$(count_pixels "$shot" $((width / 3)) $((height / 3)) $((width / 3)) $((height / 3)) "$orange")
 if [ "$robot" -gt 200 ]; then ok; else bad "robot: only $robot orange pixels in the centre"; fi
+# the overlays: the MPC's force arrows at the feet (about 90 green pixels here; none without
+# the overlays)
+arrows=$(count_pixels "$shot" 0 0 $width $height "$green")
+if [ "$arrows" -gt 20 ]; then ok; else bad "overlay: only $arrows green (MPC force) pixels"; fi
 # and not a frame filled with one colour: the right edge (sky, floor) has no orange
 edge=$(count_pixels "$shot" $((width * 7 / 8)) $((height / 3)) $((width / 8)) $((height / 3)) "$orange")
 if [ "$edge" -lt 20 ]; then ok; else bad "background: $edge orange pixels at the right edge"; fi

@@ -8,19 +8,18 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "hector/app/exit_code.h"
 #include "hector/common/error.h"
-#include "hector/common/rotation.h"
-#include "hector/control/fsm/fsm.h"
 #include "hector/scenario/closed_loop.h"
 #include "hector/scenario/runner.h"
 #include "hector/sim/disturbance_config.h"
 #include "hector/viewer/operator_input.h"
+#include "hector/viewer/overlay_source.h"
+#include "hector/viewer/overlays.h"
 #include "hector/viewer/viewer_window.h"
 
 namespace hector::app {
@@ -80,7 +79,7 @@ class ViewSession {
   // runs until the window closes, Esc/Q, or --exit-after; returns the exit code
   int Run() {
     std::printf("hector view: %s\n  P pause, right arrow step, [ ] slow motion, backspace reset, "
-                "C camera, F push, Esc quit; mouse: left rotate, right move, scroll zoom\n",
+                "C camera, F push, H help, Esc quit; mouse: left rotate, right move, scroll zoom\n",
                 viewer::DriveKeyHelp());
     Clock::time_point last = Clock::now();
     Clock::time_point rtf_start = last;
@@ -129,7 +128,6 @@ class ViewSession {
     operator_driving_ = operator_from_start_;
     mapper_.Reset();
     sim_budget_ = 0.0;
-    mpc_ms_ = 0.0;
     halted_.clear();
     status_.clear();
   }
@@ -145,14 +143,8 @@ class ViewSession {
   }
 
   void StepOnce() {
-    // the truth the controller's state of this tick is compared with (read before the step)
-    truth_p_WB_ = loop_->plant().ground_truth().p_WB;
-    const Vec4& q = loop_->plant().ground_truth().quat_WB;
-    truth_yaw_ = EulerZyxFromRotation(RotationFromQuat(q(0), q(1), q(2), q(3))).z();
     try {
-      const scenario::TickInfo info = loop_->Step();
-      if (!info.ok) halted_ = loop_->stop_reason();
-      if (info.mpc_updated) mpc_ms_ = info.mpc_s * 1e3;
+      if (!loop_->Step().ok) halted_ = loop_->stop_reason();
     } catch (const std::exception& e) {
       halted_ = e.what();
     }
@@ -174,6 +166,7 @@ class ViewSession {
         case GLFW_KEY_BACKSPACE: Reset(); break;
         case GLFW_KEY_C: window_->ToggleTracking(); break;
         case GLFW_KEY_F: Push(); break;
+        case GLFW_KEY_H: show_help_ = !show_help_; break;
         default:
           // the drive keys, shared with hector drive
           switch (viewer::ApplyDriveKey(k.key, config_.controller, &command_)) {
@@ -221,45 +214,31 @@ class ViewSession {
                      args_.push_duration, push.t);
   }
 
-  viewer::TextPanel Panel() const {
-    viewer::TextPanel panel;
-    const control::HectorController* controller = loop_->controller();
-    const control::OperatorCommand& cmd = loop_->operator_command();
-    std::string state = controller != nullptr
-                            ? std::string(control::FsmStateName(controller->state()))
-                            : std::string("PD stand fixture");
-    std::string command = Format("vx %+.2f  vy %+.2f  yaw %+.2f", cmd.vx, cmd.vy, cmd.yaw_rate);
-    command += std::string("  ") + gait::GaitName(cmd.gait) + (cmd.damp ? "  DAMP" : "");
-    std::string speed = Format("x%.2f", kSpeeds[speed_index_]);
-    if (paused_) speed += "  paused";
-    std::string estimate = "ground truth";
-    if (config_.scenario.control.state_source == estimation::StateSourceKind::kEstimator) {
-      const estimation::BaseState& base = loop_->base_state();
-      const double yaw = EulerZyxFromRotation(base.R_WB).z();
-      double yaw_error = std::remainder(yaw - truth_yaw_, 2.0 * std::numbers::pi);
-      estimate = Format("%.1f mm, yaw %.2f deg", 1e3 * (base.p_WB - truth_p_WB_).norm(),
-                        yaw_error * 180.0 / std::numbers::pi);
-    }
-    panel.titles = "time\nstate\ncommand\ninput\nMPC solve\nreal time\nspeed\nest. error";
-    panel.values = Format("%.2f s", loop_->time()) + "\n" + state + "\n" + command + "\n" +
-                   (operator_driving_ ? input_ : std::string("scenario script")) + "\n" +
-                   Format("%.2f ms", mpc_ms_) + "\n" + Format("x%.2f", realtime_factor_) +
-                   "\n" + speed + "\n" + estimate;
-    if (!halted_.empty()) {
-      panel.titles += "\nstopped";
-      panel.values += "\n" + halted_;
-    } else if (!status_.empty()) {
-      panel.titles += "\n ";
-      panel.values += "\n" + status_;
-    }
-    panel.help = "P pause, -> step, [ ] speed, Bksp reset, C camera, F push, Esc quit\n" +
-                 std::string(viewer::DriveKeyHelp());
-    return panel;
-  }
-
+  // the overlays of the loop's state (overlay_source.h: forces, CoM path, footholds, support
+  // polygon, payload, panel with state, command, MPC solve time, real-time factor and the
+  // estimator's error), plus the viewer's own lines
   void DrawFrame() {
     window_->UpdateScene(loop_->plant().data());
-    window_->Draw(Panel());
+    viewer::OverlayContext context;
+    context.realtime_factor = realtime_factor_;
+    context.title = config_.scenario.name;
+    viewer::FillOverlayFrame(*loop_, context, &overlay_);
+    overlay_.panel.push_back(
+        {"input", operator_driving_ ? input_ : std::string("scenario script")});
+    std::string speed = Format("x%.2f", kSpeeds[speed_index_]);
+    if (paused_) speed += "  paused";
+    overlay_.panel.push_back({"speed", speed});
+    if (loop_->operator_command().damp) overlay_.panel.push_back({"damping", "requested (X)"});
+    if (!halted_.empty()) {
+      overlay_.panel.push_back({"stopped", halted_});
+    } else if (!status_.empty()) {
+      overlay_.panel.push_back({"", status_});
+    }
+    viewer::AddOverlayGeoms(overlay_, style_, window_->scene());
+    window_->Draw(overlay_, style_,
+                  show_help_ ? "P pause  -> step  [ ] speed\nBksp reset  C camera  F push\n"
+                               "W/S A/D J/L drive  space stop\nX damping  Esc quit  H help"
+                             : "H help");
   }
 
   // --exit-after: the screenshot of the last frame, then close (exit 0, 1 if the loop stopped)
@@ -289,12 +268,12 @@ class ViewSession {
   bool operator_driving_ = false;
   std::string input_ = "keyboard";
   bool paused_ = false;
+  bool show_help_ = false;  // the key list at the top right (H)
   int speed_index_ = 0;
   double sim_budget_ = 0.0;       // s, simulated time owed to the wall clock
   double realtime_factor_ = 0.0;  // simulated s per wall s, over kRtfWindowWall
-  double mpc_ms_ = 0.0;           // last MPC update [ms]
-  Vec3 truth_p_WB_ = Vec3::Zero();
-  double truth_yaw_ = 0.0;
+  viewer::OverlayFrame overlay_;  // reused every frame
+  viewer::OverlayStyle style_;
   std::string halted_;  // why the loop stopped (empty while it runs)
   std::string status_;
 };

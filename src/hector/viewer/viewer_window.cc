@@ -107,7 +107,7 @@ ViewerWindow::~ViewerWindow() {
 void ViewerWindow::MakeScene(const mjModel* model) {
   model_ = model;
   mjv_makeScene(model, &scene_, kMaxSceneGeoms);
-  mjr_makeContext(model, &context_, mjFONTSCALE_150);
+  mjr_makeContext(model, &context_, mjFONTSCALE_100);
   mjr_setBuffer(mjFB_WINDOW, &context_);
 }
 
@@ -170,17 +170,14 @@ int ViewerWindow::height() const {
   return h;
 }
 
-void ViewerWindow::Draw(const TextPanel& panel) {
+void ViewerWindow::Draw(const OverlayFrame& frame, const OverlayStyle& style,
+                        const std::string& help) {
   glfwMakeContextCurrent(window_);
   const mjrRect viewport{0, 0, width(), height()};
   mjr_render(viewport, &scene_, &context_);
-  if (!panel.titles.empty()) {
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, panel.titles.c_str(),
-                panel.values.c_str(), &context_);
-  }
-  if (!panel.help.empty()) {
-    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, panel.help.c_str(), nullptr,
-                &context_);
+  DrawOverlayText(frame, style, viewport, &context_);
+  if (!help.empty()) {
+    mjr_overlay(style.font, mjGRID_TOPRIGHT, viewport, help.c_str(), nullptr, &context_);
   }
 }
 

@@ -2,12 +2,13 @@
 // GLFW window with MuJoCo's scene (mjvScene) and GL context (mjrContext), our own mouse
 // callbacks that move the camera as MuJoCo's `simulate` does (left drag rotates, right drag
 // moves, middle drag and the scroll wheel zoom; with shift: horizontal variants), key presses
-// collected for the caller, the first connected gamepad read through GLFW's gamepad API, a
-// text panel drawn with mjr_overlay, and screenshots of the window as PNG.
+// collected for the caller, the first connected gamepad read through GLFW's gamepad API, the
+// project's overlays (overlays.h: geoms, text panel and caption) plus a help text, and
+// screenshots of the window as PNG.
 //
-// A frame is: PollEvents() -> UpdateScene(data) -> add overlay geoms to scene() -> Draw(panel)
-// -> (WriteScreenshotPng) -> Present(). The window needs an X display; the constructor throws
-// ConfigError without one (run headless under `xvfb-run -a`).
+// A frame is: PollEvents() -> UpdateScene(data) -> AddOverlayGeoms(frame, style, scene()) ->
+// Draw(frame, style, help) -> (WriteScreenshotPng) -> Present(). The window needs an X
+// display; the constructor throws ConfigError without one (run headless under `xvfb-run -a`).
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -17,6 +18,7 @@
 
 #include "hector/common/types.h"
 #include "hector/viewer/operator_input.h"
+#include "hector/viewer/overlays.h"
 
 struct GLFWwindow;
 
@@ -37,14 +39,6 @@ struct ViewerWindowOptions {
 struct KeyPress {
   int key = 0;
   int mods = 0;
-};
-
-/// A text panel: lines of a left column (titles) and a right column (values), and a help text,
-/// drawn over the scene (top left and bottom left).
-struct TextPanel {
-  std::string titles;  // lines separated by '\n'
-  std::string values;
-  std::string help;
 };
 
 /// Throws ConfigError when there is no X display (DISPLAY unset), saying to use xvfb-run.
@@ -80,8 +74,9 @@ class ViewerWindow {
   void UpdateScene(const mjData* data);
   /// The scene of the last UpdateScene(): overlays add their geoms here before Draw().
   mjvScene* scene() { return &scene_; }
-  /// Renders the scene and the panel into the back buffer.
-  void Draw(const TextPanel& panel);
+  /// Renders the scene into the back buffer, then frame's text panel and caption
+  /// (DrawOverlayText) and the help text (lines separated by '\n', top right).
+  void Draw(const OverlayFrame& frame, const OverlayStyle& style, const std::string& help);
   /// Writes the frame of the last Draw() as PNG (rows flipped by ffmpeg). Call before
   /// Present(). Throws ConfigError when ffmpeg fails.
   void WriteScreenshotPng(const std::string& png_path);
