@@ -48,14 +48,24 @@ if [ "$arrows" -gt 20 ]; then ok; else bad "overlay: only $arrows green (MPC for
 edge=$(count_pixels "$shot" $((width * 7 / 8)) $((height / 3)) $((width / 8)) $((height / 3)) "$orange")
 if [ "$edge" -lt 20 ]; then ok; else bad "background: $edge orange pixels at the right edge"; fi
 
-# without a scenario: the stand scenario driven by the operator (exit 0, robot drawn)
+# without a scenario: the stand scenario driven by the operator, with keys pressed at
+# simulated times (--press): W drives, F pushes along the camera's view, backspace resets the
+# simulation (a new plant and model in the same window), and the session goes on to 1.3 s
+# after the reset with the robot and the overlays drawn
 shot2="$tmp/operator.png"
-"$hector" view --width $width --height $height --screenshot "$shot2" --exit-after 0.3 \
-  > "$tmp/operator.txt" 2>&1
+"$hector" view --width $width --height $height --screenshot "$shot2" --exit-after 1.3 \
+  --press W@0.2 --press F@0.6 --press BACKSPACE@0.8 > "$tmp/operator.txt" 2>&1
 code=$?
-if [ "$code" = 0 ]; then ok; else bad "hector view (no scenario): exit $code"; cat "$tmp/operator.txt"; fi
+if [ "$code" = 0 ]; then ok; else bad "hector view --press: exit $code"; cat "$tmp/operator.txt"; fi
+for line in "t = 0.2[0-9]* s: keyboard drives" "t = 0.6[0-9]* s: push 40 N for 0.10 s along W" \
+            "t = 0.8[0-9]* s: reset" "wrote $shot2 (${width}x$height, t = 1.300 s)"; do
+  if grep -q "$line" "$tmp/operator.txt"; then ok; else
+    bad "--press: no '$line' in:"; cat "$tmp/operator.txt"; fi
+done
 robot=$(count_pixels "$shot2" $((width / 3)) $((height / 3)) $((width / 3)) $((height / 3)) "$orange")
-if [ "$robot" -gt 200 ]; then ok; else bad "operator view: only $robot orange pixels"; fi
+if [ "$robot" -gt 200 ]; then ok; else bad "after the reset: only $robot orange pixels"; fi
+arrows=$(count_pixels "$shot2" 0 0 $width $height "$green")
+if [ "$arrows" -gt 20 ]; then ok; else bad "after the reset: only $arrows green pixels"; fi
 
 # bad input: exit 2, naming the key, before any window opens
 "$hector" view --set gamepad.buttons.jump=a --exit-after 0.1 > "$tmp/pad.txt" 2>&1
@@ -70,6 +80,10 @@ if [ "$code" = 2 ] && grep -q "triangle" "$tmp/button.txt"; then ok; else
 code=$?
 if [ "$code" = 2 ] && grep -q -- "--speed" "$tmp/speed.txt"; then ok; else
   bad "bad --speed: exit $code"; cat "$tmp/speed.txt"; fi
+"$hector" view --press F1@x > "$tmp/press.txt" 2>&1
+code=$?
+if [ "$code" = 2 ] && grep -q -- "--press F1@x" "$tmp/press.txt"; then ok; else
+  bad "bad --press: exit $code"; cat "$tmp/press.txt"; fi
 # no display: exit 2 and the hint to use xvfb-run
 env -u DISPLAY "$hector" view --exit-after 0.1 > "$tmp/nodisp.txt" 2>&1
 code=$?

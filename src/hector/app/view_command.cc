@@ -6,7 +6,9 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <optional>
 #include <string>
@@ -45,6 +47,7 @@ struct ViewArgs {
   int height = 720;
   bool free_camera = false;
   std::string screenshot;       // PNG written at --exit-after
+  std::vector<std::string> presses;  // --press KEY@T: key presses at simulated times
   std::optional<double> exit_after;  // s simulated
 };
 
@@ -54,12 +57,55 @@ std::string Format(const char* format, double a, double b = 0.0, double c = 0.0)
   return buffer;
 }
 
+// A key pressed by --press at a simulated time (demos and tests of the key handling).
+struct ScriptedKey {
+  int key = 0;    // GLFW key code
+  double t = 0.0; // s simulated
+};
+
+// "KEY@T": KEY a single character (GLFW's code of a printable key is its upper-case ASCII
+// code) or one of SPACE, BACKSPACE, RIGHT, ESCAPE
+std::vector<ScriptedKey> ParsePresses(const std::vector<std::string>& presses) {
+  std::vector<ScriptedKey> keys;
+  for (const std::string& p : presses) {
+    const std::size_t at = p.rfind('@');
+    const std::string name = at == std::string::npos ? "" : p.substr(0, at);
+    ScriptedKey k;
+    if (name.size() == 1) {
+      k.key = std::toupper(static_cast<unsigned char>(name[0]));
+    } else if (name == "SPACE") {
+      k.key = GLFW_KEY_SPACE;
+    } else if (name == "BACKSPACE") {
+      k.key = GLFW_KEY_BACKSPACE;
+    } else if (name == "RIGHT") {
+      k.key = GLFW_KEY_RIGHT;
+    } else if (name == "ESCAPE") {
+      k.key = GLFW_KEY_ESCAPE;
+    } else {
+      throw ConfigError("", 0, "--press " + p,
+                        "expected KEY@T with KEY one character or SPACE, BACKSPACE, RIGHT, "
+                        "ESCAPE and T the simulated time [s], e.g. F@1.5");
+    }
+    char* end = nullptr;
+    const std::string time = p.substr(at + 1);
+    k.t = std::strtod(time.c_str(), &end);
+    if (time.empty() || *end != '\0' || !(k.t >= 0.0)) {
+      throw ConfigError("", 0, "--press " + p, "the time after '@' must be a number >= 0 [s]");
+    }
+    keys.push_back(k);
+  }
+  std::stable_sort(keys.begin(), keys.end(),
+                   [](const ScriptedKey& a, const ScriptedKey& b) { return a.t < b.t; });
+  return keys;
+}
+
 // One viewer session: the closed loop, the window, the operator input and the pacing.
 class ViewSession {
  public:
   ViewSession(const ViewArgs& args, scenario::RunConfig config, viewer::GamepadConfig gamepad,
               bool operator_from_start)
       : args_(args),
+        presses_(ParsePresses(args.presses)),
         config_(std::move(config)),
         operator_from_start_(operator_from_start),
         mapper_(gamepad, config_.controller) {
@@ -86,6 +132,7 @@ class ViewSession {
     double rtf_sim = 0.0;
     while (!window_->ShouldClose()) {
       HandleKeys(window_->PollEvents());
+      HandleKeys(DuePresses());
       HandleGamepad();
       if (operator_driving_) loop_->SetOperatorCommand(command_);
 
@@ -96,7 +143,7 @@ class ViewSession {
       last = now;
       if (!paused_ && halted_.empty()) sim_budget_ += wall_dt * kSpeeds[speed_index_];
       const double before = loop_->time();
-      while (sim_budget_ >= loop_->dt() && halted_.empty() && !ReachedExit() &&
+      while (sim_budget_ >= loop_->dt() && halted_.empty() && !ReachedExit() && !PressDue() &&
              std::chrono::duration<double>(Clock::now() - now).count() < kStepBudgetWall) {
         StepOnce();
         sim_budget_ -= loop_->dt();
@@ -133,9 +180,32 @@ class ViewSession {
   }
 
   void Reset() {
+    Status("reset");
     BuildLoop();
     window_->SetModel(loop_->plant().model());
     status_ = "reset";
+  }
+
+  // a --press key is due: the frame ends there, so the key acts at its time
+  bool PressDue() const {
+    return next_press_ < presses_.size() && presses_[next_press_].t <= loop_->time();
+  }
+
+  // the --press keys due at the current simulated time (each once, also across a reset)
+  std::vector<viewer::KeyPress> DuePresses() {
+    std::vector<viewer::KeyPress> due;
+    while (next_press_ < presses_.size() && presses_[next_press_].t <= loop_->time()) {
+      due.push_back({presses_[next_press_].key, 0});
+      ++next_press_;
+    }
+    return due;
+  }
+
+  // a message in the panel and on stdout
+  void Status(const std::string& message) {
+    status_ = message;
+    std::printf("t = %.3f s: %s\n", loop_->time(), message.c_str());
+    std::fflush(stdout);
   }
 
   bool ReachedExit() const {
@@ -172,6 +242,7 @@ class ViewSession {
           switch (viewer::ApplyDriveKey(k.key, config_.controller, &command_)) {
             case viewer::KeyEffect::kQuit: window_->RequestClose(); break;
             case viewer::KeyEffect::kCommand:
+              if (!operator_driving_) Status("keyboard drives");
               operator_driving_ = true;
               input_ = "keyboard";
               break;
@@ -198,7 +269,7 @@ class ViewSession {
   // input (damping -> passive -> stand up) is issue #17's (h17-proc); until it is in
   // control::OperatorCommand, the viewer's reset (backspace, BACK) is the way back.
   void RequestLeaveDamping() {
-    status_ = "leave damping: not in this controller yet; reset (backspace / BACK) instead";
+    Status("leave damping: not in this controller yet; reset (backspace / BACK) instead");
   }
 
   // a push on the trunk, horizontal, in the direction the camera looks, from now on
@@ -207,11 +278,13 @@ class ViewSession {
     push.t = loop_->time();
     push.duration = args_.push_duration;
     push.body = "trunk";
-    push.force_W = args_.push_force * window_->LookDirection_W();
+    const Vec3 direction_W = window_->LookDirection_W();
+    push.force_W = args_.push_force * direction_W;
     pushes_.push_back(push);
     loop_->plant().SetDisturbances(pushes_);
-    status_ = Format("push %.0f N for %.2f s at t = %.2f s", args_.push_force,
-                     args_.push_duration, push.t);
+    Status(Format("push %.0f N for %.2f s along W (%+.2f, ", args_.push_force,
+                  args_.push_duration, direction_W.x()) +
+           Format("%+.2f, 0)", direction_W.y()));
   }
 
   // the overlays of the loop's state (overlay_source.h: forces, CoM path, footholds, support
@@ -258,6 +331,8 @@ class ViewSession {
   }
 
   ViewArgs args_;
+  std::vector<ScriptedKey> presses_;  // --press, by time
+  std::size_t next_press_ = 0;
   scenario::RunConfig config_;
   bool operator_from_start_;
   viewer::GamepadMapper mapper_;
@@ -290,6 +365,7 @@ void View(const ViewArgs& args) {
   if (!args.screenshot.empty() && !args.exit_after) {
     throw ConfigError("", 0, "--screenshot", "needs --exit-after S (the frame at S seconds)");
   }
+  ParsePresses(args.presses);
   std::vector<std::string> gamepad_overrides;
   std::vector<std::string> run_overrides;
   viewer::SplitGamepadOverrides(args.overrides, &gamepad_overrides, &run_overrides);
@@ -333,6 +409,9 @@ void AddViewCommand(CLI::App* app) {
   cmd->add_flag("--free-camera", args->free_camera, "Start with a free camera (C toggles)");
   cmd->add_option("--screenshot", args->screenshot,
                   "PNG of the window written at --exit-after (for tests)");
+  cmd->add_option("--press", args->presses,
+                  "KEY@T: press KEY at simulated time T [s] (repeatable; demos and tests), "
+                  "e.g. --press W@1.5 --press F@2");
   cmd->add_option("--exit-after", args->exit_after,
                   "Close after this simulated time [s] (with --screenshot: write the frame)");
   cmd->callback([args] { View(*args); });
