@@ -57,8 +57,8 @@ shot2="$tmp/operator.png"
   --press W@0.2 --press F@0.6 --press BACKSPACE@0.8 > "$tmp/operator.txt" 2>&1
 code=$?
 if [ "$code" = 0 ]; then ok; else bad "hector view --press: exit $code"; cat "$tmp/operator.txt"; fi
-for line in "t = 0.2[0-9]* s: keyboard drives" "t = 0.6[0-9]* s: push 40 N for 0.10 s along W" \
-            "t = 0.8[0-9]* s: reset" "wrote $shot2 (${width}x$height, t = 1.300 s)"; do
+for line in "t = 0.200 s: keyboard: vx +0.10  vy +0.00" "t = 0.600 s: push 40 N for 0.10 s along W" \
+            "t = 0.800 s: reset" "wrote $shot2 (${width}x$height, t = 1.300 s)"; do
   if grep -q "$line" "$tmp/operator.txt"; then ok; else
     bad "--press: no '$line' in:"; cat "$tmp/operator.txt"; fi
 done

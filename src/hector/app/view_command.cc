@@ -188,13 +188,15 @@ class ViewSession {
 
   // a --press key is due: the frame ends there, so the key acts at its time
   bool PressDue() const {
-    return next_press_ < presses_.size() && presses_[next_press_].t <= loop_->time();
+    // half a tick of tolerance: t = 0.2 s is tick 200 whatever the rounding of 200 * dt
+    return next_press_ < presses_.size() &&
+           presses_[next_press_].t <= loop_->time() + 0.5 * loop_->dt();
   }
 
   // the --press keys due at the current simulated time (each once, also across a reset)
   std::vector<viewer::KeyPress> DuePresses() {
     std::vector<viewer::KeyPress> due;
-    while (next_press_ < presses_.size() && presses_[next_press_].t <= loop_->time()) {
+    while (PressDue()) {
       due.push_back({presses_[next_press_].key, 0});
       ++next_press_;
     }
@@ -242,7 +244,9 @@ class ViewSession {
           switch (viewer::ApplyDriveKey(k.key, config_.controller, &command_)) {
             case viewer::KeyEffect::kQuit: window_->RequestClose(); break;
             case viewer::KeyEffect::kCommand:
-              if (!operator_driving_) Status("keyboard drives");
+              Status(Format("keyboard: vx %+.2f  vy %+.2f  yaw rate %+.2f", command_.vx,
+                            command_.vy, command_.yaw_rate) +
+                     (command_.damp ? "  damping" : ""));
               operator_driving_ = true;
               input_ = "keyboard";
               break;
