@@ -1,5 +1,5 @@
 // The overlay geoms (viewer/overlays.h) on an abstract mjvScene (no GL context needed):
-// arrows from the foot along the force with length |F| force_scale, the CoM path, footholds,
+// arrows from the foot along the force drawn |F| force_scale long, the CoM path, footholds,
 // support polygon and CoP, the payload box, the switches and a full scene.
 #include "hector/viewer/overlays.h"
 
@@ -86,8 +86,9 @@ TEST_F(SceneFixture, ForceArrowsStartAtTheFootAndScaleWithTheForce) {
   EXPECT_NEAR(measured.pos[0], start.x(), 1e-6);
   EXPECT_NEAR(measured.pos[1], start.y(), 1e-6);
   EXPECT_NEAR(measured.pos[2], start.z(), 1e-6);
+  // MuJoCo 2.2.2 draws an arrow at half its size[2]: size[2] is twice the drawn length
   const double length = Vec3(40.0, 0.0, 200.0).norm() / 400.0;
-  EXPECT_NEAR(measured.size[2], length, 1e-5);
+  EXPECT_NEAR(measured.size[2], 2.0 * length, 1e-5);
   // the arrow's axis (mat column 2) is the force direction
   const Vec3 axis(measured.mat[2], measured.mat[5], measured.mat[8]);
   EXPECT_NEAR(axis.dot(Vec3(40.0, 0.0, 200.0).normalized()), 1.0, 1e-5);
@@ -95,14 +96,14 @@ TEST_F(SceneFixture, ForceArrowsStartAtTheFootAndScaleWithTheForce) {
   const mjvGeom& planned = Geom(1);
   EXPECT_TRUE(SameColour(planned, style.mpc_force_rgba));
   EXPECT_NEAR(planned.pos[0], 0.1 + style.force_pair_offset, 1e-6);
-  EXPECT_NEAR(planned.size[2], 0.45, 1e-5);
+  EXPECT_NEAR(planned.size[2], 2.0 * 0.45, 1e-5);
   EXPECT_NEAR(planned.mat[8], 1.0, 1e-6);
 
   // another scale: twice as long
   scene_.ngeom = model_geoms_;
   style.force_scale = 2.0 / 400.0;
   ASSERT_EQ(AddOverlayGeoms(frame, style, &scene_), 2);
-  EXPECT_NEAR(Geom(1).size[2], 0.9, 1e-5);
+  EXPECT_NEAR(Geom(1).size[2], 2.0 * 0.9, 1e-5);
 }
 
 TEST_F(SceneFixture, NoArrowWithoutContactStanceOrForce) {

@@ -41,11 +41,16 @@ bool AddSphere(mjvScene* scene, double radius, const Vec3& p, const std::array<f
          nullptr;
 }
 
-// an arrow from p along force f_W (N), length |f| force_scale; nothing below min_force
+// MuJoCo 2.2.2 draws an mjGEOM_ARROW half as long as the connector it was made for (measured:
+// a connector of 1 m drew 0.48 m next to a 1 m capsule), so arrows are made twice as long
+constexpr double kArrowConnectorPerDrawnLength = 2.0;
+
+// an arrow from p along force f_W (N), drawn |f| force_scale long; nothing below min_force
 bool AddForceArrow(mjvScene* scene, const OverlayStyle& style, const Vec3& p, const Vec3& f_W,
                    double width, const std::array<float, 4>& rgba) {
   if (!f_W.allFinite() || f_W.norm() < style.min_force) return true;
-  return AddConnector(scene, mjGEOM_ARROW, width, p, p + style.force_scale * f_W, rgba);
+  return AddConnector(scene, mjGEOM_ARROW, width, p,
+                      p + kArrowConnectorPerDrawnLength * style.force_scale * f_W, rgba);
 }
 
 }  // namespace

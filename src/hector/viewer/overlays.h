@@ -88,7 +88,8 @@ struct OverlayStyle {
 };
 
 /// Appends the overlay geoms of frame to scene (call after mjv_updateScene, before
-/// mjr_render): arrows from each foot along its forces (length |F| force_scale), the CoM
+/// mjr_render): arrows from each foot along its forces (drawn |F| force_scale long; the geom's
+/// size[2] is twice that, as MuJoCo 2.2.2 draws arrows at half their size[2]), the CoM
 /// path as connected segments with a sphere per step, foothold discs, the support polygon's
 /// edges, a CoP sphere and the payload box. Stops quietly when the scene's geom buffer is
 /// full. Returns the number of geoms added.
