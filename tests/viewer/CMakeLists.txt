@@ -1,6 +1,6 @@
 # Offscreen rendering and video, on a virtual X display: every test case runs under
 # tools/with_xvfb.sh (xvfb-run -a), as in CI, and fails without a display or ffmpeg.
-hector_add_test(viewer_test SOURCES video_recorder_test.cc
+hector_add_test(viewer_test SOURCES video_recorder_test.cc run_video_test.cc
                 DEPS hector_viewer hector_sim LABELS sim
                 RUN_UNDER ${HECTOR_SOURCE_DIR}/tools/with_xvfb.sh)
 # hector_render_frame: snapshots of the repository's models, bad input, no display

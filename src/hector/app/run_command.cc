@@ -9,6 +9,9 @@
 #include "hector/common/error.h"
 #include "hector/scenario/runner.h"
 #include "hector/scenario/trials.h"
+#ifdef HECTOR_WITH_VIEWER
+#include "hector/viewer/run_video.h"
+#endif
 
 namespace hector::app {
 namespace {
@@ -21,6 +24,8 @@ struct RunArgs {
   std::string dump_qp_dir;
   bool quiet = false;
   bool no_plots = false;
+  std::string video;      // --video FILE.mp4; empty: none
+  double video_fps = 30;  // --video-fps
 };
 
 // the verdict line "scenario NAME[ trial KEY=VALUE]: PASS" and, unless quiet, the details
@@ -33,6 +38,7 @@ void PrintRun(const scenario::RunConfig& config, const scenario::RunResult& r,
   std::printf("scenario %s%s: %s%s\n", config.scenario.name.c_str(), label.c_str(), outcome,
               r.stopped ? " (ended early)" : "");
   if (r.error) std::printf("  error: %s\n", r.error_message.c_str());
+  if (!r.observer_error.empty()) std::printf("  error: %s\n", r.observer_error.c_str());
   if (quiet) return;
   for (const scenario::CriterionResult& c : r.verdict.criteria) {
     std::printf("  %-22s %12.6g  (limit %.6g)  %s\n", c.name.c_str(), c.value, c.threshold,
@@ -74,12 +80,29 @@ void RunTrialSet(const scenario::RunConfig& config, const scenario::RunOptions& 
   SetExitCode(set.exit_code());
 }
 
+// RunOptions::make_observer of --video (checked up front: display, ffmpeg, fps)
+void AddVideo(const RunArgs& args, scenario::RunOptions* options) {
+  if (args.video.empty()) return;
+#ifdef HECTOR_WITH_VIEWER
+  viewer::CheckVideoFps(args.video_fps, "--video-fps");
+  viewer::CheckVideoAvailable();
+  viewer::RunVideoOptions video;
+  video.fps = args.video_fps;
+  options->make_observer = viewer::MakeRunVideoFactory(args.video, video);
+#else
+  (void)options;
+  throw ConfigError("", 0, "--video", "this hector was built without the viewer "
+                    "(-DHECTOR_BUILD_VIEWER=OFF)");
+#endif
+}
+
 void Run(const RunArgs& args) {
+  scenario::RunOptions options;
+  AddVideo(args, &options);
   scenario::LoadOptions load;
   load.overrides = args.overrides;
   load.config_dir = args.config_dir;
   const scenario::RunConfig config = scenario::LoadRunConfig(args.scenario, load);
-  scenario::RunOptions options;
   options.out_dir = args.out_dir;
   options.dump_qp_dir = args.dump_qp_dir;
   options.plots = !args.no_plots;
@@ -113,6 +136,11 @@ void AddRunCommand(CLI::App* app) {
   cmd->add_option("--dump-qp", args->dump_qp_dir,
                   "Write every QP the MPC builds to DIR/qp_<tick>.txt (SPEC section 6 format)");
   cmd->add_flag("--no-plots", args->no_plots, "Do not write PNG plots");
+  cmd->add_option("--video", args->video,
+                  "Record the run to this MP4 file (headless: run under xvfb-run -a), with the "
+                  "overlays; a trial set writes FILE_trial_<value>.mp4");
+  cmd->add_option("--video-fps", args->video_fps,
+                  "Video frames per simulated second: 30 or 60")->capture_default_str();
   cmd->add_flag("--quiet", args->quiet,
                 "Print only the verdict line (and the error, if any), not the criteria, "
                 "timings and file names");

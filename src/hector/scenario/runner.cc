@@ -73,6 +73,7 @@ void WriteMetricsJson(const RunConfig& config, const RunResult& r, const std::st
   json.Key("stopped").Value(r.stopped);
   json.Key("error").Value(r.error);
   if (r.error) json.Key("error_message").Value(r.error_message);
+  if (!r.observer_error.empty()) json.Key("observer_error").Value(r.observer_error);
   const ScenarioMetrics& m = r.metrics;
   json.Key("metrics").BeginObject();
   json.Key("duration_s").Value(m.duration);
@@ -164,6 +165,13 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
   loop_options.log_path = result.log_path;
   loop_options.dump_qp_dir = options.dump_qp_dir;
   ClosedLoop loop(config, loop_options);
+  std::unique_ptr<RunObserver> observer;
+  if (options.make_observer) observer = options.make_observer(loop, out.string());
+  // the observer sees the state before every tick; its failure ends only the observer
+  const auto observe = [&] {
+    if (observer == nullptr || !result.observer_error.empty()) return;
+    if (!observer->Observe(loop)) result.observer_error = observer->error();
+  };
   const double dt = loop.dt();
   const auto ticks = static_cast<std::int64_t>(std::llround(sc.duration_s / dt));
   const auto fall_ticks = static_cast<std::int64_t>(0.5 / dt);
@@ -181,6 +189,7 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
         result.stopped = true;
         break;
       }
+      observe();
       if (!loop.Step().ok) {
         result.error = true;
         result.error_message = loop.stop_reason();
@@ -195,6 +204,9 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
     result.error_message = e.what();
   }
   loop.CloseLog();
+  if (observer != nullptr && !observer->Finish() && result.observer_error.empty()) {
+    result.observer_error = observer->error();
+  }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result.wall_time_s = wall;

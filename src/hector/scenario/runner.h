@@ -6,6 +6,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,22 @@ RunConfig LoadDefaultConfig(const std::string& config_dir);
 /// line, key, reason) on bad input.
 RunConfig LoadRunConfig(const std::string& scenario_path, const LoadOptions& options);
 
+/// Watches a run tick by tick from outside the scenario library: the video of
+/// `hector run --video` (viewer/run_video.h) renders the loop's state into an MP4.
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  /// Called before every tick with the loop's current state (a run of duration D shows the
+  /// states at [0, D)).
+  /// Returns false when the observer failed (its error()); the runner then stops calling it
+  /// and the run goes on, so its log and metrics are written as without it.
+  virtual bool Observe(const ClosedLoop& loop) = 0;
+  /// Finishes (the video file) on every exit path of the run. Returns false on failure.
+  virtual bool Finish() = 0;
+  /// Why Observe() or Finish() failed.
+  virtual std::string error() const = 0;
+};
+
 /// How a run is carried out and what it writes.
 struct RunOptions {
   std::string out_dir;      // created if missing; log.csv, metrics.json, config.yaml
@@ -46,6 +63,11 @@ struct RunOptions {
   /// and normally (RunResult::stopped; not a failure). Empty: the scenario's script runs for
   /// duration_s.
   std::function<bool(ClosedLoop&)> before_tick;
+  /// Makes the run's observer once its loop is built, before the first tick (the video needs
+  /// the plant's model); out_dir is the run's folder (a trial's folder in a trial set). A
+  /// ConfigError it throws ends the run before anything is simulated. Empty: no observer.
+  std::function<std::unique_ptr<RunObserver>(const ClosedLoop& loop, const std::string& out_dir)>
+      make_observer;
 };
 
 /// What a run did.
@@ -63,8 +85,9 @@ struct RunResult {
   std::string log_path;
   std::string metrics_path;
   std::vector<std::string> plots;  // PNG files written
-  /// 0 pass, 1 fail / error / interrupted.
-  int exit_code() const { return passed ? 0 : 1; }
+  std::string observer_error;  // the observer (video) failed: why; the run itself went on
+  /// 0 pass, 1 fail / error / interrupted / observer failed.
+  int exit_code() const { return passed && observer_error.empty() ? 0 : 1; }
 };
 
 /// Runs the scenario on one ClosedLoop (closed_loop.h) for duration_s, or until half a second

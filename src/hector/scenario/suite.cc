@@ -38,6 +38,9 @@ std::string RunMetrics(const RunResult& r, bool failed_only) {
     first = false;
   }
   if (r.error) os << (first ? "" : ", ") << "error: " << r.error_message;
+  if (!r.observer_error.empty()) {
+    os << (first && !r.error ? "" : ", ") << r.observer_error;
+  }
   return os.str();
 }
 
@@ -136,6 +139,7 @@ std::vector<SuiteEntry> RunSuite(const SuiteOptions& options) {
       RunOptions run;
       run.out_dir = (fs::path(options.out_dir) / e.name).string();
       run.plots = options.plots;
+      run.make_observer = options.make_observer;
       if (HasTrials(config.scenario)) {
         e.trials = RunTrials(config, run, file, [&](const TrialResult& t) {
           std::printf("  %-14s trial %s=%s %s  %s\n", e.name.c_str(),

@@ -4,6 +4,8 @@
 // its pass fraction is met; suite.json carries its per-trial results.
 #pragma once
 
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,9 @@ struct SuiteOptions {
   std::vector<std::string> overrides;   // applied to every scenario (--set)
   std::vector<std::string> only;        // run only these scenario names (empty: all)
   bool plots = true;
+  /// Each run's observer (RunOptions::make_observer: `hector suite --video`); empty: none.
+  std::function<std::unique_ptr<RunObserver>(const ClosedLoop&, const std::string&)>
+      make_observer;
 };
 
 struct SuiteEntry {

@@ -2,7 +2,7 @@
 # (the only module besides sim/ that includes mujoco.h). Off with -DHECTOR_BUILD_VIEWER=OFF.
 if(HECTOR_BUILD_VIEWER)
   find_package(glfw3 REQUIRED)
-  hector_add_library(viewer SOURCES video_recorder.cc overlays.cc overlay_source.cc
+  hector_add_library(viewer SOURCES video_recorder.cc overlays.cc overlay_source.cc run_video.cc
                      DEPS hector_common hector_io hector_scenario mujoco::mujoco glfw)
 
   # hector_render_frame MODEL.xml OUT.png [--key stand]: PNG snapshot of a model (xvfb-run -a)

@@ -58,11 +58,18 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height
   mjr_defaultContext(&context_);
   mjv_makeScene(model, &scene_, kMaxSceneGeoms);
 
-  // the offscreen buffer is sized from the model's visual/global; raise it on a copy
-  if (model->vis.global.offwidth < width || model->vis.global.offheight < height) {
+  // the offscreen buffer is sized from the model's visual/global and visual/quality; raise
+  // the size or set the quality on a copy
+  const bool set_quality =
+      (options.multisamples >= 0 && options.multisamples != model->vis.quality.offsamples) ||
+      (options.shadow_size > 0 && options.shadow_size != model->vis.quality.shadowsize);
+  if (model->vis.global.offwidth < width || model->vis.global.offheight < height ||
+      set_quality) {
     mjModel* copy = mj_copyModel(nullptr, model);
     copy->vis.global.offwidth = std::max(width, model->vis.global.offwidth);
     copy->vis.global.offheight = std::max(height, model->vis.global.offheight);
+    if (options.multisamples >= 0) copy->vis.quality.offsamples = options.multisamples;
+    if (options.shadow_size > 0) copy->vis.quality.shadowsize = options.shadow_size;
     mjr_makeContext(copy, &context_, mjFONTSCALE_150);
     mj_deleteModel(copy);
   } else {

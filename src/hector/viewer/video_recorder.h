@@ -39,6 +39,10 @@ struct RenderOptions {
   double azimuth = 135.0;            // deg, about W z (MuJoCo's convention)
   double elevation = -15.0;          // deg, negative looks down
   bool show_contact_forces = false;  // MuJoCo's contact force arrows
+  // offscreen multisampling and shadow map size; -1: the model's (visual/quality offsamples,
+  // shadowsize). Mesa's software GL under Xvfb spends most of a frame on 4x multisampling
+  int multisamples = -1;
+  int shadow_size = -1;              // pixels
   OverlayStyle overlay_style;        // the project's overlays (Render with an OverlayFrame)
 };
 
