@@ -12,3 +12,10 @@ set_tests_properties(render_frame_test PROPERTIES LABELS sim RESOURCE_LOCK displ
 # the overlays: geoms on an abstract mjvScene and the frame filled from a closed loop (no GL)
 hector_add_test(overlays_test SOURCES overlays_test.cc overlay_source_test.cc
                 DEPS hector_viewer hector_sim LABELS sim)
+# `hector run --video` / `hector suite --video`: frames and duration (ffprobe), exit 2 without
+# a display or with a bad frame rate
+add_test(NAME video_cli_test
+         COMMAND ${HECTOR_SOURCE_DIR}/tools/with_xvfb.sh
+                 ${HECTOR_SOURCE_DIR}/tests/viewer/video_cli_test.sh
+                 $<TARGET_FILE:hector> ${HECTOR_SOURCE_DIR})
+set_tests_properties(video_cli_test PROPERTIES LABELS sim RESOURCE_LOCK display TIMEOUT 300)

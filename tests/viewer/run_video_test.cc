@@ -312,6 +312,13 @@ TEST(RunVideoTest, NoDisplayBadFpsAndFileNames) {
   EXPECT_NO_THROW(CheckVideoFps(30, "--video-fps"));
   EXPECT_NO_THROW(CheckVideoFps(60, "--video-fps"));
   EXPECT_THROW(CheckVideoFps(25, "--video-fps"), ConfigError);
+  RunVideoOptions size;
+  ParseVideoSize("1920x1080", "--video-size", &size);
+  EXPECT_EQ(size.width, 1920);
+  EXPECT_EQ(size.height, 1080);
+  for (const char* bad : {"1280", "1281x720", "1280x720x3", "x720", "1280*720", "8x8"}) {
+    EXPECT_THROW(ParseVideoSize(bad, "--video-size", &size), ConfigError) << bad;
+  }
   // a single run writes the file asked for; a trial of a set beside it, named by the trial
   EXPECT_EQ(RunVideoPath("v/demo.mp4", "out/demo"), "v/demo.mp4");
   EXPECT_EQ(RunVideoPath("v/slats.mp4", "out/slats/trial_3"), "v/slats_trial_3.mp4");

@@ -26,6 +26,7 @@ struct RunArgs {
   bool no_plots = false;
   std::string video;      // --video FILE.mp4; empty: none
   double video_fps = 30;  // --video-fps
+  std::string video_size = "1280x720";  // --video-size
 };
 
 // the verdict line "scenario NAME[ trial KEY=VALUE]: PASS" and, unless quiet, the details
@@ -88,6 +89,7 @@ void AddVideo(const RunArgs& args, scenario::RunOptions* options) {
   viewer::CheckVideoAvailable();
   viewer::RunVideoOptions video;
   video.fps = args.video_fps;
+  viewer::ParseVideoSize(args.video_size, "--video-size", &video);
   options->make_observer = viewer::MakeRunVideoFactory(args.video, video);
 #else
   (void)options;
@@ -141,6 +143,8 @@ void AddRunCommand(CLI::App* app) {
                   "overlays; a trial set writes FILE_trial_<value>.mp4");
   cmd->add_option("--video-fps", args->video_fps,
                   "Video frames per simulated second: 30 or 60")->capture_default_str();
+  cmd->add_option("--video-size", args->video_size, "Video WIDTHxHEIGHT in pixels")
+      ->capture_default_str();
   cmd->add_flag("--quiet", args->quiet,
                 "Print only the verdict line (and the error, if any), not the criteria, "
                 "timings and file names");

@@ -16,6 +16,7 @@ void AddSuiteCommand(CLI::App* app) {
   auto no_plots = std::make_shared<bool>(false);
   auto video_dir = std::make_shared<std::string>();
   auto video_fps = std::make_shared<double>(30.0);
+  auto video_size = std::make_shared<std::string>("1280x720");
   CLI::App* cmd = app->add_subcommand(
       "suite", "Run every scenario under scenarios/ (fixtures/ excluded) and print a table; "
                "exit 0 only when all pass");
@@ -29,7 +30,9 @@ void AddSuiteCommand(CLI::App* app) {
                   "xvfb-run -a), with the overlays");
   cmd->add_option("--video-fps", *video_fps, "Video frames per simulated second: 30 or 60")
       ->capture_default_str();
-  cmd->callback([options, no_plots, video_dir, video_fps] {
+  cmd->add_option("--video-size", *video_size, "Video WIDTHxHEIGHT in pixels")
+      ->capture_default_str();
+  cmd->callback([options, no_plots, video_dir, video_fps, video_size] {
     options->plots = !*no_plots;
     if (!video_dir->empty()) {
 #ifdef HECTOR_WITH_VIEWER
@@ -38,6 +41,7 @@ void AddSuiteCommand(CLI::App* app) {
       viewer::CheckVideoAvailable();
       viewer::RunVideoOptions video;
       video.fps = *video_fps;
+      viewer::ParseVideoSize(*video_size, "--video-size", &video);
       options->make_observer = viewer::MakeSuiteVideoFactory(*video_dir, video);
 #else
       throw ConfigError("", 0, "--video", "this hector was built without the viewer "

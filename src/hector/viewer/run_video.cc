@@ -2,6 +2,7 @@
 
 #include <GLFW/glfw3.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <system_error>
@@ -61,6 +62,23 @@ void CheckVideoFps(double fps, const std::string& key) {
   if (fps != 30.0 && fps != 60.0) {
     throw ConfigError("", 0, key, "must be 30 or 60 frames per simulated second");
   }
+}
+
+void ParseVideoSize(const std::string& text, const std::string& key, RunVideoOptions* options) {
+  int width = 0;
+  int height = 0;
+  char x = 0;
+  char rest = 0;
+  const bool parsed = std::sscanf(text.c_str(), "%d%c%d%c", &width, &x, &height, &rest) == 3 &&
+                      x == 'x';
+  const auto good = [](int pixels) { return pixels >= 16 && pixels <= 4096 && pixels % 2 == 0; };
+  if (!parsed || !good(width) || !good(height)) {
+    throw ConfigError("", 0, key,
+                      "'" + text + "' is not WIDTHxHEIGHT in even pixels from 16 to 4096 "
+                      "(e.g. 1280x720)");
+  }
+  options->width = width;
+  options->height = height;
 }
 
 RunVideo::RunVideo(const scenario::ClosedLoop& loop, const std::string& path,

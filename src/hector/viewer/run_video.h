@@ -47,6 +47,10 @@ void CheckVideoAvailable();
 /// Throws ConfigError naming key (e.g. "--video-fps") unless fps is 30 or 60.
 void CheckVideoFps(double fps, const std::string& key);
 
+/// Reads "WIDTHxHEIGHT" (pixels, even, 16 to 4096, e.g. "1280x720") into options' width and
+/// height. Throws ConfigError naming key (e.g. "--video-size") otherwise.
+void ParseVideoSize(const std::string& text, const std::string& key, RunVideoOptions* options);
+
 /// Records one run into an MP4 file (see the file comment). Not copyable.
 class RunVideo : public scenario::RunObserver {
  public:
