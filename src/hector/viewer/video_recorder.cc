@@ -58,6 +58,9 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height
   mjr_defaultContext(&context_);
   mjv_makeScene(model, &scene_, kMaxSceneGeoms);
 
+  // text (overlay panel and caption) scaled with the image: 1280x720 at 150 %
+  const int font_scale =
+      height >= 1000 ? mjFONTSCALE_200 : height >= 600 ? mjFONTSCALE_150 : mjFONTSCALE_100;
   // the offscreen buffer is sized from the model's visual/global and visual/quality; raise
   // the size or set the quality on a copy
   const bool set_quality =
@@ -70,10 +73,10 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height
     copy->vis.global.offheight = std::max(height, model->vis.global.offheight);
     if (options.multisamples >= 0) copy->vis.quality.offsamples = options.multisamples;
     if (options.shadow_size > 0) copy->vis.quality.shadowsize = options.shadow_size;
-    mjr_makeContext(copy, &context_, mjFONTSCALE_150);
+    mjr_makeContext(copy, &context_, font_scale);
     mj_deleteModel(copy);
   } else {
-    mjr_makeContext(model, &context_, mjFONTSCALE_150);
+    mjr_makeContext(model, &context_, font_scale);
   }
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   if (context_.currentBuffer != mjFB_OFFSCREEN || context_.offWidth < width ||
