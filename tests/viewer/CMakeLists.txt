@@ -1,6 +1,6 @@
 # Offscreen rendering and video, on a virtual X display: every test case runs under
 # tools/with_xvfb.sh (xvfb-run -a), as in CI, and fails without a display or ffmpeg.
-hector_add_test(viewer_test SOURCES video_recorder_test.cc
+hector_add_test(viewer_test SOURCES video_recorder_test.cc run_video_test.cc
                 DEPS hector_viewer hector_sim LABELS sim
                 RUN_UNDER ${HECTOR_SOURCE_DIR}/tools/with_xvfb.sh)
 # hector_render_frame: snapshots of the repository's models, bad input, no display
@@ -21,3 +21,10 @@ add_test(NAME viewer_window_test
                  ${HECTOR_SOURCE_DIR}/tests/viewer/viewer_window_test.sh
                  $<TARGET_FILE:hector> ${HECTOR_SOURCE_DIR})
 set_tests_properties(viewer_window_test PROPERTIES LABELS sim RESOURCE_LOCK display TIMEOUT 120)
+# `hector run --video` / `hector suite --video`: frames and duration (ffprobe), exit 2 without
+# a display or with a bad frame rate
+add_test(NAME video_cli_test
+         COMMAND ${HECTOR_SOURCE_DIR}/tools/with_xvfb.sh
+                 ${HECTOR_SOURCE_DIR}/tests/viewer/video_cli_test.sh
+                 $<TARGET_FILE:hector> ${HECTOR_SOURCE_DIR})
+set_tests_properties(video_cli_test PROPERTIES LABELS sim RESOURCE_LOCK display TIMEOUT 300)

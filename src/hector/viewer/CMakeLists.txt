@@ -6,7 +6,7 @@ hector_add_library(viewer_input SOURCES operator_input.cc
                    DEPS hector_common hector_io hector_control)
 if(HECTOR_BUILD_VIEWER)
   find_package(glfw3 REQUIRED)
-  hector_add_library(viewer SOURCES video_recorder.cc overlays.cc overlay_source.cc
+  hector_add_library(viewer SOURCES video_recorder.cc overlays.cc overlay_source.cc run_video.cc
                      DEPS hector_common hector_io hector_scenario mujoco::mujoco glfw)
   # the interactive window of `hector view` (camera, mouse, keys, gamepad, text panel)
   target_sources(hector_viewer PRIVATE viewer_window.cc)
