@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -52,6 +53,37 @@ TEST(LogReaderTest, AShortRowCountsForTheColumnsItHas) {
   EXPECT_EQ(ReadCsvColumnsWithData(csv.string(), &error),
             (std::vector<std::string>{"a", "b"}));
   fs::remove(csv);
+}
+
+TEST(LogReaderTest, TableHoldsEveryRowWithNanForMissingFields) {
+  // c is NaN in the file, d empty, the last row short; a blank line is not a row
+  const fs::path csv = WriteFile("table.csv",
+                                 "a,b,c,d\n"
+                                 "0,1.5,nan,\n"
+                                 "\n"
+                                 "1,-2e3,nan,\n"
+                                 "2\n");
+  std::string error;
+  const CsvTable table = ReadCsvTable(csv.string(), &error);
+  EXPECT_TRUE(error.empty()) << error;
+  ASSERT_EQ(table.columns, (std::vector<std::string>{"a", "b", "c", "d"}));
+  ASSERT_EQ(table.num_rows(), 3);
+  EXPECT_EQ(*table.Column("a"), (std::vector<double>{0.0, 1.0, 2.0}));
+  const std::vector<double>& b = *table.Column("b");
+  EXPECT_EQ(b[0], 1.5);
+  EXPECT_EQ(b[1], -2000.0);
+  EXPECT_TRUE(std::isnan(b[2]));
+  for (const char* name : {"c", "d"}) {
+    for (double v : *table.Column(name)) EXPECT_TRUE(std::isnan(v)) << name;
+  }
+  EXPECT_EQ(table.Column("e"), nullptr);
+  EXPECT_EQ(table.Find("c"), 2);
+  EXPECT_EQ(ColumnsWithData(table), (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(ColumnsWithData(table), ReadCsvColumnsWithData(csv.string(), nullptr));
+  fs::remove(csv);
+  error.clear();
+  EXPECT_TRUE(ReadCsvTable("/nonexistent/hector/missing.csv", &error).columns.empty());
+  EXPECT_NE(error.find("missing.csv"), std::string::npos) << error;
 }
 
 TEST(LogReaderTest, MissingOrEmptyFileIsAnErrorNamingIt) {

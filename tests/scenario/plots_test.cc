@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "hector/scenario/log_reader.h"
 #include "hector/sim/model_loader.h"
 #include "hector/sim/mujoco_util.h"
 
@@ -227,7 +229,7 @@ TEST(PlotsTest, ScriptUsesMpcColumnsWhenPresent) {
   EXPECT_TRUE(Contains(script.text, "51.9 with lines"));
   EXPECT_TRUE(Contains(script.text, "knee (peak ±51.9 N m)"));
   EXPECT_TRUE(Contains(script.text, "-33.5 with lines"));
-  EXPECT_TRUE(Contains(script.text, "walk: CoM position and velocity"));
+  EXPECT_TRUE(Contains(script.text, "walk: CoM position (W) and velocity"));
 }
 
 TEST(PlotsTest, ScriptFallsBackToMeasuredForcesAndComputedYawRate) {
@@ -300,6 +302,248 @@ TEST(PlotsTest, MissingLogIsAnError) {
   std::string error;
   EXPECT_TRUE(WritePlots(dir.string(), &error).empty());
   EXPECT_TRUE(Contains(error, "log.csv")) << error;
+}
+
+// the synthetic walk-and-turn log of Value() as a table, rows every 0.01 s over [0, 10] s
+CsvTable SyntheticTable(const std::vector<std::string>& columns) {
+  CsvTable table;
+  table.columns = columns;
+  table.values.resize(columns.size());
+  for (int k = 0; k <= 1000; ++k) {
+    for (size_t i = 0; i < columns.size(); ++i) table.values[i].push_back(Value(columns[i], 0.01 * k));
+  }
+  return table;
+}
+
+std::vector<double>& ColumnOf(CsvTable* table, const std::string& name) {
+  const int i = table->Find(name);
+  EXPECT_GE(i, 0) << name;
+  return table->values[static_cast<size_t>(std::max(i, 0))];
+}
+
+// the walk log with the columns of the plant's push and the measured contact moments; a push
+// of `force` (W) from t0 to t1 (the rows in [t0, t1))
+CsvTable PushTable(double t0, double t1, const Vec3& force) {
+  std::vector<std::string> columns = LogColumns(true);
+  for (const char* a : {"x", "y", "z"}) columns.push_back(std::string("push_f") + a + "_W_N");
+  for (const char* s : {"left", "right"}) {
+    for (const char* a : {"x", "y", "z"}) columns.push_back(std::string(s) + "_grm_" + a + "_Nm");
+  }
+  CsvTable table = SyntheticTable(columns);
+  const std::vector<double>& t = ColumnOf(&table, "t_s");
+  for (int i = 0; i < 3; ++i) {
+    std::vector<double>& f = ColumnOf(&table, std::string("push_f") + "xyz"[i] + "_W_N");
+    for (size_t r = 0; r < t.size(); ++r) f[r] = t[r] >= t0 - 1e-9 && t[r] < t1 - 1e-9 ? force(i) : 0.0;
+  }
+  return table;
+}
+
+// the section of the script that draws `file` (from its "# ---- file" line to the next)
+std::string FigureSection(const std::string& text, const std::string& file) {
+  const size_t begin = text.find("# ---- " + file);
+  if (begin == std::string::npos) return "";
+  const size_t end = text.find("# ---- ", begin + 1);
+  return text.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+}
+
+// the y range set for the panel titled `title` in a section of the script; {NaN, NaN} if none
+std::array<double, 2> YRangeOf(const std::string& section, const std::string& title) {
+  const double nan = std::nan("");
+  const size_t at = section.find("set title \"" + title + "\"\n");
+  if (at == std::string::npos) return {nan, nan};
+  const size_t plot = section.find("\nplot ", at);
+  const size_t range = section.find("set yrange [", at);
+  if (range == std::string::npos || range > plot) return {nan, nan};
+  double lo = nan;
+  double hi = nan;
+  std::sscanf(section.c_str() + range, "set yrange [%lf:%lf]", &lo, &hi);
+  return {lo, hi};
+}
+
+size_t CountOf(const std::string& text, const std::string& part) {
+  size_t n = 0;
+  for (size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+  return n;
+}
+
+TEST(PlotsTest, RobustRangeIgnoresShortSpikesButKeepsSustainedExcursions) {
+  // a stance force of 160 +- 30 N with two touchdown spikes of 2 samples to 900 N
+  std::vector<double> fz;
+  for (int k = 0; k < 300; ++k) fz.push_back(160.0 + 30.0 * std::sin(0.1 * k));
+  fz[50] = fz[51] = 900.0;
+  fz[200] = fz[201] = 900.0;
+  fz[120] = std::nan("");  // NaN samples are skipped
+  const auto range = RobustRange(fz);
+  ASSERT_TRUE(range.has_value());
+  EXPECT_LT((*range)[1], 200.0);
+  EXPECT_GT((*range)[1], 185.0);
+  EXPECT_LT((*range)[0], 135.0);
+  EXPECT_GT((*range)[0], 125.0);
+  // a fall: the last 0.3 s (30 of 300 samples) at 0.1 m is part of the range
+  std::vector<double> z(300, 0.5);
+  for (int k = 270; k < 300; ++k) z[static_cast<size_t>(k)] = 0.1;
+  EXPECT_NEAR((*RobustRange(z))[0], 0.1, 1e-12);
+  EXPECT_FALSE(RobustRange(std::vector<double>(5, std::nan(""))).has_value());
+  EXPECT_FALSE(RobustRange(std::vector<double>{}).has_value());
+}
+
+TEST(PlotsTest, TouchdownSpikesDoNotSetThePanelsYRange) {
+  CsvTable table = PushTable(0.0, 0.0, Vec3::Zero());
+  std::vector<double>& fz = ColumnOf(&table, "left_grf_z_N");
+  // a 20 ms spike to 2000 N at each of a few touchdowns in the detail window
+  for (int row : {520, 521, 580, 581, 640, 641}) fz[static_cast<size_t>(row)] = 2000.0;
+  PlotOptions options;
+  options.detail_window = TimeWindow{5.0, 7.0};
+  const PlotScript script = BuildPlotScript(table, "spike", options);
+  const std::string forces = FigureSection(script.text, "forces.png");
+  const std::array<double, 2> range = YRangeOf(forces, "left foot Fz");
+  // the stance force peaks at 190 N: the range holds it, with room for the legend, not 2000 N
+  EXPECT_GT(range[1], 190.0);
+  EXPECT_LT(range[1], 400.0);
+  EXPECT_LT(range[0], 0.0);  // swing: 0 N
+}
+
+TEST(PlotsTest, PushWindowsAreReadFromTheLogAndMarkedOnEveryFigure) {
+  const CsvTable table = PushTable(2.0, 2.1, Vec3(30.0, 0.0, 0.0));
+  const std::vector<PushWindow> pushes = PushWindows(table);
+  ASSERT_EQ(pushes.size(), 1u);
+  EXPECT_NEAR(pushes[0].t0, 2.0, 1e-9);
+  EXPECT_NEAR(pushes[0].t1, 2.1, 1e-9);  // the first row without the push
+  EXPECT_EQ(PushLabel(pushes[0]), "push 30 N +x");
+  EXPECT_EQ(PushLabel({0.0, 1.0, Vec3(20.0, -20.0, 0.0)}), "push 28 N +x-y");
+  const PlotScript script = BuildPlotScript(table, "push", PlotOptions{});
+  ASSERT_FALSE(script.figures.empty());
+  EXPECT_EQ(CountOf(script.text, "set object 1 rect"), script.figures.size());
+  for (const std::string& file : script.figures) {
+    const std::string section = FigureSection(script.text, file);
+    EXPECT_TRUE(Contains(section, "set object 1 rect from 2, graph 0 to 2.1, graph 1 behind"))
+        << file;
+    EXPECT_TRUE(Contains(section, "\"push 30 N +x\" at first 2,")) << file;
+    EXPECT_TRUE(Contains(section, "keyentry with boxes ls 14 title \"push\"")) << file;
+    EXPECT_TRUE(Contains(section, "unset object")) << file;
+  }
+  // no push in the log: no marks
+  const PlotScript calm = BuildPlotScript(PushTable(0.0, 0.0, Vec3::Zero()), "calm", PlotOptions{});
+  EXPECT_FALSE(Contains(calm.text, "set object"));
+  EXPECT_FALSE(Contains(calm.text, "keyentry"));
+}
+
+TEST(PlotsTest, PayloadPickAndDropAreMarkedOnEveryFigure) {
+  PlotOptions options;
+  options.payloads = {{3.0, 8.0, 2.5}, {20.0, 30.0, 1.0}};  // the second is after the log
+  const PlotScript script = BuildPlotScript(PushTable(0.0, 0.0, Vec3::Zero()), "carry", options);
+  for (const std::string& file : script.figures) {
+    const std::string section = FigureSection(script.text, file);
+    if (file == "forces.png") {
+      // the detail window starts 0.5 s before the pick and is 3 s long: no drop in it
+      EXPECT_TRUE(Contains(section, "set xrange [2.5:5.5]")) << section.substr(0, 400);
+      EXPECT_TRUE(Contains(section, "set arrow 1 from first 3, graph 0 to first 3, graph 1"));
+      EXPECT_FALSE(Contains(section, "drop 2.5 kg"));
+      continue;
+    }
+    EXPECT_TRUE(Contains(section, "set arrow 1 from first 3, graph 0 to first 3, graph 1")) << file;
+    EXPECT_TRUE(Contains(section, "set arrow 2 from first 8, graph 0 to first 8, graph 1")) << file;
+    EXPECT_FALSE(Contains(section, "set arrow 3")) << file;
+    EXPECT_TRUE(Contains(section, "\"pick 2.5 kg\"")) << file;
+    EXPECT_TRUE(Contains(section, "\"drop 2.5 kg\"")) << file;
+    EXPECT_TRUE(Contains(section, "title \"payload\"")) << file;
+  }
+}
+
+TEST(PlotsTest, TheWindowLimitsTheForceFiguresXAndYRanges) {
+  CsvTable table = PushTable(0.0, 0.0, Vec3::Zero());
+  // 1000 N on the left foot for the first second, outside the window
+  std::vector<double>& fz = ColumnOf(&table, "mpc_left_Fz_N");
+  for (int row = 0; row < 100; ++row) fz[static_cast<size_t>(row)] = 1000.0;
+  PlotOptions options;
+  options.detail_window = TimeWindow{4.0, 7.0};
+  const PlotScript script = BuildPlotScript(table, "walk", options);
+  const std::string forces = FigureSection(script.text, "forces.png");
+  EXPECT_TRUE(Contains(forces, "set xrange [4:7]"));
+  EXPECT_TRUE(Contains(forces, "t in [4, 7] s"));
+  EXPECT_TRUE(Contains(forces, "set autoscale xfix"));  // the next figures span the run again
+  EXPECT_LT(YRangeOf(forces, "left foot Fz")[1], 400.0);
+  // the overview figures span the whole run: the 1000 N is in no other figure's window, and
+  // no other figure sets an x range
+  for (const std::string& file : script.figures) {
+    if (file == "forces.png") continue;
+    EXPECT_FALSE(Contains(FigureSection(script.text, file), "set xrange")) << file;
+  }
+  // measured moments beside the MPC's, per foot, in the same panel
+  for (const char* column : {"mpc_left_My_Nm", "left_grm_y_Nm", "mpc_right_Mz_Nm",
+                             "right_grm_z_Nm", "right_grf_x_N"}) {
+    EXPECT_TRUE(Contains(forces, std::string("\"") + column + "\"")) << column;
+  }
+  const size_t my = forces.find("set title \"left foot My\"");
+  ASSERT_NE(my, std::string::npos);
+  const std::string my_plot = forces.substr(my, forces.find("set title", my + 1) - my);
+  EXPECT_TRUE(Contains(my_plot, "\"mpc_left_My_Nm\" with lines ls 1 title \"MPC\""));
+  EXPECT_TRUE(Contains(my_plot, "\"left_grm_y_Nm\" with lines ls 13 title \"measured\""));
+}
+
+TEST(PlotsTest, TheDefaultDetailWindowIsThreeSecondsAtTheFirstPushElseMidRun) {
+  PlotOptions options;
+  const std::optional<TimeWindow> at_push =
+      DetailWindow(PushTable(2.0, 2.1, Vec3(30.0, 0.0, 0.0)), options);
+  ASSERT_TRUE(at_push.has_value());
+  EXPECT_NEAR(at_push->t0, 1.5, 1e-9);
+  EXPECT_NEAR(at_push->t1, 4.5, 1e-9);
+  const std::optional<TimeWindow> mid = DetailWindow(PushTable(0.0, 0.0, Vec3::Zero()), options);
+  ASSERT_TRUE(mid.has_value());
+  EXPECT_NEAR(mid->t0, 3.5, 1e-9);  // the log spans [0, 10] s
+  EXPECT_NEAR(mid->t1, 6.5, 1e-9);
+  // a push near the end: the window is shifted back into the log
+  const std::optional<TimeWindow> late =
+      DetailWindow(PushTable(9.5, 9.6, Vec3(0.0, 40.0, 0.0)), options);
+  EXPECT_NEAR(late->t0, 7.0, 1e-9);
+  EXPECT_NEAR(late->t1, 10.0, 1e-9);
+  // the options' window wins
+  options.detail_window = TimeWindow{1.0, 2.0};
+  EXPECT_NEAR(DetailWindow(PushTable(2.0, 2.1, Vec3(30.0, 0.0, 0.0)), options)->t1, 2.0, 1e-12);
+}
+
+TEST(PlotsTest, VelocityIsDrawnInTheCommandsYawFrame) {
+  // heading +y (yaw pi/2), walking at 0.6 m/s forward: v_W = (0, 0.6), v_Y = (0.6, 0)
+  std::vector<std::string> columns = {"t_s", "yaw_rad", "com_vx_mps", "com_vy_mps", "cmd_vx_mps"};
+  CsvTable table;
+  table.columns = columns;
+  table.values.resize(columns.size());
+  for (int k = 0; k <= 200; ++k) {
+    const double row[] = {0.01 * k, kPi / 2, 0.0, 0.6, 0.6};
+    for (size_t i = 0; i < columns.size(); ++i) table.values[i].push_back(row[i]);
+  }
+  const PlotScript script = BuildPlotScript(table, "heading_y", PlotOptions{});
+  const std::string com = FigureSection(script.text, "com.png");
+  const std::string vx = "CoM velocity vx in the yaw frame Y (the command's frame)";
+  EXPECT_TRUE(Contains(com, "set ylabel \"vx_Y [m/s]\""));
+  EXPECT_TRUE(Contains(com, "(cos(column(\"yaw_rad\"))*column(\"com_vx_mps\") + "
+                            "sin(column(\"yaw_rad\"))*column(\"com_vy_mps\"))"));
+  const std::array<double, 2> vx_range = YRangeOf(com, vx);
+  EXPECT_LT(vx_range[0], 0.6);
+  EXPECT_GT(vx_range[1], 0.6);
+  // vy_Y is 0 (the range is around 0, not around the world-frame 0.6 m/s)
+  const std::array<double, 2> vy_range =
+      YRangeOf(com, "CoM velocity vy in the yaw frame Y (the command's frame)");
+  EXPECT_LT(vy_range[1], 0.1);
+  EXPECT_GT(vy_range[0], -0.1);
+}
+
+TEST(PlotsTest, OptionsOfAScenarioCarryItsWindowAndPayloads) {
+  const model::RobotModel robot = sim::LoadRobotModel(sim::ModelPath("hector_humanoid.xml"));
+  ScenarioConfig scenario;
+  scenario.name = "carry";
+  scenario.plot_window = std::array<double, 2>{2.0, 4.5};
+  scenario.payloads.push_back({1.0, 6.0, 4.0, Vec3(0.3, 0.0, 0.0)});
+  const PlotOptions options = PlotOptionsFor(robot, scenario);
+  EXPECT_EQ(options.title, "carry");
+  ASSERT_TRUE(options.detail_window.has_value());
+  EXPECT_EQ(options.detail_window->t0, 2.0);
+  EXPECT_EQ(options.detail_window->t1, 4.5);
+  ASSERT_EQ(options.payloads.size(), 1u);
+  EXPECT_EQ(options.payloads[0].t_pick, 1.0);
+  EXPECT_EQ(options.payloads[0].t_drop, 6.0);
+  EXPECT_EQ(options.payloads[0].mass, 4.0);
+  EXPECT_EQ(options.torque_limits.size(), static_cast<size_t>(robot.num_joints()));
 }
 
 void ExpectFigures(const fs::path& dir, const std::vector<std::string>& written,

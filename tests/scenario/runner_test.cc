@@ -147,6 +147,34 @@ TEST(RunnerTest, BadScenarioIsAConfigErrorNamingTheFile) {
   }
 }
 
+TEST(RunnerTest, PlotWindowIsLoadedAndMustBeIncreasing) {
+  const fs::path dir = FreshDir("plot_window");
+  const RunConfig config = LoadRunConfig(
+      WriteStandScenario(dir, "ok.yaml", "plot_window_test", 1.0, "plot_window: [0.25, 0.75]\n"),
+      LoadOptions{});
+  ASSERT_TRUE(config.scenario.plot_window.has_value());
+  EXPECT_DOUBLE_EQ((*config.scenario.plot_window)[0], 0.25);
+  EXPECT_DOUBLE_EQ((*config.scenario.plot_window)[1], 0.75);
+  EXPECT_FALSE(LoadRunConfig(WriteStandScenario(dir, "none.yaml", "x", 1.0), LoadOptions{})
+                   .scenario.plot_window.has_value());
+  // t0 >= t1, in the file or from --set (hector run --plot-window), names file and key
+  const std::string bad =
+      WriteStandScenario(dir, "bad.yaml", "plot_window_bad", 1.0, "plot_window: [5, 3]\n");
+  LoadOptions set;
+  set.overrides = {"plot_window=[2, 2]"};
+  for (const auto& [file, options] :
+       {std::pair{bad, LoadOptions{}},
+        std::pair{WriteStandScenario(dir, "set.yaml", "x", 1.0), set}}) {
+    try {
+      LoadRunConfig(file, options);
+      ADD_FAILURE() << "expected ConfigError for " << file;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.file(), file);
+      EXPECT_EQ(e.key(), "plot_window");
+    }
+  }
+}
+
 TEST(RunnerTest, BuildsThePlantAndOnlyTheBaselineController) {
   const fs::path dir = FreshDir("build");
   const RunConfig config =

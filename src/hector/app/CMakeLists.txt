@@ -1,6 +1,7 @@
 # The `hector` CLI: main.cc and one file per subcommand.
 add_executable(hector main.cc exit_code.cc run_command.cc qp_command.cc suite_command.cc
                config_command.cc drive_command.cc)
+target_sources(hector PRIVATE plot_command.cc)
 target_link_libraries(hector PRIVATE hector_common hector_qp hector_io hector_control
                       hector_scenario CLI11::CLI11)
 target_include_directories(hector PRIVATE ${HECTOR_SOURCE_DIR}/src)

@@ -9,6 +9,7 @@
 #include "hector/app/config_command.h"
 #include "hector/app/drive_command.h"
 #include "hector/app/exit_code.h"
+#include "hector/app/plot_command.h"
 #include "hector/app/qp_command.h"
 #ifdef HECTOR_WITH_VIEWER
 #include "hector/app/render_command.h"
@@ -57,6 +58,7 @@ int main(int argc, char** argv) {
   hector::app::AddSuiteCommand(&app);
   hector::app::AddConfigCommand(&app);
   hector::app::AddDriveCommand(&app);
+  hector::app::AddPlotCommand(&app);
 #ifdef HECTOR_WITH_VIEWER
   hector::app::AddRenderCommand(&app);
 #endif

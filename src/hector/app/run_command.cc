@@ -21,6 +21,7 @@ struct RunArgs {
   std::string dump_qp_dir;
   bool quiet = false;
   bool no_plots = false;
+  std::vector<double> plot_window;  // s, [T0, T1] of forces.png; empty: the scenario's
 };
 
 // the verdict line "scenario NAME[ trial KEY=VALUE]: PASS" and, unless quiet, the details
@@ -77,6 +78,13 @@ void RunTrialSet(const scenario::RunConfig& config, const scenario::RunOptions& 
 void Run(const RunArgs& args) {
   scenario::LoadOptions load;
   load.overrides = args.overrides;
+  // --plot-window is the scenario key plot_window (recorded in config.yaml)
+  if (!args.plot_window.empty()) {
+    char value[96];
+    std::snprintf(value, sizeof(value), "plot_window=[%.17g, %.17g]", args.plot_window[0],
+                  args.plot_window[1]);
+    load.overrides.push_back(value);
+  }
   load.config_dir = args.config_dir;
   const scenario::RunConfig config = scenario::LoadRunConfig(args.scenario, load);
   scenario::RunOptions options;
@@ -113,6 +121,11 @@ void AddRunCommand(CLI::App* app) {
   cmd->add_option("--dump-qp", args->dump_qp_dir,
                   "Write every QP the MPC builds to DIR/qp_<tick>.txt (SPEC section 6 format)");
   cmd->add_flag("--no-plots", args->no_plots, "Do not write PNG plots");
+  cmd->add_option("--plot-window", args->plot_window,
+                  "Time window T0 T1 [s] of the force and moment figure forces.png (the "
+                  "scenario key plot_window; default 3 s at the first push or payload pick, "
+                  "else mid-run)")
+      ->expected(2);
   cmd->add_flag("--quiet", args->quiet,
                 "Print only the verdict line (and the error, if any), not the criteria, "
                 "timings and file names");

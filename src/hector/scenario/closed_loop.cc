@@ -22,7 +22,8 @@ using Clock = std::chrono::steady_clock;
 
 // Log columns, declared once: the index of each column (or of the first of a group) in a row.
 struct LogColumns {
-  int t, com, com_v, trunk, rpy, w_B, foot[kNumLegs], contact[kNumLegs], grf[kNumLegs], cmd;
+  int t, com, com_v, trunk, rpy, w_B, foot[kNumLegs], contact[kNumLegs], grf[kNumLegs],
+      grm[kNumLegs], cmd;
   int com_ref, com_ref_v, yaw_ref, yaw_rate_W, mpc_F[kNumLegs], mpc_M[kNumLegs], mpc_us, fsm,
       stance[kNumLegs], saturated, push, f_ext, m_ext, f_ext_used, L_legs, L_plan, m_legs,
       ground, foot_pitch, mu;
@@ -45,6 +46,8 @@ void DeclareColumns(const model::RobotModel& robot, io::CsvLog* log, LogColumns*
     c->foot[leg] = log->AddColumns({s + "_foot_x_m", s + "_foot_y_m", s + "_foot_z_m"});
     c->contact[leg] = log->AddColumn(s + "_contact");
     c->grf[leg] = log->AddColumns({s + "_grf_x_N", s + "_grf_y_N", s + "_grf_z_N"});
+    // the ground's moment on the foot about the foot point p_WF (W), as the MPC's mpc_*_M*
+    c->grm[leg] = log->AddColumns({s + "_grm_x_Nm", s + "_grm_y_Nm", s + "_grm_z_Nm"});
   }
   c->cmd = log->AddColumns({"cmd_vx_mps", "cmd_vy_mps", "cmd_yaw_rate_radps"});
   c->com_ref = log->AddColumns({"com_ref_x_m", "com_ref_y_m", "com_ref_z_m"});
@@ -109,9 +112,7 @@ std::unique_ptr<sim::MujocoPlant> BuildPlant(const RunConfig& config) {
   const ScenarioConfig& sc = config.scenario;
   sim::SimConfig sim_config = config.sim;
   if (sc.seed != 0) sim_config.seed = sc.seed;
-  const std::string robot_file =
-      sc.model_file.empty() ? "hector_" + std::string(EnumToName(sc.robot)) + ".xml"
-                            : sc.model_file;
+  const std::string robot_file = RobotModelFile(sc);
   auto plant =
       std::make_unique<sim::MujocoPlant>(sim::BuildScene(sc.terrain, robot_file), sim_config);
   plant->SetDisturbances(sc.disturbances);
@@ -181,6 +182,12 @@ MetricsSample GroundTruthSample(const sim::MujocoPlant& plant, const JointVector
 }
 
 }  // namespace
+
+std::string RobotModelFile(const ScenarioConfig& scenario) {
+  return scenario.model_file.empty()
+             ? "hector_" + std::string(EnumToName(scenario.robot)) + ".xml"
+             : scenario.model_file;
+}
 
 ClosedLoop::ClosedLoop(const RunConfig& config, const ClosedLoopOptions& options)
     : config_(config),
@@ -329,6 +336,7 @@ void ClosedLoop::Record() {
     Put3(row, col.foot[leg], truth.p_WF[leg]);
     row[col.contact[leg]] = truth.foot_contact[leg] ? 1.0 : 0.0;
     Put3(row, col.grf[leg], truth.contact_force_W[leg]);
+    Put3(row, col.grm[leg], truth.contact_moment_W[leg]);
   }
   Put3(row, col.cmd, Vec3(command_in_.vx, command_in_.vy, command_in_.yaw_rate));
   if (controller_ != nullptr) {

@@ -21,7 +21,7 @@
 //
 // The log's columns are declared once, in closed_loop.cc (DeclareColumns), each name with its
 // unit and frame (STYLE.md section 3), e.g. t_s, com_x_m, wz_B_radps, left_grf_z_N,
-// mpc_left_Fz_N, push_fx_W_N, and per joint, by the model's joint names (model::JointOf),
+// left_grm_y_Nm (the measured contact moment about the foot point), mpc_left_Fz_N, push_fx_W_N, and per joint, by the model's joint names (model::JointOf),
 // q_left_knee_rad, tau_cmd_left_knee_Nm (before saturation), tau_left_knee_Nm (applied).
 // Controller columns (MPC, reference, FSM, external-force estimate) are NaN with the fixture.
 #pragma once
@@ -70,6 +70,10 @@ struct MpcStats {
   double p99_us = 0.0;
   double max_us = 0.0;
 };
+
+/// The MJCF file of a scenario's robot: model_file, or hector_<robot>.xml (a name in the
+/// repository's models/ folder, sim::ModelPath).
+std::string RobotModelFile(const ScenarioConfig& scenario);
 
 /// Indices of the log's columns in a row (declared, with their names, in closed_loop.cc).
 struct LogColumns;

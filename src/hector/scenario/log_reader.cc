@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace hector::scenario {
@@ -80,6 +81,65 @@ std::vector<std::string> ReadCsvColumnsWithData(const std::string& csv_path, std
   std::vector<std::string> out;
   for (size_t i = 0; i < header.size(); ++i) {
     if (found[i]) out.push_back(header[i]);
+  }
+  return out;
+}
+
+int CsvTable::Find(const std::string& name) const {
+  for (size_t i = 0; i < columns.size(); ++i) {
+    if (columns[i] == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+const std::vector<double>* CsvTable::Column(const std::string& name) const {
+  const int i = Find(name);
+  return i < 0 ? nullptr : &values[static_cast<size_t>(i)];
+}
+
+CsvTable ReadCsvTable(const std::string& csv_path, std::string* error) {
+  CsvTable table;
+  table.columns = ReadCsvHeader(csv_path, error);
+  if (table.columns.empty()) return table;
+  table.values.resize(table.columns.size());
+  std::ifstream in(csv_path);
+  std::string line;
+  std::getline(in, line);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  while (std::getline(in, line)) {
+    if (Trim(line).empty()) continue;
+    size_t column = 0;
+    size_t begin = 0;
+    while (column < table.columns.size()) {
+      double value = nan;
+      if (begin <= line.size()) {
+        size_t end = line.find(',', begin);
+        if (end == std::string::npos) end = line.size();
+        if (end > begin) {
+          // strtod stops at the comma
+          const char* field = line.c_str() + begin;
+          char* parse_end = nullptr;
+          const double parsed = std::strtod(field, &parse_end);
+          if (parse_end != field) value = parsed;
+        }
+        begin = end + 1;
+      }
+      table.values[column].push_back(value);
+      ++column;
+    }
+  }
+  return table;
+}
+
+std::vector<std::string> ColumnsWithData(const CsvTable& table) {
+  std::vector<std::string> out;
+  for (size_t i = 0; i < table.columns.size(); ++i) {
+    for (double v : table.values[i]) {
+      if (std::isfinite(v)) {
+        out.push_back(table.columns[i]);
+        break;
+      }
+    }
   }
   return out;
 }

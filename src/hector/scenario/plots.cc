@@ -1,8 +1,10 @@
 #include "hector/scenario/plots.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -17,23 +19,34 @@ namespace fs = std::filesystem;
 
 using model::kSideNames;
 
+constexpr double kPi = 3.14159265358979323846;
+
 // line styles defined in the script preamble
-constexpr int kStyleLeft = 1;       // left foot / x component / first joint
+constexpr int kStyleLeft = 1;       // left foot / x component / first joint / MPC
 constexpr int kStyleRight = 2;      // right foot / y component / second joint
 constexpr int kStyleThird = 3;      // z component / third joint
 constexpr int kStyleReference = 4;  // MPC reference
 constexpr int kStyleCommand = 5;    // operator command
 constexpr int kStylePeak = 6;       // +-peak torque
 constexpr int kStyleLimit = 7;      // +-90 % of peak
-constexpr int kStyleLeftThin = 8;   // measured force, left (under the MPC force)
-constexpr int kStyleRightThin = 9;  // measured force, right
 constexpr int kStyleDropout = 10;   // shaded VIO dropout interval
 constexpr int kStyleSlipLeft = 11;  // left foot slip marks
 constexpr int kStyleSlipRight = 12; // right foot slip marks
+constexpr int kStyleMeasured = 13;  // measured ground force or moment (beside the MPC's)
+constexpr int kStylePush = 14;      // shaded push window (legend entry)
+constexpr int kStylePayload = 15;   // payload pick / drop line
 
 // VIO sample age above which the estimator is shown as running without VIO [s]; the VIO
 // rate is 20-30 Hz, so a fused sample is at most ~0.05 s old while VIO works
 constexpr double kVioDropoutAge = 0.05;
+
+// y range margins as fractions of the robust data range: below, and above (room for the
+// legend row at the top of each panel)
+constexpr double kMarginBelow = 0.06;
+constexpr double kMarginAbove = 0.3;
+
+// the detail window starts this long before the first push or payload event [s]
+constexpr double kDetailLead = 0.5;
 
 // One curve of a panel: a column of log.csv against t_s, or a constant.
 struct Curve {
@@ -45,6 +58,11 @@ struct Curve {
   // drawn against the panel's second y axis, fixed to [0, 1] without tics
   std::string with = {};
   bool on_flags = false;
+  // the curve's values per log row, as gnuplot computes them from y (for the y range);
+  // empty when the log's values are not known
+  std::vector<double> samples = {};
+  // a measured contact quantity: its touchdown spikes are left out of the y range
+  bool touchdown_spikes = false;
 };
 
 struct Panel {
@@ -63,6 +81,7 @@ struct Figure {
   std::string title;
   std::vector<Panel> panels;
   int rows = 0;  // panels per column (filled column by column); 0: from the panel count
+  std::optional<TimeWindow> window = {};  // x range; none: the whole log
 };
 
 void SetError(std::string* error, const std::string& message) {
@@ -94,10 +113,11 @@ std::string FormatNumber(double v) {
   return buffer;
 }
 
-class ColumnSet {
+// the log a script is drawn from: the columns with data and, when known, their values
+class LogData {
  public:
-  explicit ColumnSet(const std::vector<std::string>& columns)
-      : names_(columns.begin(), columns.end()) {}
+  LogData(const std::vector<std::string>& columns, const CsvTable* table)
+      : names_(columns.begin(), columns.end()), table_(table) {}
   bool Has(const std::string& name) const { return names_.count(name) > 0; }
   bool HasAll(std::initializer_list<std::string> names) const {
     return std::all_of(names.begin(), names.end(), [&](const std::string& n) { return Has(n); });
@@ -106,15 +126,58 @@ class ColumnSet {
     auto it = names_.lower_bound(prefix);
     return it != names_.end() && it->compare(0, prefix.size(), prefix) == 0;
   }
+  // the values of a column with data, one per row; nullptr when not known
+  const std::vector<double>* Values(const std::string& name) const {
+    if (table_ == nullptr || !Has(name)) return nullptr;
+    return table_->Column(name);
+  }
+  // a copy of Values(name), empty when not known
+  std::vector<double> Samples(const std::string& name) const {
+    const std::vector<double>* v = Values(name);
+    return v == nullptr ? std::vector<double>{} : *v;
+  }
+  // f of the named columns' values, row by row; empty when any is not known
+  template <typename F>
+  std::vector<double> Derived(std::initializer_list<std::string> names, F f) const {
+    std::vector<const std::vector<double>*> columns;
+    for (const std::string& n : names) {
+      columns.push_back(Values(n));
+      if (columns.back() == nullptr) return {};
+    }
+    const size_t rows = columns.front()->size();
+    std::vector<double> out(rows);
+    std::vector<double> row(columns.size());
+    for (size_t r = 0; r < rows; ++r) {
+      for (size_t c = 0; c < columns.size(); ++c) row[c] = (*columns[c])[r];
+      out[r] = f(row);
+    }
+    return out;
+  }
 
  private:
   std::set<std::string> names_;
+  const CsvTable* table_;
 };
 
+// an angle unwrapped along the rows, as the script's unwrap() draws it
+std::vector<double> Unwrapped(std::vector<double> angle) {
+  double offset = 0.0;
+  double previous = angle.empty() ? 0.0 : angle.front();
+  for (double& a : angle) {
+    const double step = a - previous;
+    offset += step > kPi ? -2.0 * kPi : (step < -kPi ? 2.0 * kPi : 0.0);
+    previous = a;
+    a += offset;
+  }
+  return angle;
+}
+
 // adds the curve if its column exists
-void AddColumnCurve(const ColumnSet& cols, const std::string& name, const std::string& title,
+void AddColumnCurve(const LogData& log, const std::string& name, const std::string& title,
                     int style, Panel* panel) {
-  if (cols.Has(name)) panel->curves.push_back({Col(name), 0.0, title, style});
+  if (log.Has(name)) {
+    panel->curves.push_back({Col(name), 0.0, title, style, {}, false, log.Samples(name)});
+  }
 }
 
 bool HasData(const Panel& panel) {
@@ -126,66 +189,101 @@ void AddPanel(Panel panel, Figure* figure) {
   if (HasData(panel)) figure->panels.push_back(std::move(panel));
 }
 
-// (a) CoM position and velocity against the MPC reference and the command
-Figure ComFigure(const ColumnSet& cols) {
-  Figure figure{"com.png", "CoM position and velocity", {}};
+// gnuplot expression and values of the horizontal velocity (vx_W, vy_W) rotated into the
+// trunk's yaw frame Y by the log's yaw: v_Y = R_z(yaw)^T v_W; axis 0: x, 1: y
+Curve YawFrameVelocity(const LogData& log, const std::string& vx_W, const std::string& vy_W,
+                       int axis, const std::string& title, int style) {
+  const std::string c = "cos(column(\"yaw_rad\"))";
+  const std::string s = "sin(column(\"yaw_rad\"))";
+  const std::string x = "column(" + Col(vx_W) + ")";
+  const std::string y = "column(" + Col(vy_W) + ")";
+  Curve curve;
+  curve.y = axis == 0 ? "(" + c + "*" + x + " + " + s + "*" + y + ")"
+                      : "(-" + s + "*" + x + " + " + c + "*" + y + ")";
+  curve.title = title;
+  curve.style = style;
+  curve.samples = log.Derived({"yaw_rad", vx_W, vy_W}, [axis](const std::vector<double>& v) {
+    return axis == 0 ? std::cos(v[0]) * v[1] + std::sin(v[0]) * v[2]
+                     : -std::sin(v[0]) * v[1] + std::cos(v[0]) * v[2];
+  });
+  return curve;
+}
+
+// (a) CoM position (W) and velocity against the MPC reference and the command; the
+// horizontal velocity in the yaw frame Y, where the command is given (scenario_config.h)
+Figure ComFigure(const LogData& log) {
+  Figure figure{"com.png", "CoM position (W) and velocity", {}};
   const char* axes[] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i) {
     const std::string a = axes[i];
-    Panel position{"CoM " + a, a + " [m]", {}};
-    AddColumnCurve(cols, "com_" + a + "_m", "CoM " + a, kStyleLeft, &position);
+    Panel position{"CoM " + a + " (W)", a + "_W [m]", {}};
+    AddColumnCurve(log, "com_" + a + "_m", "CoM " + a, kStyleLeft, &position);
     if (HasData(position)) {
-      AddColumnCurve(cols, "com_ref_" + a + "_m", "reference", kStyleReference, &position);
+      AddColumnCurve(log, "com_ref_" + a + "_m", "reference", kStyleReference, &position);
     }
     AddPanel(std::move(position), &figure);
   }
+  const bool yaw_frame = log.HasAll({"yaw_rad", "com_vx_mps", "com_vy_mps"});
   for (int i = 0; i < 3; ++i) {
     const std::string a = axes[i];
-    Panel velocity{"CoM velocity v" + a, "v" + a + " [m/s]", {}};
-    AddColumnCurve(cols, "com_v" + a + "_mps", "CoM v" + a, kStyleLeft, &velocity);
-    AddColumnCurve(cols, "com_ref_v" + a + "_mps", "reference", kStyleReference, &velocity);
-    if (a != "z") AddColumnCurve(cols, "cmd_v" + a + "_mps", "command", kStyleCommand, &velocity);
+    if (i < 2 && yaw_frame) {
+      Panel velocity{"CoM velocity v" + a + " in the yaw frame Y (the command's frame)",
+                     "v" + a + "_Y [m/s]", {}};
+      velocity.curves.push_back(
+          YawFrameVelocity(log, "com_vx_mps", "com_vy_mps", i, "CoM v" + a, kStyleLeft));
+      if (log.HasAll({"com_ref_vx_mps", "com_ref_vy_mps"})) {
+        velocity.curves.push_back(YawFrameVelocity(log, "com_ref_vx_mps", "com_ref_vy_mps", i,
+                                                   "reference", kStyleReference));
+      }
+      AddColumnCurve(log, "cmd_v" + a + "_mps", "command", kStyleCommand, &velocity);
+      AddPanel(std::move(velocity), &figure);
+      continue;
+    }
+    // vz is the same in W and Y; without the yaw the command (in Y) is left out
+    Panel velocity{"CoM velocity v" + a + " (W)", "v" + a + "_W [m/s]", {}};
+    AddColumnCurve(log, "com_v" + a + "_mps", "CoM v" + a, kStyleLeft, &velocity);
+    AddColumnCurve(log, "com_ref_v" + a + "_mps", "reference", kStyleReference, &velocity);
     AddPanel(std::move(velocity), &figure);
   }
   return figure;
 }
 
-// (b) MPC forces and moments per foot, over the measured ground force when both exist
-Figure ForcesFigure(const ColumnSet& cols) {
-  const bool mpc = cols.HasPrefix("mpc_left_F") || cols.HasPrefix("mpc_right_F");
-  Figure figure{"forces.png",
-                mpc ? "MPC ground forces and moments per foot (W)"
-                    : "measured ground reaction forces per foot (W)",
-                {}};
-  for (const char* axis : {"z", "x", "y"}) {
-    const std::string a = axis;
-    Panel panel{"F" + a, "F" + a + " [N]", {}};
-    for (int side = 0; side < 2; ++side) {
-      const std::string s = kSideNames[side];
-      const std::string measured = s + "_grf_" + a + "_N";
-      if (mpc) {
-        AddColumnCurve(cols, "mpc_" + s + "_F" + a + "_N", s + " MPC", side == 0 ? kStyleLeft : kStyleRight,
-                       &panel);
-        AddColumnCurve(cols, measured, s + " measured", side == 0 ? kStyleLeftThin : kStyleRightThin,
-                       &panel);
-      } else {
-        AddColumnCurve(cols, measured, s, side == 0 ? kStyleLeft : kStyleRight, &panel);
-      }
-    }
-    AddPanel(std::move(panel), &figure);
+// (b) the detail figure: per foot (a column each), the MPC's forces and moments beside the
+// measured ones (W; moments about the foot point), over the detail window
+Figure ForcesFigure(const LogData& log, const std::optional<TimeWindow>& window) {
+  const bool mpc = log.HasPrefix("mpc_left_") || log.HasPrefix("mpc_right_");
+  std::string title = mpc ? "ground forces and moments per foot, MPC and measured (W, moments "
+                            "about the foot point)"
+                          : "measured ground reaction forces and moments per foot (W, moments "
+                            "about the foot point)";
+  if (window) {
+    title += ", t in [" + FormatNumber(window->t0) + ", " + FormatNumber(window->t1) + "] s";
   }
-  if (mpc) {
-    for (const char* axis : {"y", "z", "x"}) {
-      const std::string a = axis;
-      Panel panel{"M" + a, "M" + a + " [N m]", {}};
-      for (int side = 0; side < 2; ++side) {
-        const std::string s = kSideNames[side];
-        AddColumnCurve(cols, "mpc_" + s + "_M" + a + "_Nm", s + " MPC",
-                       side == 0 ? kStyleLeft : kStyleRight, &panel);
-      }
+  Figure figure{"forces.png", title, {}, 0, window};
+  struct Component {
+    std::string mpc;       // MPC column suffix
+    std::string measured;  // measured column suffix
+    std::string name;
+    std::string unit;
+  };
+  const Component components[] = {
+      {"Fx_N", "grf_x_N", "Fx", "N"},    {"Fy_N", "grf_y_N", "Fy", "N"},
+      {"Fz_N", "grf_z_N", "Fz", "N"},    {"Mx_Nm", "grm_x_Nm", "Mx", "N m"},
+      {"My_Nm", "grm_y_Nm", "My", "N m"}, {"Mz_Nm", "grm_z_Nm", "Mz", "N m"}};
+  for (int side = 0; side < kNumLegs; ++side) {
+    const std::string s = kSideNames[side];
+    for (const Component& c : components) {
+      Panel panel{s + " foot " + c.name, c.name + " [" + c.unit + "]", {}};
+      if (mpc) AddColumnCurve(log, "mpc_" + s + "_" + c.mpc, "MPC", kStyleLeft, &panel);
+      AddColumnCurve(log, s + "_" + c.measured, "measured", mpc ? kStyleMeasured : kStyleLeft,
+                     &panel);
+      if (log.Has(s + "_" + c.measured)) panel.curves.back().touchdown_spikes = true;
       AddPanel(std::move(panel), &figure);
     }
   }
+  // one column per foot when both have the same panels
+  const int n = static_cast<int>(figure.panels.size());
+  if (n % 2 == 0 && n > 0) figure.rows = n / 2;
   return figure;
 }
 
@@ -213,11 +311,11 @@ double PeakTorque(const PlotOptions& options, const char* suffix) {
 }
 
 // one panel per joint suffix with both sides' torques; false when no column has data
-bool AddJointPanel(const ColumnSet& cols, const std::string& prefix, const char* suffix,
+bool AddJointPanel(const LogData& log, const std::string& prefix, const char* suffix,
                    const PlotOptions& options, Figure* figure) {
   Panel panel{suffix, "torque [N m]", {}};
   for (int side = 0; side < kNumLegs; ++side) {
-    AddColumnCurve(cols, prefix + model::SidedName(side, suffix) + "_Nm", kSideNames[side],
+    AddColumnCurve(log, prefix + model::SidedName(side, suffix) + "_Nm", kSideNames[side],
                    side == 0 ? kStyleLeft : kStyleRight, &panel);
   }
   if (!HasData(panel)) return false;
@@ -228,18 +326,18 @@ bool AddJointPanel(const ColumnSet& cols, const std::string& prefix, const char*
 }
 
 // (c) commanded (before saturation) joint torques with the peak limits
-Figure TorquesFigure(const ColumnSet& cols, const PlotOptions& options) {
-  const bool commanded = cols.HasPrefix("tau_cmd_");
+Figure TorquesFigure(const LogData& log, const PlotOptions& options) {
+  const bool commanded = log.HasPrefix("tau_cmd_");
   const std::string prefix = commanded ? "tau_cmd_" : "tau_";
   Figure figure{"torques.png",
                 commanded ? "commanded joint torques (before saturation)" : "applied joint torques",
                 {}};
   for (const char* joint : model::kLegJointSuffixes) {
-    AddJointPanel(cols, prefix, joint, options, &figure);
+    AddJointPanel(log, prefix, joint, options, &figure);
   }
   const int num_leg_panels = static_cast<int>(figure.panels.size());
   for (const char* joint : model::kArmJointSuffixes) {
-    AddJointPanel(cols, prefix, joint, options, &figure);
+    AddJointPanel(log, prefix, joint, options, &figure);
   }
   // legs in the left column, arms (humanoid) in the right one
   if (static_cast<int>(figure.panels.size()) > num_leg_panels && num_leg_panels > 0) {
@@ -248,42 +346,56 @@ Figure TorquesFigure(const ColumnSet& cols, const PlotOptions& options) {
   return figure;
 }
 
+// an angle column drawn unwrapped (the log keeps angles in (-pi, pi])
+Curve UnwrappedCurve(const LogData& log, const std::string& name, const std::string& title,
+                     int style) {
+  Curve curve{"(unwrap(column(" + Col(name) + ")))", 0.0, title, style};
+  curve.samples = Unwrapped(log.Samples(name));
+  return curve;
+}
+
 // (d) yaw rate against the command, yaw against the reference
-Figure YawFigure(const ColumnSet& cols) {
+Figure YawFigure(const LogData& log) {
   Figure figure{"yaw.png", "yaw rate and heading", {}};
   Panel rate{"yaw rate", "yaw rate [rad/s]", {}};
-  if (cols.Has("yaw_rate_W_radps")) {
-    AddColumnCurve(cols, "yaw_rate_W_radps", "yaw rate (W z)", kStyleLeft, &rate);
-  } else if (cols.HasAll({"roll_rad", "pitch_rad", "wx_B_radps", "wy_B_radps", "wz_B_radps"})) {
+  if (log.Has("yaw_rate_W_radps")) {
+    AddColumnCurve(log, "yaw_rate_W_radps", "yaw rate (W z)", kStyleLeft, &rate);
+  } else if (log.HasAll({"roll_rad", "pitch_rad", "wx_B_radps", "wy_B_radps", "wz_B_radps"})) {
     // z row of R_WB (Z-Y-X Euler) times w_B: (R_WB w_B).z
-    rate.curves.push_back(
-        {"(-sin(column(\"pitch_rad\"))*column(\"wx_B_radps\")"
-         " + sin(column(\"roll_rad\"))*cos(column(\"pitch_rad\"))*column(\"wy_B_radps\")"
-         " + cos(column(\"roll_rad\"))*cos(column(\"pitch_rad\"))*column(\"wz_B_radps\"))",
-         0.0, "yaw rate (W z, from w_B)", kStyleLeft});
+    Curve curve{"(-sin(column(\"pitch_rad\"))*column(\"wx_B_radps\")"
+                " + sin(column(\"roll_rad\"))*cos(column(\"pitch_rad\"))*column(\"wy_B_radps\")"
+                " + cos(column(\"roll_rad\"))*cos(column(\"pitch_rad\"))*column(\"wz_B_radps\"))",
+                0.0, "yaw rate (W z, from w_B)", kStyleLeft};
+    curve.samples = log.Derived(
+        {"roll_rad", "pitch_rad", "wx_B_radps", "wy_B_radps", "wz_B_radps"},
+        [](const std::vector<double>& v) {
+          return -std::sin(v[1]) * v[2] + std::sin(v[0]) * std::cos(v[1]) * v[3] +
+                 std::cos(v[0]) * std::cos(v[1]) * v[4];
+        });
+    rate.curves.push_back(std::move(curve));
   } else {
-    AddColumnCurve(cols, "wz_B_radps", "wz_B (approx. yaw rate)", kStyleLeft, &rate);
+    AddColumnCurve(log, "wz_B_radps", "wz_B (approx. yaw rate)", kStyleLeft, &rate);
   }
   if (HasData(rate)) {
-    AddColumnCurve(cols, "cmd_yaw_rate_radps", "command", kStyleCommand, &rate);
+    AddColumnCurve(log, "cmd_yaw_rate_radps", "command", kStyleCommand, &rate);
   }
   AddPanel(std::move(rate), &figure);
   Panel heading{"yaw (unwrapped)", "yaw [rad]", {}};
-  if (cols.Has("yaw_rad")) heading.curves.push_back({"(unwrap(column(\"yaw_rad\")))", 0.0, "yaw", kStyleLeft});
-  if (cols.Has("yaw_ref_rad") && HasData(heading)) {
-    heading.curves.push_back({"(unwrap(column(\"yaw_ref_rad\")))", 0.0, "reference", kStyleReference});
+  if (log.Has("yaw_rad")) heading.curves.push_back(UnwrappedCurve(log, "yaw_rad", "yaw", kStyleLeft));
+  if (log.Has("yaw_ref_rad") && HasData(heading)) {
+    heading.curves.push_back(UnwrappedCurve(log, "yaw_ref_rad", "reference", kStyleReference));
   }
   AddPanel(std::move(heading), &figure);
   return figure;
 }
 
 // (f) external force: the applied push (ground truth) and the controller's observer estimate
-Figure ExternalForceFigure(const ColumnSet& cols) {
+Figure ExternalForceFigure(const LogData& log) {
   Figure figure{"external.png", "external force on the robot: applied push and estimate (W)", {}};
   for (const std::string a : {"x", "y", "z"}) {
     Panel panel{"F" + a, "F" + a + " [N]", {}};
-    AddColumnCurve(cols, "push_f" + a + "_W_N", "applied push", kStyleReference, &panel);
-    AddColumnCurve(cols, "ext_f" + a + "_W_N", "observer estimate", kStyleLeft, &panel);
+    AddColumnCurve(log, "push_f" + a + "_W_N", "applied push", kStyleReference, &panel);
+    AddColumnCurve(log, "ext_f" + a + "_W_N", "observer estimate", kStyleLeft, &panel);
     AddPanel(std::move(panel), &figure);
   }
   return figure;
@@ -291,8 +403,8 @@ Figure ExternalForceFigure(const ColumnSet& cols) {
 
 // shades the intervals where the estimator has gone without a VIO sample for longer than
 // kVioDropoutAge (behind the curves: call before adding them)
-void AddVioDropouts(const ColumnSet& cols, bool with_title, Panel* panel) {
-  if (!cols.Has("est_vio_age_s")) return;
+void AddVioDropouts(const LogData& log, bool with_title, Panel* panel) {
+  if (!log.Has("est_vio_age_s")) return;
   panel->curves.push_back({"(column(\"est_vio_age_s\") > " + FormatNumber(kVioDropoutAge) +
                                " ? 1 : 0)",
                            0.0,
@@ -302,11 +414,11 @@ void AddVioDropouts(const ColumnSet& cols, bool with_title, Panel* panel) {
 
 // marks the ticks where the estimator flags a foot as slipping (bottom of the panel: the
 // legend covers the top)
-void AddSlipMarks(const ColumnSet& cols, bool with_title, Panel* panel) {
+void AddSlipMarks(const LogData& log, bool with_title, Panel* panel) {
   for (int side = 0; side < kNumLegs; ++side) {
     const std::string s = kSideNames[side];
     const std::string name = "est_" + s + "_slip";
-    if (!cols.Has(name)) continue;
+    if (!log.Has(name)) continue;
     panel->curves.push_back({"(column(" + Col(name) + ") > 0.5 ? " + (side == 0 ? "0.06" : "0.02") +
                                  " : NaN)",
                              0.0, with_title ? s + " slip" : "",
@@ -317,41 +429,43 @@ void AddSlipMarks(const ColumnSet& cols, bool with_title, Panel* panel) {
 // a panel of one quantity's estimate against its truth (dashed, over the estimate) on the
 // shaded VIO dropouts; no curves when either column is missing. unwrap: angles in (-pi, pi]
 // drawn unwrapped. legend: name the dropouts (the slips instead on a panel with slip marks)
-Panel EstimatePanel(const ColumnSet& cols, const std::string& title, const std::string& ylabel,
+Panel EstimatePanel(const LogData& log, const std::string& title, const std::string& ylabel,
                     const std::string& estimate, const std::string& truth, bool unwrap,
                     bool slips, bool legend) {
   Panel panel{title, ylabel, {}};
-  if (!cols.Has(estimate) || !cols.Has(truth)) return panel;
-  AddVioDropouts(cols, legend && !slips, &panel);
-  if (slips) AddSlipMarks(cols, legend, &panel);
-  auto y = [&](const std::string& name) {
-    return unwrap ? "(unwrap(column(" + Col(name) + ")))" : Col(name);
-  };
-  panel.curves.push_back({y(estimate), 0.0, "estimate", kStyleLeft});
-  panel.curves.push_back({y(truth), 0.0, "truth", kStyleReference});
+  if (!log.Has(estimate) || !log.Has(truth)) return panel;
+  AddVioDropouts(log, legend && !slips, &panel);
+  if (slips) AddSlipMarks(log, legend, &panel);
+  if (unwrap) {
+    panel.curves.push_back(UnwrappedCurve(log, estimate, "estimate", kStyleLeft));
+    panel.curves.push_back(UnwrappedCurve(log, truth, "truth", kStyleReference));
+  } else {
+    AddColumnCurve(log, estimate, "estimate", kStyleLeft, &panel);
+    AddColumnCurve(log, truth, "truth", kStyleReference, &panel);
+  }
   return panel;
 }
 
 // (g) the controller's state estimate against the ground truth, with the VIO dropouts and
 // the slip flags; only for runs on the estimator (est_vio_age_s has data; it is NaN when the
 // controller reads ground truth)
-Figure EstimatorFigure(const ColumnSet& cols) {
+Figure EstimatorFigure(const LogData& log) {
   Figure figure{"estimator.png", "state estimate against ground truth (W)", {}, 3};
-  if (!cols.Has("est_vio_age_s")) return figure;
+  if (!log.Has("est_vio_age_s")) return figure;
   // filled column by column: one column per axis, position / velocity / attitude as rows
   const char* axes[] = {"x", "y", "z"};
   const char* angles[] = {"roll", "pitch", "yaw"};
   for (int i = 0; i < 3; ++i) {
     const std::string a = axes[i];
     const std::string angle = angles[i];
-    AddPanel(EstimatePanel(cols, "trunk " + a, a + " [m]", "est_trunk_" + a + "_m",
+    AddPanel(EstimatePanel(log, "trunk " + a, a + " [m]", "est_trunk_" + a + "_m",
                            "trunk_" + a + "_m", false, false, i == 0),
              &figure);
-    AddPanel(EstimatePanel(cols, "trunk velocity v" + a + " (W)", "v" + a + " [m/s]",
+    AddPanel(EstimatePanel(log, "trunk velocity v" + a + " (W)", "v" + a + " [m/s]",
                            "est_trunk_v" + a + "_W_mps", "trunk_v" + a + "_W_mps", false, true,
                            i == 0),
              &figure);
-    AddPanel(EstimatePanel(cols, "trunk " + angle + (i == 2 ? " (unwrapped)" : ""),
+    AddPanel(EstimatePanel(log, "trunk " + angle + (i == 2 ? " (unwrapped)" : ""),
                            angle + " [rad]", "est_" + angle + "_rad", angle + "_rad", i == 2,
                            false, false),
              &figure);
@@ -360,19 +474,76 @@ Figure EstimatorFigure(const ColumnSet& cols) {
 }
 
 // (e) trunk roll and pitch
-Figure AttitudeFigure(const ColumnSet& cols) {
+Figure AttitudeFigure(const LogData& log) {
   Figure figure{"attitude.png", "trunk attitude", {}};
   Panel roll{"roll", "roll [rad]", {}};
-  AddColumnCurve(cols, "roll_rad", "roll", kStyleLeft, &roll);
+  AddColumnCurve(log, "roll_rad", "roll", kStyleLeft, &roll);
   AddPanel(std::move(roll), &figure);
   Panel pitch{"pitch", "pitch [rad]", {}};
-  AddColumnCurve(cols, "pitch_rad", "pitch", kStyleRight, &pitch);
+  AddColumnCurve(log, "pitch_rad", "pitch", kStyleRight, &pitch);
   AddPanel(std::move(pitch), &figure);
   return figure;
 }
 
+// what every panel of a figure marks: the log's pushes and the scenario's payload events
+struct Marks {
+  std::vector<PushWindow> pushes;
+  std::vector<PayloadMark> payloads;
+};
+
+// the log's time span; none without time values
+std::optional<TimeWindow> LogSpan(const CsvTable& log) {
+  const std::vector<double>* t = log.Column("t_s");
+  if (t == nullptr) return std::nullopt;
+  double t0 = std::numeric_limits<double>::infinity();
+  double t1 = -t0;
+  for (double v : *t) {
+    if (!std::isfinite(v)) continue;
+    t0 = std::min(t0, v);
+    t1 = std::max(t1, v);
+  }
+  if (!(t0 <= t1)) return std::nullopt;
+  return TimeWindow{t0, t1};
+}
+
+// the y range of a panel over the rows with t in [x0, x1]: the union of its data curves'
+// robust ranges and its constants, with margins; none when no curve has known samples
+std::optional<std::array<double, 2>> PanelRange(const Panel& panel,
+                                                const std::vector<double>* time, double x0,
+                                                double x1) {
+  if (time == nullptr) return std::nullopt;
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  bool any = false;
+  std::vector<double> window;
+  for (const Curve& curve : panel.curves) {
+    if (curve.on_flags || curve.y.empty() || curve.samples.size() != time->size()) continue;
+    window.clear();
+    for (size_t r = 0; r < time->size(); ++r) {
+      if ((*time)[r] >= x0 && (*time)[r] <= x1) window.push_back(curve.samples[r]);
+    }
+    // measured contact curves without their touchdown spikes; the others whole
+    const std::optional<std::array<double, 2>> range =
+        curve.touchdown_spikes ? RobustRange(window) : RobustRange(window, 1, 0.0, 100.0);
+    if (!range) continue;
+    lo = std::min(lo, (*range)[0]);
+    hi = std::max(hi, (*range)[1]);
+    any = true;
+  }
+  if (!any) return std::nullopt;
+  for (const Curve& curve : panel.curves) {
+    if (!curve.y.empty()) continue;
+    lo = std::min(lo, curve.constant);
+    hi = std::max(hi, curve.constant);
+  }
+  // a flat curve still gets a visible span around its value
+  double span = hi - lo;
+  if (span < 1e-9) span = std::max(1e-3, 0.2 * std::abs(hi));
+  return std::array<double, 2>{lo - kMarginBelow * span, hi + kMarginAbove * span};
+}
+
 void WriteFigure(const Figure& figure, const std::string& title, const PlotOptions& options,
-                 std::ostringstream* out) {
+                 const CsvTable* table, const Marks& marks, std::ostringstream* out) {
   const int n = static_cast<int>(figure.panels.size());
   const int cols = figure.rows > 0 ? (n + figure.rows - 1) / figure.rows : (n <= 3 ? 1 : 2);
   const int rows = figure.rows > 0 ? figure.rows : (n + cols - 1) / cols;
@@ -382,15 +553,70 @@ void WriteFigure(const Figure& figure, const std::string& title, const PlotOptio
   s << "eval sprintf(\"set terminal %s size %d,%d\", hector_terminal, " << options.width_px << ", "
     << height << ")\n";
   s << "set output " << Quote(figure.file) << "\n";
+  // x range: the figure's window, else the whole log
+  const std::optional<TimeWindow> span =
+      figure.window ? figure.window
+                    : (table != nullptr ? LogSpan(*table) : std::optional<TimeWindow>{});
+  const double x0 = span ? span->t0 : -std::numeric_limits<double>::infinity();
+  const double x1 = span ? span->t1 : std::numeric_limits<double>::infinity();
+  if (figure.window) {
+    s << "set xrange [" << FormatNumber(x0) << ":" << FormatNumber(x1) << "]\n";
+  }
+  // the marks inside the x range, on every panel: pushes shaded, payload events as lines
+  std::vector<const PushWindow*> pushes;
+  for (const PushWindow& p : marks.pushes) {
+    if (p.t1 < x0 || p.t0 > x1) continue;
+    pushes.push_back(&p);
+    s << "set object " << pushes.size() << " rect from " << FormatNumber(std::max(p.t0, x0))
+      << ", graph 0 to " << FormatNumber(std::min(p.t1, x1))
+      << ", graph 1 behind fc rgb \"#f2b84b\" fs transparent solid 0.35 noborder\n";
+  }
+  struct Event {
+    double t;
+    std::string label;
+  };
+  std::vector<Event> events;
+  for (const PayloadMark& p : marks.payloads) {
+    const std::string mass = FormatNumber(p.mass) + " kg";
+    if (p.t_pick >= x0 && p.t_pick <= x1) events.push_back({p.t_pick, "pick " + mass});
+    if (p.t_drop >= x0 && p.t_drop <= x1) events.push_back({p.t_drop, "drop " + mass});
+  }
+  for (size_t i = 0; i < events.size(); ++i) {
+    s << "set arrow " << i + 1 << " from first " << FormatNumber(events[i].t)
+      << ", graph 0 to first " << FormatNumber(events[i].t) << ", graph 1 nohead back ls "
+      << kStylePayload << "\n";
+  }
   s << "set multiplot layout " << rows << "," << cols << " columnsfirst title "
     << Quote(title + ": " + figure.title) << " font \",14\"\n";
+  const std::vector<double>* time = table != nullptr ? table->Column("t_s") : nullptr;
   for (int i = 0; i < n; ++i) {
     const Panel& panel = figure.panels[static_cast<size_t>(i)];
+    // the marks' labels and legend entries on the first panel only
+    const bool first_panel = i == 0;
+    if (first_panel) {
+      int label = 0;
+      for (const PushWindow* p : pushes) {
+        s << "set label " << ++label << " " << Quote(PushLabel(*p)) << " at first "
+          << FormatNumber(std::max(p->t0, x0))
+          << ", graph 0.05 left offset 0.3,0 font \",8\" tc rgb \"#9a5b00\" front\n";
+      }
+      for (const Event& e : events) {
+        s << "set label " << ++label << " " << Quote(e.label) << " at first "
+          << FormatNumber(e.t)
+          << ", graph 0.12 left offset 0.3,0 font \",8\" tc rgb \"#2a7f2a\" front\n";
+      }
+    }
     // time label under the bottom panel of each column only
     const bool bottom = i % rows == rows - 1 || i == n - 1;
     s << (bottom ? "set xlabel \"t [s]\"\n" : "unset xlabel\n");
     s << "set title " << Quote(panel.title) << "\n";
     s << "set ylabel " << Quote(panel.ylabel) << "\n";
+    // y range from the data in the x range, robust to touchdown spikes
+    const std::optional<std::array<double, 2>> range = PanelRange(panel, time, x0, x1);
+    if (range) {
+      s << "set yrange [" << FormatNumber((*range)[0]) << ":" << FormatNumber((*range)[1])
+        << "]\n";
+    }
     const bool flags = HasFlagCurve(panel);
     if (flags) s << "set y2range [0:1]\nunset y2tics\n";
     s << "plot ";
@@ -408,10 +634,86 @@ void WriteFigure(const Figure& figure, const std::string& title, const PlotOptio
         << curve.style << " "
         << (curve.title.empty() ? std::string("notitle") : "title " + Quote(curve.title));
     }
+    if (first_panel && !pushes.empty()) {
+      s << ", \\\n     keyentry with boxes ls " << kStylePush << " title \"push\"";
+    }
+    if (first_panel && !events.empty()) {
+      s << ", \\\n     keyentry with lines ls " << kStylePayload << " title \"payload\"";
+    }
     s << "\n";
+    if (first_panel && (!pushes.empty() || !events.empty())) s << "unset label\n";
+    if (range) s << "set autoscale y\n";
     if (flags) s << "set autoscale y2\n";
   }
-  s << "unset multiplot\nset output\n";
+  s << "unset multiplot\n";
+  if (!pushes.empty()) s << "unset object\n";
+  if (!events.empty()) s << "unset arrow\n";
+  if (figure.window) s << "set autoscale xfix\n";
+  s << "set output\n";
+}
+
+// the script for the log's columns with data, with the values when table is not null
+PlotScript BuildScript(const std::vector<std::string>& columns, const CsvTable* table,
+                       const std::string& title, const PlotOptions& options) {
+  const LogData log(columns, table);
+  PlotScript script;
+  if (!log.Has("t_s")) return script;
+  std::ostringstream s;
+  s << "# HECTOR run figures (src/hector/scenario/plots.cc), drawn from log.csv.\n"
+       "# Edit and rerun in this folder: gnuplot plots.gp\n"
+       "set encoding utf8\n"
+       "set datafile separator comma\n"
+       "# pngcairo when available (Debian gnuplot-nox has it), else libgd png\n"
+       "hector_terminal = strstrt(GPVAL_TERMINALS, \"pngcairo\") > 0 ? "
+       "\"pngcairo noenhanced font 'Sans,10'\" : \"png noenhanced\"\n"
+       "# colours: left/x/MPC, right/y, z, reference, command, peak, 90 % of peak\n"
+       "set style line 1 lc rgb \"#0072bd\" lw 2\n"
+       "set style line 2 lc rgb \"#d95319\" lw 2\n"
+       "set style line 3 lc rgb \"#77ac30\" lw 2\n"
+       "set style line 4 lc rgb \"#000000\" lw 1.5 dt 2\n"
+       "set style line 5 lc rgb \"#7e2f8e\" lw 1.5 dt 4\n"
+       "set style line 6 lc rgb \"#c00000\" lw 1.5 dt 2\n"
+       "set style line 7 lc rgb \"#909090\" lw 1 dt 3\n"
+       "# VIO dropout shading, left and right slip marks\n"
+       "set style line 10 lc rgb \"#e0a0a0\" lw 0\n"
+       "set style line 11 lc rgb \"#0072bd\" pt 7 ps 0.4\n"
+       "set style line 12 lc rgb \"#d95319\" pt 7 ps 0.4\n"
+       "# measured ground force or moment (beside the MPC's), push window, payload event\n"
+       "set style line 13 lc rgb \"#d95319\" lw 1.2\n"
+       "set style line 14 lc rgb \"#f2b84b\"\n"
+       "set style line 15 lc rgb \"#2a7f2a\" lw 1.5 dt 2\n"
+       "set style fill transparent solid 0.35 noborder\n"
+       "set grid xtics ytics lt 1 lc rgb \"#dddddd\" lw 1\n"
+       "# legends in one row at the top of each panel, above the curves (headroom of the\n"
+       "# y range)\n"
+       "set key inside top right horizontal maxcols 8 opaque samplen 3 width 1 font \",9\"\n"
+       "set offsets 0, 0, graph 0.2, graph 0.03\n"
+       "set autoscale xfix\n"
+       "set lmargin 10\n"
+       "set samples 200\n"
+       "# unwraps an angle column along a curve (the log keeps yaw in (-pi, pi])\n"
+       "uw_offset = 0; uw_prev = 0; uw_step = 0\n"
+       "unwrap(a) = (column(0) == 0 ? (uw_offset = 0, uw_prev = a) : 0, uw_step = a - uw_prev, "
+       "uw_offset = uw_offset + (uw_step > pi ? -2*pi : (uw_step < -pi ? 2*pi : 0)), "
+       "uw_prev = a, a + uw_offset)\n";
+  Marks marks;
+  std::optional<TimeWindow> detail = options.detail_window;
+  if (table != nullptr) {
+    marks.pushes = PushWindows(*table);
+    detail = DetailWindow(*table, options);
+  }
+  marks.payloads = options.payloads;
+  const Figure figures[] = {ComFigure(log),      ForcesFigure(log, detail),
+                            TorquesFigure(log, options), YawFigure(log),
+                            AttitudeFigure(log), ExternalForceFigure(log),
+                            EstimatorFigure(log)};
+  for (const Figure& figure : figures) {
+    if (figure.panels.empty()) continue;
+    WriteFigure(figure, title, options, table, marks, &s);
+    script.figures.push_back(figure.file);
+  }
+  script.text = s.str();
+  return script;
 }
 
 }  // namespace
@@ -426,6 +728,107 @@ PlotOptions PlotOptionsFor(const model::RobotModel& robot, const std::string& ti
   return options;
 }
 
+PlotOptions PlotOptionsFor(const model::RobotModel& robot, const ScenarioConfig& scenario) {
+  PlotOptions options = PlotOptionsFor(robot, scenario.name);
+  if (scenario.plot_window) {
+    options.detail_window = TimeWindow{(*scenario.plot_window)[0], (*scenario.plot_window)[1]};
+  }
+  for (const PayloadConfig& p : scenario.payloads) {
+    options.payloads.push_back({p.t_pick, p.t_drop, p.mass});
+  }
+  return options;
+}
+
+std::vector<PushWindow> PushWindows(const CsvTable& log) {
+  std::vector<PushWindow> out;
+  const std::vector<double>* t = log.Column("t_s");
+  const std::vector<double>* f[3] = {log.Column("push_fx_W_N"), log.Column("push_fy_W_N"),
+                                     log.Column("push_fz_W_N")};
+  if (t == nullptr || f[0] == nullptr || f[1] == nullptr || f[2] == nullptr) return out;
+  bool open = false;
+  for (size_t r = 0; r < t->size(); ++r) {
+    Vec3 force((*f[0])[r], (*f[1])[r], (*f[2])[r]);
+    if (!force.allFinite()) force.setZero();
+    const bool pushing = force.norm() > 1e-9;
+    if (pushing && !open) {
+      out.push_back({(*t)[r], (*t)[r], force});
+      open = true;
+    }
+    if (open) {
+      out.back().t1 = (*t)[r];
+      if (force.norm() > out.back().peak_W.norm()) out.back().peak_W = force;
+    }
+    if (!pushing) open = false;
+  }
+  return out;
+}
+
+std::string PushLabel(const PushWindow& push) {
+  const double norm = push.peak_W.norm();
+  std::string direction;
+  const char* axes[] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(push.peak_W(i)) > 0.3 * norm) {
+      direction += push.peak_W(i) > 0.0 ? '+' : '-';
+      direction += axes[i];
+    }
+  }
+  char buffer[48];
+  std::snprintf(buffer, sizeof(buffer), "push %.0f N %s", norm, direction.c_str());
+  return buffer;
+}
+
+std::optional<TimeWindow> DetailWindow(const CsvTable& log, const PlotOptions& options) {
+  if (options.detail_window) return options.detail_window;
+  const std::optional<TimeWindow> span = LogSpan(log);
+  if (!span) return std::nullopt;
+  const double length = std::min(options.detail_window_s, span->t1 - span->t0);
+  if (!(length > 0.0)) return std::nullopt;
+  // the first push or payload event in the log, else the middle of the run
+  double event = std::numeric_limits<double>::infinity();
+  for (const PushWindow& p : PushWindows(log)) event = std::min(event, p.t0);
+  for (const PayloadMark& p : options.payloads) {
+    for (double t : {p.t_pick, p.t_drop}) {
+      if (t >= span->t0 && t <= span->t1) event = std::min(event, t);
+    }
+  }
+  double t0 = std::isfinite(event) ? event - kDetailLead : 0.5 * (span->t0 + span->t1 - length);
+  t0 = std::floor(t0 * 10.0 + 1e-6) / 10.0;  // on a 0.1 s grid
+  t0 = std::clamp(t0, span->t0, span->t1 - length);
+  return TimeWindow{t0, t0 + length};
+}
+
+std::optional<std::array<double, 2>> RobustRange(std::span<const double> samples,
+                                                 int spike_width, double low_percentile,
+                                                 double high_percentile) {
+  std::vector<double> finite;
+  finite.reserve(samples.size());
+  for (double v : samples) {
+    if (std::isfinite(v)) finite.push_back(v);
+  }
+  if (finite.empty()) return std::nullopt;
+  // running median over spike_width samples (shorter at the ends)
+  const int half = std::max(0, spike_width / 2);
+  const int n = static_cast<int>(finite.size());
+  std::vector<double> filtered(finite.size());
+  std::vector<double> around;
+  for (int i = 0; i < n; ++i) {
+    const int begin = std::max(0, i - half);
+    const int end = std::min(n, i + half + 1);
+    around.assign(finite.begin() + begin, finite.begin() + end);
+    auto middle = around.begin() + static_cast<std::ptrdiff_t>(around.size() / 2);
+    std::nth_element(around.begin(), middle, around.end());
+    filtered[static_cast<size_t>(i)] = *middle;
+  }
+  // percentiles of the filtered samples (nearest rank)
+  std::sort(filtered.begin(), filtered.end());
+  const auto at = [&](double percentile) {
+    const double q = std::clamp(percentile, 0.0, 100.0) / 100.0;
+    return filtered[static_cast<size_t>(std::llround(q * (n - 1)))];
+  };
+  return std::array<double, 2>{at(low_percentile), at(high_percentile)};
+}
+
 std::string PlotTitle(const PlotOptions& options, const std::string& run_dir) {
   if (!options.title.empty()) return options.title;
   fs::path path = fs::path(run_dir).lexically_normal();
@@ -434,57 +837,14 @@ std::string PlotTitle(const PlotOptions& options, const std::string& run_dir) {
   return folder.empty() || folder == "." ? std::string("run") : folder;
 }
 
+PlotScript BuildPlotScript(const CsvTable& log, const std::string& title,
+                           const PlotOptions& options) {
+  return BuildScript(ColumnsWithData(log), &log, title, options);
+}
+
 PlotScript BuildPlotScript(const std::vector<std::string>& columns, const std::string& title,
                            const PlotOptions& options) {
-  const ColumnSet cols(columns);
-  PlotScript script;
-  if (!cols.Has("t_s")) return script;
-  std::ostringstream s;
-  s << "# HECTOR run figures (src/hector/scenario/plots.cc), drawn from log.csv.\n"
-       "# Edit and rerun in this folder: gnuplot plots.gp\n"
-       "set encoding utf8\n"
-       "set datafile separator comma\n"
-       "# pngcairo when available (Debian gnuplot-nox has it), else libgd png\n"
-       "hector_terminal = strstrt(GPVAL_TERMINALS, \"pngcairo\") > 0 ? "
-       "\"pngcairo noenhanced font 'Sans,10'\" : \"png noenhanced\"\n"
-       "# colours: left/x, right/y, z, reference, command, peak, 90 % of peak, measured\n"
-       "set style line 1 lc rgb \"#0072bd\" lw 2\n"
-       "set style line 2 lc rgb \"#d95319\" lw 2\n"
-       "set style line 3 lc rgb \"#77ac30\" lw 2\n"
-       "set style line 4 lc rgb \"#000000\" lw 1.5 dt 2\n"
-       "set style line 5 lc rgb \"#7e2f8e\" lw 1.5 dt 4\n"
-       "set style line 6 lc rgb \"#c00000\" lw 1.5 dt 2\n"
-       "set style line 7 lc rgb \"#909090\" lw 1 dt 3\n"
-       "set style line 8 lc rgb \"#8fc1e6\" lw 1\n"
-       "set style line 9 lc rgb \"#f0b497\" lw 1\n"
-       "# VIO dropout shading, left and right slip marks\n"
-       "set style line 10 lc rgb \"#e0a0a0\" lw 0\n"
-       "set style line 11 lc rgb \"#0072bd\" pt 7 ps 0.4\n"
-       "set style line 12 lc rgb \"#d95319\" pt 7 ps 0.4\n"
-       "set style fill transparent solid 0.35 noborder\n"
-       "set grid xtics ytics lt 1 lc rgb \"#dddddd\" lw 1\n"
-       "# legends in one row at the top of each panel, above the curves (headroom of the\n"
-       "# autoscaled y range)\n"
-       "set key inside top right horizontal maxcols 8 opaque samplen 3 width 1 font \",9\"\n"
-       "set offsets 0, 0, graph 0.2, graph 0.03\n"
-       "set autoscale xfix\n"
-       "set lmargin 10\n"
-       "set samples 200\n"
-       "# unwraps an angle column along a curve (the log keeps yaw in (-pi, pi])\n"
-       "uw_offset = 0; uw_prev = 0; uw_step = 0\n"
-       "unwrap(a) = (column(0) == 0 ? (uw_offset = 0, uw_prev = a) : 0, uw_step = a - uw_prev, "
-       "uw_offset = uw_offset + (uw_step > pi ? -2*pi : (uw_step < -pi ? 2*pi : 0)), "
-       "uw_prev = a, a + uw_offset)\n";
-  const Figure figures[] = {ComFigure(cols), ForcesFigure(cols), TorquesFigure(cols, options),
-                            YawFigure(cols), AttitudeFigure(cols), ExternalForceFigure(cols),
-                            EstimatorFigure(cols)};
-  for (const Figure& figure : figures) {
-    if (figure.panels.empty()) continue;
-    WriteFigure(figure, title, options, &s);
-    script.figures.push_back(figure.file);
-  }
-  script.text = s.str();
-  return script;
+  return BuildScript(columns, nullptr, title, options);
 }
 
 std::vector<std::string> WritePlots(const std::string& run_dir, const PlotOptions& options,
@@ -492,12 +852,12 @@ std::vector<std::string> WritePlots(const std::string& run_dir, const PlotOption
   const fs::path dir(run_dir);
   const std::string log_path = (dir / "log.csv").string();
   std::string read_error;
-  const std::vector<std::string> columns = ReadCsvColumnsWithData(log_path, &read_error);
-  if (columns.empty()) {
+  const CsvTable table = ReadCsvTable(log_path, &read_error);
+  if (ColumnsWithData(table).empty()) {
     SetError(error, read_error.empty() ? log_path + ": no column with data" : read_error);
     return {};
   }
-  const PlotScript script = BuildPlotScript(columns, PlotTitle(options, run_dir), options);
+  const PlotScript script = BuildPlotScript(table, PlotTitle(options, run_dir), options);
   if (script.figures.empty()) {
     SetError(error, log_path + ": nothing to plot (needs t_s and at least one plotted column)");
     return {};

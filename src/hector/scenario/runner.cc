@@ -144,6 +144,12 @@ RunConfig LoadRunConfig(const std::string& scenario_path, const LoadOptions& opt
   io::LoadYamlFile(scenario_path, &config);
   io::ApplyOverrides(options.overrides, &config);
   ValidateCommandScript(config.scenario.control.commands, scenario_path);
+  const std::optional<std::array<double, 2>>& window = config.scenario.plot_window;
+  if (window && !((*window)[0] < (*window)[1])) {
+    throw ConfigError(scenario_path, 0, "plot_window",
+                      "needs t0 < t1 [s], got [" + std::to_string((*window)[0]) + ", " +
+                          std::to_string((*window)[1]) + "]");
+  }
   // a trial set's key and values are checked before anything runs (exit 2)
   if (HasTrials(config.scenario)) ExpandTrials(config, scenario_path);
   return config;
@@ -206,7 +212,7 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
   WriteMetricsJson(config, result, result.metrics_path);
   if (options.plots) {
     std::string plot_error;
-    result.plots = WritePlots(out.string(), PlotOptionsFor(loop.robot(), sc.name), &plot_error);
+    result.plots = WritePlots(out.string(), PlotOptionsFor(loop.robot(), sc), &plot_error);
     if (!plot_error.empty()) std::fprintf(stderr, "warning: plots: %s\n", plot_error.c_str());
   }
   return result;

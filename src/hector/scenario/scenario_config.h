@@ -211,6 +211,8 @@ struct ScenarioConfig {
   std::vector<PayloadConfig> payloads;
   int seed = 0;                      // sensor-noise seed; 0 keeps sim.seed
   int log_decimation = 10;           // log one row every N control ticks
+  // s, [t0, t1] of the force and moment figure (plots.h); none: a window chosen from the log
+  std::optional<std::array<double, 2>> plot_window;
   PassCriteria pass;
   TrialsConfig trials;               // none: one run
 
@@ -232,6 +234,10 @@ struct ScenarioConfig {
              Range{0, 1e9});
     a->Visit("log_decimation", &log_decimation, "CSV row every N control ticks",
              Range{1, 1e6});
+    a->Visit("plot_window", &plot_window,
+             "[t0, t1] of the force and moment figure forces.png [s], t0 < t1 (none: 3 s "
+             "from the log, at the first push or payload pick, else mid-run)",
+             Range{0.0, 1e6});
     a->Visit("pass", &pass, "pass criteria (none = not checked)");
     a->Visit("trials", &trials,
              "run the scenario once per value of one key (out/<name>/trial_<value>/)");
