@@ -113,7 +113,7 @@ TEST(ClosedLoopTest, LogRowsAreTheGroundTruthOfTheirTick) {
   ClosedLoop loop(Load("fixtures/stand_pd.yaml", {"log_decimation=1", "duration_s=0.2"}),
                   options);
   const model::RobotModel& robot = loop.robot();
-  std::vector<double> t, com_x, knee_q, knee_tau_cmd;
+  std::vector<double> t, com_x, knee_q, knee_tau_cmd, left_my, right_mx;
   const int knee = robot::LegJointIndex(kLeft, model::kKnee);
   for (int k = 0; k < 100; ++k) {
     ASSERT_TRUE(loop.Step().ok);
@@ -121,15 +121,18 @@ TEST(ClosedLoopTest, LogRowsAreTheGroundTruthOfTheirTick) {
     com_x.push_back(loop.plant().ground_truth().p_WC.x());
     knee_q.push_back(loop.plant().true_q()(knee));
     knee_tau_cmd.push_back(loop.plant().torque_record().commanded(knee));
+    left_my.push_back(loop.plant().ground_truth().contact_moment_W[kLeft].y());
+    right_mx.push_back(loop.plant().ground_truth().contact_moment_W[kRight].x());
   }
   loop.CloseLog();
   std::string error;
   const std::vector<std::string> header = ReadCsvHeader(options.log_path, &error);
   ASSERT_FALSE(header.empty()) << error;
-  // 77 state, command, MPC, external-force and leg-momentum columns, 5 of the ground plane and
-  // the feet's pitch, the MPC's friction coefficient, 16 of the state the controller ran on (estimate, true trunk velocity,
-  // VIO, slip), plus 4 per joint, names from the model
-  EXPECT_EQ(header.size(), 99u + 4u * static_cast<size_t>(robot.num_joints()));
+  // 77 state, command, MPC, external-force and leg-momentum columns, 6 of the measured contact
+  // moments, 5 of the ground plane and the feet's pitch, the MPC's friction coefficient, 16 of
+  // the state the controller ran on (estimate, true trunk velocity, VIO, slip), plus 4 per
+  // joint, names from the model
+  EXPECT_EQ(header.size(), 105u + 4u * static_cast<size_t>(robot.num_joints()));
   EXPECT_EQ(header.front(), "t_s");
   for (int j = 0; j < robot.num_joints(); ++j) {
     const std::string& name = model::JointOf(robot, j).joint_name;
@@ -147,6 +150,9 @@ TEST(ClosedLoopTest, LogRowsAreTheGroundTruthOfTheirTick) {
   const int c_tau = IndexOf(header, "tau_cmd_left_knee_Nm");
   const int c_mpc = IndexOf(header, "mpc_left_Fz_N");
   const int c_cmd = IndexOf(header, "cmd_vx_mps");
+  const int c_left_my = IndexOf(header, "left_grm_y_Nm");
+  const int c_right_mx = IndexOf(header, "right_grm_x_Nm");
+  double max_abs_my = 0.0;
   for (size_t k = 0; k < rows.size(); ++k) {
     ASSERT_EQ(rows[k].size(), header.size());
     EXPECT_NEAR(rows[k][c_t], t[k], 1e-9);
@@ -155,7 +161,12 @@ TEST(ClosedLoopTest, LogRowsAreTheGroundTruthOfTheirTick) {
     EXPECT_NEAR(rows[k][c_tau], knee_tau_cmd[k], 1e-6 * (1.0 + std::abs(knee_tau_cmd[k])));
     EXPECT_TRUE(std::isnan(rows[k][c_mpc])) << "the fixture has no MPC";
     EXPECT_EQ(rows[k][c_cmd], 0.0);
+    EXPECT_NEAR(rows[k][c_left_my], left_my[k], 1e-6 * (1.0 + std::abs(left_my[k])));
+    EXPECT_NEAR(rows[k][c_right_mx], right_mx[k], 1e-6 * (1.0 + std::abs(right_mx[k])));
+    max_abs_my = std::max(max_abs_my, std::abs(left_my[k]));
   }
+  // standing on the foot: the contact moment about the foot point is not identically zero
+  EXPECT_GT(max_abs_my, 0.0);
   // the metrics recorder saw the same ticks
   ASSERT_EQ(loop.recorder().num_samples(), 100);
   EXPECT_NEAR(loop.recorder().sample(99).t, t.back(), 1e-12);

@@ -461,7 +461,8 @@ TEST(PlotsTest, TheWindowLimitsTheForceFiguresXAndYRanges) {
   const std::string forces = FigureSection(script.text, "forces.png");
   EXPECT_TRUE(Contains(forces, "set xrange [4:7]"));
   EXPECT_TRUE(Contains(forces, "t in [4, 7] s"));
-  EXPECT_TRUE(Contains(forces, "set autoscale xfix"));  // the next figures span the run again
+  // the next figures span the run again ("set autoscale xfix" alone keeps the range)
+  EXPECT_TRUE(Contains(forces, "set autoscale x\nset autoscale xfix\n"));
   EXPECT_LT(YRangeOf(forces, "left foot Fz")[1], 400.0);
   // the overview figures span the whole run: the 1000 N is in no other figure's window, and
   // no other figure sets an x range

@@ -648,7 +648,8 @@ void WriteFigure(const Figure& figure, const std::string& title, const PlotOptio
   s << "unset multiplot\n";
   if (!pushes.empty()) s << "unset object\n";
   if (!events.empty()) s << "unset arrow\n";
-  if (figure.window) s << "set autoscale xfix\n";
+  // back to the whole log for the next figure (xfix alone keeps a set range)
+  if (figure.window) s << "set autoscale x\nset autoscale xfix\n";
   s << "set output\n";
 }
 
