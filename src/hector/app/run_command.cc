@@ -27,6 +27,7 @@ struct RunArgs {
   std::string video;      // --video FILE.mp4; empty: none
   double video_fps = 30;  // --video-fps
   std::string video_size = "1280x720";  // --video-size
+  std::vector<double> plot_window;  // s, [T0, T1] of forces.png; empty: the scenario's
 };
 
 // the verdict line "scenario NAME[ trial KEY=VALUE]: PASS" and, unless quiet, the details
@@ -103,6 +104,13 @@ void Run(const RunArgs& args) {
   AddVideo(args, &options);
   scenario::LoadOptions load;
   load.overrides = args.overrides;
+  // --plot-window is the scenario key plot_window (recorded in config.yaml)
+  if (!args.plot_window.empty()) {
+    char value[96];
+    std::snprintf(value, sizeof(value), "plot_window=[%.17g, %.17g]", args.plot_window[0],
+                  args.plot_window[1]);
+    load.overrides.push_back(value);
+  }
   load.config_dir = args.config_dir;
   const scenario::RunConfig config = scenario::LoadRunConfig(args.scenario, load);
   options.out_dir = args.out_dir;
@@ -145,6 +153,11 @@ void AddRunCommand(CLI::App* app) {
                   "Video frames per simulated second: 30 or 60")->capture_default_str();
   cmd->add_option("--video-size", args->video_size, "Video WIDTHxHEIGHT in pixels")
       ->capture_default_str();
+  cmd->add_option("--plot-window", args->plot_window,
+                  "Time window T0 T1 [s] of the force and moment figure forces.png (the "
+                  "scenario key plot_window; default 3 s at the first push or payload pick, "
+                  "else mid-run)")
+      ->expected(2);
   cmd->add_flag("--quiet", args->quiet,
                 "Print only the verdict line (and the error, if any), not the criteria, "
                 "timings and file names");
