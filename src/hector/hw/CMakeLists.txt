@@ -1,0 +1,5 @@
+# hw: the hardware link (issue 17): wire protocol and CRC, sequence tracking, transmission
+# mapping, UDP endpoints, fault injection, telemetry. No MuJoCo, no controller.
+hector_add_library(hw
+  SOURCES crc32.cc protocol.cc
+  DEPS hector_common hector_robot)
