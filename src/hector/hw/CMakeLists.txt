@@ -2,4 +2,5 @@
 # mapping, UDP endpoints, fault injection, telemetry. No MuJoCo, no controller.
 hector_add_library(hw
   SOURCES crc32.cc protocol.cc link_stats.cc udp_link.cc fault_injector.cc transmission.cc
+          telemetry.cc
   DEPS hector_common hector_robot)
