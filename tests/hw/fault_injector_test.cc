@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "common/alloc_counter.h"
@@ -18,7 +20,7 @@ using Datagram = std::array<std::uint8_t, FaultInjector::kMaxDatagram>;
 // offers datagrams 0..n-1 (first byte = index, 1 per period) and collects what comes out,
 // popping at each offer time and at the end
 std::vector<int> PassThrough(FaultInjector* injector, int n, double period = 0.001,
-                     std::vector<std::array<std::uint8_t, 8>>* bodies = nullptr) {
+                             std::vector<std::array<std::uint8_t, 8>>* bodies = nullptr) {
   std::vector<int> out;
   Datagram buffer{};
   const auto pop_all = [&](double now) {
@@ -334,6 +336,29 @@ TEST(SensorFaultInjectorTest, TorqueLossZeroesOneJoint) {
   faults.ApplyToTorque(0.6, &tau);
   EXPECT_EQ(tau[2], 3.0);
   EXPECT_EQ(faults.applied(SensorFaultKind::kTorqueLoss), 2u);
+}
+
+TEST(SensorFaultInjectorTest, BadCommandOnPurposeAndClearAll) {
+  SensorFaultInjector faults;
+  faults.StartBadCommand(5, 1.0, 0.003, std::numeric_limits<double>::quiet_NaN());
+  faults.StartImuSpike(1.0, 1.0);
+  CommandMessage c;
+  c.command.tau_ff.setConstant(2.0);
+  faults.Apply(0.999, &c);
+  EXPECT_EQ(c.command.tau_ff[5], 2.0);
+  faults.Apply(1.001, &c);
+  EXPECT_TRUE(std::isnan(c.command.tau_ff[5]));
+  EXPECT_EQ(c.command.tau_ff[4], 2.0);
+  EXPECT_TRUE(faults.Active(SensorFaultKind::kBadCommand, 1.002));
+  EXPECT_EQ(faults.applied(SensorFaultKind::kBadCommand), 1u);
+  JointVector tau = JointVector::Constant(1.0);
+  faults.ApplyToTorque(1.001, &tau);  // the torque path is after the robot's checks
+  EXPECT_EQ(tau, JointVector::Constant(1.0));
+  faults.ClearAll();
+  EXPECT_FALSE(faults.Active(SensorFaultKind::kBadCommand, 1.002));
+  EXPECT_FALSE(faults.Active(SensorFaultKind::kImuSpike, 1.5));
+  EXPECT_EQ(faults.started(SensorFaultKind::kBadCommand), 1u);
+  EXPECT_EQ(faults.started(SensorFaultKind::kImuSpike), 1u);
 }
 
 }  // namespace

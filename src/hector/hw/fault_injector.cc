@@ -187,6 +187,22 @@ void SensorFaultInjector::StartTorqueLoss(int joint, double t, double duration) 
   ++started_[static_cast<int>(SensorFaultKind::kTorqueLoss)];
 }
 
+void SensorFaultInjector::StartBadCommand(int joint, double t, double duration, double tau_ff) {
+  HECTOR_DEMAND(joint >= 0 && joint < kMaxJoints);
+  bad_command_[joint] = {t, t + duration};
+  bad_tau_ff_[joint] = tau_ff;
+  ++started_[static_cast<int>(SensorFaultKind::kBadCommand)];
+}
+
+void SensorFaultInjector::ClearAll() {
+  imu_ = {};
+  stuck_.fill({});
+  stuck_captured_.fill(false);
+  glitch_.fill({});
+  torque_loss_.fill({});
+  bad_command_.fill({});
+}
+
 void SensorFaultInjector::Apply(double now, StateMessage* state) {
   if (imu_.Contains(now)) {
     state->imu.gyro_B += gyro_offset_B_;
@@ -225,6 +241,13 @@ void SensorFaultInjector::Apply(double now, CommandMessage* command) {
     lost = true;
   }
   if (lost) ++applied_[static_cast<int>(SensorFaultKind::kTorqueLoss)];
+  bool bad = false;
+  for (int j = 0; j < kMaxJoints; ++j) {
+    if (!bad_command_[j].Contains(now)) continue;
+    command->command.tau_ff[j] = bad_tau_ff_[j];
+    bad = true;
+  }
+  if (bad) ++applied_[static_cast<int>(SensorFaultKind::kBadCommand)];
 }
 
 void SensorFaultInjector::ApplyToTorque(double now, JointVector* tau) {
@@ -251,6 +274,8 @@ bool SensorFaultInjector::Active(SensorFaultKind kind, double now) const {
       return any(glitch_);
     case SensorFaultKind::kTorqueLoss:
       return any(torque_loss_);
+    case SensorFaultKind::kBadCommand:
+      return any(bad_command_);
   }
   return false;
 }

@@ -128,6 +128,7 @@ class FaultInjector {
   /// Largest datagram handled (longer ones are cut to this length).
   static constexpr std::size_t kMaxDatagram = kMaxMessageSize + 1;
 
+  /// Allocates max_held datagram slots and seeds the RNG from config.seed.
   explicit FaultInjector(const LinkFaultConfig& config);
 
   /// Offers one datagram at time now: it is dropped, or held (possibly corrupted,
@@ -155,7 +156,9 @@ class FaultInjector {
 
   /// True if a datagram offered at `now` would be dropped by an outage.
   bool InOutage(double now) const;
+  /// What happened to the datagrams offered so far.
   const FaultCounts& counts() const { return counts_; }
+  /// The configuration given at construction.
   const LinkFaultConfig& config() const { return config_; }
 
  private:
@@ -188,22 +191,26 @@ class FaultInjector {
 };
 
 /// Which sensor or actuator fault.
-enum class SensorFaultKind { kImuSpike, kStuckEncoder, kVelocityGlitch, kTorqueLoss };
+/// kBadCommand is not a hardware fault: it writes a bad value into a command on purpose, to
+/// show that the robot-side checks catch it.
+enum class SensorFaultKind { kImuSpike, kStuckEncoder, kVelocityGlitch, kTorqueLoss, kBadCommand };
 inline constexpr EnumName<SensorFaultKind> kSensorFaultKindNames[] = {
     {SensorFaultKind::kImuSpike, "imu_spike"},
     {SensorFaultKind::kStuckEncoder, "stuck_encoder"},
     {SensorFaultKind::kVelocityGlitch, "velocity_glitch"},
-    {SensorFaultKind::kTorqueLoss, "torque_loss"}};
+    {SensorFaultKind::kTorqueLoss, "torque_loss"},
+    {SensorFaultKind::kBadCommand, "bad_command"}};
 /// Name table of SensorFaultKind (common/visit.h).
 constexpr std::span<const EnumName<SensorFaultKind>> EnumNames(SensorFaultKind) {
   return kSensorFaultKindNames;
 }
-inline constexpr int kNumSensorFaultKinds = 4;
+inline constexpr int kNumSensorFaultKinds = 5;
 
 /// Sensor faults on state messages and an actuator fault on commands or applied torques.
 /// Each Start* schedules a fault over [t, t + duration); Apply* edits what passes during it.
 class SensorFaultInjector {
  public:
+  /// No fault active; config gives the default magnitudes.
   explicit SensorFaultInjector(const SensorFaultConfig& config = {}) : config_(config) {}
 
   /// IMU spike: gyro_B and accel_B get these offsets (rad/s, m/s^2, body frame).
@@ -221,11 +228,18 @@ class SensorFaultInjector {
   /// Actuator fault: joint's torque is lost (zero torque at that joint).
   void StartTorqueLoss(int joint, double t, double duration);
 
+  /// Bad command: joint's tau_ff is replaced by `tau_ff` (e.g. NaN, or far above the limit)
+  /// in the commands passing through Apply(now, CommandMessage*).
+  void StartBadCommand(int joint, double t, double duration, double tau_ff);
+  /// Ends every fault (e.g. when the robot is reset to its keyframe); counters are kept.
+  void ClearAll();
+
   /// Applies the sensor faults active at `now` to a state message (the robot's outgoing
   /// state, or the controller's received one).
   void Apply(double now, StateMessage* state);
   /// Applies the actuator fault to a command: tau_ff, kp and kd of the joint set to 0 (in
-  /// damping the robot's own damping still acts: use ApplyToTorque for the torque itself).
+  /// damping the robot's own damping still acts: use ApplyToTorque for the torque itself);
+  /// and the bad-command fault.
   void Apply(double now, CommandMessage* command);
   /// Applies the actuator fault to the joint torques the robot is about to apply (N m).
   void ApplyToTorque(double now, JointVector* tau);
@@ -236,6 +250,7 @@ class SensorFaultInjector {
   std::uint64_t started(SensorFaultKind kind) const { return started_[static_cast<int>(kind)]; }
   /// Messages (or torque vectors) edited, by kind.
   std::uint64_t applied(SensorFaultKind kind) const { return applied_[static_cast<int>(kind)]; }
+  /// The configuration given at construction.
   const SensorFaultConfig& config() const { return config_; }
 
  private:
@@ -254,6 +269,8 @@ class SensorFaultInjector {
   std::array<Window, kMaxJoints> glitch_{};
   JointVector glitch_offset_ = JointVector::Zero();
   std::array<Window, kMaxJoints> torque_loss_{};
+  std::array<Window, kMaxJoints> bad_command_{};
+  JointVector bad_tau_ff_ = JointVector::Zero();
   std::array<std::uint64_t, kNumSensorFaultKinds> started_{};
   std::array<std::uint64_t, kNumSensorFaultKinds> applied_{};
 };

@@ -81,6 +81,7 @@ class SequenceTracker {
   /// Window of recent sequence numbers remembered for duplicate detection.
   static constexpr int kWindow = 64;
 
+  /// No history: the first packet observed is in order.
   explicit SequenceTracker(SequenceTrackerConfig config = {}) : config_(config) {}
 
   /// Classifies a decoded message with header sequence `sequence` and time `stamp` arriving at
@@ -95,11 +96,13 @@ class SequenceTracker {
   /// Zeroes the counters; history is kept.
   void ResetCounts() { stats_ = LinkStats{}; }
 
+  /// Counters since construction or ResetCounts().
   const LinkStats& stats() const { return stats_; }
   /// True once a packet was accepted.
   bool has_newest() const { return has_newest_; }
   /// Sequence number of the newest accepted or late packet.
   std::uint32_t newest_sequence() const { return newest_; }
+  /// The staleness bound given at construction.
   const SequenceTrackerConfig& config() const { return config_; }
 
  private:

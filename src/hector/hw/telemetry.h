@@ -56,8 +56,10 @@ class TelemetrySender {
   /// and logs); the view is valid until the next Send/Format.
   std::string_view Format(double t_s, std::span<const double> row);
 
+  /// Datagrams sent, and send errors (no receiver is not an error for UDP).
   std::uint64_t sent() const { return sent_; }
   std::uint64_t send_errors() const { return socket_.send_errors(); }
+  /// Columns per row (as given at construction).
   int num_columns() const { return static_cast<int>(prefixes_.size()); }
 
  private:

@@ -49,6 +49,7 @@ struct TransmissionConfig {
 /// motor vector is the motor of joint i. No allocation.
 class Transmission {
  public:
+  /// The map of config (default: HECTOR).
   explicit Transmission(const TransmissionConfig& config = {});
 
   /// theta = G q (rad at the motor rotor). Also velocities (rad/s).
@@ -76,6 +77,7 @@ class Transmission {
 
   /// Overall ratio of joint i's own motor (d theta_i / d q_i): 9.1, 14.105 for the knee.
   double ratio(int joint) const { return ratio_[joint]; }
+  /// The ratios given at construction.
   const TransmissionConfig& config() const { return config_; }
 
  private:

@@ -44,6 +44,7 @@ class UdpSocket {
   /// naming "udp://host:port" if the address does not resolve or the bind fails.
   UdpSocket(const std::string& bind_host, int bind_port);
   ~UdpSocket();
+  /// Moves the open socket (other is left closed).
   UdpSocket(UdpSocket&& other) noexcept;
   UdpSocket& operator=(UdpSocket&& other) noexcept;
   UdpSocket(const UdpSocket&) = delete;
@@ -67,6 +68,8 @@ class UdpSocket {
 
   /// The bound port (the ephemeral one when bound with port 0).
   int local_port() const;
+  /// The file descriptor (for poll/select with other sources), and the counters of
+  /// datagrams sent, refused, received and truncated.
   int fd() const { return fd_; }
   std::uint64_t sent() const { return sent_; }
   std::uint64_t send_errors() const { return send_errors_; }
@@ -108,10 +111,12 @@ class MessageLink {
   /// Receives until a message of the type of *out is accepted (in order or after a gap) or
   /// timeout_s passes (0: only what is queued); every datagram on the way is classified and
   /// counted. kData: *out holds the accepted message. kTimeout: nothing accepted (*out is
-  /// untouched). kError: the socket failed.
+  /// untouched). kError: the socket failed. `now` is fixed for the call: datagrams the
+  /// incoming injector delays past `now` come out in a later call.
   ReceiveStatus Receive(StateMessage* out, double timeout_s, double now);
   ReceiveStatus Receive(CommandMessage* out, double timeout_s, double now);
 
+  /// Receive-side counters, the tracker itself (e.g. ResetHistory()) and the socket.
   const LinkStats& stats() const { return tracker_.stats(); }
   SequenceTracker& tracker() { return tracker_; }
   UdpSocket& socket() { return *socket_; }
