@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "common/alloc_counter.h"
 #include "hector/common/error.h"
@@ -179,6 +180,47 @@ TEST(MessageLinkTest, InjectedFaultsAreSeenByTheReceiver) {
   EXPECT_EQ(outgoing.counts().duplicated, 1u);
   EXPECT_EQ(outgoing.counts().corrupted, 1u);
   EXPECT_EQ(outgoing.counts().reordered, 1u);
+}
+
+// lockstep: one datagram per tick, faults applied on the receiving side, so every tick ends
+// with a definite answer (accepted, or arrived and dropped/held) without waiting out a timeout
+TEST(MessageLinkTest, ReceiveOneWithIncomingFaultsInLockstep) {
+  UdpSocket a("127.0.0.1", 0);
+  UdpSocket b("127.0.0.1", 0);
+  a.SetPeer("127.0.0.1", b.local_port());
+  LinkFaultConfig faults;
+  FaultInjector incoming(faults);
+  MessageLink sender(&a);
+  MessageLink receiver(&b, {}, nullptr, &incoming);
+  const double period = 0.001;
+  std::vector<std::uint32_t> accepted;
+  int arrived_not_accepted = 0;
+  for (std::uint32_t k = 0; k < 12; ++k) {
+    const double now = k * period;
+    if (k == 3) incoming.DropNext(2);     // 3, 4 lost
+    if (k == 7) incoming.ReorderNext(1);  // 7 held 1.5 ticks: comes out at tick 9 after 8
+    CommandMessage command;
+    command.header.sequence = k;
+    command.header.robot_time = now;
+    ASSERT_TRUE(sender.Send(command, now));
+    CommandMessage got;
+    bool arrived = false;
+    const ReceiveStatus status = receiver.ReceiveOne(&got, kWait, now, &arrived);
+    EXPECT_TRUE(arrived);
+    if (status == ReceiveStatus::kData) {
+      accepted.push_back(got.header.sequence);
+    } else {
+      ++arrived_not_accepted;
+    }
+  }
+  EXPECT_EQ(accepted, (std::vector<std::uint32_t>{0, 1, 2, 5, 6, 8, 9, 10, 11}));
+  EXPECT_EQ(arrived_not_accepted, 3);  // ticks 3, 4 (dropped) and 7 (held)
+  EXPECT_EQ(receiver.stats().lost, 3u);
+  EXPECT_EQ(receiver.stats().reordered, 1u);
+  CommandMessage got;
+  bool arrived = true;
+  EXPECT_EQ(receiver.ReceiveOne(&got, 0.0, 1.0, &arrived), ReceiveStatus::kTimeout);
+  EXPECT_FALSE(arrived);
 }
 
 TEST(MessageLinkTest, SendAndReceiveDoNotAllocate) {

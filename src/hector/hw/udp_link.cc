@@ -209,38 +209,37 @@ void MessageLink::Flush(double now) {
 }
 
 template <typename Message>
+bool MessageLink::Take(std::span<const std::uint8_t> datagram, double now, Message* out) {
+  Message decoded;
+  const DecodeStatus status = Decode(datagram, &decoded);
+  if (status != DecodeStatus::kOk) {
+    tracker_.ObserveDecodeFailure(status);
+    return false;
+  }
+  const PacketClass c = tracker_.Observe(decoded.header.sequence, decoded.header.robot_time, now);
+  if (!IsAccepted(c)) return false;
+  *out = decoded;
+  return true;
+}
+
+template <typename Message>
 ReceiveStatus MessageLink::ReceiveMessage(Message* out, double timeout_s, double now) {
   const Clock::time_point deadline =
       Clock::now() + std::chrono::duration_cast<Clock::duration>(
                          std::chrono::duration<double>(std::max(timeout_s, 0.0)));
-  // classifies one datagram; true if it was accepted into *out
-  const auto take = [&](std::span<const std::uint8_t> datagram) {
-    Message decoded;
-    const DecodeStatus status = Decode(datagram, &decoded);
-    if (status != DecodeStatus::kOk) {
-      tracker_.ObserveDecodeFailure(status);
-      return false;
-    }
-    const PacketClass c = tracker_.Observe(decoded.header.sequence, decoded.header.robot_time, now);
-    if (!IsAccepted(c)) return false;
-    *out = decoded;
-    return true;
-  };
   while (true) {
     // datagrams the incoming injector held back and are due now
     if (incoming_ != nullptr) {
       std::size_t size = incoming_->Pop(now, release_buffer_);
       while (size > 0) {
-        if (take(std::span<const std::uint8_t>(release_buffer_.data(), size))) {
+        if (Take(std::span<const std::uint8_t>(release_buffer_.data(), size), now, out)) {
           return ReceiveStatus::kData;
         }
         size = incoming_->Pop(now, release_buffer_);
       }
     }
-    double left = 0.0;
-    if (timeout_s < 0.0) {
-      left = -1.0;
-    } else {
+    double left = -1.0;
+    if (timeout_s >= 0.0) {
       left = std::max(0.0, std::chrono::duration<double>(deadline - Clock::now()).count());
     }
     std::size_t size = 0;
@@ -251,8 +250,46 @@ ReceiveStatus MessageLink::ReceiveMessage(Message* out, double timeout_s, double
       incoming_->Push(datagram, now);
       continue;
     }
-    if (take(datagram)) return ReceiveStatus::kData;
+    if (Take(datagram, now, out)) return ReceiveStatus::kData;
   }
+}
+
+template <typename Message>
+ReceiveStatus MessageLink::ReceiveOneMessage(Message* out, double timeout_s, double now,
+                                             bool* arrived) {
+  if (arrived != nullptr) *arrived = false;
+  std::size_t size = 0;
+  const ReceiveStatus status = socket_->Receive(receive_buffer_, timeout_s, &size);
+  if (status == ReceiveStatus::kError) return status;
+  bool accepted = false;
+  if (status == ReceiveStatus::kData) {
+    if (arrived != nullptr) *arrived = true;
+    const std::span<const std::uint8_t> datagram(receive_buffer_.data(), size);
+    if (incoming_ != nullptr) {
+      incoming_->Push(datagram, now);
+    } else {
+      accepted = Take(datagram, now, out);
+    }
+  }
+  // everything the injector has due now, in due order; the newest accepted stays in *out
+  if (incoming_ != nullptr) {
+    std::size_t held = incoming_->Pop(now, release_buffer_);
+    while (held > 0) {
+      accepted |= Take(std::span<const std::uint8_t>(release_buffer_.data(), held), now, out);
+      held = incoming_->Pop(now, release_buffer_);
+    }
+  }
+  return accepted ? ReceiveStatus::kData : ReceiveStatus::kTimeout;
+}
+
+ReceiveStatus MessageLink::ReceiveOne(StateMessage* out, double timeout_s, double now,
+                                      bool* arrived) {
+  return ReceiveOneMessage(out, timeout_s, now, arrived);
+}
+
+ReceiveStatus MessageLink::ReceiveOne(CommandMessage* out, double timeout_s, double now,
+                                      bool* arrived) {
+  return ReceiveOneMessage(out, timeout_s, now, arrived);
 }
 
 ReceiveStatus MessageLink::Receive(StateMessage* out, double timeout_s, double now) {

@@ -101,8 +101,8 @@ class MessageLink {
               FaultInjector* outgoing = nullptr, FaultInjector* incoming = nullptr);
 
   /// Encodes and sends (through the outgoing injector: it may drop, hold back, duplicate or
-  /// corrupt the datagram, and releases held ones that are due). Returns false on a send
-  /// error of this datagram (an injected drop is not an error).
+  /// corrupt the datagram, and releases held ones that are due). Returns false if a datagram
+  /// sent in this call was refused by the socket (an injected drop is not an error).
   bool Send(const StateMessage& message, double now);
   bool Send(const CommandMessage& message, double now);
   /// Sends the datagrams the outgoing injector holds and are due at `now`.
@@ -116,6 +116,16 @@ class MessageLink {
   ReceiveStatus Receive(StateMessage* out, double timeout_s, double now);
   ReceiveStatus Receive(CommandMessage* out, double timeout_s, double now);
 
+  /// For lockstep: waits up to timeout_s for ONE datagram from the socket, passes it through
+  /// the incoming injector (if any), then classifies every datagram due at `now` (the one that
+  /// arrived and held ones). kData: at least one was accepted and *out holds the newest
+  /// accepted. kTimeout: none accepted; *arrived (if given) tells whether a datagram came in
+  /// (and was dropped, held or refused) or nothing did. kError: the socket failed.
+  ReceiveStatus ReceiveOne(StateMessage* out, double timeout_s, double now,
+                           bool* arrived = nullptr);
+  ReceiveStatus ReceiveOne(CommandMessage* out, double timeout_s, double now,
+                           bool* arrived = nullptr);
+
   /// Receive-side counters, the tracker itself (e.g. ResetHistory()) and the socket.
   const LinkStats& stats() const { return tracker_.stats(); }
   SequenceTracker& tracker() { return tracker_; }
@@ -125,6 +135,11 @@ class MessageLink {
   bool SendBytes(std::size_t size, double now);
   template <typename Message>
   ReceiveStatus ReceiveMessage(Message* out, double timeout_s, double now);
+  template <typename Message>
+  ReceiveStatus ReceiveOneMessage(Message* out, double timeout_s, double now, bool* arrived);
+  // decodes and classifies one datagram; true if accepted into *out
+  template <typename Message>
+  bool Take(std::span<const std::uint8_t> datagram, double now, Message* out);
 
   UdpSocket* socket_;
   SequenceTracker tracker_;
