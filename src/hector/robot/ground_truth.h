@@ -26,7 +26,9 @@ struct GroundTruth {
   std::array<Vec3, kNumLegs> contact_force_W{Vec3::Zero(), Vec3::Zero()};   // N, ground on foot
   std::array<Vec3, kNumLegs> contact_moment_W{Vec3::Zero(), Vec3::Zero()};  // N m, about p_WF
   bool body_touches_ground = false;  // trunk/hip/thigh/arm geom in contact with floor/terrain
-  double terrain_height_below = 0.0; // m, height of the terrain under the trunk origin
+  double terrain_height_below = 0.0; // m, height of the static terrain under the trunk origin
+  double payload_mass = 0.0;         // kg, mass of the payload held now (0: none)
+  Vec3 p_WO = Vec3::Zero();          // m, centre of the payload held now (when payload_mass > 0)
 };
 
 }  // namespace hector::robot

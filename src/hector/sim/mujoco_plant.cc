@@ -55,6 +55,7 @@ MujocoPlant::MujocoPlant(Scene scene, const SimConfig& config)
       robot_(std::move(scene.robot)),
       keyframes_(std::move(scene.keyframes)),
       seesaw_(std::move(scene.seesaw)),
+      payload_specs_(std::move(scene.payloads)),
       start_height_offset_(scene.start_height_offset) {
   Setup();
 }
@@ -118,6 +119,7 @@ void MujocoPlant::Setup() {
   }
 
   ClassifyGeoms();
+  payloads_.Setup(m, payload_specs_);
   if (config_.foot_friction > 0.0) {
     // MuJoCo uses the larger friction of the two geoms in contact
     for (int g = 0; g < m->ngeom; ++g) {
@@ -269,6 +271,7 @@ void MujocoPlant::ResetCommon() {
   sensors_ = robot::Sensors{};
   DriveSeesaw(0.0);
   disturbances_.Apply(m, d, 0.0);
+  payloads_.Reset(model_.get(), d);
   mj_forward(m, d);
   mj_rnePostConstraint(m, d);
   mj_subtreeVel(m, d);
@@ -303,6 +306,7 @@ bool MujocoPlant::Advance() {
       DriveSeesaw(d->time);
       disturbances_.Apply(m, d, d->time);
       ApplyMotorBoards(command, s == 0);
+      payloads_.Update(model_.get(), d);
       mj_step(m, d);
       CheckDivergence();
     }
@@ -458,6 +462,11 @@ void MujocoPlant::ComputeGroundTruth(robot::GroundTruth* truth) {
   const mjModel* m = model_.get();
   const mjData* d = data_.get();
   truth->valid = true;
+  truth->payload_mass = payloads_.held_mass(m);
+  if (payloads_.held() >= 0) {
+    const int b = payloads_.body(payloads_.held());
+    truth->p_WO = Vec3(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
+  }
   const mjtNum* qpos = d->qpos + trunk_qpos_;
   const mjtNum* qvel = d->qvel + trunk_dof_;
   truth->p_WB = Vec3(qpos[0], qpos[1], qpos[2]);

@@ -36,6 +36,7 @@
 #include "hector/sim/mujoco_util.h"
 #include "hector/sim/sensor_noise.h"
 #include "hector/sim/sim_config.h"
+#include "hector/sim/payload.h"
 #include "hector/sim/terrain.h"
 
 namespace hector::sim {
@@ -107,6 +108,8 @@ class MujocoPlant : public robot::RobotInterface {
   const robot::GroundTruth& ground_truth() const { return truth_; }
   /// Torques of the last tick.
   const TorqueRecord& torque_record() const { return torque_record_; }
+  /// The scene's payload bodies (payload.h): which one is held, picks that failed.
+  const PayloadSet& payloads() const { return payloads_; }
   /// True joint positions [rad] and velocities [rad/s] (no encoder model).
   JointVector true_q() const;
   JointVector true_qd() const;
@@ -142,6 +145,8 @@ class MujocoPlant : public robot::RobotInterface {
   DataPtr data_;
   std::vector<Keyframe> keyframes_;
   std::optional<SeesawMotion> seesaw_;
+  std::vector<PayloadSpec> payload_specs_;  // from the scene
+  PayloadSet payloads_;
   int seesaw_mocap_ = -1;
   double start_height_offset_ = 0.0;
 

@@ -298,7 +298,8 @@ std::string StripKeyframes(const std::string& xml) {
 }
 
 std::string TerrainSceneXml(const TerrainConfig& terrain, const std::string& robot_file,
-                            bool add_floor, const std::string& robot_inner) {
+                            bool add_floor, const std::string& robot_inner,
+                            const std::string& objects_xml) {
   std::ostringstream xml;
   xml << "<mujoco model=\"hector_terrain_" << EnumToName(terrain.type) << "\">\n";
   if (robot_inner.empty()) {
@@ -331,7 +332,7 @@ std::string TerrainSceneXml(const TerrainConfig& terrain, const std::string& rob
       SeesawXml(terrain, &xml);
       break;
   }
-  xml << "  </worldbody>\n</mujoco>\n";
+  xml << "  </worldbody>\n" << objects_xml << "</mujoco>\n";
   return xml.str();
 }
 
@@ -367,7 +368,7 @@ ModelPtr LoadModelWithFiles(const std::string& xml, const std::string& name,
 }
 
 Scene BuildScene(const TerrainConfig& terrain, const std::string& robot_file,
-                 const std::string& models_dir) {
+                 const std::string& models_dir, const std::vector<PayloadSpec>& payloads) {
   const std::string dir =
       models_dir.empty() ? std::filesystem::path(ModelPath(robot_file)).parent_path().string()
                          : models_dir;
@@ -385,8 +386,10 @@ Scene BuildScene(const TerrainConfig& terrain, const std::string& robot_file,
   const std::string scene_name =
       "terrain scene (" + std::string(EnumToName(terrain.type)) + ", " + robot_file + ")";
   scene.robot = BuildRobotModel(*robot, robot_path);
-  scene.model = LoadModelWithFiles(TerrainSceneXml(terrain, robot_file, !has_floor, robot_inner),
-                                   scene_name, dir, {});
+  const std::string objects = PayloadSceneXml(payloads, PayloadHandBodies(robot.get()));
+  scene.model = LoadModelWithFiles(
+      TerrainSceneXml(terrain, robot_file, !has_floor, robot_inner, objects), scene_name, dir, {});
+  scene.payloads = payloads;
   mjModel* m = scene.model.get();
 
   // the robot comes first in the scene, so its qpos is the scene's prefix: check it

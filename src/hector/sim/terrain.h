@@ -20,6 +20,7 @@
 #include "hector/common/visit.h"
 #include "hector/model/robot_model.h"
 #include "hector/sim/mujoco_util.h"
+#include "hector/sim/payload.h"
 #include "hector/sim/terrain_config.h"
 
 namespace hector::sim {
@@ -50,6 +51,7 @@ struct Scene {
   std::vector<Keyframe> keyframes;
   std::optional<SeesawMotion> seesaw;
   double start_height_offset = 0.0;  // m
+  std::vector<PayloadSpec> payloads;  // the payload bodies in the model (payload.h)
 };
 
 /// Number of loose boards a slat stack of height `height` [m] is made of:
@@ -66,18 +68,22 @@ std::optional<double> TerrainFieldEndX(const TerrainConfig& terrain);
 /// MJCF text of the scene: the robot plus floor and terrain. The robot is
 /// <include file="robot_file"/>, or, when `robot_inner` is given, that text (the children of
 /// the robot's <mujoco> element) pasted in place. `add_floor` false when the robot file
-/// already has a floor.
+/// already has a floor. `objects_xml` (MJCF sections, e.g. PayloadSceneXml) is added after
+/// the terrain.
 std::string TerrainSceneXml(const TerrainConfig& terrain, const std::string& robot_file,
-                            bool add_floor = true, const std::string& robot_inner = "");
+                            bool add_floor = true, const std::string& robot_inner = "",
+                            const std::string& objects_xml = "");
 
 /// Replaces every <include file="..."/> in MJCF text by the children of the included file's
 /// <mujoco> element (recursively; files relative to `dir`).
 std::string ExpandIncludes(const std::string& xml, const std::string& dir, int depth = 0);
 
 /// Builds and loads the scene for `robot_file` (a file name inside `models_dir`, default the
-/// repository's models/). Throws ConfigError on bad input.
+/// repository's models/), with the payload bodies of `payloads` (payload.h). Throws
+/// ConfigError on bad input.
 Scene BuildScene(const TerrainConfig& terrain, const std::string& robot_file,
-                 const std::string& models_dir = "");
+                 const std::string& models_dir = "",
+                 const std::vector<PayloadSpec>& payloads = {});
 
 /// Loads MJCF text through a VFS holding every file of `dir` (recursively), with the files of
 /// `overrides` (name, contents) replacing or adding files. ConfigError names `name`.

@@ -1,0 +1,260 @@
+#include "hector/sim/payload.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "hector/common/error.h"
+
+namespace hector::sim {
+namespace {
+
+std::string Name(int i) { return "payload_" + std::to_string(i); }
+
+// solid box (edge lengths) or ball (diameter size.x) inertia about the centre [kg m^2]
+Vec3 SolidInertia(const PayloadSpec& p) {
+  if (p.shape == PayloadShape::kBall) {
+    const double r = 0.5 * p.size.x();
+    return Vec3::Constant(0.4 * p.mass * r * r);
+  }
+  const Vec3 s2 = p.size.cwiseProduct(p.size);
+  return p.mass / 12.0 * Vec3(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y());
+}
+
+// where a handed-over payload waits: below the floor, apart from the others
+Vec3 ParkPosition(int i) { return Vec3(0.0, 2.0 * i, -3.0); }
+
+// pos/quat of body b in W
+void BodyPose(const mjData* d, int b, Vec3* p, mjtNum q[4]) {
+  *p = Vec3(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
+  mju_copy4(q, d->xquat + 4 * b);
+}
+
+// weld relpose of body2 in body1's frame from the current poses:
+// relpos = R1^T (p2 - p1), relquat = q1^-1 q2
+void CaptureRelpose(const mjData* d, int body1, int body2, mjtNum* eq_data) {
+  Vec3 p1, p2;
+  mjtNum q1[4], q2[4], q1_inv[4], rel[3], dp[3];
+  BodyPose(d, body1, &p1, q1);
+  BodyPose(d, body2, &p2, q2);
+  for (int k = 0; k < 3; ++k) dp[k] = p2[k] - p1[k];
+  mju_negQuat(q1_inv, q1);
+  mju_rotVecQuat(rel, dp, q1_inv);
+  mjtNum relquat[4];
+  mju_mulQuat(relquat, q1_inv, q2);
+  mju_zero3(eq_data);  // anchor: body2's origin
+  mju_copy3(eq_data + 3, rel);
+  mju_copy4(eq_data + 6, relquat);
+}
+
+int Lookup(const mjModel* m, mjtObj type, const std::string& name) {
+  const int id = mj_name2id(m, type, name.c_str());
+  if (id < 0) throw ConfigError("payloads", 0, name, "not in the scene (built without payloads?)");
+  return id;
+}
+
+}  // namespace
+
+double PayloadMassAt(const PayloadSpec& spec, double t) {
+  const auto& prof = spec.mass_profile;
+  if (prof.empty()) return spec.mass;
+  if (t <= prof.front().first) return prof.front().second;
+  if (t >= prof.back().first) return prof.back().second;
+  for (std::size_t k = 1; k < prof.size(); ++k) {
+    if (t <= prof[k].first) {
+      const double t0 = prof[k - 1].first, t1 = prof[k].first;
+      const double a = t1 > t0 ? (t - t0) / (t1 - t0) : 1.0;
+      return prof[k - 1].second + a * (prof[k].second - prof[k - 1].second);
+    }
+  }
+  return prof.back().second;
+}
+
+std::string PayloadSceneXml(const std::vector<PayloadSpec>& payloads,
+                            const std::vector<std::string>& hand_bodies) {
+  if (payloads.empty()) return "";
+  std::ostringstream xml;
+  xml.precision(17);
+  xml << "  <worldbody>\n";
+  for (std::size_t i = 0; i < payloads.size(); ++i) {
+    const PayloadSpec& p = payloads[i];
+    const Vec3 pos = p.p0_W ? *p.p0_W : ParkPosition(static_cast<int>(i));
+    const Vec3 inertia = SolidInertia(p);
+    const std::string name = Name(static_cast<int>(i));
+    xml << "    <body name=\"" << name << "\" pos=\"" << pos.x() << " " << pos.y() << " "
+        << pos.z() << "\">\n"
+        << "      <freejoint name=\"" << name << "\"/>\n"
+        << "      <inertial pos=\"0 0 0\" mass=\"" << p.mass << "\" diaginertia=\""
+        << inertia.x() << " " << inertia.y() << " " << inertia.z() << "\"/>\n";
+    // like the robot's geoms (contype 1, conaffinity 0): it rests on the floor and terrain
+    // but never collides with the robot, which holds it through the welds
+    xml << "      <geom name=\"" << name << "\" contype=\"1\" conaffinity=\"0\" condim=\"3\""
+        << " friction=\"0.8 0.005 0.0001\" rgba=\"0.85 0.55 0.15 1\" ";
+    if (p.shape == PayloadShape::kBall) {
+      xml << "type=\"sphere\" size=\"" << 0.5 * p.size.x() << "\"/>\n";
+    } else {
+      xml << "type=\"box\" size=\"" << 0.5 * p.size.x() << " " << 0.5 * p.size.y() << " "
+          << 0.5 * p.size.z() << "\"/>\n";
+    }
+    xml << "    </body>\n";
+  }
+  xml << "  </worldbody>\n  <equality>\n";
+  for (std::size_t i = 0; i < payloads.size(); ++i) {
+    const std::string name = Name(static_cast<int>(i));
+    for (std::size_t h = 0; h < hand_bodies.size(); ++h) {
+      xml << "    <weld name=\"" << name << "_grip_" << h << "\" body1=\"" << hand_bodies[h]
+          << "\" body2=\"" << name << "\" active=\"false\"/>\n";
+    }
+    if (!payloads[i].p0_W) {
+      xml << "    <weld name=\"" << name << "_park\" body1=\"world\" body2=\"" << name
+          << "\"/>\n";
+    }
+  }
+  xml << "  </equality>\n";
+  return xml.str();
+}
+
+std::vector<std::string> PayloadHandBodies(const mjModel* m) {
+  if (mj_name2id(m, mjOBJ_BODY, "left_forearm") >= 0 &&
+      mj_name2id(m, mjOBJ_BODY, "right_forearm") >= 0) {
+    return {"left_forearm", "right_forearm"};
+  }
+  return {"trunk"};
+}
+
+void PayloadSet::Setup(const mjModel* m, const std::vector<PayloadSpec>& payloads) {
+  items_.clear();
+  hand_bodies_.clear();
+  for (const std::string& h : PayloadHandBodies(m)) {
+    hand_bodies_.push_back(Lookup(m, mjOBJ_BODY, h));
+  }
+  geom_contype_.assign(m->geom_contype, m->geom_contype + m->ngeom);
+  geom_conaffinity_.assign(m->geom_conaffinity, m->geom_conaffinity + m->ngeom);
+  for (std::size_t i = 0; i < payloads.size(); ++i) {
+    Item item;
+    item.spec = payloads[i];
+    const std::string name = Name(static_cast<int>(i));
+    item.body = Lookup(m, mjOBJ_BODY, name);
+    item.joint = Lookup(m, mjOBJ_JOINT, name);
+    for (std::size_t h = 0; h < hand_bodies_.size(); ++h) {
+      item.grips.push_back(Lookup(m, mjOBJ_EQUALITY, name + "_grip_" + std::to_string(h)));
+    }
+    if (!item.spec.p0_W) item.park = Lookup(m, mjOBJ_EQUALITY, name + "_park");
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (m->geom_bodyid[g] == item.body) item.geoms.push_back(g);
+    }
+    item.mass0 = m->body_mass[item.body];
+    item.inertia0 = Vec3(m->body_inertia[3 * item.body], m->body_inertia[3 * item.body + 1],
+                         m->body_inertia[3 * item.body + 2]);
+    items_.push_back(std::move(item));
+  }
+  held_ = -1;
+  failed_picks_ = 0;
+}
+
+void PayloadSet::Reset(mjModel* m, mjData* d) {
+  held_ = -1;
+  failed_picks_ = 0;
+  for (Item& item : items_) {
+    item.picked = item.dropped = item.pick_tried = false;
+    for (int e : item.grips) m->eq_active[e] = 0;
+    m->body_mass[item.body] = item.mass0;
+    for (int k = 0; k < 3; ++k) m->body_inertia[3 * item.body + k] = item.inertia0[k];
+    for (int g : item.geoms) {
+      const bool parked = item.park >= 0;
+      m->geom_contype[g] = parked ? 0 : geom_contype_[g];
+      m->geom_conaffinity[g] = parked ? 0 : geom_conaffinity_[g];
+    }
+    if (item.park >= 0) {
+      // park weld: holds the payload where it was built (relpose in the world = its pose)
+      m->eq_active[item.park] = 1;
+      mjtNum* data = m->eq_data + mjNEQDATA * item.park;
+      const int qadr = m->jnt_qposadr[item.joint];
+      mju_zero3(data);
+      mju_copy3(data + 3, m->qpos0 + qadr);
+      mju_copy4(data + 6, m->qpos0 + qadr + 3);
+      mju_copy(d->qpos + qadr, m->qpos0 + qadr, 7);
+      mju_zero(d->qvel + m->jnt_dofadr[item.joint], 6);
+    }
+  }
+}
+
+void PayloadSet::Pick(mjModel* m, mjData* d, Item* item) {
+  const int qadr = m->jnt_qposadr[item->joint];
+  const int vadr = m->jnt_dofadr[item->joint];
+  // the hands' centre and velocity (W)
+  Vec3 c = Vec3::Zero();
+  mjtNum v6[6];
+  Vec3 v = Vec3::Zero();
+  for (int b : hand_bodies_) {
+    c += Vec3(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
+    mj_objectVelocity(m, d, mjOBJ_BODY, b, v6, 0);  // [rot; lin] at the body origin, W
+    v += Vec3(v6[3], v6[4], v6[5]);
+  }
+  c /= static_cast<double>(hand_bodies_.size());
+  v /= static_cast<double>(hand_bodies_.size());
+  if (item->park >= 0) {
+    // handed over: the payload appears between the hands, upright in the trunk's yaw, moving
+    // with them
+    m->eq_active[item->park] = 0;
+    for (int k = 0; k < 3; ++k) d->qpos[qadr + k] = c[k];
+    const int trunk = mj_name2id(m, mjOBJ_BODY, "trunk");
+    const mjtNum* qt = d->xquat + 4 * trunk;
+    const double yaw = std::atan2(2.0 * (qt[0] * qt[3] + qt[1] * qt[2]),
+                                  1.0 - 2.0 * (qt[2] * qt[2] + qt[3] * qt[3]));
+    d->qpos[qadr + 3] = std::cos(0.5 * yaw);
+    d->qpos[qadr + 4] = 0.0;
+    d->qpos[qadr + 5] = 0.0;
+    d->qpos[qadr + 6] = std::sin(0.5 * yaw);
+    for (int k = 0; k < 3; ++k) d->qvel[vadr + k] = v[k];
+    for (int k = 3; k < 6; ++k) d->qvel[vadr + k] = 0.0;
+    for (int g : item->geoms) {
+      m->geom_contype[g] = geom_contype_[g];
+      m->geom_conaffinity[g] = geom_conaffinity_[g];
+    }
+    mj_kinematics(m, d);
+  } else {
+    // resting: the hands must be at the payload (its half extent plus the reach)
+    const Vec3 p(d->xpos[3 * item->body], d->xpos[3 * item->body + 1],
+                 d->xpos[3 * item->body + 2]);
+    const double half = 0.5 * item->spec.size.maxCoeff();
+    if ((p - c).norm() > half + kGraspReach) {
+      ++failed_picks_;
+      return;
+    }
+  }
+  for (std::size_t h = 0; h < hand_bodies_.size(); ++h) {
+    CaptureRelpose(d, hand_bodies_[h], item->body, m->eq_data + mjNEQDATA * item->grips[h]);
+    m->eq_active[item->grips[h]] = 1;
+  }
+  item->picked = true;
+}
+
+void PayloadSet::Update(mjModel* m, mjData* d) {
+  const double t = d->time;
+  for (int i = 0; i < size(); ++i) {
+    Item& item = items_[i];
+    if (!item.pick_tried && t >= item.spec.t_pick) {
+      item.pick_tried = true;
+      Pick(m, d, &item);
+      if (item.picked) held_ = i;
+    }
+    if (item.picked && !item.dropped && t >= item.spec.t_drop) {
+      item.dropped = true;
+      for (int e : item.grips) m->eq_active[e] = 0;
+      if (held_ == i) held_ = -1;
+    }
+    if (held_ == i && !item.spec.mass_profile.empty()) {
+      const double mass = PayloadMassAt(item.spec, t);
+      const double scale = mass / item.mass0;
+      m->body_mass[item.body] = mass;
+      for (int k = 0; k < 3; ++k) m->body_inertia[3 * item.body + k] = scale * item.inertia0[k];
+    }
+  }
+}
+
+double PayloadSet::held_mass(const mjModel* m) const {
+  return held_ >= 0 ? m->body_mass[items_[held_].body] : 0.0;
+}
+
+}  // namespace hector::sim

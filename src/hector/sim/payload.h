@@ -1,0 +1,119 @@
+// Payloads as real MuJoCo bodies (issue #15 item 1; SPEC sections 4 and 10): each payload is
+// a free body in the scene (a box or a ball, with its own mass and inertia). Picking it
+// switches on weld equalities between the payload and the hands (both forearms of the
+// humanoid; the trunk of the biped, which has no arms), with the relative pose captured at the
+// pick, so the robot feels the payload's weight, its inertia and the impulse of the pick;
+// dropping switches them off and the payload falls (or flies off with the hands' velocity:
+// a throw). A weld rather than a contact grasp: HECTOR's hands are spheres without fingers
+// (the paper's payloads are held by a gripper or strapped), and a soft weld carries the full
+// wrench through the arms' joints, which is what the arm and leg torques must resist.
+//
+// A payload with a start position (`p0_W`) rests in the scene from t = 0 (on the floor, a
+// table, a conveyor) and the pick only succeeds when the hands are within `grasp_reach` of
+// it; one without appears between the hands at t_pick, moving with them (handed over: the
+// scenarios that only need a held mass). Parked payloads (not yet handed over) are welded to
+// the world below the floor with their collisions off.
+//
+// The held mass may vary over time (SPEC "varying load": a container being filled):
+// `mass_profile` (t [s], m [kg]) breakpoints, linear in between, scale the body's mass and
+// inertia while it is held.
+//
+// Frames and units: W world; SI units. No heap in Update().
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hector/common/types.h"
+#include "hector/common/visit.h"
+
+namespace hector::sim {
+
+/// Shape of a payload body.
+enum class PayloadShape { kBox, kBall };
+inline constexpr EnumName<PayloadShape> kPayloadShapeNames[] = {{PayloadShape::kBox, "box"},
+                                                                {PayloadShape::kBall, "ball"}};
+/// Name table of PayloadShape (common/visit.h).
+constexpr std::span<const EnumName<PayloadShape>> EnumNames(PayloadShape) {
+  return kPayloadShapeNames;
+}
+
+/// One payload of the scene.
+struct PayloadSpec {
+  PayloadShape shape = PayloadShape::kBox;
+  Vec3 size = Vec3(0.15, 0.15, 0.15);  // m: box edge lengths, ball diameter in x
+  double mass = 1.0;                    // kg, at the pick (and without a profile)
+  std::optional<Vec3> p0_W;             // m, start position of the centre; none: handed over
+  double t_pick = 0.0;                  // s
+  double t_drop = 1e6;                  // s
+  std::vector<std::pair<double, double>> mass_profile;  // (t [s], mass [kg]), sorted by t
+};
+
+/// Mass [kg] of `spec` at time t while held: its profile interpolated (held flat outside its
+/// breakpoints), or spec.mass without one.
+double PayloadMassAt(const PayloadSpec& spec, double t);
+
+/// MJCF sections (worldbody and equality) adding the payload bodies payload_<i> and their
+/// welds (grip to `hand_bodies`, parked to the world) for the scene. Box and ball inertias are
+/// the solid ones of their shape and mass.
+std::string PayloadSceneXml(const std::vector<PayloadSpec>& payloads,
+                            const std::vector<std::string>& hand_bodies);
+
+/// The hand bodies a payload is welded to: both forearms in the humanoid form, the trunk in
+/// the biped form (bodies looked up in `m`).
+std::vector<std::string> PayloadHandBodies(const mjModel* m);
+
+/// What happens to the payloads at run time (see the file comment).
+class PayloadSet {
+ public:
+  /// How close [m] the hands' centre must be to a resting payload's surface to pick it.
+  static constexpr double kGraspReach = 0.06;
+
+  /// Finds the payload bodies and welds of `payloads` (built with PayloadSceneXml) in m.
+  /// Throws ConfigError when they are missing.
+  void Setup(const mjModel* m, const std::vector<PayloadSpec>& payloads);
+  /// Back to the start: welds as built, masses at their nominal value.
+  void Reset(mjModel* m, mjData* d);
+  /// Picks, drops and mass changes due at d->time (call before each mj_step). No heap.
+  void Update(mjModel* m, mjData* d);
+
+  int size() const { return static_cast<int>(items_.size()); }
+  /// Index of the payload held now, or -1.
+  int held() const { return held_; }
+  /// Mass [kg] held now (0 without a payload).
+  double held_mass(const mjModel* m) const;
+  /// Whether payload i was picked (its grip switched on) at its t_pick.
+  bool picked(int i) const { return items_[i].picked; }
+  /// Picks that failed because the hands were out of reach (resting payloads).
+  int failed_picks() const { return failed_picks_; }
+  /// Body id of payload i.
+  int body(int i) const { return items_[i].body; }
+
+ private:
+  struct Item {
+    PayloadSpec spec;
+    int body = -1;
+    int joint = -1;           // its free joint
+    std::vector<int> grips;   // weld ids, one per hand body
+    int park = -1;            // world weld while parked (handed-over payloads), else -1
+    std::vector<int> geoms;
+    double mass0 = 0.0;       // kg, body mass as built
+    Vec3 inertia0 = Vec3::Zero();
+    bool picked = false;
+    bool dropped = false;
+    bool pick_tried = false;
+  };
+  void Pick(mjModel* m, mjData* d, Item* item);
+  std::vector<Item> items_;
+  std::vector<int> hand_bodies_;
+  std::vector<int> geom_contype_;     // as built, to restore after parking
+  std::vector<int> geom_conaffinity_;
+  int held_ = -1;
+  int failed_picks_ = 0;
+};
+
+}  // namespace hector::sim

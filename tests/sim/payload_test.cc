@@ -1,0 +1,194 @@
+// Payloads as MuJoCo bodies (src/hector/sim/payload.h): the robot, held up by a joint PD,
+// feels a picked payload's weight through its feet (the ground force rises by m_o g), the
+// payload moves with the hands while held, falls when dropped, follows a mass profile, and a
+// resting payload out of reach is not picked.
+#include "hector/sim/payload.h"
+
+#include <gtest/gtest.h>
+
+#include "common/alloc_counter.h"
+#include "hector/sim/mujoco_plant.h"
+#include "hector/sim/terrain.h"
+
+namespace hector::sim {
+namespace {
+
+constexpr double kG = 9.81;
+
+SimConfig NoiselessConfig() {
+  SimConfig c;
+  c.imu.enabled = false;
+  c.encoder.enabled = false;
+  c.vio.enabled = false;
+  return c;
+}
+
+std::unique_ptr<MujocoPlant> PlantWith(const std::string& robot_file,
+                                       const std::vector<PayloadSpec>& payloads) {
+  auto plant = std::make_unique<MujocoPlant>(
+      BuildScene(TerrainConfig{}, robot_file, "", payloads), NoiselessConfig());
+  plant->Reset("stand");
+  return plant;
+}
+
+// joint PD hold of the stand pose (stiff enough to carry a few kg)
+robot::JointCommand Hold(const MujocoPlant& plant) {
+  robot::JointCommand c;
+  c.q_des = plant.true_q();
+  for (int j = 0; j < plant.num_joints(); ++j) {
+    c.kp[j] = 300.0;
+    c.kd[j] = 6.0;
+  }
+  return c;
+}
+
+// mean vertical ground force [N] on both feet over `ticks` ticks of the hold
+double MeanGroundForce(MujocoPlant* plant, const robot::JointCommand& hold, int ticks) {
+  double sum = 0.0;
+  for (int k = 0; k < ticks; ++k) {
+    plant->WriteCommand(hold);
+    EXPECT_TRUE(plant->Advance());
+    const robot::GroundTruth& t = plant->ground_truth();
+    sum += t.contact_force_W[kLeft].z() + t.contact_force_W[kRight].z();
+  }
+  return sum / ticks;
+}
+
+void Step(MujocoPlant* plant, const robot::JointCommand& hold, int ticks) {
+  for (int k = 0; k < ticks; ++k) {
+    plant->WriteCommand(hold);
+    ASSERT_TRUE(plant->Advance());
+  }
+}
+
+Vec3 BodyPos(const MujocoPlant& plant, int b) {
+  const mjtNum* p = plant.data()->xpos + 3 * b;
+  return Vec3(p[0], p[1], p[2]);
+}
+
+TEST(PayloadTest, MassProfileInterpolatesAndHoldsItsEnds) {
+  PayloadSpec p;
+  p.mass = 1.0;
+  EXPECT_EQ(PayloadMassAt(p, 3.0), 1.0);
+  p.mass_profile = {{1.0, 0.5}, {3.0, 4.5}};
+  EXPECT_DOUBLE_EQ(PayloadMassAt(p, 0.0), 0.5);
+  EXPECT_DOUBLE_EQ(PayloadMassAt(p, 2.0), 2.5);
+  EXPECT_DOUBLE_EQ(PayloadMassAt(p, 9.0), 4.5);
+}
+
+TEST(PayloadTest, HandedOverPayloadLoadsTheFeetAndFallsWhenDropped) {
+  PayloadSpec box;
+  box.mass = 4.0;
+  box.size = Vec3(0.12, 0.12, 0.12);
+  box.t_pick = 0.5;
+  box.t_drop = 1.5;
+  auto plant = PlantWith("hector_humanoid.xml", {box});
+  const robot::JointCommand hold = Hold(*plant);
+  const double robot_weight = plant->robot_mass() * kG;
+  Step(plant.get(), hold, 300);
+  EXPECT_EQ(plant->payloads().held(), -1);
+  // parked below the floor, touching nothing: the feet carry the robot alone
+  EXPECT_NEAR(MeanGroundForce(plant.get(), hold, 200), robot_weight, 0.03 * robot_weight);
+  Step(plant.get(), hold, 10);
+  ASSERT_EQ(plant->payloads().held(), 0);
+  EXPECT_TRUE(plant->payloads().picked(0));
+  EXPECT_DOUBLE_EQ(plant->ground_truth().payload_mass, 4.0);
+  // between the hands
+  const int left = mj_name2id(plant->model(), mjOBJ_BODY, "left_forearm");
+  const int right = mj_name2id(plant->model(), mjOBJ_BODY, "right_forearm");
+  const int body = plant->payloads().body(0);
+  const Vec3 hands = 0.5 * (BodyPos(*plant, left) + BodyPos(*plant, right));
+  EXPECT_LT((BodyPos(*plant, body) - hands).norm(), 0.02);
+  // held: the feet carry robot and payload, and the payload stays with the left hand
+  Step(plant.get(), hold, 300);
+  const Vec3 rel0 = BodyPos(*plant, body) - BodyPos(*plant, left);
+  const double held_force = MeanGroundForce(plant.get(), hold, 400);
+  const double total = robot_weight + box.mass * kG;
+  EXPECT_NEAR(held_force, total, 0.03 * total);
+  EXPECT_LT((BodyPos(*plant, body) - BodyPos(*plant, left) - rel0).norm(), 0.005);
+  EXPECT_NEAR(plant->ground_truth().p_WO.z(), BodyPos(*plant, body).z(), 1e-12);
+  // dropped at 1.5 s: it falls to the floor, the feet carry the robot alone again
+  ASSERT_LT(plant->time(), box.t_drop);
+  Step(plant.get(), hold, 300);
+  EXPECT_EQ(plant->payloads().held(), -1);
+  EXPECT_EQ(plant->ground_truth().payload_mass, 0.0);
+  Step(plant.get(), hold, 700);
+  EXPECT_NEAR(BodyPos(*plant, body).z(), 0.5 * box.size.z(), 0.01);
+  EXPECT_NEAR(MeanGroundForce(plant.get(), hold, 200), robot_weight, 0.03 * robot_weight);
+}
+
+TEST(PayloadTest, VaryingMassIsFeltAndUpdateDoesNotAllocate) {
+  PayloadSpec can;
+  can.shape = PayloadShape::kBall;
+  can.size = Vec3(0.14, 0.14, 0.14);
+  can.mass = 0.5;
+  can.t_pick = 0.2;
+  can.mass_profile = {{0.5, 0.5}, {1.5, 4.0}};
+  auto plant = PlantWith("hector_humanoid.xml", {can});
+  const robot::JointCommand hold = Hold(*plant);
+  Step(plant.get(), hold, 300);
+  EXPECT_NEAR(plant->ground_truth().payload_mass, 0.5, 1e-12);
+  {
+    test::AllocCounter counter;
+    Step(plant.get(), hold, 700);  // through the filling
+    EXPECT_EQ(counter.count(), 0);
+  }
+  EXPECT_NEAR(plant->ground_truth().payload_mass, PayloadMassAt(can, plant->time()), 0.01);
+  Step(plant.get(), hold, 600);
+  EXPECT_NEAR(plant->ground_truth().payload_mass, 4.0, 1e-12);
+  const double total = (plant->robot_mass() + 4.0) * kG;
+  EXPECT_NEAR(MeanGroundForce(plant.get(), hold, 300), total, 0.03 * total);
+}
+
+TEST(PayloadTest, RestingPayloadOutOfReachIsNotPicked) {
+  PayloadSpec box;
+  box.mass = 2.0;
+  box.size = Vec3(0.1, 0.1, 0.1);
+  box.p0_W = Vec3(1.0, 0.0, 0.05);  // on the floor, a metre ahead
+  box.t_pick = 0.3;
+  auto plant = PlantWith("hector_humanoid.xml", {box});
+  const robot::JointCommand hold = Hold(*plant);
+  Step(plant.get(), hold, 500);
+  EXPECT_EQ(plant->payloads().held(), -1);
+  EXPECT_FALSE(plant->payloads().picked(0));
+  EXPECT_EQ(plant->payloads().failed_picks(), 1);
+  // it rests where it was
+  EXPECT_LT((BodyPos(*plant, plant->payloads().body(0)) - *box.p0_W).norm(), 0.005);
+  const double weight = plant->robot_mass() * kG;
+  EXPECT_NEAR(MeanGroundForce(plant.get(), hold, 200), weight, 0.03 * weight);
+}
+
+TEST(PayloadTest, TheBipedCarriesOnItsTrunk) {
+  PayloadSpec box;
+  box.mass = 2.0;
+  box.size = Vec3(0.1, 0.1, 0.1);
+  box.t_pick = 0.2;
+  auto plant = PlantWith("hector_biped.xml", {box});
+  const robot::JointCommand hold = Hold(*plant);
+  Step(plant.get(), hold, 500);
+  ASSERT_EQ(plant->payloads().held(), 0);
+  const double total = (plant->robot_mass() + 2.0) * kG;
+  EXPECT_NEAR(MeanGroundForce(plant.get(), hold, 300), total, 0.03 * total);
+}
+
+TEST(PayloadTest, ResetParksThePayloadAgain) {
+  PayloadSpec box;
+  box.mass = 3.0;
+  box.t_pick = 0.4;
+  auto plant = PlantWith("hector_humanoid.xml", {box});
+  const robot::JointCommand hold = Hold(*plant);
+  Step(plant.get(), hold, 500);
+  ASSERT_EQ(plant->payloads().held(), 0);
+  plant->Reset("stand");
+  EXPECT_EQ(plant->payloads().held(), -1);
+  EXPECT_FALSE(plant->payloads().picked(0));
+  Step(plant.get(), hold, 250);
+  const double weight = plant->robot_mass() * kG;
+  EXPECT_NEAR(MeanGroundForce(plant.get(), hold, 100), weight, 0.03 * weight);
+  EXPECT_EQ(plant->payloads().held(), -1);
+  Step(plant.get(), hold, 100);
+  EXPECT_EQ(plant->payloads().held(), 0);
+}
+
+}  // namespace
+}  // namespace hector::sim
