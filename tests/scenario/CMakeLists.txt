@@ -2,7 +2,7 @@
 # gnuplot figures of a run folder
 hector_add_test(scenario_test
   SOURCES metrics_test.cc command_script_test.cc log_reader_test.cc plots_test.cc
-          scenario_files_test.cc
+          scenario_files_test.cc payloads_test.cc
   DEPS hector_scenario LABELS unit)
 # the closed-loop tick (MuJoCo plant + controller), loading a run's configuration (the config
 # folder, the scenario, --set), the runner and the suite on short runs of the baseline PD

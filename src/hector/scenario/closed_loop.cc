@@ -14,6 +14,7 @@
 #include "hector/estimation/ground_truth_source.h"
 #include "hector/gait/gait_scheduler.h"
 #include "hector/scenario/command_script.h"
+#include "hector/scenario/payloads.h"
 #include "hector/sim/terrain.h"
 
 namespace hector::scenario {
@@ -112,8 +113,8 @@ std::unique_ptr<sim::MujocoPlant> BuildPlant(const RunConfig& config) {
   const std::string robot_file =
       sc.model_file.empty() ? "hector_" + std::string(EnumToName(sc.robot)) + ".xml"
                             : sc.model_file;
-  auto plant =
-      std::make_unique<sim::MujocoPlant>(sim::BuildScene(sc.terrain, robot_file), sim_config);
+  auto plant = std::make_unique<sim::MujocoPlant>(
+      sim::BuildScene(sc.terrain, robot_file, "", PayloadSpecs(sc.payloads)), sim_config);
   plant->SetDisturbances(sc.disturbances);
   // initial state: keyframe, then the offset and heading
   plant->Reset(std::string(EnumToName(sc.initial.keyframe)));

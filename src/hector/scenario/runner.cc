@@ -11,6 +11,7 @@
 #include "hector/io/config_io.h"
 #include "hector/io/json_writer.h"
 #include "hector/scenario/command_script.h"
+#include "hector/scenario/payloads.h"
 #include "hector/scenario/plots.h"
 #include "hector/scenario/trials.h"
 
@@ -144,6 +145,7 @@ RunConfig LoadRunConfig(const std::string& scenario_path, const LoadOptions& opt
   io::LoadYamlFile(scenario_path, &config);
   io::ApplyOverrides(options.overrides, &config);
   ValidateCommandScript(config.scenario.control.commands, scenario_path);
+  ValidatePayloads(config.scenario.payloads, scenario_path);
   // a trial set's key and values are checked before anything runs (exit 2)
   if (HasTrials(config.scenario)) ExpandTrials(config, scenario_path);
   return config;

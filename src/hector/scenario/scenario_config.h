@@ -19,6 +19,7 @@
 #include "hector/estimation/base_state.h"
 #include "hector/gait/gait_scheduler.h"
 #include "hector/sim/disturbance_config.h"
+#include "hector/sim/payload_config.h"
 #include "hector/sim/terrain_config.h"
 
 namespace hector::scenario {
@@ -79,12 +80,18 @@ struct CommandEntry {
   }
 };
 
-/// A payload held in the hands from t_pick to t_drop (SPEC sections 4 and 10).
+/// A payload held in the hands from t_pick to t_drop (SPEC sections 4 and 10), a MuJoCo body
+/// in the scene (sim/payload.h). Entries are used in time order and may not overlap
+/// (ValidatePayloads, scenario/payloads.h).
 struct PayloadConfig {
   double t_pick = 0.0;                              // s, the mass is attached
   double t_drop = 1e6;                              // s, the mass is released
   double mass = 1.0;                                // kg, m_o
   Vec3 r_o = Vec3(0.3, 0.0, 0.0);                   // m, payload CoM from trunk CoM, in B
+  sim::PayloadShape shape = sim::PayloadShape::kBox;
+  Vec3 size = Vec3(0.15, 0.15, 0.15);               // m, box edges; ball diameter in x
+  std::optional<Vec3> position;                     // m, W: rests there from t = 0
+  std::vector<Vec2> mass_profile;                   // (t [s], mass [kg]) while held
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -92,6 +99,13 @@ struct PayloadConfig {
     a->Visit("t_drop", &t_drop, "time the payload is released [s]", Range{0.0, 1e6});
     a->Visit("mass", &mass, "payload mass m_o [kg]", Range{0.0, 50.0});
     a->Visit("r_o", &r_o, "payload CoM from the trunk CoM, B [m]", Range{-2.0, 2.0});
+    a->Visit("shape", &shape, "payload body: box | ball");
+    a->Visit("size", &size, "box edge lengths, ball diameter in x [m]", Range{0.01, 2.0});
+    a->Visit("position", &position,
+             "W start position of a resting payload [m] (none: handed over at t_pick)",
+             Range{-100.0, 100.0});
+    a->Visit("mass_profile", &mass_profile,
+             "held mass over time, [t s, mass kg] breakpoints sorted by t (none: constant)");
   }
 };
 

@@ -9,6 +9,7 @@
 #include "hector/io/config_io.h"
 #include "hector/io/json_writer.h"
 #include "hector/scenario/command_script.h"
+#include "hector/scenario/payloads.h"
 
 namespace hector::scenario {
 namespace fs = std::filesystem;
@@ -160,6 +161,7 @@ std::vector<Trial> ExpandTrials(const RunConfig& config, const std::string& sour
     try {
       io::ApplyOverride(trials.key + "=" + value, &trial.config, source);
       ValidateCommandScript(trial.config.scenario.control.commands, source);
+      ValidatePayloads(trial.config.scenario.payloads, source);
     } catch (const ConfigError& e) {
       const std::string key = e.key().empty() ? trials.key : e.key();
       throw ConfigError(source, 0, where, "'" + value + "' for " + key + ": " + e.reason());

@@ -11,6 +11,7 @@
 
 #include "hector/common/error.h"
 #include "hector/sim/model_loader.h"
+#include "hector/sim/payload.h"
 
 namespace hector::sim {
 namespace {

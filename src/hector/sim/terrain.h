@@ -20,7 +20,7 @@
 #include "hector/common/visit.h"
 #include "hector/model/robot_model.h"
 #include "hector/sim/mujoco_util.h"
-#include "hector/sim/payload.h"
+#include "hector/sim/payload_config.h"
 #include "hector/sim/terrain_config.h"
 
 namespace hector::sim {
