@@ -95,9 +95,12 @@ TEST(PayloadTest, HandedOverPayloadLoadsTheFeetAndFallsWhenDropped) {
   EXPECT_DOUBLE_EQ(plant->ground_truth().payload_mass, 4.0);
   // between the hands
   const int left = mj_name2id(plant->model(), mjOBJ_BODY, "left_forearm");
-  const int right = mj_name2id(plant->model(), mjOBJ_BODY, "right_forearm");
   const int body = plant->payloads().body(0);
-  const Vec3 hands = 0.5 * (BodyPos(*plant, left) + BodyPos(*plant, right));
+  const int left_hand = mj_name2id(plant->model(), mjOBJ_SITE, "left_hand");
+  const int right_hand = mj_name2id(plant->model(), mjOBJ_SITE, "right_hand");
+  const mjtNum* sl = plant->data()->site_xpos + 3 * left_hand;
+  const mjtNum* sr = plant->data()->site_xpos + 3 * right_hand;
+  const Vec3 hands = 0.5 * (Vec3(sl[0], sl[1], sl[2]) + Vec3(sr[0], sr[1], sr[2]));
   EXPECT_LT((BodyPos(*plant, body) - hands).norm(), 0.02);
   // held: the feet carry robot and payload, and the payload stays with the left hand
   Step(plant.get(), hold, 300);

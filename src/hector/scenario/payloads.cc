@@ -49,6 +49,7 @@ std::vector<sim::PayloadSpec> PayloadSpecs(const std::vector<PayloadConfig>& pay
     s.p0_W = p.position;
     s.t_pick = p.t_pick;
     s.t_drop = p.t_drop;
+    s.trunk_offset_B = p.r_o;
     for (const Vec2& b : p.mass_profile) s.mass_profile.emplace_back(b.x(), b.y());
     specs.push_back(std::move(s));
   }

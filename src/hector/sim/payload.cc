@@ -125,8 +125,12 @@ std::vector<std::string> PayloadHandBodies(const mjModel* m) {
 void PayloadSet::Setup(const mjModel* m, const std::vector<PayloadSpec>& payloads) {
   items_.clear();
   hand_bodies_.clear();
+  hand_sites_.clear();
   for (const std::string& h : PayloadHandBodies(m)) {
     hand_bodies_.push_back(Lookup(m, mjOBJ_BODY, h));
+  }
+  if (hand_bodies_.size() == 2) {
+    hand_sites_ = {Lookup(m, mjOBJ_SITE, "left_hand"), Lookup(m, mjOBJ_SITE, "right_hand")};
   }
   geom_contype_.assign(m->geom_contype, m->geom_contype + m->ngeom);
   geom_conaffinity_.assign(m->geom_conaffinity, m->geom_conaffinity + m->ngeom);
@@ -182,17 +186,26 @@ void PayloadSet::Reset(mjModel* m, mjData* d) {
 void PayloadSet::Pick(mjModel* m, mjData* d, Item* item) {
   const int qadr = m->jnt_qposadr[item->joint];
   const int vadr = m->jnt_dofadr[item->joint];
-  // the hands' centre and velocity (W)
+  // the hands' centre and velocity (W); without hands, the trunk point trunk_offset_B
   Vec3 c = Vec3::Zero();
-  mjtNum v6[6];
   Vec3 v = Vec3::Zero();
-  for (int b : hand_bodies_) {
-    c += Vec3(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
-    mj_objectVelocity(m, d, mjOBJ_BODY, b, v6, 0);  // [rot; lin] at the body origin, W
-    v += Vec3(v6[3], v6[4], v6[5]);
+  mjtNum v6[6];
+  if (!hand_sites_.empty()) {
+    for (int site : hand_sites_) {
+      c += Vec3(d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]);
+      mj_objectVelocity(m, d, mjOBJ_SITE, site, v6, 0);  // [rot; lin] at the site, W
+      v += Vec3(v6[3], v6[4], v6[5]);
+    }
+    c /= static_cast<double>(hand_sites_.size());
+    v /= static_cast<double>(hand_sites_.size());
+  } else {
+    const int b = hand_bodies_.front();
+    const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d->xmat + 9 * b);
+    const Vec3 r = R * item->spec.trunk_offset_B;
+    c = Vec3(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]) + r;
+    mj_objectVelocity(m, d, mjOBJ_BODY, b, v6, 0);
+    v = Vec3(v6[3], v6[4], v6[5]) + Vec3(v6[0], v6[1], v6[2]).cross(r);
   }
-  c /= static_cast<double>(hand_bodies_.size());
-  v /= static_cast<double>(hand_bodies_.size());
   if (item->park >= 0) {
     // handed over: the payload appears between the hands, upright in the trunk's yaw, moving
     // with them

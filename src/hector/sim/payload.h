@@ -11,7 +11,8 @@
 // A payload with a start position (`p0_W`) rests in the scene from t = 0 (on the floor, a
 // table, a conveyor) and the pick only succeeds when the hands are within `grasp_reach` of
 // it; one without appears between the hands at t_pick, moving with them (handed over: the
-// scenarios that only need a held mass). Parked payloads (not yet handed over) are welded to
+// scenarios that only need a held mass; on the biped, strapped to the trunk at
+// trunk_offset_B). Parked payloads (not yet handed over) are welded to
 // the world below the floor with their collisions off.
 //
 // The held mass may vary over time (SPEC "varying load": a container being filled):
@@ -41,8 +42,8 @@ double PayloadMassAt(const PayloadSpec& spec, double t);
 std::string PayloadSceneXml(const std::vector<PayloadSpec>& payloads,
                             const std::vector<std::string>& hand_bodies);
 
-/// The hand bodies a payload is welded to: both forearms in the humanoid form, the trunk in
-/// the biped form (bodies looked up in `m`).
+/// The hand bodies a payload is welded to: both forearms in the humanoid form (their hand
+/// sites left_hand / right_hand mark where it is held), the trunk in the biped form.
 std::vector<std::string> PayloadHandBodies(const mjModel* m);
 
 /// What happens to the payloads at run time (see the file comment).
@@ -88,6 +89,7 @@ class PayloadSet {
   void Pick(mjModel* m, mjData* d, Item* item);
   std::vector<Item> items_;
   std::vector<int> hand_bodies_;
+  std::vector<int> hand_sites_;       // left_hand, right_hand; empty: the trunk (biped)
   std::vector<int> geom_contype_;     // as built, to restore after parking
   std::vector<int> geom_conaffinity_;
   int held_ = -1;

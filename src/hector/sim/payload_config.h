@@ -30,6 +30,9 @@ struct PayloadSpec {
   double t_pick = 0.0;                  // s
   double t_drop = 1e6;                  // s
   std::vector<std::pair<double, double>> mass_profile;  // (t [s], mass [kg]), sorted by t
+  // m, B: where a handed-over payload is strapped on a robot without hands (the biped), from
+  // the trunk origin
+  Vec3 trunk_offset_B = Vec3(0.2, 0.0, 0.0);
 };
 
 }  // namespace hector::sim
