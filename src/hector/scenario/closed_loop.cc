@@ -14,6 +14,7 @@
 #include "hector/estimation/ground_truth_source.h"
 #include "hector/gait/gait_scheduler.h"
 #include "hector/scenario/command_script.h"
+#include "hector/scenario/payloads.h"
 #include "hector/sim/terrain.h"
 
 namespace hector::scenario {
@@ -113,8 +114,8 @@ std::unique_ptr<sim::MujocoPlant> BuildPlant(const RunConfig& config) {
   sim::SimConfig sim_config = config.sim;
   if (sc.seed != 0) sim_config.seed = sc.seed;
   const std::string robot_file = RobotModelFile(sc);
-  auto plant =
-      std::make_unique<sim::MujocoPlant>(sim::BuildScene(sc.terrain, robot_file), sim_config);
+  auto plant = std::make_unique<sim::MujocoPlant>(
+      sim::BuildScene(sc.terrain, robot_file, "", PayloadSpecs(sc.payloads)), sim_config);
   plant->SetDisturbances(sc.disturbances);
   // initial state: keyframe, then the offset and heading
   plant->Reset(std::string(EnumToName(sc.initial.keyframe)));

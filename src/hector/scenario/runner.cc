@@ -11,6 +11,7 @@
 #include "hector/io/config_io.h"
 #include "hector/io/json_writer.h"
 #include "hector/scenario/command_script.h"
+#include "hector/scenario/payloads.h"
 #include "hector/scenario/plots.h"
 #include "hector/scenario/trials.h"
 
@@ -145,6 +146,7 @@ RunConfig LoadRunConfig(const std::string& scenario_path, const LoadOptions& opt
   io::LoadYamlFile(scenario_path, &config);
   io::ApplyOverrides(options.overrides, &config);
   ValidateCommandScript(config.scenario.control.commands, scenario_path);
+  ValidatePayloads(config.scenario.payloads, scenario_path);
   const std::optional<std::array<double, 2>>& window = config.scenario.plot_window;
   if (window && !((*window)[0] < (*window)[1])) {
     throw ConfigError(scenario_path, 0, "plot_window",
