@@ -534,7 +534,11 @@ TEST(PlotsTest, OptionsOfAScenarioCarryItsWindowAndPayloads) {
   ScenarioConfig scenario;
   scenario.name = "carry";
   scenario.plot_window = std::array<double, 2>{2.0, 4.5};
-  scenario.payloads.push_back({1.0, 6.0, 4.0, Vec3(0.3, 0.0, 0.0)});
+  PayloadConfig payload;
+  payload.t_pick = 1.0;
+  payload.t_drop = 6.0;
+  payload.mass = 4.0;
+  scenario.payloads.push_back(payload);
   const PlotOptions options = PlotOptionsFor(robot, scenario);
   EXPECT_EQ(options.title, "carry");
   ASSERT_TRUE(options.detail_window.has_value());
