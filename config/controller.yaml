@@ -15,6 +15,7 @@ stand_up_kp: 500.0            # N m/rad, stand-up joint PD (legs)
 stand_up_kd: 8.0              # N m s/rad
 damping_kd: 3.0               # N m s/rad, damping state
 max_mpc_failures: 25          # consecutive failed MPC solves before damping
+max_state_age_s: 0.005        # s, damping when no new robot state arrived for this long (0: off)
 fall_tilt: 0.6                # rad, |roll| or |pitch| of the estimate
 fall_height: 0.30             # m, trunk height above the stance feet
 walk_speed_deadband: 0.02     # m/s, |v| below which no walking is requested

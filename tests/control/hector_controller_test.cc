@@ -193,6 +193,66 @@ TEST(HectorControllerTest, NonFiniteSensorsEnterDamping) {
   EXPECT_TRUE(loop.command.kd.allFinite());
 }
 
+// A link that stopped delivering: the controller gets the same (old) sensors every tick while
+// the plant goes on. Within the allowed state age (5 ms) nothing happens; past it the state
+// machine is in damping within 2 ticks.
+TEST(HectorControllerTest, StaleStateEntersDampingWithinTwoTicks) {
+  Loop loop("stand");
+  loop.Run(1.2);
+  ASSERT_EQ(loop.controller.state(), FsmState::kBalance);
+  const double max_age = 0.005;  // config/controller.yaml
+  const int allowed = static_cast<int>(std::lround(max_age / loop.plant.control_period()));
+  const robot::Sensors held = loop.sensors;
+  int damped_at = -1;
+  for (int i = 1; i <= allowed + 2; ++i) {
+    loop.controller.Compute(held, loop.base, &loop.command);
+    loop.plant.WriteCommand(loop.command);
+    ASSERT_TRUE(loop.plant.Advance());
+    if (i <= allowed) {
+      EXPECT_EQ(loop.controller.state(), FsmState::kBalance) << "state " << i << " ms old";
+    }
+    if (damped_at < 0 && loop.controller.state() == FsmState::kDamping) damped_at = i;
+  }
+  ASSERT_GT(damped_at, allowed);
+  EXPECT_LE(damped_at, allowed + 2);
+  EXPECT_EQ(loop.command.tau_ff.norm(), 0.0);
+  // fresh state again: still latched without a reset
+  loop.Run(0.05);
+  EXPECT_EQ(loop.controller.state(), FsmState::kDamping);
+}
+
+// The way back: e-stop -> damping; a reset request (one tick) -> passive -> stand up ->
+// balance, and the robot stands at its nominal height again.
+TEST(HectorControllerTest, ResetLeadsFromDampingBackToBalance) {
+  Loop loop("stand");
+  loop.Run(1.2);
+  ASSERT_EQ(loop.controller.state(), FsmState::kBalance);
+  OperatorCommand cmd;
+  cmd.damp = true;
+  loop.controller.SetCommand(cmd);
+  loop.Run(0.3);
+  ASSERT_EQ(loop.controller.state(), FsmState::kDamping);
+  const double z_damped = loop.plant.ground_truth().p_WB.z();
+  cmd = OperatorCommand{};
+  loop.controller.SetCommand(cmd);
+  loop.Run(0.05);
+  EXPECT_EQ(loop.controller.state(), FsmState::kDamping) << "latched until a reset";
+  cmd.reset = true;
+  loop.controller.SetCommand(cmd);
+  loop.Run(0.001);
+  EXPECT_EQ(loop.controller.state(), FsmState::kPassive);
+  cmd.reset = false;
+  loop.controller.SetCommand(cmd);
+  loop.Run(0.001);
+  EXPECT_EQ(loop.controller.state(), FsmState::kStandUp);
+  loop.Run(1.5);
+  EXPECT_EQ(loop.controller.state(), FsmState::kBalance);
+  loop.Run(1.0);
+  EXPECT_EQ(loop.controller.state(), FsmState::kBalance);
+  const double z = loop.plant.ground_truth().p_WB.z();
+  EXPECT_NEAR(z, test::Humanoid().nominal_trunk_height, 0.03) << "sagged to " << z_damped;
+}
+
 TEST(HectorControllerTest, ControlTickDoesNotAllocate) {
   Loop loop("stand");
   OperatorCommand walk;

@@ -3,6 +3,9 @@ add_executable(hector main.cc exit_code.cc run_command.cc qp_command.cc suite_co
                config_command.cc drive_command.cc)
 target_link_libraries(hector PRIVATE hector_common hector_qp hector_io hector_control
                       hector_scenario CLI11::CLI11)
+# the hardware link's processes and soak (docs/hw_link.md)
+target_sources(hector PRIVATE robot_sim_command.cc control_command.cc soak_command.cc)
+target_link_libraries(hector PRIVATE hector_hw_sim)
 target_include_directories(hector PRIVATE ${HECTOR_SOURCE_DIR}/src)
 # `hector render` draws a scene offscreen: only with the viewer module
 if(HECTOR_BUILD_VIEWER)

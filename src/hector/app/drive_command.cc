@@ -66,6 +66,11 @@ bool ApplyKey(char key, const control::ControllerConfig& limits, control::Operat
     case 'l': case 'L': cmd->vy -= 0.05; break;
     case ' ': *cmd = control::OperatorCommand{}; break;
     case 'x': case 'X': cmd->damp = true; break;
+    case 'r': case 'R':
+      // the way back from damping (one-tick request): releases the e-stop too
+      cmd->damp = false;
+      cmd->reset = true;
+      break;
     case 'q': case 'Q': return false;
     default: break;
   }
@@ -101,7 +106,7 @@ void Drive(const DriveArgs& args) {
   config.scenario.description = "driven from the keyboard (hector drive) on the terrain, "
                                 "robot and configs of scenario " + config.scenario.name;
   std::printf("hector drive: W/S forward speed, A/D turn, J/L lateral, space stop, X damping, "
-              "Q quit\n");
+              "R reset (damping -> stand up -> balance), Q quit\n");
   RawTerminal terminal;
   control::OperatorCommand cmd;
   const double dt = config.sim.control_period;
@@ -119,6 +124,7 @@ void Drive(const DriveArgs& args) {
       if (!ApplyKey(key, config.controller, &cmd)) return false;
     }
     loop.SetOperatorCommand(cmd);
+    cmd.reset = false;  // a reset request lasts one tick
     if (loop.tick() % 100 == 0) PrintState(loop, cmd);
     // real-time pacing from the first tick on (the setup before it takes a while)
     if (loop.tick() == 0) next = std::chrono::steady_clock::now();
@@ -138,7 +144,8 @@ void AddDriveCommand(CLI::App* app) {
   auto args = std::make_shared<DriveArgs>();
   CLI::App* cmd = app->add_subcommand(
       "drive", "Drive HECTOR from the terminal in real time (W/S forward, A/D turn, J/L "
-               "lateral, space stop, X damping, Q quit); headless, prints the state; writes "
+               "lateral, space stop, X damping, R reset from damping, Q quit); headless, "
+               "prints the state; writes "
                "log.csv, metrics.json and config.yaml like run");
   cmd->add_option("scenario", args->scenario,
                   "Scenario YAML for robot form, terrain and configs (default: stand)");

@@ -7,13 +7,16 @@
 #include <string>
 
 #include "hector/app/config_command.h"
+#include "hector/app/control_command.h"
 #include "hector/app/drive_command.h"
 #include "hector/app/exit_code.h"
 #include "hector/app/qp_command.h"
 #ifdef HECTOR_WITH_VIEWER
 #include "hector/app/render_command.h"
 #endif
+#include "hector/app/robot_sim_command.h"
 #include "hector/app/run_command.h"
+#include "hector/app/soak_command.h"
 #include "hector/app/suite_command.h"
 #include "hector/common/error.h"
 
@@ -57,6 +60,9 @@ int main(int argc, char** argv) {
   hector::app::AddSuiteCommand(&app);
   hector::app::AddConfigCommand(&app);
   hector::app::AddDriveCommand(&app);
+  hector::app::AddRobotSimCommand(&app);
+  hector::app::AddControlCommand(&app);
+  hector::app::AddSoakCommand(&app);
 #ifdef HECTOR_WITH_VIEWER
   hector::app::AddRenderCommand(&app);
 #endif

@@ -90,6 +90,8 @@ void HectorController::Setup(const model::RobotModel& model, const ControllerCon
   friction_.Setup(config.friction, mpc_config.mu);
   contact_hint_ = estimation::FootContactHint{};
   state_ = FsmState::kPassive;
+  last_sensor_time_ = -1e300;
+  stale_ticks_ = 0;
   tick_ = 0;
 }
 
@@ -584,6 +586,15 @@ void HectorController::Compute(const robot::Sensors& sensors,
   const double t = sensors.time;
   const bool finite = InputsFinite(sensors, base);
   if (finite) UpdateKinematics(sensors, base);
+  // staleness: ticks since the robot's state last moved on (the link delivers no new state)
+  if (sensors.time > last_sensor_time_) {
+    last_sensor_time_ = sensors.time;
+    stale_ticks_ = 0;
+  } else {
+    ++stale_ticks_;
+  }
+  const bool stale = config_.max_state_age_s > 0.0 &&
+                     stale_ticks_ * control_period_ > config_.max_state_age_s + 1e-9;
   gait_.Update(t);
 
   // command limits
@@ -627,6 +638,8 @@ void HectorController::Compute(const robot::Sensors& sensors,
   in.inputs_non_finite = !finite;
   in.mpc_failed_repeatedly = mpc_->consecutive_failures() >= config_.max_mpc_failures;
   in.damping_requested = command_.damp;
+  in.state_stale = stale;
+  in.reset_requested = command_.reset;
   const FsmState next = NextState(state_, in);
   if (next != state_) {
     state_entry_time_ = t;

@@ -51,6 +51,9 @@ struct ControllerConfig {
   double stand_up_kd = 8.0;        // N m s/rad
   double damping_kd = 3.0;         // N m s/rad, damping state
   int max_mpc_failures = 25;       // consecutive failed MPC solves before damping
+  // stale state: damping when the sensors' time has not advanced for longer than this (a
+  // robot link that stopped sending); 0 = off
+  double max_state_age_s = 0.005;  // s
   double fall_tilt = 0.6;          // rad, |roll| or |pitch| of the estimate (SPEC section 10)
   double fall_height = 0.30;       // m, trunk height above the stance feet (SPEC section 10)
   double walk_speed_deadband = 0.02;  // m/s, |v| below which no walking is requested
@@ -101,6 +104,9 @@ struct ControllerConfig {
              Range{0, 200});
     a->Visit("max_mpc_failures", &max_mpc_failures,
              "consecutive failed MPC solves before damping", Range{1, 100000});
+    a->Visit("max_state_age_s", &max_state_age_s,
+             "damping when no new robot state arrived for longer than this [s] (0: off)",
+             Range{0, 10});
     a->Visit("fall_tilt", &fall_tilt, "fall detector tilt limit [rad]", Range{0.05, 3.2});
     a->Visit("fall_height", &fall_height, "fall detector trunk height above feet [m]",
              Range{0.0, 2.0});
@@ -144,6 +150,8 @@ struct OperatorCommand {
   double height = 0.0;    // m, CoM height above the feet; 0 = nominal
   gait::GaitId gait = gait::GaitId::kStanding;  // kStanding with a nonzero velocity = walk
   bool damp = false;      // e-stop
+  bool reset = false;     // the way back from damping: damping -> passive -> stand up ->
+                          // balance (a key, a gamepad button, the link's reset mode)
 };
 
 /// A payload held in the hands (external-force model, SPEC section 4).
@@ -206,6 +214,8 @@ class HectorController {
   const estimation::FootContactHint& contact_hint() const { return contact_hint_; }
 
   FsmState state() const { return state_; }
+  /// Control ticks since the sensors' time last advanced (0 while the state is fresh).
+  std::int64_t stale_ticks() const { return stale_ticks_; }
   const ControllerTelemetry& telemetry() const { return telemetry_; }
   const mpc::ForceMpc& mpc() const { return *mpc_; }
   const model::RobotModel& model() const { return model_; }
@@ -273,6 +283,8 @@ class HectorController {
 
   FsmState state_ = FsmState::kPassive;
   double state_entry_time_ = 0.0;
+  double last_sensor_time_ = -1e300;   // s, the newest sensors' time seen
+  std::int64_t stale_ticks_ = 0;       // ticks since it last advanced
   JointVector q_stand_start_ = JointVector::Zero();
   OperatorCommand command_;
   PayloadState payload_;

@@ -104,45 +104,26 @@ void Put3(std::span<double> row, int at, const Vec3& v) {
   row[at + 2] = v.z();
 }
 
-// the plant for a run: robot form + terrain scene; the scenario seed drives noise when set
-std::unique_ptr<sim::MujocoPlant> BuildPlant(const RunConfig& config) {
-  const ScenarioConfig& sc = config.scenario;
-  sim::SimConfig sim_config = config.sim;
-  if (sc.seed != 0) sim_config.seed = sc.seed;
-  const std::string robot_file =
-      sc.model_file.empty() ? "hector_" + std::string(EnumToName(sc.robot)) + ".xml"
-                            : sc.model_file;
-  auto plant =
-      std::make_unique<sim::MujocoPlant>(sim::BuildScene(sc.terrain, robot_file), sim_config);
-  plant->SetDisturbances(sc.disturbances);
-  // initial state: keyframe, then the offset and heading
-  plant->Reset(std::string(EnumToName(sc.initial.keyframe)));
-  if (sc.initial.position.norm() > 0.0 || sc.initial.yaw != 0.0) {
-    const robot::GroundTruth& t0 = plant->ground_truth();
-    const Quat q_yaw(Eigen::AngleAxisd(sc.initial.yaw, Vec3::UnitZ()));
-    const Quat q0(t0.quat_WB(0), t0.quat_WB(1), t0.quat_WB(2), t0.quat_WB(3));
-    const Quat q = q_yaw * q0;
-    plant->Reset(plant->true_q(), t0.p_WB + sc.initial.position,
-                 Vec4(q.w(), q.x(), q.y(), q.z()));
-  }
-  return plant;
-}
-
 // the state source named by the scenario (SPEC section 9); ground truth only when asked for
 std::unique_ptr<estimation::StateSource> MakeStateSource(
     const ControlConfig& control, const estimation::EstimatorConfig& estimator,
-    const sim::MujocoPlant& plant) {
+    const model::RobotModel& robot, double control_period, const InitialPose& pose,
+    const robot::GroundTruth* truth) {
   if (control.state_source == estimation::StateSourceKind::kGroundTruth) {
-    return std::make_unique<estimation::GroundTruthSource>(&plant.ground_truth());
+    if (truth == nullptr) {
+      throw ConfigError("control.state_source", 0, "state_source",
+                        "ground_truth needs the simulator in the same process (across the "
+                        "hardware link use estimator)");
+    }
+    return std::make_unique<estimation::GroundTruthSource>(truth);
   }
   // the estimator starts at the robot's initial pose, at rest: where it was placed (the start
   // frame on hardware)
-  auto source = std::make_unique<estimation::EstimatorSource>(plant.robot_model(), estimator,
-                                                              plant.control_period());
-  const robot::GroundTruth& t0 = plant.ground_truth();
-  source->Reset(plant.time(), t0.p_WB,
-                RotationFromQuat(t0.quat_WB(0), t0.quat_WB(1), t0.quat_WB(2), t0.quat_WB(3)),
-                plant.true_q());
+  auto source = std::make_unique<estimation::EstimatorSource>(robot, estimator, control_period);
+  source->Reset(pose.time, pose.p_WB,
+                RotationFromQuat(pose.quat_WB(0), pose.quat_WB(1), pose.quat_WB(2),
+                                 pose.quat_WB(3)),
+                pose.q);
   return source;
 }
 
@@ -182,61 +163,40 @@ MetricsSample GroundTruthSample(const sim::MujocoPlant& plant, const JointVector
 
 }  // namespace
 
-ClosedLoop::ClosedLoop(const RunConfig& config, const ClosedLoopOptions& options)
-    : config_(config),
-      options_(options),
-      plant_(BuildPlant(config)),
-      state_source_(MakeStateSource(config.scenario.control, config.estimator, *plant_)),
-      recorder_(config.scenario, options.record ? MaxTicks(config, options) : 1) {
-  const ScenarioConfig& sc = config_.scenario;
-  const model::RobotModel& robot = plant_->robot_model();
-  estimator_ = dynamic_cast<const estimation::EstimatorSource*>(state_source_.get());
-  for (int j = 0; j < robot.num_joints(); ++j) peak_torque_(j) = model::JointLimitsOf(robot, j).tau_max;
-
-  // controller: the PD fixture, or the product controller on the plant's robot model
-  fixture_ = std::make_unique<control::StandPdController>(robot.q_nominal, plant_->num_joints(),
-                                                       config_.fixture);
-  if (!config_.use_fixture) {
-    controller_ = std::make_unique<control::HectorController>();
-    controller_->Setup(robot, config_.controller, config_.mpc, config_.gains, config_.gaits,
-                       plant_->control_period());
-    if (!sc.payloads.empty()) {
-      const PayloadConfig& p = sc.payloads.front();
-      control::PayloadState payload;
-      payload.schedule.pick_time = p.t_pick;
-      payload.schedule.drop_time = p.t_drop;
-      payload.schedule.mass = p.mass;
-      payload.r_o_B = p.r_o;
-      controller_->SetPayload(payload);
-    }
-    if (!options_.dump_qp_dir.empty()) {
-      std::error_code ec;
-      fs::create_directories(options_.dump_qp_dir, ec);
-      if (ec) {
-        throw ConfigError(options_.dump_qp_dir, 0, "--dump-qp", "cannot create: " + ec.message());
-      }
-      controller_->SetQpDumpFolder(options_.dump_qp_dir);
-    }
-    if (options_.record) mpc_us_.reserve(static_cast<std::size_t>(MaxTicks(config_, options_)));
+std::unique_ptr<sim::MujocoPlant> BuildScenarioPlant(const RunConfig& config) {
+  const ScenarioConfig& sc = config.scenario;
+  sim::SimConfig sim_config = config.sim;
+  if (sc.seed != 0) sim_config.seed = sc.seed;
+  const std::string robot_file =
+      sc.model_file.empty() ? "hector_" + std::string(EnumToName(sc.robot)) + ".xml"
+                            : sc.model_file;
+  auto plant =
+      std::make_unique<sim::MujocoPlant>(sim::BuildScene(sc.terrain, robot_file), sim_config);
+  plant->SetDisturbances(sc.disturbances);
+  // initial state: keyframe, then the offset and heading
+  plant->Reset(std::string(EnumToName(sc.initial.keyframe)));
+  if (sc.initial.position.norm() > 0.0 || sc.initial.yaw != 0.0) {
+    const robot::GroundTruth& t0 = plant->ground_truth();
+    const Quat q_yaw(Eigen::AngleAxisd(sc.initial.yaw, Vec3::UnitZ()));
+    const Quat q0(t0.quat_WB(0), t0.quat_WB(1), t0.quat_WB(2), t0.quat_WB(3));
+    const Quat q = q_yaw * q0;
+    plant->Reset(plant->true_q(), t0.p_WB + sc.initial.position,
+                 Vec4(q.w(), q.x(), q.y(), q.z()));
   }
-
-  // the log: header now, rows from the first tick on
-  if (options_.record && !options_.log_path.empty()) {
-    columns_ = std::make_unique<LogColumns>();
-    DeclareColumns(robot, &log_, columns_.get());
-    log_.Open(options_.log_path, options_.log_capacity_rows);
-  }
+  return plant;
 }
 
-ClosedLoop::~ClosedLoop() = default;
-
-void ClosedLoop::SetOperatorCommand(const control::OperatorCommand& command) {
-  command_in_ = command;
-  external_command_ = true;
+InitialPose PoseOf(const sim::MujocoPlant& plant) {
+  InitialPose pose;
+  pose.time = plant.time();
+  pose.p_WB = plant.ground_truth().p_WB;
+  pose.quat_WB = plant.ground_truth().quat_WB;
+  pose.q = plant.true_q();
+  return pose;
 }
 
-control::OperatorCommand ClosedLoop::ScriptCommand(double t) const {
-  const Command cmd = CommandAt(config_.scenario.control.commands, t);
+control::OperatorCommand ScriptCommand(const ScenarioConfig& scenario, double t) {
+  const Command cmd = CommandAt(scenario.control.commands, t);
   control::OperatorCommand op;
   op.vx = cmd.vx;
   op.vy = cmd.vy;
@@ -246,73 +206,190 @@ control::OperatorCommand ClosedLoop::ScriptCommand(double t) const {
   return op;
 }
 
-TickInfo ClosedLoop::Step() {
-  TickInfo info;
-  // sensors, and the state the controller is given
-  plant_->ReadSensors(&sensors_);
+// ---- the controller's half ----
+
+ControlSide::ControlSide(const RunConfig& config, const model::RobotModel& robot,
+                         double control_period, const InitialPose& pose,
+                         const robot::GroundTruth* truth, const ClosedLoopOptions& options)
+    : config_(config),
+      state_source_(MakeStateSource(config.scenario.control, config.estimator, robot,
+                                    control_period, pose, truth)) {
+  const ScenarioConfig& sc = config_.scenario;
+  estimator_ = dynamic_cast<estimation::EstimatorSource*>(state_source_.get());
+  // controller: the PD fixture, or the product controller on the robot model
+  fixture_ = std::make_unique<control::StandPdController>(robot.q_nominal, robot.num_joints(),
+                                                          config_.fixture);
+  if (config_.use_fixture) return;
+  controller_ = std::make_unique<control::HectorController>();
+  controller_->Setup(robot, config_.controller, config_.mpc, config_.gains, config_.gaits,
+                     control_period);
+  if (!sc.payloads.empty()) {
+    const PayloadConfig& p = sc.payloads.front();
+    control::PayloadState payload;
+    payload.schedule.pick_time = p.t_pick;
+    payload.schedule.drop_time = p.t_drop;
+    payload.schedule.mass = p.mass;
+    payload.r_o_B = p.r_o;
+    controller_->SetPayload(payload);
+  }
+  if (!options.dump_qp_dir.empty()) {
+    std::error_code ec;
+    fs::create_directories(options.dump_qp_dir, ec);
+    if (ec) {
+      throw ConfigError(options.dump_qp_dir, 0, "--dump-qp", "cannot create: " + ec.message());
+    }
+    controller_->SetQpDumpFolder(options.dump_qp_dir);
+  }
+  if (options.record) mpc_us_.reserve(static_cast<std::size_t>(MaxTicks(config_, options)));
+}
+
+ControlSide::~ControlSide() = default;
+
+void ControlSide::SetOperatorCommand(const control::OperatorCommand& command) {
+  command_in_ = command;
+  external_command_ = true;
+}
+
+void ControlSide::ResetStateSource(const InitialPose& pose) {
+  if (estimator_ == nullptr) return;
+  estimator_->Reset(pose.time, pose.p_WB,
+                    RotationFromQuat(pose.quat_WB(0), pose.quat_WB(1), pose.quat_WB(2),
+                                     pose.quat_WB(3)),
+                    pose.q);
+}
+
+bool ControlSide::Compute(const robot::Sensors& sensors, robot::JointCommand* command,
+                          TickInfo* info) {
+  // the state the controller is given
   const estimation::FootContactHint contact =
       controller_ != nullptr ? controller_->contact_hint() : estimation::FootContactHint{};
-  truth_at_read_ = plant_->ground_truth();  // for the estimator's metrics (copy, no heap)
-  if (!state_source_->Update(sensors_, contact, &base_)) {
-    info.ok = false;
+  if (!state_source_->Update(sensors, contact, &base_)) {
     stop_reason_ = state_source_->failure();
-    return info;
+    return false;
   }
   // command input: the script, or the external command
-  if (!external_command_) command_in_ = ScriptCommand(sensors_.time);
+  if (!external_command_) command_in_ = ScriptCommand(config_.scenario, sensors.time);
 
   // controller
   const auto t0 = Clock::now();
   if (controller_ != nullptr) {
     controller_->SetCommand(command_in_);
-    controller_->Compute(sensors_, base_, &command_);
+    controller_->Compute(sensors, base_, command);
   } else {
-    fixture_->Compute(sensors_, &command_);
+    fixture_->Compute(sensors, command);
   }
-  info.control_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  info->control_s = std::chrono::duration<double>(Clock::now() - t0).count();
   if (controller_ != nullptr) {
     const control::ControllerTelemetry& tm = controller_->telemetry();
     if (tm.mpc_updates != mpc_updates_seen_) {
       mpc_updates_seen_ = tm.mpc_updates;
-      info.mpc_updated = true;
-      info.mpc_s = tm.mpc_solve_s;
+      info->mpc_updated = true;
+      info->mpc_s = tm.mpc_solve_s;
       if (mpc_us_.size() < mpc_us_.capacity()) {
         mpc_us_.push_back(static_cast<float>(tm.mpc_solve_s * 1e6));
       }
     }
   }
+  return true;
+}
 
-  // plant
-  plant_->WriteCommand(command_);
-  if (!plant_->Advance()) {
+// ---- the plant's half ----
+
+PlantSide::PlantSide(const RunConfig& config, const ClosedLoopOptions& options)
+    : config_(config),
+      options_(options),
+      plant_(BuildScenarioPlant(config)),
+      recorder_(config.scenario, options.record ? MaxTicks(config, options) : 1) {
+  const model::RobotModel& robot = plant_->robot_model();
+  for (int j = 0; j < robot.num_joints(); ++j) {
+    peak_torque_(j) = model::JointLimitsOf(robot, j).tau_max;
+  }
+  // the log: header now, rows from the first tick on
+  if (options_.record && !options_.log_path.empty()) {
+    columns_ = std::make_unique<LogColumns>();
+    DeclareColumns(robot, &log_, columns_.get());
+    log_.Open(options_.log_path, options_.log_capacity_rows);
+  }
+}
+
+PlantSide::~PlantSide() = default;
+
+void PlantSide::ReadSensors(robot::Sensors* sensors) {
+  plant_->ReadSensors(&sensors_);
+  truth_at_read_ = plant_->ground_truth();  // for the estimator's metrics (copy, no heap)
+  *sensors = sensors_;
+}
+
+bool PlantSide::Advance(const robot::JointCommand& command,
+                        const control::OperatorCommand& command_in, const ControlSide* control) {
+  plant_->WriteCommand(command);
+  if (!plant_->Advance()) return false;
+  if (options_.record) Record(command_in, control);
+  ++tick_;
+  return true;
+}
+
+void PlantSide::CloseLog() noexcept {
+  if (log_.is_open()) log_.Close();
+}
+
+// ---- both, in one process ----
+
+ClosedLoop::ClosedLoop(const RunConfig& config, const ClosedLoopOptions& options)
+    : config_(config), plant_side_(std::make_unique<PlantSide>(config, options)) {
+  const sim::MujocoPlant& plant = plant_side_->plant();
+  control_ = std::make_unique<ControlSide>(config_, plant.robot_model(), plant.control_period(),
+                                           PoseOf(plant), &plant.ground_truth(), options);
+}
+
+ClosedLoop::~ClosedLoop() = default;
+
+TickInfo ClosedLoop::Step() {
+  TickInfo info;
+  plant_side_->ReadSensors(&sensors_);
+  if (!control_->Compute(sensors_, &command_, &info)) {
     info.ok = false;
-    stop_reason_ = "the plant stopped (simulation error)";
+    stop_reason_ = control_->stop_reason();
     return info;
   }
-  if (options_.record) Record();
-  ++tick_;
+  if (!plant_side_->Advance(command_, control_->operator_command(), control_.get())) {
+    info.ok = false;
+    stop_reason_ = "the plant stopped (simulation error)";
+  }
   return info;
 }
 
-void ClosedLoop::Record() {
+void PlantSide::Record(const control::OperatorCommand& command_in,
+                       const ControlSide* control) {
   // judge the state reached at the end of this tick, on ground truth
   const sim::MujocoPlant& plant = *plant_;
   const robot::GroundTruth& truth = plant.ground_truth();
   const sim::TorqueRecord& torques = plant.torque_record();
   MetricsSample s = GroundTruthSample(plant, peak_torque_);
-  s.cmd_vx = command_in_.vx;
-  s.cmd_vy = command_in_.vy;
-  s.cmd_yaw_rate = command_in_.yaw_rate;
-  if (estimator_ != nullptr) {
+  s.cmd_vx = command_in.vx;
+  s.cmd_vy = command_in.vy;
+  s.cmd_yaw_rate = command_in.yaw_rate;
+  // the controller's state and estimate: only with the controller in this process
+  const control::HectorController* controller =
+      control != nullptr ? control->controller() : nullptr;
+  const estimation::EstimatorSource* estimator =
+      control != nullptr ? control->estimator() : nullptr;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  estimation::BaseState base;
+  base.p_WB.setConstant(nan);
+  base.v_WB.setConstant(nan);
+  base.R_WB.setConstant(nan);
+  if (control != nullptr) base = control->base_state();
+  if (estimator != nullptr) {
     // the estimate of this tick against the truth its sensors were read at
     const robot::GroundTruth& at_read = truth_at_read_;
     const Mat3 R_true = RotationFromQuat(at_read.quat_WB(0), at_read.quat_WB(1),
                                          at_read.quat_WB(2), at_read.quat_WB(3));
     s.has_estimate = true;
-    s.est_p_WB = base_.p_WB;
+    s.est_p_WB = base.p_WB;
     s.true_p_WB = at_read.p_WB;
-    s.est_v_err_W = base_.v_WB - at_read.v_WB;
-    s.est_rpy_err = EulerZyxFromRotation(R_true.transpose() * base_.R_WB);
+    s.est_v_err_W = base.v_WB - at_read.v_WB;
+    s.est_rpy_err = EulerZyxFromRotation(R_true.transpose() * base.R_WB);
   }
   recorder_.Record(s, truth);
 
@@ -330,9 +407,9 @@ void ClosedLoop::Record() {
     row[col.contact[leg]] = truth.foot_contact[leg] ? 1.0 : 0.0;
     Put3(row, col.grf[leg], truth.contact_force_W[leg]);
   }
-  Put3(row, col.cmd, Vec3(command_in_.vx, command_in_.vy, command_in_.yaw_rate));
-  if (controller_ != nullptr) {
-    const control::ControllerTelemetry& tm = controller_->telemetry();
+  Put3(row, col.cmd, Vec3(command_in.vx, command_in.vy, command_in.yaw_rate));
+  if (controller != nullptr) {
+    const control::ControllerTelemetry& tm = controller->telemetry();
     Put3(row, col.com_ref, tm.p_ref_W);
     Put3(row, col.com_ref_v, tm.v_ref_W);
     row[col.yaw_ref] = tm.yaw_ref;
@@ -355,15 +432,15 @@ void ClosedLoop::Record() {
     row[col.mu] = tm.mu;
   }
   Put3(row, col.trunk_v, truth.v_WB);
-  Put3(row, col.est_p, base_.p_WB);
-  Put3(row, col.est_v, base_.v_WB);
-  Put3(row, col.est_rpy, EulerZyxFromRotation(base_.R_WB));
+  Put3(row, col.est_p, base.p_WB);
+  Put3(row, col.est_v, base.v_WB);
+  Put3(row, col.est_rpy, control != nullptr ? EulerZyxFromRotation(base.R_WB)
+                                            : Vec3::Constant(nan));
   row[col.vio_fresh] = sensors_.vio.fresh ? 1.0 : 0.0;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  row[col.vio_age] = estimator_ != nullptr ? estimator_->estimate().vio_age_s : nan;
+  row[col.vio_age] = estimator != nullptr ? estimator->estimate().vio_age_s : nan;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     row[col.est_slip[leg]] =
-        estimator_ != nullptr ? (estimator_->estimate().slipping[leg] ? 1.0 : 0.0) : nan;
+        estimator != nullptr ? (estimator->estimate().slipping[leg] ? 1.0 : 0.0) : nan;
   }
   row[col.yaw_rate_W] = s.yaw_rate_W;
   row[col.saturated] = torques.num_saturated();
@@ -380,11 +457,7 @@ void ClosedLoop::Record() {
   if (log_.buffered_rows() * 2 > log_.capacity_rows()) log_.Flush();
 }
 
-void ClosedLoop::CloseLog() noexcept {
-  if (log_.is_open()) log_.Close();
-}
-
-MpcStats ClosedLoop::ComputeMpcStats() const {
+MpcStats ControlSide::ComputeMpcStats() const {
   MpcStats stats;
   if (controller_ == nullptr) return stats;
   stats.updates = controller_->telemetry().mpc_updates;

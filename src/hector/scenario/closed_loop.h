@@ -4,7 +4,10 @@
 // the viewer all step the robot through this class, so they run the same tick and write the
 // same log.
 //
-// A ClosedLoop owns, for one run:
+// A ClosedLoop is a PlantSide (plant, ground-truth metrics, log) and a ControlSide (state
+// source, command input, controller) in one process; `hector robot-sim` and `hector control`
+// run the same two halves on either side of the hardware link (docs/hw_link.md). It owns, for
+// one run:
 //   plant          sim::MujocoPlant at the scenario's initial state (terrain, disturbances)
 //   state source   what the controller is given as the robot's state (estimation::StateSource:
 //                  the estimator, or the plant's ground truth with control.state_source
@@ -74,7 +77,122 @@ struct MpcStats {
 /// Indices of the log's columns in a row (declared, with their names, in closed_loop.cc).
 struct LogColumns;
 
-/// One closed loop of a run (see the file comment). Not copyable.
+/// The robot's pose at the start of a run, as the state source starts from it (the start
+/// frame on hardware): the scenario's keyframe, offset and heading.
+struct InitialPose {
+  double time = 0.0;                // s
+  Vec3 p_WB = Vec3::Zero();         // m, trunk origin in W
+  Vec4 quat_WB = Vec4(1, 0, 0, 0);  // (w, x, y, z)
+  JointVector q = JointVector::Zero();  // rad
+};
+
+/// The scenario's plant at its initial state: robot form, terrain, disturbances, keyframe,
+/// offset and heading (the plant of ClosedLoop and of `hector robot-sim`). Throws ConfigError.
+std::unique_ptr<sim::MujocoPlant> BuildScenarioPlant(const RunConfig& config);
+/// The pose a plant is in now, as an InitialPose (the plant's ground truth).
+InitialPose PoseOf(const sim::MujocoPlant& plant);
+/// The scenario's command script at time t [s], as the controller takes it.
+control::OperatorCommand ScriptCommand(const ScenarioConfig& scenario, double t);
+
+/// The controller's half of a tick (SPEC section 2): state source -> command input ->
+/// controller (or the PD fixture) -> joint command. The same object runs in ClosedLoop
+/// (in-process, next to the plant) and in `hector control` (across the hardware link, no
+/// ground truth). Compute() does not allocate once the MPC has met its QP shapes.
+class ControlSide {
+ public:
+  /// Builds the state source (starting at `pose`), the controller on `robot` and the MPC
+  /// records. truth: the plant's ground truth, read by control.state_source ground_truth
+  /// (nullptr across a link: that source is then a ConfigError). Throws ConfigError.
+  ControlSide(const RunConfig& config, const model::RobotModel& robot, double control_period,
+              const InitialPose& pose, const robot::GroundTruth* truth,
+              const ClosedLoopOptions& options);
+  ~ControlSide();
+  ControlSide(const ControlSide&) = delete;
+  ControlSide& operator=(const ControlSide&) = delete;
+
+  /// From now on the operator command is `command` instead of the scenario's script.
+  void SetOperatorCommand(const control::OperatorCommand& command);
+  /// One controller tick on `sensors`: fills *command and the control fields of *info;
+  /// returns false when the state source gave no state (stop_reason() says why).
+  bool Compute(const robot::Sensors& sensors, robot::JointCommand* command, TickInfo* info);
+  /// Restarts the state source at `pose` (a robot put back at its start pose).
+  void ResetStateSource(const InitialPose& pose);
+
+  /// The MPC updates so far (zeros with the fixture).
+  MpcStats ComputeMpcStats() const;
+  control::HectorController* controller() { return controller_.get(); }
+  const control::HectorController* controller() const { return controller_.get(); }
+  estimation::StateSource& state_source() { return *state_source_; }
+  /// The estimator, when it is the state source (nullptr otherwise).
+  const estimation::EstimatorSource* estimator() const { return estimator_; }
+  const estimation::BaseState& base_state() const { return base_; }
+  const control::OperatorCommand& operator_command() const { return command_in_; }
+  const char* stop_reason() const { return stop_reason_; }
+
+ private:
+  RunConfig config_;
+  std::unique_ptr<estimation::StateSource> state_source_;
+  estimation::EstimatorSource* estimator_ = nullptr;
+  std::unique_ptr<control::StandPdController> fixture_;
+  std::unique_ptr<control::HectorController> controller_;  // null with use_fixture
+  std::vector<float> mpc_us_;  // us per MPC update, capacity fixed at setup
+  estimation::BaseState base_;
+  control::OperatorCommand command_in_;
+  bool external_command_ = false;
+  std::int64_t mpc_updates_seen_ = 0;
+  const char* stop_reason_ = "";
+};
+
+/// The plant's half of a tick: command in -> plant Advance -> metrics sample and log row of
+/// the state reached (ground truth). The same object runs in ClosedLoop and in
+/// `hector robot-sim`, so both judge and log a run alike.
+class PlantSide {
+ public:
+  /// Builds the scenario's plant (BuildScenarioPlant), the records and, with
+  /// options.log_path, the log (header written). Throws ConfigError.
+  PlantSide(const RunConfig& config, const ClosedLoopOptions& options);
+  ~PlantSide();
+  PlantSide(const PlantSide&) = delete;
+  PlantSide& operator=(const PlantSide&) = delete;
+
+  /// Reads the sensors of this tick and keeps the truth they were read at.
+  void ReadSensors(robot::Sensors* sensors);
+  /// Applies `command`, advances one tick and records the state reached. command_in: the
+  /// operator command of the tick (metrics); control: the controller side when in the same
+  /// process (its telemetry and estimate in the log and metrics), else nullptr (NaN
+  /// columns). Returns false when the plant stopped.
+  bool Advance(const robot::JointCommand& command, const control::OperatorCommand& command_in,
+               const ControlSide* control);
+  /// Writes the buffered log rows and closes the log (idempotent).
+  void CloseLog() noexcept;
+
+  ScenarioMetrics ComputeMetrics() const { return recorder_.Finish(); }
+  const RunConfig& config() const { return config_; }
+  sim::MujocoPlant& plant() { return *plant_; }
+  const sim::MujocoPlant& plant() const { return *plant_; }
+  const MetricsRecorder& recorder() const { return recorder_; }
+  const io::CsvLog& log() const { return log_; }
+  /// The sensors of the last ReadSensors().
+  const robot::Sensors& sensors() const { return sensors_; }
+  std::int64_t tick() const { return tick_; }
+
+ private:
+  void Record(const control::OperatorCommand& command_in, const ControlSide* control);
+
+  RunConfig config_;
+  ClosedLoopOptions options_;
+  std::unique_ptr<sim::MujocoPlant> plant_;
+  robot::GroundTruth truth_at_read_;  // the truth of this tick's sensors
+  robot::Sensors sensors_;
+  JointVector peak_torque_ = JointVector::Ones();  // N m, the model's, for the metrics
+  MetricsRecorder recorder_;
+  io::CsvLog log_;
+  std::unique_ptr<LogColumns> columns_;  // the log's column indices; null without a log
+  std::int64_t tick_ = 0;
+};
+
+/// One closed loop of a run (see the file comment): a PlantSide and a ControlSide in one
+/// process. Not copyable.
 class ClosedLoop {
  public:
   /// Builds the plant (robot form, terrain, disturbances, initial state, payload), the state
@@ -87,7 +205,9 @@ class ClosedLoop {
 
   /// From now on the operator command is `command` (until the next call) instead of the
   /// scenario's command script: the command input of `hector drive`. No heap allocation.
-  void SetOperatorCommand(const control::OperatorCommand& command);
+  void SetOperatorCommand(const control::OperatorCommand& command) {
+    control_->SetOperatorCommand(command);
+  }
 
   /// One control tick (see the file comment). Returns ok false when the plant stopped or the
   /// state source gave no state (stop_reason() says which). Runtime errors of the plant
@@ -96,63 +216,44 @@ class ClosedLoop {
 
   /// Writes the buffered log rows and closes the log (no-op without a log; idempotent). Call
   /// it on every exit path of a run; the destructor does it too.
-  void CloseLog() noexcept;
+  void CloseLog() noexcept { plant_side_->CloseLog(); }
 
   /// Metrics over the recorded ticks (MetricsRecorder::Finish).
-  ScenarioMetrics ComputeMetrics() const { return recorder_.Finish(); }
+  ScenarioMetrics ComputeMetrics() const { return plant_side_->ComputeMetrics(); }
   /// The MPC updates so far (zeros with the fixture); sorts a copy of the update times.
-  MpcStats ComputeMpcStats() const;
+  MpcStats ComputeMpcStats() const { return control_->ComputeMpcStats(); }
 
   const RunConfig& config() const { return config_; }
-  sim::MujocoPlant& plant() { return *plant_; }
-  const sim::MujocoPlant& plant() const { return *plant_; }
+  sim::MujocoPlant& plant() { return plant_side_->plant(); }
+  const sim::MujocoPlant& plant() const { return plant_side_->plant(); }
   /// The robot model of the plant (and of the controller).
-  const model::RobotModel& robot() const { return plant_->robot_model(); }
+  const model::RobotModel& robot() const { return plant().robot_model(); }
   /// The product controller; nullptr with use_fixture.
-  control::HectorController* controller() { return controller_.get(); }
-  const control::HectorController* controller() const { return controller_.get(); }
-  estimation::StateSource& state_source() { return *state_source_; }
+  control::HectorController* controller() { return control_->controller(); }
+  const control::HectorController* controller() const { return control_->controller(); }
+  estimation::StateSource& state_source() { return control_->state_source(); }
   /// The trunk state the controller was given in the last tick.
-  const estimation::BaseState& base_state() const { return base_; }
-  const MetricsRecorder& recorder() const { return recorder_; }
+  const estimation::BaseState& base_state() const { return control_->base_state(); }
+  const MetricsRecorder& recorder() const { return plant_side_->recorder(); }
   /// The log (not open without a log path).
-  const io::CsvLog& log() const { return log_; }
+  const io::CsvLog& log() const { return plant_side_->log(); }
   /// The operator command of the last tick.
-  const control::OperatorCommand& operator_command() const { return command_in_; }
+  const control::OperatorCommand& operator_command() const {
+    return control_->operator_command();
+  }
   /// Control ticks stepped, simulated time [s] and the control period [s].
-  std::int64_t tick() const { return tick_; }
-  double time() const { return plant_->time(); }
-  double dt() const { return plant_->control_period(); }
+  std::int64_t tick() const { return plant_side_->tick(); }
+  double time() const { return plant().time(); }
+  double dt() const { return plant().control_period(); }
   /// Why the last Step() returned ok false (empty otherwise).
   const char* stop_reason() const { return stop_reason_; }
 
  private:
-  // the command of the script at time t, as the controller takes it
-  control::OperatorCommand ScriptCommand(double t) const;
-  // metrics sample and log row of the state reached by this tick
-  void Record();
-
   RunConfig config_;
-  ClosedLoopOptions options_;
-  std::unique_ptr<sim::MujocoPlant> plant_;
-  std::unique_ptr<estimation::StateSource> state_source_;
-  const estimation::EstimatorSource* estimator_ = nullptr;  // the source, when the estimator
-  robot::GroundTruth truth_at_read_;  // the truth of this tick's sensors
-  std::unique_ptr<control::StandPdController> fixture_;
-  std::unique_ptr<control::HectorController> controller_;  // null with use_fixture
-  JointVector peak_torque_ = JointVector::Ones();  // N m, the model's, for the metrics
-  MetricsRecorder recorder_;
-  io::CsvLog log_;
-  std::unique_ptr<LogColumns> columns_;  // the log's column indices; null without a log
-  std::vector<float> mpc_us_;         // us per MPC update, capacity fixed at setup
-
+  std::unique_ptr<PlantSide> plant_side_;
+  std::unique_ptr<ControlSide> control_;
   robot::Sensors sensors_;
-  estimation::BaseState base_;
   robot::JointCommand command_;
-  control::OperatorCommand command_in_;
-  bool external_command_ = false;
-  std::int64_t tick_ = 0;
-  std::int64_t mpc_updates_seen_ = 0;
   const char* stop_reason_ = "";
 };
 

@@ -62,6 +62,9 @@ void LoadDefaults(const fs::path& dir, const char* file, T* section) {
   io::LoadYamlFile(path.string(), section, options);
 }
 
+
+}  // namespace
+
 void WriteMetricsJson(const RunConfig& config, const RunResult& r, const std::string& path) {
   io::JsonWriter json;
   json.BeginObject();
@@ -120,8 +123,6 @@ void WriteMetricsJson(const RunConfig& config, const RunResult& r, const std::st
   json.EndObject();
   json.WriteFile(path);
 }
-
-}  // namespace
 
 RunConfig LoadDefaultConfig(const std::string& config_dir) {
   RunConfig config;

@@ -76,6 +76,10 @@ struct RunResult {
 /// flushed, and the result says so.
 RunResult RunScenario(const RunConfig& config, const RunOptions& options);
 
+/// Writes a run's metrics.json (scenario, metrics, estimator errors when recorded, criteria,
+/// MPC statistics, timing, log path): `hector run` and `hector robot-sim` write the same file.
+void WriteMetricsJson(const RunConfig& config, const RunResult& result, const std::string& path);
+
 /// Writes `"criteria": [{name, value, threshold, passed}, ...]` of verdict into the JSON
 /// object open in *json (metrics.json, a trial set's metrics.json, suite.json).
 void WriteCriteriaJson(const Verdict& verdict, io::JsonWriter* json);

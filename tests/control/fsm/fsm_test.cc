@@ -53,15 +53,50 @@ TEST(FsmTest, FaultsFromAnyStateAndDampingIsLatched) {
     FsmInputs estop;
     estop.damping_requested = true;
     EXPECT_EQ(NextState(s, estop), FsmState::kDamping) << FsmStateName(s);
+    FsmInputs stale;
+    stale.state_stale = true;
+    EXPECT_EQ(NextState(s, stale), FsmState::kDamping) << FsmStateName(s);
+    // a reset request outside damping changes nothing
+    FsmInputs reset;
+    reset.reset_requested = true;
+    EXPECT_EQ(NextState(s, reset), s) << FsmStateName(s);
   }
   FsmInputs mpc;
   mpc.mpc_failed_repeatedly = true;
   EXPECT_EQ(NextState(FsmState::kBalance, mpc), FsmState::kDamping);
   EXPECT_EQ(NextState(FsmState::kWalk, mpc), FsmState::kDamping);
-  // latched: nothing brings it back
+  // latched: nothing but a reset request brings it back
   FsmInputs all;
   all.start_requested = all.stand_up_done = all.walk_requested = true;
   EXPECT_EQ(NextState(FsmState::kDamping, all), FsmState::kDamping);
+}
+
+TEST(FsmTest, ResetLeadsFromDampingBackToBalance) {
+  FsmInputs in;
+  in.start_requested = true;
+  EXPECT_EQ(NextState(FsmState::kDamping, in), FsmState::kDamping);
+  in.reset_requested = true;
+  EXPECT_EQ(NextState(FsmState::kDamping, in), FsmState::kPassive);
+  // the rest of the way: passive -> stand up -> balance
+  in.reset_requested = false;
+  EXPECT_EQ(NextState(FsmState::kPassive, in), FsmState::kStandUp);
+  in.stand_up_done = true;
+  EXPECT_EQ(NextState(FsmState::kStandUp, in), FsmState::kBalance);
+}
+
+TEST(FsmTest, ResetIsRefusedWhileTheInputsAreBadOrTheEstopHolds) {
+  FsmInputs in;
+  in.reset_requested = true;
+  in.inputs_non_finite = true;
+  EXPECT_EQ(NextState(FsmState::kDamping, in), FsmState::kDamping);
+  in.inputs_non_finite = false;
+  in.state_stale = true;
+  EXPECT_EQ(NextState(FsmState::kDamping, in), FsmState::kDamping);
+  in.state_stale = false;
+  in.damping_requested = true;
+  EXPECT_EQ(NextState(FsmState::kDamping, in), FsmState::kDamping);
+  in.damping_requested = false;
+  EXPECT_EQ(NextState(FsmState::kDamping, in), FsmState::kPassive);
 }
 
 }  // namespace

@@ -14,9 +14,13 @@ std::string_view FsmStateName(FsmState s) {
 }
 
 FsmState NextState(FsmState current, const FsmInputs& in) {
-  // faults, from any state; damping is latched
-  if (current == FsmState::kDamping) return FsmState::kDamping;
-  if (in.inputs_non_finite || in.damping_requested) return FsmState::kDamping;
+  // faults, from any state; damping is latched until a reset with healthy inputs
+  const bool input_fault = in.inputs_non_finite || in.state_stale;
+  if (current == FsmState::kDamping) {
+    const bool may_leave = in.reset_requested && !input_fault && !in.damping_requested;
+    return may_leave ? FsmState::kPassive : FsmState::kDamping;
+  }
+  if (input_fault || in.damping_requested) return FsmState::kDamping;
   const bool on_mpc = current == FsmState::kBalance || current == FsmState::kWalk;
   if (on_mpc && (in.fall_detected || in.mpc_failed_repeatedly)) return FsmState::kDamping;
 

@@ -1,6 +1,9 @@
 // Controller state machine (SPEC section 8, STYLE.md section 10): passive -> stand up ->
-// balance -> walk, and a latched damping state entered from any state on a fault. The
-// transitions live in one function, NextState(), tested transition by transition.
+// balance -> walk, and a latched damping state entered from any state on a fault (non-finite
+// or stale inputs, e-stop, fall, repeated MPC failures). The way back from damping is
+// commanded: a reset request (a key, a gamepad button or the link's reset mode) takes
+// damping -> passive when the inputs are healthy, and passive -> stand up -> balance follows.
+// The transitions live in one function, NextState(), tested transition by transition.
 #pragma once
 
 #include <string_view>
@@ -27,10 +30,13 @@ struct FsmInputs {
   bool inputs_non_finite = false; // a sensor value or the state estimate is NaN/inf
   bool mpc_failed_repeatedly = false;  // consecutive MPC failures over the limit
   bool damping_requested = false; // operator e-stop
+  bool state_stale = false;       // no new robot state for longer than the allowed age
+  bool reset_requested = false;   // operator asks for the way back from damping
 };
 
-/// The state after `current` given `in`. Damping is latched; faults win over everything; the
-/// fall detector only acts in balance and walk.
+/// The state after `current` given `in`. Faults win over everything; the fall detector only
+/// acts in balance and walk. Damping is latched until a reset request arrives with finite,
+/// fresh inputs and no e-stop; it then goes to passive (and passive to stand up on a start).
 FsmState NextState(FsmState current, const FsmInputs& in);
 
 }  // namespace hector::control
