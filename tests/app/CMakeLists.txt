@@ -2,3 +2,7 @@
 add_test(NAME cli_test COMMAND ${HECTOR_SOURCE_DIR}/tests/app/cli_test.sh $<TARGET_FILE:hector>
          ${HECTOR_SOURCE_DIR} ${HECTOR_QP_DATA_DIR})
 set_tests_properties(cli_test PROPERTIES LABELS "unit;scenario" TIMEOUT 300)
+# the hardware link end to end: robot-sim + control on loopback (walk, push) and the 60 s soak
+add_test(NAME hw_link_test COMMAND ${HECTOR_SOURCE_DIR}/tests/app/hw_link_test.sh
+         $<TARGET_FILE:hector> ${HECTOR_SOURCE_DIR})
+set_tests_properties(hw_link_test PROPERTIES LABELS "scenario" TIMEOUT 400)
