@@ -34,10 +34,13 @@ truth_metrics() {  # truth_metrics METRICS_JSON
 }
 
 link_run() {  # link_run NAME SCENARIO
-  local name=$1 scenario=$2 port="" rc
-  "$hector" run "$scenario" --no-plots --quiet --out "$tmp/$name/run" > "$tmp/$name.run.txt" 2>&1
-  check "$name in-process" 0 $?
-  "$hector" robot-sim "$scenario" --host 127.0.0.1 --port 0 --lockstep --quiet \
+  local name=$1 scenario=$2 port="" rc run_pid
+  # the in-process run alongside (the two link processes take turns on one core)
+  "$hector" run "$scenario" --no-plots --quiet --out "$tmp/$name/run" > "$tmp/$name.run.txt" 2>&1 &
+  run_pid=$!
+  # long timeouts: on a loaded machine a process may sleep for a while, and a command that
+  # misses the robot's tick would (rightly) change the run
+  "$hector" robot-sim "$scenario" --host 127.0.0.1 --port 0 --lockstep --quiet --command-timeout-s 10 \
     --out "$tmp/$name/sim" > "$tmp/$name.sim.txt" 2>&1 &
   sim_pid=$!
   for _ in $(seq 300); do
@@ -46,14 +49,17 @@ link_run() {  # link_run NAME SCENARIO
     sleep 0.1
   done
   [ -n "$port" ] || { echo "FAIL: $name: robot-sim did not start"; cat "$tmp/$name.sim.txt"; fails=$((fails + 1)); return; }
-  "$hector" control --robot "udp://127.0.0.1:$port" "$scenario" --lockstep \
+  "$hector" control --robot "udp://127.0.0.1:$port" "$scenario" --lockstep --state-timeout-s 10 \
     --out "$tmp/$name/control" > "$tmp/$name.control.txt" 2>&1
   check "$name control" 0 $?
   wait "$sim_pid"; rc=$?; sim_pid=""
   check "$name robot-sim (scenario passes)" 0 $rc
+  wait "$run_pid"; check "$name in-process" 0 $?
   contains "$name control done" "$tmp/$name.control.txt" "DONE after"
   contains "$name control lockstep: no lost state" "$tmp/$name/control/control_metrics.json" '"lost": 0,'
   contains "$name robot-sim: nothing unsafe" "$tmp/$name/sim/link.json" '"unsafe_reaching_plant": 0,'
+  contains "$name robot-sim: a command every tick" "$tmp/$name/sim/link.json" '"ticks_without_command": 0,'
+  contains "$name robot-sim: no guard clamp" "$tmp/$name/sim/link.json" '"clamped_commands": 0,'
   plant_columns "$tmp/$name/run/log.csv" > "$tmp/$name.run.cols"
   plant_columns "$tmp/$name/sim/log.csv" > "$tmp/$name.sim.cols"
   same "$name ground truth log (in-process vs link)" "$tmp/$name.run.cols" "$tmp/$name.sim.cols"

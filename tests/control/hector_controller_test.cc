@@ -221,8 +221,9 @@ TEST(HectorControllerTest, StaleStateEntersDampingWithinTwoTicks) {
   EXPECT_EQ(loop.controller.state(), FsmState::kDamping);
 }
 
-// The way back: e-stop -> damping; a reset request (one tick) -> passive -> stand up ->
-// balance, and the robot stands at its nominal height again.
+// The way back: e-stop -> damping (50 ms: the knees give way, the robot still on its feet, as
+// a robot put back on its feet); a reset request (one tick) -> passive -> stand up -> balance,
+// and the robot stands at its nominal height again.
 TEST(HectorControllerTest, ResetLeadsFromDampingBackToBalance) {
   Loop loop("stand");
   loop.Run(1.2);
@@ -230,12 +231,13 @@ TEST(HectorControllerTest, ResetLeadsFromDampingBackToBalance) {
   OperatorCommand cmd;
   cmd.damp = true;
   loop.controller.SetCommand(cmd);
-  loop.Run(0.3);
+  loop.Run(0.03);
   ASSERT_EQ(loop.controller.state(), FsmState::kDamping);
-  const double z_damped = loop.plant.ground_truth().p_WB.z();
   cmd = OperatorCommand{};
   loop.controller.SetCommand(cmd);
-  loop.Run(0.05);
+  loop.Run(0.02);
+  const double z_damped = loop.plant.ground_truth().p_WB.z();
+  EXPECT_LT(z_damped, test::Humanoid().nominal_trunk_height - 0.003) << "the knees gave way";
   EXPECT_EQ(loop.controller.state(), FsmState::kDamping) << "latched until a reset";
   cmd.reset = true;
   loop.controller.SetCommand(cmd);

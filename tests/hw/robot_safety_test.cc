@@ -126,9 +126,11 @@ TEST(RobotSafetyTest, NoTorquePushesAJointFurtherOutOfItsRangeOrSpeed) {
   robot::JointCommand c = Torque(10.0);
   c.tau_ff(1) = -10.0;
   f.safety.OnCommand(c, CommandMode::kNormal);
-  f.q(0) = 1.1;    // beyond q_max, pushed further out (+)
-  f.q(1) = 1.1;    // beyond q_max, pulled back in (-): kept
-  f.qd(2) = 25.0;  // beyond the peak speed, accelerated further (+)
+  f.q(0) = 1.06;   // beyond q_max + margin, pushed further out (+)
+  f.q(1) = 1.06;   // beyond q_max + margin, pulled back in (-): kept
+  f.qd(2) = 22.5;  // beyond the peak speed + 10 %, accelerated further (+)
+  f.q(4) = 1.04;   // beyond q_max, within the margin: the end stop's business
+  f.qd(6) = 21.5;  // beyond the peak speed, within the margin: the envelope's
   f.Tick();
   EXPECT_TRUE(f.safety.status().limit_clamped);
   EXPECT_EQ(f.safety.status().clamped_commands, 1u);
@@ -137,6 +139,8 @@ TEST(RobotSafetyTest, NoTorquePushesAJointFurtherOutOfItsRangeOrSpeed) {
   EXPECT_EQ(f.out.tau_ff(1), -10.0);
   EXPECT_EQ(f.out.tau_ff(2), 0.0);
   EXPECT_EQ(f.out.tau_ff(3), 10.0);
+  EXPECT_EQ(f.out.tau_ff(4), 10.0);
+  EXPECT_EQ(f.out.tau_ff(6), 10.0);
   // a PD term counts too: kp pulling beyond q_min
   robot::JointCommand pd;
   pd.kp.head(kJoints).setConstant(50.0);
@@ -144,7 +148,7 @@ TEST(RobotSafetyTest, NoTorquePushesAJointFurtherOutOfItsRangeOrSpeed) {
   f.safety.OnCommand(pd, CommandMode::kNormal);
   f.q.setZero();
   f.qd.setZero();
-  f.q(5) = -1.05;  // beyond q_min; the PD pulls it back (+): kept
+  f.q(5) = -1.1;  // beyond q_min; the PD pulls it back (+): kept
   f.Tick();
   EXPECT_FALSE(f.safety.status().limit_clamped);
   EXPECT_EQ(f.out.kp(5), 50.0);

@@ -125,9 +125,10 @@ TEST(RobotServerTest, BadCommandsAreRejectedAndNeverReachThePlant) {
   for (int tick = 0; tick < 60; ++tick) {
     link.SendAndReceiveState();
     CommandMessage c = link.Hold();
-    if (tick >= 20 && tick < 40) {
-      // one bad value of each kind, on purpose
-      switch (tick % 4) {
+    if (tick >= 20 && tick < 44 && tick % 2 == 0) {
+      // one bad value of each kind, on purpose, every other tick (a good command between:
+      // the watchdog does not trip)
+      switch ((tick / 2) % 4) {
         case 0: c.command.tau_ff(tick % n) = nan; break;
         case 1: c.command.tau_ff(tick % n) = 2.0 * limits[tick % n].tau_max; break;
         case 2: c.command.kp(tick % n) = -5.0; break;

@@ -40,7 +40,9 @@ TEST(RtLoopTest, RecordsEveryTickAndCountsAnOverrun) {
   double last = 0.0;
   for (int i = 0; i < 50; ++i) {
     const double deadline = loop.WaitNextTick();
-    if (i > 0) EXPECT_GT(deadline, last) << "deadlines advance";
+    if (i > 0) {
+      EXPECT_GT(deadline, last) << "deadlines advance";
+    }
     last = deadline;
     // one tick's work takes 3 periods
     if (i == 25) std::this_thread::sleep_for(std::chrono::milliseconds(3));

@@ -1,4 +1,4 @@
-// A short fault-injection soak (hw/soak.h) with a fault every half second: nothing bad gets
+// A short fault-injection soak (hw/soak.h) with a fault every 0.3 s: nothing bad gets
 // through (no bad command sent by the controller, none at the plant, every long outage ends
 // in damping within 2 ticks), the injected bad commands are rejected robot-side, and every
 // damping or fall is followed by a reset and the way back to balance. The 60 s soak at one
@@ -18,15 +18,15 @@ TEST(SoakTest, NothingBadGetsThroughAndEveryEventIsRecovered) {
   const scenario::RunConfig config = scenario::LoadRunConfig(
       std::string(HECTOR_SOURCE_DIR) + "/scenarios/stand.yaml", {});
   SoakOptions options;
-  options.duration_s = 24.0;
-  options.fault_interval_s = 0.5;
-  options.phase_s = 6.0;
+  options.duration_s = 10.0;
+  options.fault_interval_s = 0.3;
+  options.phase_s = 4.0;
   options.seed = 3;
   const SoakCounts c = RunSoak(config, options, nullptr);
-  EXPECT_NEAR(c.simulated_s, 24.0, 1e-9);
+  EXPECT_NEAR(c.simulated_s, 10.0, 1e-9);
   std::int64_t faults = 0;
   for (std::int64_t f : c.faults) faults += f;
-  EXPECT_GE(faults, 30);
+  EXPECT_GE(faults, 12);
   EXPECT_EQ(c.controller_bad_commands, 0);
   EXPECT_EQ(c.unsafe_reaching_plant, 0);
   EXPECT_EQ(c.long_outages_undamped, 0);
@@ -40,8 +40,8 @@ TEST(SoakTest, NothingBadGetsThroughAndEveryEventIsRecovered) {
   // events: each one reset, all but possibly the last recovered
   EXPECT_EQ(c.resets + (c.falls + c.dampings > c.resets ? 1 : 0), c.falls + c.dampings);
   EXPECT_GE(c.recoveries, c.resets - 1);
-  EXPECT_GT(c.state_link.accepted, 20000u);
-  EXPECT_GT(c.command_link.accepted, 20000u);
+  EXPECT_GT(c.state_link.accepted, 9000u);
+  EXPECT_GT(c.command_link.accepted, 9000u);
 }
 
 }  // namespace

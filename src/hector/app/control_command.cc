@@ -1,5 +1,6 @@
 #include "hector/app/control_command.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -30,6 +31,7 @@ struct ControlArgs {
   bool sched_fifo = false;
   bool lock_memory = false;
   double connect_timeout_s = 20.0;
+  double state_timeout_s = 0.25;
 };
 
 void WriteTimingJson(const hw::LoopTimingStats& t, io::JsonWriter* json) {
@@ -78,6 +80,8 @@ void Control(const ControlArgs& args) {
   robot_options.lockstep = args.lockstep;
   robot_options.control_period = dt;
   robot_options.connect_timeout_s = args.connect_timeout_s;
+  robot_options.state_timeout_s = args.state_timeout_s;
+  robot_options.lost_after_s = std::max(5.0, 2.0 * args.state_timeout_s);
   hw::UdpRobot robot(address, robot_options);
   const auto ticks = static_cast<std::int64_t>(std::llround(sc.duration_s / dt));
   hw::RealTimeOptions rt;
@@ -210,6 +214,8 @@ void AddControlCommand(CLI::App* app) {
                 "Lock the process memory (a warning when refused)");
   cmd->add_option("--connect-timeout-s", args->connect_timeout_s,
                   "Wall time to wait for the robot's first state (default 20)");
+  cmd->add_option("--state-timeout-s", args->state_timeout_s,
+                  "Lockstep: wall time to wait for each state before going on (default 0.25)");
   cmd->add_option("--set", args->overrides, "Override a key (repeatable)");
   cmd->add_option("--out", args->out_dir, "Output folder (default out/<scenario>_control)");
   cmd->callback([args] { Control(*args); });

@@ -135,8 +135,10 @@ void RobotSafety::Apply(const JointVector& q, const JointVector& qd, robot::Join
     const JointSafetyLimits& l = limits_[j];
     const double tau = held_.tau_ff(j) + held_.kp(j) * (held_.q_des(j) - q(j)) +
                        held_.kd(j) * (held_.qd_des(j) - qd(j));
-    const bool out_of_range = (q(j) > l.q_max && tau > 0.0) || (q(j) < l.q_min && tau < 0.0);
-    const bool too_fast = (qd(j) > l.qd_max && tau > 0.0) || (qd(j) < -l.qd_max && tau < 0.0);
+    const double q_hi = l.q_max + config_.range_margin, q_lo = l.q_min - config_.range_margin;
+    const double qd_hi = l.qd_max * (1.0 + config_.speed_margin);
+    const bool out_of_range = (q(j) > q_hi && tau > 0.0) || (q(j) < q_lo && tau < 0.0);
+    const bool too_fast = (qd(j) > qd_hi && tau > 0.0) || (qd(j) < -qd_hi && tau < 0.0);
     if (out_of_range || too_fast) {
       DampJoint(j, config_.damping_kd, out);
       clamped = true;

@@ -6,8 +6,9 @@
 //   checks     a command with a non-finite value, a negative or too large gain, a feed-forward
 //              torque beyond the joint's peak torque or a position target outside the joint's
 //              range (with kp > 0) is rejected whole: the previous valid command is held
-//   limits     at every tick, a joint beyond its position range or its peak speed gets no
-//              torque pushing it further out: that joint is damped instead (clamped)
+//   limits     at every tick, a joint beyond its position range or its peak speed (by the
+//              margins of RobotSafetyConfig) gets no torque pushing it further out: that
+//              joint is damped instead (clamped)
 // Everything is counted in the RobotStatus the state message carries. No heap after
 // construction.
 #pragma once
@@ -29,6 +30,11 @@ struct RobotSafetyConfig {
   double max_kp = 2000.0;      // N m/rad, largest accepted position gain
   double max_kd = 100.0;       // N m s/rad, largest accepted velocity gain
   double torque_tolerance = 1e-9;  // relative slack on the peak torque check
+  // the per-tick guard acts this far beyond a joint's range and peak speed (inside it, the
+  // joint's end stop and the actuator's torque-speed envelope act, as on the motor boards;
+  // the encoders' noise must not trip it)
+  double range_margin = 0.05;   // rad
+  double speed_margin = 0.10;   // fraction of the peak speed
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -39,6 +45,10 @@ struct RobotSafetyConfig {
     a->Visit("max_kd", &max_kd, "largest accepted kd [N m s/rad]", Range{0, 1e4});
     a->Visit("torque_tolerance", &torque_tolerance,
              "relative slack on the feed-forward peak torque check", Range{0, 0.1});
+    a->Visit("range_margin", &range_margin, "guard acts this far beyond a joint's range [rad]",
+             Range{0, 1});
+    a->Visit("speed_margin", &speed_margin,
+             "guard acts this fraction beyond a joint's peak speed", Range{0, 1});
   }
 };
 

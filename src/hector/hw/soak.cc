@@ -123,7 +123,10 @@ SoakCounts RunSoak(const scenario::RunConfig& config, const SoakOptions& options
         case SoakFault::kLongOutage: {
           const double d = fault == SoakFault::kShortOutage ? dt * pick(2, 4) : dt * pick(15, 40);
           if (direction != 1) state_faults.StartOutage(t, d);
-          if (direction != 0) command_faults.StartOutage(t, d);
+          // the command link's clock is the controller's estimate of the robot time (the
+          // last state's + one period): half a tick early, so rounding cannot let the first
+          // command of the outage through
+          if (direction != 0) command_faults.StartOutage(t - 0.5 * dt, d);
           if (fault == SoakFault::kLongOutage) {
             ++counts.long_outages;
             // commands lost: the robot's watchdog; states lost: the controller's state age
@@ -187,7 +190,19 @@ SoakCounts RunSoak(const scenario::RunConfig& config, const SoakOptions& options
       const bool damped = c.robot_side
                               ? server.safety().applied_mode() == CommandMode::kDamping
                               : control.controller()->state() == control::FsmState::kDamping;
-      if (!damped) ++counts.long_outages_undamped;
+      if (!damped) {
+        ++counts.long_outages_undamped;
+        if (progress != nullptr) {
+          std::fprintf(progress,
+                       "soak t %.3f s: outage not damped (%s side): controller %s, stale %lld "
+                       "ticks, robot mode %d, %lld ticks since a command\n",
+                       t, c.robot_side ? "robot" : "controller",
+                       std::string(control::FsmStateName(control.controller()->state())).c_str(),
+                       static_cast<long long>(control.controller()->stale_ticks()),
+                       static_cast<int>(server.safety().applied_mode()),
+                       static_cast<long long>(server.safety().ticks_since_command()));
+        }
+      }
       c.deadline = -1;
     }
     std::erase_if(checks, [](const OutageCheck& c) { return c.deadline < 0; });

@@ -59,7 +59,7 @@ TEST(FsmTest, FaultsFromAnyStateAndDampingIsLatched) {
     // a reset request outside damping changes nothing
     FsmInputs reset;
     reset.reset_requested = true;
-    EXPECT_EQ(NextState(s, reset), s) << FsmStateName(s);
+    EXPECT_EQ(NextState(s, reset), NextState(s, FsmInputs{})) << FsmStateName(s);
   }
   FsmInputs mpc;
   mpc.mpc_failed_repeatedly = true;
