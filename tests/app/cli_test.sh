@@ -133,7 +133,7 @@ check "run --quiet" 0 $?
 # `hector NAME --help` for a subcommand that does not exist is an error, not the main help
 $hector bogus --help > "$tmp/bogus.txt" 2>&1
 check "unknown subcommand --help" 2 $?
-contains "unknown subcommand message" "$tmp/bogus.txt" "unknown subcommand 'bogus' of hector (one of: run, qp, suite, config, drive, render)"
+contains "unknown subcommand message" "$tmp/bogus.txt" "unknown subcommand 'bogus' of hector (one of: run, qp, suite, config, drive, robot-sim, control, soak, render)"
 $hector qp bogus --help > "$tmp/bogus2.txt" 2>&1
 check "unknown qp subcommand --help" 2 $?
 $hector bogus > /dev/null 2>&1
