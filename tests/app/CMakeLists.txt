@@ -6,3 +6,7 @@ set_tests_properties(cli_test PROPERTIES LABELS "unit;scenario" TIMEOUT 300)
 add_test(NAME plot_command_test COMMAND ${HECTOR_SOURCE_DIR}/tests/app/plot_command_test.sh
          $<TARGET_FILE:hector>)
 set_tests_properties(plot_command_test PROPERTIES LABELS "unit;scenario" TIMEOUT 120)
+# the hardware link end to end: robot-sim + control on loopback (walk, push) and the 60 s soak
+add_test(NAME hw_link_test COMMAND ${HECTOR_SOURCE_DIR}/tests/app/hw_link_test.sh
+         $<TARGET_FILE:hector> ${HECTOR_SOURCE_DIR})
+set_tests_properties(hw_link_test PROPERTIES LABELS "scenario" TIMEOUT 400)

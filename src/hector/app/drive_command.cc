@@ -99,6 +99,7 @@ void Drive(const DriveArgs& args) {
       }
     }
     loop.SetOperatorCommand(cmd);
+    cmd.reset = false;  // a reset request lasts one tick
     if (loop.tick() % 100 == 0) PrintState(loop, cmd);
     // real-time pacing from the first tick on (the setup before it takes a while)
     if (loop.tick() == 0) next = std::chrono::steady_clock::now();
@@ -118,7 +119,8 @@ void AddDriveCommand(CLI::App* app) {
   auto args = std::make_shared<DriveArgs>();
   CLI::App* cmd = app->add_subcommand(
       "drive", "Drive HECTOR from the terminal in real time (W/S forward, A/D turn, J/L "
-               "lateral, space stop, X damping, Q quit); headless, prints the state; writes "
+               "lateral, space stop, X damping, R reset from damping, Q quit); headless, "
+               "prints the state; writes "
                "log.csv, metrics.json and config.yaml like run");
   cmd->add_option("scenario", args->scenario,
                   "Scenario YAML for robot form, terrain and configs (default: stand)");

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "hector/app/config_command.h"
+#include "hector/app/control_command.h"
 #include "hector/app/drive_command.h"
 #include "hector/app/exit_code.h"
 #include "hector/app/plot_command.h"
@@ -15,7 +16,9 @@
 #include "hector/app/render_command.h"
 #include "hector/app/view_command.h"
 #endif
+#include "hector/app/robot_sim_command.h"
 #include "hector/app/run_command.h"
+#include "hector/app/soak_command.h"
 #include "hector/app/suite_command.h"
 #include "hector/common/error.h"
 
@@ -60,6 +63,9 @@ int main(int argc, char** argv) {
   hector::app::AddConfigCommand(&app);
   hector::app::AddDriveCommand(&app);
   hector::app::AddPlotCommand(&app);
+  hector::app::AddRobotSimCommand(&app);
+  hector::app::AddControlCommand(&app);
+  hector::app::AddSoakCommand(&app);
 #ifdef HECTOR_WITH_VIEWER
   hector::app::AddRenderCommand(&app);
   hector::app::AddViewCommand(&app);

@@ -135,6 +135,7 @@ class ViewSession {
       HandleKeys(DuePresses());
       HandleGamepad();
       if (operator_driving_) loop_->SetOperatorCommand(command_);
+      command_.reset = false;  // a reset request is given once
 
       // real-time pacing: the wall time since the last frame times the slow-motion factor
       const Clock::time_point now = Clock::now();
@@ -269,11 +270,13 @@ class ViewSession {
     if (events.reset) Reset();
   }
 
-  // Hook for the way back from damping (the leave_damping button): the controller's reset
-  // input (damping -> passive -> stand up) is issue #17's (h17-proc); until it is in
-  // control::OperatorCommand, the viewer's reset (backspace, BACK) is the way back.
+  // The way back from damping (the leave_damping button, key R): the controller's reset
+  // input, damping -> passive -> stand up -> balance, for one tick.
   void RequestLeaveDamping() {
-    Status("leave damping: not in this controller yet; reset (backspace / BACK) instead");
+    command_.damp = false;
+    command_.reset = true;
+    operator_driving_ = true;
+    Status("leave damping: passive -> stand up -> balance");
   }
 
   // a push on the trunk, horizontal, in the direction the camera looks, from now on

@@ -63,6 +63,9 @@ void LoadDefaults(const fs::path& dir, const char* file, T* section) {
   io::LoadYamlFile(path.string(), section, options);
 }
 
+
+}  // namespace
+
 void WriteMetricsJson(const RunConfig& config, const RunResult& r, const std::string& path) {
   io::JsonWriter json;
   json.BeginObject();
@@ -122,8 +125,6 @@ void WriteMetricsJson(const RunConfig& config, const RunResult& r, const std::st
   json.EndObject();
   json.WriteFile(path);
 }
-
-}  // namespace
 
 RunConfig LoadDefaultConfig(const std::string& config_dir) {
   RunConfig config;

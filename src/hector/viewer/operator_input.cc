@@ -34,6 +34,12 @@ KeyEffect ApplyDriveKey(int key, const control::ControllerConfig& limits,
     case 'L': cmd->vy -= kVyStep; break;
     case ' ': *cmd = control::OperatorCommand{}; break;
     case 'X': cmd->damp = true; break;
+    case 'R':
+      // the way back from damping (a one-tick request; the caller clears it): releases the
+      // e-stop too
+      cmd->damp = false;
+      cmd->reset = true;
+      break;
     case 'Q': return KeyEffect::kQuit;
     default: return KeyEffect::kNone;
   }
@@ -46,7 +52,8 @@ KeyEffect ApplyDriveKey(int key, const control::ControllerConfig& limits,
 }
 
 const char* DriveKeyHelp() {
-  return "W/S forward speed, A/D turn, J/L lateral, space stop, X damping, Q quit";
+  return "W/S forward speed, A/D turn, J/L lateral, space stop, X damping, R reset (damping -> "
+         "stand up -> balance), Q quit";
 }
 
 // ---------------------------------------------------------------- gamepad config
