@@ -10,3 +10,6 @@ set_tests_properties(plot_command_test PROPERTIES LABELS "unit;scenario" TIMEOUT
 add_test(NAME hw_link_test COMMAND ${HECTOR_SOURCE_DIR}/tests/app/hw_link_test.sh
          $<TARGET_FILE:hector> ${HECTOR_SOURCE_DIR})
 set_tests_properties(hw_link_test PROPERTIES LABELS "scenario" TIMEOUT 400)
+# hector run --telemetry: the log rows of a short run arrive as JSON on loopback
+hector_add_test(telemetry_sink_test SOURCES telemetry_sink_test.cc
+                DEPS hector_scenario hector_hw yaml-cpp LABELS sim)

@@ -2,11 +2,14 @@
 
 #include <cstdio>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "hector/app/exit_code.h"
 #include "hector/common/error.h"
+#include "hector/app/telemetry_sink.h"
+#include "hector/hw/udp_link.h"
 #include "hector/scenario/runner.h"
 #include "hector/scenario/trials.h"
 #ifdef HECTOR_WITH_VIEWER
@@ -24,6 +27,8 @@ struct RunArgs {
   std::string dump_qp_dir;
   bool quiet = false;
   bool no_plots = false;
+  std::string telemetry;  // --telemetry udp://HOST:PORT; empty: none
+  int telemetry_decimation = 1;
   std::string video;      // --video FILE.mp4; empty: none
   double video_fps = 30;  // --video-fps
   std::string video_size = "1280x720";  // --video-size
@@ -101,6 +106,20 @@ void AddVideo(const RunArgs& args, scenario::RunOptions* options) {
 
 void Run(const RunArgs& args) {
   scenario::RunOptions options;
+  std::unique_ptr<app::TelemetrySink> telemetry;
+  if (!args.telemetry.empty()) {
+    const hw::UdpAddress address = hw::ParseUdpAddress(args.telemetry, "--telemetry");
+    hw::TelemetryConfig tc;
+    tc.enabled = true;
+    tc.host = address.host;
+    tc.port = address.port;
+    if (args.telemetry_decimation < 1) {
+      throw ConfigError("", 0, "--telemetry-decimation", "must be at least 1");
+    }
+    tc.decimation = args.telemetry_decimation;
+    telemetry = std::make_unique<app::TelemetrySink>(tc);
+    options.row_sink = telemetry.get();
+  }
   AddVideo(args, &options);
   scenario::LoadOptions load;
   load.overrides = args.overrides;
@@ -146,6 +165,12 @@ void AddRunCommand(CLI::App* app) {
   cmd->add_option("--dump-qp", args->dump_qp_dir,
                   "Write every QP the MPC builds to DIR/qp_<tick>.txt (SPEC section 6 format)");
   cmd->add_flag("--no-plots", args->no_plots, "Do not write PNG plots");
+  cmd->add_option("--telemetry", args->telemetry,
+                  "Stream every log row as JSON over UDP to udp://HOST:PORT (PlotJuggler's UDP "
+                  "server, default port 9870; format in docs/hw_protocol.md)");
+  cmd->add_option("--telemetry-decimation", args->telemetry_decimation,
+                  "Send every n-th log row (log rows are every scenario.log_decimation ticks)")
+      ->capture_default_str();
   cmd->add_option("--video", args->video,
                   "Record the run to this MP4 file (headless: run under xvfb-run -a), with the "
                   "overlays; a trial set writes FILE_trial_<value>.mp4");

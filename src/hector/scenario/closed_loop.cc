@@ -317,6 +317,7 @@ PlantSide::PlantSide(const RunConfig& config, const ClosedLoopOptions& options)
     columns_ = std::make_unique<LogColumns>();
     DeclareColumns(robot, &log_, columns_.get());
     log_.Open(options_.log_path, options_.log_capacity_rows);
+    if (options_.row_sink != nullptr) options_.row_sink->Begin(log_.columns());
   }
 }
 
@@ -462,6 +463,7 @@ void PlantSide::Record(const control::OperatorCommand& command_in,
     row[col.tau_cmd + j] = torques.commanded(j);
     row[col.tau + j] = torques.applied(j);
   }
+  if (options_.row_sink != nullptr) options_.row_sink->OnRow(s.t, row);
   // keep file I/O out of most ticks: flush when half full
   if (log_.buffered_rows() * 2 > log_.capacity_rows()) log_.Flush();
 }

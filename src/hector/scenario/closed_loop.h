@@ -31,6 +31,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,16 @@
 
 namespace hector::scenario {
 
+/// Receives the log rows as they are written, e.g. live telemetry (hw/telemetry.h). Begin()
+/// is called once at setup with the column names; OnRow() in the control tick with every
+/// logged row (every scenario.log_decimation ticks) and must not allocate.
+class LogRowSink {
+ public:
+  virtual ~LogRowSink() = default;
+  virtual void Begin(const std::vector<std::string>& columns) = 0;
+  virtual void OnRow(double t_s, std::span<const double> row) = 0;
+};
+
 /// Options of a closed loop.
 struct ClosedLoopOptions {
   bool record = true;           // metrics sample every tick and the CSV log (with log_path)
@@ -55,6 +66,7 @@ struct ClosedLoopOptions {
   int log_capacity_rows = io::CsvLog::kDefaultCapacityRows;  // rows buffered between flushes
   double max_duration_s = 0.0;  // s, capacity of the per-tick records; 0: scenario.duration_s
   std::string dump_qp_dir;      // --dump-qp: every MPC QP as qp_<tick>.txt; empty: none
+  LogRowSink* row_sink = nullptr;  // also gets every log row (needs the log); not owned
 };
 
 /// What one tick did.

@@ -173,6 +173,7 @@ RunResult RunScenario(const RunConfig& config, const RunOptions& options) {
   ClosedLoopOptions loop_options;
   loop_options.log_path = result.log_path;
   loop_options.dump_qp_dir = options.dump_qp_dir;
+  loop_options.row_sink = options.row_sink;
   ClosedLoop loop(config, loop_options);
   std::unique_ptr<RunObserver> observer;
   if (options.make_observer) observer = options.make_observer(loop, out.string());

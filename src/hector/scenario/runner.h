@@ -68,6 +68,8 @@ struct RunOptions {
   /// ConfigError it throws ends the run before anything is simulated. Empty: no observer.
   std::function<std::unique_ptr<RunObserver>(const ClosedLoop& loop, const std::string& out_dir)>
       make_observer;
+  /// Also gets every log row (live telemetry: hector run --telemetry); not owned.
+  LogRowSink* row_sink = nullptr;
 };
 
 /// What a run did.
