@@ -1,2 +1,3 @@
 hector_add_test(gait_test SOURCES contact_schedule_test.cc DEPS hector_gait)
 hector_add_test(gait_scheduler_test SOURCES gait_scheduler_test.cc DEPS hector_gait hector_io hector_test_support)
+hector_add_test(load_schedule_test SOURCES load_schedule_test.cc DEPS hector_gait)

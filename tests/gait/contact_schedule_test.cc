@@ -48,22 +48,5 @@ TEST(ContactScheduleTest, DoubleSupportWithLongDuty) {
   EXPECT_NEAR(doubles, 80, 2);  // 2 x 0.1 duty overlap of a 0.4 s period
 }
 
-TEST(LoadScheduleTest, PickAndDrop) {
-  LoadSchedule l;
-  l.pick_time = 0.1;
-  l.drop_time = 0.3;
-  l.mass = 2.0;
-  HorizonSchedule h;
-  h.SetStanding(10);
-  l.FillHorizon(0.0, 0.04, 10, &h);
-  for (int k = 0; k < 10; ++k) {
-    const double t = 0.04 * k;
-    EXPECT_EQ(h.sigma_o[k], (t >= 0.1 - 1e-9 && t < 0.3 - 1e-9) ? 1 : 0) << k;
-  }
-  EXPECT_FALSE(l.Held(0.05));
-  EXPECT_TRUE(l.Held(0.2));
-  EXPECT_FALSE(l.Held(0.3));
-}
-
 }  // namespace
 }  // namespace hector::gait

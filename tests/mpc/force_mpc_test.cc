@@ -49,9 +49,9 @@ TEST(ForceMpcTest, StandingEquilibrium) {
   for (const char* solver : {"dense", "riccati"}) {
     for (double m_o : {0.0, 4.0}) {
       Scenario sc(10, 0.04, false);
-      sc.input.payload_mass = m_o;
       sc.input.r_payload_W = Vec3(0.0, 0.0, 0.1);  // above the CoM: no moment
       sc.schedule.sigma_o.fill(m_o > 0 ? 1 : 0);
+      sc.schedule.m_o.fill(m_o);
       ForceMpc mpc;
       mpc.Setup(WithSolver(sc.config, solver), sc.params);
       ASSERT_EQ(mpc.Update(sc.input), MpcStatus::kSolved) << solver;
@@ -139,9 +139,9 @@ TEST(ForceMpcTest, PayloadInFrontShiftsForcesForward) {
   mpc.Setup(sc.config, sc.params);
   ASSERT_EQ(mpc.Update(sc.input), MpcStatus::kSolved);
   const WrenchVector free = mpc.plan().wrench_W;
-  sc.input.payload_mass = 4.0;
   sc.input.r_payload_W = Vec3(0.25, 0.0, 0.1);
   sc.schedule.sigma_o.fill(1);
+  sc.schedule.m_o.fill(4.0);
   ASSERT_EQ(mpc.Update(sc.input), MpcStatus::kSolved);
   const WrenchVector loaded = mpc.plan().wrench_W;
   EXPECT_NEAR(loaded[2] + loaded[5] - free[2] - free[5], 4.0 * kGravity, 0.05 * 4.0 * kGravity);
@@ -216,9 +216,11 @@ TEST(ForceMpcTest, ScheduledPickUpRaisesForceBeforePick) {
   mpc.Setup(sc.config, sc.params);
   ASSERT_EQ(mpc.Update(sc.input), MpcStatus::kSolved);
   const Eigen::MatrixXd free = mpc.plan().wrenches_W;
-  sc.input.payload_mass = 4.0;
   sc.input.r_payload_W = Vec3(0.0, 0.0, 0.1);
-  for (int k = 5; k < 10; ++k) sc.schedule.sigma_o[k] = 1;  // held from step 5 on
+  for (int k = 5; k < 10; ++k) {  // held from step 5 on
+    sc.schedule.sigma_o[k] = 1;
+    sc.schedule.m_o[k] = 4.0;
+  }
   ASSERT_EQ(mpc.Update(sc.input), MpcStatus::kSolved);
   const Eigen::MatrixXd pick = mpc.plan().wrenches_W;
   for (int k = 1; k < 5; ++k) {

@@ -228,10 +228,12 @@ TEST(MpcHorizonTest, PayloadWeighsOnTheStepsThatHoldItAndTurnsWithTheYaw) {
   Scenario sc(10, 0.04, /*walking=*/true);
   sc.input.command.yaw_rate = 1.5;
   const double m_o = 4.0;
-  sc.input.payload_mass = m_o;
   sc.input.r_payload_W = Vec3(0.3, 0.05, 0.1);
   // picked up at step 3, held to the end of the horizon
-  for (int k = 0; k < 10; ++k) sc.schedule.sigma_o[k] = k >= 3 ? 1 : 0;
+  for (int k = 0; k < 10; ++k) {
+    sc.schedule.sigma_o[k] = k >= 3 ? 1 : 0;
+    sc.schedule.m_o[k] = k >= 3 ? m_o : 0.0;
+  }
   const MpcHorizon hz = Build(sc);
   const double m = sc.params.mass;
   for (int k = 0; k < hz.horizon; ++k) {
@@ -291,10 +293,12 @@ TEST(MpcHorizonTest, LegsMomentumPlanIsAKnownMomentOnTheModelledAxes) {
 TEST(MpcHorizonTest, HeldPayloadAndExternalForceSetTheNominalNormalForce) {
   Scenario sc(10, 0.04, /*walking=*/false);
   const double m_o = 8.0;
-  sc.input.payload_mass = m_o;
   sc.input.f_ext_W = Vec3(15.0, -5.0, 20.0);  // a push up and forward at the CoM
   // held now, released at step 6
-  for (int k = 0; k < 10; ++k) sc.schedule.sigma_o[k] = k < 6 ? 1 : 0;
+  for (int k = 0; k < 10; ++k) {
+    sc.schedule.sigma_o[k] = k < 6 ? 1 : 0;
+    sc.schedule.m_o[k] = k < 6 ? m_o : 0.0;
+  }
   const MpcHorizon hz = Build(sc);
   const double m = sc.params.mass;
   for (int k = 0; k < hz.horizon; ++k) {

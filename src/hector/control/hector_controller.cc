@@ -151,12 +151,74 @@ bool HectorController::UseExternalWrench() const {
   return state_ == FsmState::kBalance;
 }
 
+bool HectorController::PayloadModelled() const {
+  return payload_.held && payload_.mass > 0.0 &&
+         mpc_->config().payload_model != mpc::PayloadModel::kOff;
+}
+
+void HectorController::UpdatePayload(double t) {
+  const int entry = load_.EntryAt(t);
+  payload_.entry = entry;
+  payload_.held = entry >= 0;
+  payload_.mass = entry >= 0 ? load_.entry(entry).MassAt(t) : 0.0;
+  const Vec3 offset_B = entry >= 0 ? load_.entry(entry).offset_B : Vec3::Zero();
+  // the payload's centre in B: the hands' midpoint (measured arm joints) plus the grasp
+  // offset, or the strap offset from the trunk origin on a robot without arms
+  Vec3 p_BO = offset_B;
+  if (arms_) {
+    Vec3 mid = Vec3::Zero();
+    for (int arm = 0; arm < kNumArms; ++arm) {
+      mid += arms_->HandPosition(arm, model::ArmJointsOf(q_, arm));
+    }
+    p_BO += mid / kNumArms;
+  }
+  // from the robot CoM the MPC uses (p_c = p_WB + R_WB p_BC)
+  payload_.r_o_B = p_BO - p_BC_;
+}
+
+void HectorController::FillPayloadHorizon(double t, double dt, int steps) {
+  load_.FillHorizon(t, dt, steps, &schedule_);
+  // step 0 is the payload now; the hold in progress keeps now's mass (an estimate's) plus the
+  // schedule's change over the horizon; without any entry (an estimate only) it holds
+  const double scheduled_now = load_.MassAt(t);
+  for (int k = 0; k < steps; ++k) {
+    const double tk = t + k * dt + 1e-9;
+    const bool same_hold = load_.size() == 0 || (k == 0) ||
+                           (payload_.entry >= 0 && load_.EntryAt(tk) == payload_.entry);
+    if (!same_hold) continue;
+    schedule_.sigma_o[k] = payload_.held ? 1 : 0;
+    schedule_.m_o[k] =
+        payload_.held ? std::max(0.0, payload_.mass + (load_.MassAt(tk) - scheduled_now)) : 0.0;
+  }
+}
+
+void HectorController::ShiftReferenceForPayload(int h) {
+  if (mpc_->config().payload_model == mpc::PayloadModel::kOff) return;
+  // the combined CoM c_k = m_o[k] / (m + m_o[k]) r_o from the robot CoM, r_o turning with
+  // the reference yaw; the robot CoM reference moves by -c_k (horizontal) so that the
+  // combined CoM stays where the set point puts the CoM: absolutely in balance, by the change
+  // from now while walking (whose reference starts at the measured CoM)
+  const double m = mpc_->params().mass;
+  const Vec3 r_o_W = base_.R_WB * payload_.r_o_B;
+  auto shift = [&](int k) -> Vec2 {
+    const int j = std::min(k, h - 1);
+    const double m_o = schedule_.sigma_o[j] ? schedule_.m_o[j] : 0.0;
+    const Vec3 c_W = RotZ(x_ref_(mpc::kYaw, k) - rpy_.z()) * (m_o / (m + m_o) * r_o_W);
+    return c_W.head<2>();
+  };
+  const Vec2 c_now = state_ == FsmState::kBalance ? Vec2::Zero() : shift(0);
+  for (int k = 0; k <= h; ++k) {
+    x_ref_.block<2, 1>(mpc::kPx, k) -= shift(k) - c_now;
+  }
+}
+
 void HectorController::UpdateObserver(double t) {
   // the known wrench on the SRBD this tick: the commanded stance wrenches, gravity and the
   // payload's weight (the same terms as the MPC's model, SPEC section 4)
+  // (with payload_model off the payload is not known: the observer sees its weight)
   const mpc::SrbdParams& params = mpc_->params();
-  const bool held = has_payload_ && payload_.schedule.Held(t);
-  const double m_o = held ? payload_.schedule.mass : 0.0;
+  const bool held = PayloadModelled();
+  const double m_o = held ? payload_.mass : 0.0;
   Vec3 force = Vec3(0.0, 0.0, -(params.mass + m_o) * kGravity);
   Vec3 moment = Vec3::Zero();
   if (held) moment += (base_.R_WB * payload_.r_o_B).cross(Vec3(0.0, 0.0, -m_o * kGravity));
@@ -167,7 +229,16 @@ void HectorController::UpdateObserver(double t) {
     force += F;
     moment += (legs_[leg].p_WE - p_WC_).cross(F) + M;
   }
-  const Mat3 inertia_W = base_.R_WB * params.inertia_B * base_.R_WB.transpose();
+  // the held payload moves with the robot: its momentum is the robot's, not an external
+  // force (without this the observer reads -m_o a as a push whenever the CoM accelerates,
+  // and its lean and force feed back into an oscillation: 8 kg fell at 8 s in carry_8kg)
+  Mat3 inertia_W = base_.R_WB * params.inertia_B * base_.R_WB.transpose();
+  const Vec3 r_o_W = base_.R_WB * payload_.r_o_B;
+  if (held) {
+    // the point payload's inertia about the robot CoM
+    inertia_W += m_o * (r_o_W.squaredNorm() * Mat3::Identity() - r_o_W * r_o_W.transpose());
+  }
+  observer_.SetMass(params.mass + m_o, v_WC_);
   observer_.Update(config_.external_wrench, control_period_, v_WC_, inertia_W, base_.w_W, force,
                    moment);
 }
@@ -265,9 +336,10 @@ void HectorController::PredictOverLatency(double t, mpc::StateVector* x0) const 
     si.stance[leg] = stance_[leg];
     si.R_WF[leg] = legs_[leg].R_WE;
   }
-  si.payload_held = has_payload_ && payload_.schedule.Held(t);
-  si.payload_mass = payload_.schedule.mass;
+  si.payload_held = payload_.held;
+  si.payload_mass = payload_.mass;
   si.r_payload = base_.R_WB * payload_.r_o_B;
+  si.payload_model = mpc_->config().payload_model;
   if (UseExternalWrench()) {
     si.f_ext_W = observer_.force_W();
     si.m_ext_W = observer_.moment_W();
@@ -349,12 +421,7 @@ void HectorController::UpdateMpc(double t_now) {
   gait_.FillHorizon(t, dt, h, &schedule_);
   // the first step sees the actual contacts (late touchdown, delayed liftoff)
   for (int leg = 0; leg < kNumLegs; ++leg) schedule_.sigma[leg][0] = stance_[leg] ? 1 : 0;
-  const bool holding = has_payload_;
-  if (holding) {
-    payload_.schedule.FillHorizon(t, dt, h, &schedule_);
-  } else {
-    std::fill(schedule_.sigma_o.begin(), schedule_.sigma_o.begin() + h, 0);
-  }
+  FillPayloadHorizon(t, dt, h);
 
   // footholds: current stance feet stay; swing feet land on their Raibert footholds; later
   // steps advance by one gait period of the commanded velocity
@@ -461,6 +528,7 @@ void HectorController::UpdateMpc(double t_now) {
   in.inertia_B = &inertia_B_;
   // the reference, built here so that the legs' plan follows it (the MPC takes it as given)
   mpc::BuildReference(in.x0, in.command, in.setpoint, dt, h, mc.hold_yaw_when_walking, x_ref_);
+  ShiftReferenceForPayload(h);
   in.x_ref = &x_ref_;
   if (!leg_plan_.axes.isZero()) {
     LegMomentumPlanInput lp;
@@ -495,7 +563,6 @@ void HectorController::UpdateMpc(double t_now) {
   }
   in.mu = friction_.mu();
   telemetry_.mu = in.mu;
-  in.payload_mass = holding ? payload_.schedule.mass : 0.0;
   in.r_payload_W = base_.R_WB * payload_.r_o_B;
   const mpc::MpcStatus status = mpc_->Update(in);
   QueueWrench(mpc_->plan().valid ? mpc_->plan().wrench_W : mpc::WrenchVector::Zero());
@@ -571,13 +638,13 @@ void HectorController::CommandArms(double t, JointVector* tau) {
   if (!arms_) return;
   ArmInput in;
   in.R_WB = base_.R_WB;
-  const bool held = has_payload_ && payload_.schedule.Held(t);
+  (void)t;
   for (int arm = 0; arm < kNumArms; ++arm) {
     in.q[arm] = model::ArmJointsOf(q_, arm);
     in.qd[arm] = model::ArmJointsOf(qd_, arm);
     in.p_BE_des[arm] = hand_target_B_[arm];
     in.q_des[arm] = model::ArmJointsOf(model_.q_nominal, arm);
-    in.load_mass[arm] = held ? 0.5 * payload_.schedule.mass : 0.0;
+    in.load_mass[arm] = payload_.held ? 0.5 * payload_.mass : 0.0;
   }
   ArmOutput out;
   arms_->Compute(in, &out);
@@ -590,7 +657,10 @@ void HectorController::Compute(const robot::Sensors& sensors,
                                const estimation::BaseState& base, robot::JointCommand* cmd) {
   const double t = sensors.time;
   const bool finite = InputsFinite(sensors, base);
-  if (finite) UpdateKinematics(sensors, base);
+  if (finite) {
+    UpdateKinematics(sensors, base);
+    UpdatePayload(t);
+  }
   // staleness: ticks since the robot's state last moved on (the link delivers no new state)
   if (sensors.time > last_sensor_time_) {
     last_sensor_time_ = sensors.time;
@@ -711,6 +781,7 @@ void HectorController::Compute(const robot::Sensors& sensors,
   }
   telemetry_.f_ext_W = observer_.force_W();
   telemetry_.m_ext_W = observer_.moment_W();
+  telemetry_.payload = payload_;
   telemetry_.ground_gradient = ground_.plane().gradient;
   telemetry_.ground_height = ground_.plane().HeightAt(p_WC_.x(), p_WC_.y());
   telemetry_.p_WC = p_WC_;

@@ -24,6 +24,7 @@
 #include "hector/estimation/state_source.h"
 #include "hector/control/wrench_observer.h"
 #include "hector/gait/gait_scheduler.h"
+#include "hector/gait/load_schedule.h"
 #include "hector/model/kinematics.h"
 #include "hector/model/robot_model.h"
 #include "hector/mpc/force_mpc.h"
@@ -154,10 +155,16 @@ struct OperatorCommand {
                           // balance (a key, a gamepad button, the link's reset mode)
 };
 
-/// A payload held in the hands (external-force model, SPEC section 4).
+/// The payload as the controller uses it in one tick (SPEC section 4, issue #15 item 3): the
+/// MPC (m_o, r_o and sigma_o of step 0), the wrench observer's known wrench, the latency
+/// prediction, the arms' load and the balance set point all read this one struct, which
+/// HectorController::UpdatePayload() fills each tick from the load schedule (held, m_o) and
+/// the hands' forward kinematics (r_o). An online estimate replaces held and mass there.
 struct PayloadState {
-  gait::LoadSchedule schedule;      // pick/drop times and mass m_o
-  Vec3 r_o_B = Vec3(0.3, 0.0, 0.0); // m, payload CoM from the robot CoM, in B
+  bool held = false;          // sigma_o now
+  double mass = 0.0;          // m_o now [kg]
+  Vec3 r_o_B = Vec3::Zero();  // m, payload CoM from the robot CoM (the MPC's p_c), in B
+  int entry = -1;             // the load schedule's entry held now (-1: none)
 };
 
 /// What the controller did this tick, for logs and plots.
@@ -184,6 +191,7 @@ struct ControllerTelemetry {
   double mu = 0.0;                // friction coefficient of the last MPC update
   Vec3 f_ext_W = Vec3::Zero();    // observer's external force estimate [N] (0 when off)
   Vec3 m_ext_W = Vec3::Zero();    // observer's external moment estimate [N m]
+  PayloadState payload;           // the payload as the controller used it this tick
   bool f_ext_used = false;        // the estimate entered this tick's MPC
   double mpc_solve_s = 0.0;       // total time of the last MPC update
   std::int64_t mpc_updates = 0;   // MPC updates so far (one per solve attempt)
@@ -204,7 +212,12 @@ class HectorController {
              const gait::GaitLibrary& gaits, double control_period);
 
   void SetCommand(const OperatorCommand& command) { command_ = command; }
-  void SetPayload(const PayloadState& payload) { payload_ = payload; has_payload_ = true; }
+  /// The payloads of the run in time order (pick and drop times, masses, offsets from the
+  /// hands); the MPC's horizon sees them (sigma_o[k], m_o[k]). Setup-time only.
+  void SetLoadSchedule(const gait::LoadSchedule& schedule) { load_ = schedule; }
+  const gait::LoadSchedule& load_schedule() const { return load_; }
+  /// The payload of the last tick (UpdatePayload()).
+  const PayloadState& payload() const { return payload_; }
 
   /// One 1 kHz tick: the sensors and the trunk state of the state source in (the estimator's
   /// on a robot), command out. No heap allocation.
@@ -230,6 +243,20 @@ class HectorController {
   /// leg changed phase this tick.
   bool UpdateContacts(double t);
   void UpdateMpc(double t);
+  /// payload_ at time t: held and m_o from the load schedule; r_o from the hands' forward
+  /// kinematics at the measured arm joints (their midpoint plus the entry's offset_B, or the
+  /// offset from the trunk origin without arms), relative to the robot CoM p_BC_, in B.
+  void UpdatePayload(double t);
+  /// The payload's sigma_o[k] and m_o[k] over the horizon from time t: the load schedule's,
+  /// with step 0 (and the rest of the hold in progress) from payload_ (now).
+  void FillPayloadHorizon(double t, double dt, int steps);
+  /// Moves the CoM reference x_ref_ (steps 0..h) against the payload: the robot CoM goes
+  /// back by c_k = m_o[k] / (m + m_o[k]) r_o so that the combined CoM of robot and payload
+  /// stays above the feet (balance), or changes with the load only (walking). Not with
+  /// payload_model off.
+  void ShiftReferenceForPayload(int h);
+  /// The payload as the MPC's model sees it now (none with payload_model off).
+  bool PayloadModelled() const;
   void CommandLegs(double t, JointVector* tau);
   void CommandArms(double t, JointVector* tau);
   void EnterBalance();
@@ -287,8 +314,8 @@ class HectorController {
   std::int64_t stale_ticks_ = 0;       // ticks since it last advanced
   JointVector q_stand_start_ = JointVector::Zero();
   OperatorCommand command_;
+  gait::LoadSchedule load_;
   PayloadState payload_;
-  bool has_payload_ = false;
   mpc::StanceSetpoint setpoint_;
   Vec3 balance_p_W_ = Vec3::Zero();  // balance CoM set point before the lean into pushes
   WrenchObserver observer_;

@@ -83,6 +83,14 @@ class WrenchObserver {
               const Mat3& inertia_W, const Vec3& w_W, const Vec3& force_W,
               const Vec3& moment_W);
 
+  /// Changes the mass whose momentum m v_WC the observer tracks (a held payload moves with
+  /// the robot: m + m_o), keeping the unexplained momentum, so the estimate does not jump.
+  void SetMass(double mass, const Vec3& v_WC) {
+    p_hat_ += (mass - mass_) * v_WC;
+    mass_ = mass;
+  }
+  double mass() const { return mass_; }
+
   /// Stops the observer (off the MPC states); the estimate reads zero.
   void Deactivate() {
     active_ = false;

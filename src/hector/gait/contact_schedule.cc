@@ -12,6 +12,7 @@ void HorizonSchedule::SetStanding(int steps) {
   sigma[kLeft].fill(1);
   sigma[kRight].fill(1);
   sigma_o.fill(0);
+  m_o.fill(0.0);
 }
 
 double ContactSchedule::Phase(int leg, double t) const {
@@ -56,11 +57,6 @@ void ContactSchedule::FillHorizon(double t, double dt, int steps, HorizonSchedul
     const double tk = t + k * dt + 1e-9;
     for (int leg = 0; leg < kNumLegs; ++leg) out->sigma[leg][k] = InContact(leg, tk) ? 1 : 0;
   }
-}
-
-void LoadSchedule::FillHorizon(double t, double dt, int steps, HorizonSchedule* out) const {
-  HECTOR_DEMAND(steps >= 0 && steps <= kMaxHorizon);
-  for (int k = 0; k < steps; ++k) out->sigma_o[k] = Held(t + k * dt + 1e-9) ? 1 : 0;
 }
 
 }  // namespace hector::gait

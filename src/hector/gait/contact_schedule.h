@@ -4,7 +4,8 @@
 // the leg is in stance while phi < duty. Standing means both legs in contact at all times.
 // The MPC samples the schedule at the start of each horizon step: sigma[leg][k] is the contact
 // during [t + k dt, t + (k + 1) dt). The load schedule sigma_o says when the payload is held
-// (pick at pick_time, release at drop_time), so the MPC anticipates it inside the horizon.
+// and its mass m_o at each step (gait/load_schedule.h fills both), so the MPC anticipates a
+// pick or a drop inside the horizon.
 #pragma once
 
 #include <array>
@@ -47,6 +48,7 @@ struct HorizonSchedule {
   int horizon = 0;  // steps in use, <= kMaxHorizon
   std::array<std::array<std::uint8_t, kMaxHorizon>, kNumLegs> sigma{};  // 1 = leg in stance
   std::array<std::uint8_t, kMaxHorizon> sigma_o{};                       // 1 = payload held
+  std::array<double, kMaxHorizon> m_o{};  // kg, payload mass held at step k (0 when sigma_o = 0)
 
   /// Number of stance legs at step k.
   int StanceCount(int k) const { return sigma[kLeft][k] + sigma[kRight][k]; }
@@ -87,18 +89,6 @@ class ContactSchedule {
  private:
   GaitConfig gait_;
   double start_time_ = 0.0;
-};
-
-/// Payload schedule: the payload of mass m_o is held for pick_time <= t < drop_time.
-struct LoadSchedule {
-  double pick_time = std::numeric_limits<double>::infinity();  // s
-  double drop_time = std::numeric_limits<double>::infinity();  // s
-  double mass = 0.0;                                            // m_o [kg]
-
-  /// sigma_o(t).
-  bool Held(double t) const { return t >= pick_time && t < drop_time; }
-  /// Fills out->sigma_o[k] = Held(t + k dt) for k < steps.
-  void FillHorizon(double t, double dt, int steps, HorizonSchedule* out) const;
 };
 
 }  // namespace hector::gait

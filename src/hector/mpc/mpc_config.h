@@ -37,6 +37,22 @@ constexpr std::span<const EnumName<LegMomentum>> EnumNames(LegMomentum) {
   return kLegMomentumNames;
 }
 
+/// How the MPC models a held payload (mpc.payload_model; issue #15 item 3, P "Loco-manipulation
+/// Dynamics"): kExternalForce, the paper's choice, keeps the robot's SRBD and adds the
+/// payload's weight m_o g at r_o as an external force (its inertia ignored); kCombinedBody
+/// treats robot and payload as one rigid body (mass m + m_o, CoM shifted towards the payload,
+/// inertia by the parallel-axis theorem, the payload a point mass); kOff ignores the payload
+/// (the external-wrench observer then sees its weight as an unknown load).
+enum class PayloadModel { kExternalForce, kCombinedBody, kOff };
+inline constexpr EnumName<PayloadModel> kPayloadModelNames[] = {
+    {PayloadModel::kExternalForce, "external_force"},
+    {PayloadModel::kCombinedBody, "combined_body"},
+    {PayloadModel::kOff, "off"}};
+/// Name table of PayloadModel (common/visit.h).
+constexpr std::span<const EnumName<PayloadModel>> EnumNames(PayloadModel) {
+  return kPayloadModelNames;
+}
+
 /// Single-rigid-body parameters (SPEC sections 3-4). The lead fills them from the MJCF-derived
 /// robot model (total robot mass, composite inertia about the CoM at the nominal stance);
 /// MpcConfig can override them (with a warning from ResolveSrbdParams).
@@ -87,6 +103,8 @@ struct MpcConfig {
   // welded to the trunk (the composite inertia alone); kYaw adds the reaction of their
   // planned joint-motion momentum about z as a known moment; kFull about all three axes
   LegMomentum leg_momentum = LegMomentum::kFull;
+  // the held payload in the dynamics (see PayloadModel)
+  PayloadModel payload_model = PayloadModel::kExternalForce;
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -122,6 +140,9 @@ struct MpcConfig {
              "R weighs u - u_nom with u_nom the static weight split ('gravity') or u ('zero')");
     a->Visit("leg_momentum", &leg_momentum,
              "legs' joint-motion momentum as a known moment (off: legs welded to the SRBD)");
+    a->Visit("payload_model", &payload_model,
+             "held payload in the MPC: external_force (weight at r_o) | combined_body (one "
+             "rigid body with the robot) | off (ignored)");
   }
 };
 

@@ -65,6 +65,10 @@ void BuildHorizon(const SrbdParams& model_params, const MpcConfig& config, const
   const double yaw_shift = hz->x0[kYaw] - hz->x_ref(kYaw, 0);
   const Vec3 r_payload_Y = RotZ(-hz->x0[kYaw]) * in.r_payload_W;
   bool all_flat = true;
+  // the load the feet carry now (the MPC's model of it; none with payload_model off)
+  const double held_now = in.schedule->sigma_o[0] != 0 && config.payload_model != PayloadModel::kOff
+                              ? in.schedule->m_o[0]
+                              : 0.0;
   SrbdStepInput si;
   for (int k = 0; k < h; ++k) {
     const double yaw_k = hz->x_ref(kYaw, k) + yaw_shift;
@@ -78,7 +82,8 @@ void BuildHorizon(const SrbdParams& model_params, const MpcConfig& config, const
       if (si.stance[leg] && !FootIsFlat(si.R_WF[leg])) all_flat = false;
     }
     si.payload_held = in.schedule->sigma_o[k] != 0;
-    si.payload_mass = in.payload_mass;
+    si.payload_mass = in.schedule->m_o[k];
+    si.payload_model = config.payload_model;
     // the payload is held in the hands: it turns with the predicted yaw
     si.r_payload = RotZ(yaw_k) * r_payload_Y;
     si.f_ext_W = in.f_ext_W;
@@ -95,7 +100,7 @@ void BuildHorizon(const SrbdParams& model_params, const MpcConfig& config, const
     const int n_stance = hz->steps[k].num_stance;
     hz->nominal_fz[k] =
         (config.input_reference == InputReference::kGravity && n_stance > 0)
-            ? ((params.mass + (in.schedule->sigma_o[0] ? in.payload_mass : 0.0)) * kGravity -
+            ? ((params.mass + held_now) * kGravity -
                in.f_ext_W.z()) /
                   n_stance
             : 0.0;

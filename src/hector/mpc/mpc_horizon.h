@@ -34,10 +34,11 @@ struct MpcInput {
   StateVector x0 = StateVector::Unit(kOne);  // measured state, x0[kOne] = 1
   MpcCommand command;
   StanceSetpoint setpoint;
-  const gait::HorizonSchedule* schedule = nullptr;  // sigma_1, sigma_2, sigma_o per step
+  // sigma_1, sigma_2, sigma_o and the payload mass m_o per step
+  const gait::HorizonSchedule* schedule = nullptr;
   const FootPlan* feet = nullptr;                   // p_WF, R_WF per leg and step
-  double payload_mass = 0.0;                        // m_o [kg], used where sigma_o = 1
-  Vec3 r_payload_W = Vec3::Zero();                  // p_payload - p_c now, in W [m]
+  // p_payload - p_c now, in W [m]; turns with the predicted yaw along the horizon
+  Vec3 r_payload_W = Vec3::Zero();
   // estimated external wrench on the robot (force at the CoM, moment about it), in W, held
   // constant over the horizon (control/wrench_observer.h; zero when not estimated)
   Vec3 f_ext_W = Vec3::Zero();                      // N
@@ -62,7 +63,7 @@ struct MpcHorizon {
   StateVector q = StateVector::Zero();  // Q diagonal
   std::array<FootInputVector, kNumLegs> r{};  // R diagonal per leg over [F_W; M_y; M_z]
   /// u_nom of step k: F_W,z of every stance foot in the R term ||u - u_nom||^2_R [N]
-  /// ((m + sigma_o[0] m_o) g - f_ext,z) / n_stance(k): the load held now, so that a pick-up
+  /// ((m + sigma_o[0] m_o[0]) g - f_ext,z) / n_stance(k): the load held now, so that a pick-up
   /// or drop inside the horizon is anticipated; 0 with input_reference "zero"); other inputs 0.
   std::vector<double> nominal_fz;
   ContactLimits limits;

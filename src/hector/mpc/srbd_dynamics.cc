@@ -5,6 +5,18 @@
 
 namespace hector::mpc {
 
+CombinedBody CombineWithPayload(double mass, const Mat3& inertia_B, double payload_mass,
+                                const Vec3& r_o_B) {
+  CombinedBody body;
+  body.mass = mass + payload_mass;
+  body.c_B = payload_mass / body.mass * r_o_B;
+  // parallel axis: the robot's CoM at -c, the point payload at d = r_o - c
+  const Vec3 a = -body.c_B, d = r_o_B - body.c_B;
+  body.inertia_B = inertia_B + mass * (a.squaredNorm() * Mat3::Identity() - a * a.transpose()) +
+                   payload_mass * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
+  return body;
+}
+
 void LinearizeSrbdStep(const SrbdParams& params, const SrbdStepInput& in, double dt,
                        SrbdStep* step) {
   step->dt = dt;
@@ -12,27 +24,48 @@ void LinearizeSrbdStep(const SrbdParams& params, const SrbdStepInput& in, double
   step->euler_rate_map = WorldOmegaToEulerRate(in.rpy_lin);
   // I_W = R I_B R^T with R from current roll/pitch and predicted yaw
   const Mat3 R_WB = RotationFromEulerZyx(in.rpy_lin);
-  const Mat3 inertia_W = R_WB * params.inertia_B * R_WB.transpose();
+  const bool held = in.payload_held && in.payload_mass > 0.0 &&
+                    in.payload_model != PayloadModel::kOff;
+  const double m_o = held ? in.payload_mass : 0.0;
+  // combined rigid body: mass, CoM offset c and inertia of robot plus payload (W); else c = 0
+  const bool combined = held && in.payload_model == PayloadModel::kCombinedBody;
+  Vec3 c_W = Vec3::Zero();
+  Mat3 inertia_W = R_WB * params.inertia_B * R_WB.transpose();
+  step->mass = params.mass;
+  if (combined) {
+    const CombinedBody body =
+        CombineWithPayload(params.mass, params.inertia_B, m_o, R_WB.transpose() * in.r_payload);
+    step->mass = body.mass;
+    c_W = R_WB * body.c_B;
+    inertia_W = R_WB * body.inertia_B * R_WB.transpose();
+  }
   step->inertia_W_inv = inertia_W.inverse();
-  // SPEC section 4: m dv/dt = sum F - (m + sigma_o m_o) g e_z (the payload pulls down)
-  const double m_o = in.payload_held ? in.payload_mass : 0.0;
-  // plus the estimated external force at the CoM
-  step->accel_affine =
-      Vec3(0.0, 0.0, -(params.mass + m_o) * kGravity / params.mass) + in.f_ext_W / params.mass;
-  // sigma_o r_o x (-m_o g e_z) + m_ext + m_legs; the payload's own inertia is ignored
-  // (external-force model)
-  step->angular_affine =
-      step->inertia_W_inv *
-      (in.r_payload.cross(Vec3(0.0, 0.0, -m_o * kGravity)) + in.m_ext_W + in.m_legs_W);
-  step->velocity_gain = dt / params.mass;
+  if (combined) {
+    // M dv/dt = sum F - M g e_z + f_ext; the moments about the combined CoM
+    step->accel_affine = Vec3(0.0, 0.0, -kGravity) + in.f_ext_W / step->mass;
+    step->angular_affine =
+        step->inertia_W_inv * ((-c_W).cross(in.f_ext_W) + in.m_ext_W + in.m_legs_W);
+  } else {
+    // SPEC section 4: m dv/dt = sum F - (m + sigma_o m_o) g e_z (the payload pulls down)
+    // plus the estimated external force at the CoM
+    step->accel_affine =
+        Vec3(0.0, 0.0, -(params.mass + m_o) * kGravity / params.mass) + in.f_ext_W / params.mass;
+    // sigma_o r_o x (-m_o g e_z) + m_ext + m_legs; the payload's own inertia is ignored
+    // (external-force model)
+    step->angular_affine =
+        step->inertia_W_inv *
+        (in.r_payload.cross(Vec3(0.0, 0.0, -m_o * kGravity)) + in.m_ext_W + in.m_legs_W);
+  }
+  step->velocity_gain = dt / step->mass;
   int s = 0;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     if (!in.stance[leg]) continue;
     step->stance_leg[s] = leg;
     step->R_WF[s] = in.R_WF[leg];
-    step->r_foot[s] = in.r_foot[leg];
+    // moment arm from the body's CoM (the combined one: r_m - c)
+    step->r_foot[s] = in.r_foot[leg] - c_W;
     Eigen::Matrix<double, 3, kFootInputs>& Bw = step->B_omega[s];
-    Bw.leftCols<3>().noalias() = dt * step->inertia_W_inv * Skew(in.r_foot[leg]);
+    Bw.leftCols<3>().noalias() = dt * step->inertia_W_inv * Skew(step->r_foot[s]);
     // M_W = R_WF [0; M_y; M_z] = M_y R_WF e_y + M_z R_WF e_z
     Bw.col(kMy).noalias() = dt * step->inertia_W_inv * in.R_WF[leg].col(1);
     Bw.col(kMz).noalias() = dt * step->inertia_W_inv * in.R_WF[leg].col(2);

@@ -18,8 +18,18 @@
 // momentum is I_C omega + L_q, with L_q the legs' angular momentum from their joint rates
 // alone (control/leg_momentum_plan.h plans it, a known term per step; 0 when not modelled).
 // omega x I omega is dropped (small angular velocity). The payload is an external force
-// (P "External Force Model"): its own inertia is ignored (8 kg at 0.2 m would add about
-// 0.3 kg m^2 to I_yy). f_ext, m_ext: an estimated external wrench at the CoM (a sustained
+// (P "External Force Model", mpc.payload_model external_force): its own inertia is ignored
+// (8 kg at 0.2 m would add about 0.3 kg m^2 to I_yy).
+// The combined rigid body (payload_model combined_body, P "Combined Rigid Body Model"):
+// robot and payload as one body of mass M = m + m_o with CoM p_c + c, c = m_o r_o / M, and
+// inertia I_W + m (|c|^2 I - c c^T) + m_o (|d|^2 I - d d^T), d = r_o - c (the payload a point
+// mass). The state stays the robot CoM p_c, a point of that body (c held constant over the
+// step, as r_o), so a pick or drop changes the parameters, not the state:
+//   M dv/dt   = sum_m sigma_m F_m - M g e_z + f_ext
+//   I_c domega/dt = sum_m sigma_m ((r_m - c) x F_m + M_m) + (-c) x f_ext + m_ext + m_legs
+// Both models agree on the static balance (sum F = M g; about the combined CoM the foot
+// moments balance the weight), and differ in the translational mass and the inertia.
+// f_ext, m_ext: an estimated external wrench at the CoM (a sustained
 // push, an unmodelled load; control/wrench_observer.h), held constant over the horizon.
 // Discretization (forward Euler): A_k = I + A_c,k dt, B_k = B_c,k dt.
 #pragma once
@@ -64,6 +74,7 @@ struct SrbdStepInput {
   bool payload_held = false;          // sigma_o
   double payload_mass = 0.0;          // m_o [kg]
   Vec3 r_payload = Vec3::Zero();      // r_o = p_payload - p_c [m]
+  PayloadModel payload_model = PayloadModel::kExternalForce;  // how the payload enters
   Vec3 f_ext_W = Vec3::Zero();        // external force on the robot at the CoM [N]
   Vec3 m_ext_W = Vec3::Zero();        // external moment about the CoM [N m]
   Vec3 m_legs_W = Vec3::Zero();       // -dL_q/dt over the step, about the CoM [N m]
@@ -76,21 +87,38 @@ struct SrbdStep {
   double dt = 0.0;                 // s
   Mat3 euler_rate_map = Mat3::Identity();  // T = E^-1(Theta_lin): Theta_dot = T omega_W
   Vec3 accel_affine = Vec3::Zero();        // a_v = f_ext / m - (m + sigma_o m_o) g / m e_z [m/s^2]
+                                           // (combined body: f_ext / M - g e_z)
   Vec3 angular_affine = Vec3::Zero();      // a_w = I_W^-1 (sigma_o r_o x (-m_o g e_z) + m_ext
                                            //                + m_legs)
+                                           // (combined: I_c^-1 ((-c) x f_ext + m_ext + m_legs))
+  double mass = 0.0;                       // kg, the body's mass of this step (m, or M = m + m_o)
   Mat3 inertia_W_inv = Mat3::Identity();   // I_W^-1
   int num_stance = 0;                      // stance feet (0, 1, 2)
   std::array<int, kNumLegs> stance_leg{};  // leg of stance slot s (left before right)
   std::array<Mat3, kNumLegs> R_WF{Mat3::Identity(), Mat3::Identity()};  // per stance slot
-  std::array<Vec3, kNumLegs> r_foot{};     // per stance slot
-  double velocity_gain = 0.0;              // dt / m: dv = (dt/m) F
+  std::array<Vec3, kNumLegs> r_foot{};     // per stance slot, from the body's CoM (combined:
+                                           // r_m - c)
+  double velocity_gain = 0.0;              // dt / m: dv = (dt/m) F (combined: dt / M)
   /// omega rows of B per stance slot: dt I_W^-1 [ [r]x, R_WF e_y, R_WF e_z ] (3 x 5).
   std::array<Eigen::Matrix<double, 3, kFootInputs>, kNumLegs> B_omega{};
   /// Number of QP inputs of this step (5 per stance foot).
   int num_inputs() const { return kFootInputs * num_stance; }
 };
 
-/// Linearizes the SRBD at one step (SPEC section 4).
+/// The combined rigid body of the robot (params: mass m, inertia_B about its CoM) and a point
+/// payload m_o at r_o_B from the robot CoM (B): mass M = m + m_o, the combined CoM at
+/// c_B = m_o r_o_B / M from the robot CoM, inertia about it in B by the parallel-axis theorem.
+struct CombinedBody {
+  double mass = 0.0;                    // kg
+  Vec3 c_B = Vec3::Zero();              // m, combined CoM from the robot CoM
+  Mat3 inertia_B = Mat3::Identity();    // kg m^2, about the combined CoM
+};
+/// Robot plus point payload as one rigid body (see CombinedBody).
+CombinedBody CombineWithPayload(double mass, const Mat3& inertia_B, double payload_mass,
+                                const Vec3& r_o_B);
+
+/// Linearizes the SRBD at one step (SPEC section 4), with the payload as in.payload_model
+/// says (kOff: as if none is held).
 void LinearizeSrbdStep(const SrbdParams& params, const SrbdStepInput& in, double dt,
                        SrbdStep* step);
 

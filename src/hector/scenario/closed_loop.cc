@@ -28,6 +28,7 @@ struct LogColumns {
   int com_ref, com_ref_v, yaw_ref, yaw_rate_W, mpc_F[kNumLegs], mpc_M[kNumLegs], mpc_us, fsm,
       stance[kNumLegs], saturated, push, f_ext, m_ext, f_ext_used, L_legs, L_plan, m_legs,
       ground, foot_pitch, mu;
+  int payload_mass, payload_r_o_B, payload_true_mass, payload_true_r_o_W;
   int trunk_v, est_p, est_v, est_rpy, vio_fresh, vio_age, est_slip[kNumLegs];
   int q, qd, tau_cmd, tau;
 };
@@ -68,6 +69,12 @@ void DeclareColumns(const model::RobotModel& robot, io::CsvLog* log, LogColumns*
   c->f_ext = log->AddColumns({"ext_fx_W_N", "ext_fy_W_N", "ext_fz_W_N"});
   c->m_ext = log->AddColumns({"ext_mx_W_Nm", "ext_my_W_Nm", "ext_mz_W_Nm"});
   c->f_ext_used = log->AddColumn("ext_wrench_used");
+  // the payload as the controller uses it (m_o, r_o from the robot CoM in B) and the truth
+  c->payload_mass = log->AddColumn("payload_kg");
+  c->payload_r_o_B = log->AddColumns({"payload_rx_B_m", "payload_ry_B_m", "payload_rz_B_m"});
+  c->payload_true_mass = log->AddColumn("payload_true_kg");
+  c->payload_true_r_o_W =
+      log->AddColumns({"payload_true_rx_W_m", "payload_true_ry_W_m", "payload_true_rz_W_m"});
   // the legs' joint-motion angular momentum (control/leg_momentum_plan.h): measured, as the
   // last MPC update planned it for now, and the known moment of that update's first step
   c->L_legs = log->AddColumns({"legs_Lx_W_Nms", "legs_Ly_W_Nms", "legs_Lz_W_Nms"});
@@ -231,15 +238,7 @@ ControlSide::ControlSide(const RunConfig& config, const model::RobotModel& robot
   controller_ = std::make_unique<control::HectorController>();
   controller_->Setup(robot, config_.controller, config_.mpc, config_.gains, config_.gaits,
                      control_period);
-  if (!sc.payloads.empty()) {
-    const PayloadConfig& p = sc.payloads.front();
-    control::PayloadState payload;
-    payload.schedule.pick_time = p.t_pick;
-    payload.schedule.drop_time = p.t_drop;
-    payload.schedule.mass = p.mass;
-    payload.r_o_B = p.r_o;
-    controller_->SetPayload(payload);
-  }
+  controller_->SetLoadSchedule(LoadScheduleOf(sc.payloads, robot.has_arms));
   if (!options.dump_qp_dir.empty()) {
     std::error_code ec;
     fs::create_directories(options.dump_qp_dir, ec);
@@ -411,6 +410,9 @@ void PlantSide::Record(const control::OperatorCommand& command_in,
   Put3(row, col.trunk, truth.p_WB);
   Put3(row, col.rpy, Vec3(s.roll, s.pitch, s.yaw));
   Put3(row, col.w_B, truth.w_B);
+  row[col.payload_true_mass] = truth.payload_mass;
+  Put3(row, col.payload_true_r_o_W,
+       truth.payload_mass > 0.0 ? Vec3(truth.p_WO - truth.p_WC) : Vec3::Zero());
   for (int leg = 0; leg < kNumLegs; ++leg) {
     Put3(row, col.foot[leg], truth.p_WF[leg]);
     row[col.contact[leg]] = truth.foot_contact[leg] ? 1.0 : 0.0;
@@ -433,6 +435,8 @@ void PlantSide::Record(const control::OperatorCommand& command_in,
     Put3(row, col.f_ext, tm.f_ext_W);
     Put3(row, col.m_ext, tm.m_ext_W);
     row[col.f_ext_used] = tm.f_ext_used ? 1.0 : 0.0;
+    row[col.payload_mass] = tm.payload.held ? tm.payload.mass : 0.0;
+    Put3(row, col.payload_r_o_B, tm.payload.r_o_B);
     Put3(row, col.L_legs, tm.L_legs_W);
     Put3(row, col.L_plan, tm.L_legs_plan_W);
     Put3(row, col.m_legs, tm.m_legs_W);

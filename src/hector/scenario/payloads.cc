@@ -56,4 +56,24 @@ std::vector<sim::PayloadSpec> PayloadSpecs(const std::vector<PayloadConfig>& pay
   return specs;
 }
 
+gait::LoadSchedule LoadScheduleOf(const std::vector<PayloadConfig>& payloads, bool has_arms) {
+  gait::LoadSchedule schedule;
+  for (const PayloadConfig& p : payloads) {
+    gait::LoadEntry e;
+    e.pick_time = p.t_pick;
+    e.drop_time = p.t_drop;
+    e.mass = p.mass_profile.empty() ? p.mass : p.mass_profile.front().y();
+    e.num_breakpoints = static_cast<int>(p.mass_profile.size());
+    if (e.num_breakpoints > gait::kMaxMassBreakpoints) {
+      throw ConfigError("", 0, "payloads[].mass_profile",
+                        "more than " + std::to_string(gait::kMaxMassBreakpoints) +
+                            " breakpoints");
+    }
+    for (int k = 0; k < e.num_breakpoints; ++k) e.mass_profile[k] = p.mass_profile[k];
+    e.offset_B = has_arms ? Vec3::Zero() : p.r_o;
+    schedule.Add(e);
+  }
+  return schedule;
+}
+
 }  // namespace hector::scenario

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "hector/gait/load_schedule.h"
 #include "hector/scenario/scenario_config.h"
 #include "hector/sim/payload.h"
 
@@ -17,5 +18,11 @@ void ValidatePayloads(const std::vector<PayloadConfig>& payloads, const std::str
 
 /// The plant's payload bodies of the entries.
 std::vector<sim::PayloadSpec> PayloadSpecs(const std::vector<PayloadConfig>& payloads);
+
+/// The controller's load schedule of the entries (validated, in time order): pick and drop
+/// times, mass and mass profile, and where the payload sits: on a robot with arms the plant
+/// holds its centre at the hands' midpoint (sim/payload.h), so the offset from there is 0; a
+/// robot without arms has it strapped at r_o from the trunk origin.
+gait::LoadSchedule LoadScheduleOf(const std::vector<PayloadConfig>& payloads, bool has_arms);
 
 }  // namespace hector::scenario
