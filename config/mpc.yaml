@@ -32,6 +32,10 @@ inertia_override: [0.0, 0.0, 0.0]  # SRBD I_B diagonal override [kg m^2] (zeros 
 # joint; turning in place at 2 rad/s the stance leg counter-rotates under the trunk and the
 # swing leg yaws ~1 rad in 0.2 s, whose reaction the welded-legs SRBD does not see
 leg_momentum: full          # off | yaw | full (full: measured best, docs/mpc_model.md)
+# a held payload (docs/payloads.md): its weight at r_o as an external force (the paper's
+# model), robot and payload as one combined rigid body, or ignored (the wrench observer
+# then sees it)
+payload_model: external_force  # external_force | combined_body | off
 qp_tolerance: 1.0e-9        # QP solver tolerance
 # riccati (interior point) at 1e-5: the first wrench then stays within 0.06 N (3.6e-4 of
 # the largest entry; 1e-6: 0.02 N, 1.2e-4) of the dense solver's at 1e-9 on the pushed

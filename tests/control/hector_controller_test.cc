@@ -14,6 +14,8 @@
 #include "control/control_test_util.h"
 #include "hector/estimation/ground_truth_source.h"
 #include "hector/io/config_io.h"
+#include "hector/model/kinematics.h"
+#include "hector/model/srbd_params.h"
 #include "hector/sim/mujoco_plant.h"
 
 namespace hector::control {
@@ -255,8 +257,76 @@ TEST(HectorControllerTest, ResetLeadsFromDampingBackToBalance) {
   EXPECT_NEAR(z, test::Humanoid().nominal_trunk_height, 0.03) << "sagged to " << z_damped;
 }
 
+// Issue #15 item 3: the payload the controller uses comes from the load schedule (held,
+// m_o, every entry) and the hands' forward kinematics (r_o from the robot CoM, in B), and the
+// MPC's horizon sees a pick and a drop coming.
+TEST(HectorControllerTest, PayloadFromTheScheduleAndTheHandsIsAnticipatedByTheMpc) {
+  Loop loop("stand");
+  gait::LoadSchedule schedule;
+  gait::LoadEntry box;
+  box.pick_time = 1.6;
+  box.drop_time = 2.0;
+  box.mass = 3.0;
+  box.offset_B = Vec3(0.02, 0.0, -0.01);
+  schedule.Add(box);
+  gait::LoadEntry can = box;
+  can.pick_time = 2.2;
+  can.drop_time = 9.0;
+  can.num_breakpoints = 2;
+  can.mass_profile[0] = Vec2(2.2, 0.5);
+  can.mass_profile[1] = Vec2(3.2, 1.5);
+  schedule.Add(can);
+  loop.controller.SetLoadSchedule(schedule);
+  loop.Run(1.45);
+  ASSERT_EQ(loop.controller.state(), FsmState::kBalance);
+  EXPECT_FALSE(loop.controller.payload().held);
+  // the horizon from 1.45 s: the 3 kg box weighs from the step at or after 1.6 s on
+  const mpc::MpcHorizon& hz = loop.controller.mpc().horizon();
+  const double m = loop.controller.mpc().params().mass;
+  int first_held = -1;
+  for (int k = 0; k < hz.horizon; ++k) {
+    const double az = hz.steps[k].accel_affine.z();
+    const bool held = std::abs(az + (m + 3.0) * kGravity / m) < 1e-9;
+    if (held && first_held < 0) first_held = k;
+    if (!held) EXPECT_NEAR(az, -kGravity, 1e-9) << k;
+  }
+  EXPECT_GE(first_held, 3);
+  EXPECT_LE(first_held, 5);
+  loop.Run(0.2);
+  const PayloadState& held = loop.controller.payload();
+  EXPECT_TRUE(held.held);
+  EXPECT_EQ(held.mass, 3.0);
+  EXPECT_EQ(held.entry, 0);
+  // r_o = hands' midpoint (FK of the measured arm joints) + offset - robot CoM, in B
+  const model::RobotModel& robot = test::Humanoid();
+  const JointVector& q = loop.sensors.joints.q;
+  Vec3 mid = Vec3::Zero();
+  for (int arm = 0; arm < kNumArms; ++arm) {
+    model::ArmKinematics kin;
+    model::ComputeArmKinematics(robot, arm, model::ArmJointsOf(q, arm), &kin);
+    mid += 0.5 * kin.p_BE;
+  }
+  const Vec3 p_BC = model::ComputeMassProperties(robot, q).p_BC;
+  EXPECT_LT((held.r_o_B - (mid + box.offset_B - p_BC)).norm(), 1e-9);
+  EXPECT_GT(held.r_o_B.x(), 0.05) << "held in front of the CoM";
+  // the second entry's mass profile, after the drop of the first
+  loop.Run(1.0);
+  EXPECT_EQ(loop.controller.payload().entry, 1);
+  EXPECT_NEAR(loop.controller.payload().mass, 0.5 + (loop.sensors.time - 2.2), 0.002);
+}
+
 TEST(HectorControllerTest, ControlTickDoesNotAllocate) {
   Loop loop("stand");
+  // a held payload with a varying mass on the MPC path (the controller's model only)
+  gait::LoadSchedule schedule;
+  gait::LoadEntry can;
+  can.pick_time = 0.5;
+  can.drop_time = 100.0;
+  can.num_breakpoints = 2;
+  can.mass_profile[0] = Vec2(0.5, 0.1);
+  can.mass_profile[1] = Vec2(5.0, 0.3);
+  schedule.Add(can);
+  loop.controller.SetLoadSchedule(schedule);
   OperatorCommand walk;
   walk.vx = 0.3;
   walk.yaw_rate = 0.3;

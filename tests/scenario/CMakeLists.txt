@@ -39,3 +39,9 @@ hector_scenario_test(slats slats.yaml 10.0)
 hector_scenario_test(biped_random_slats biped_random_slats.yaml 10.0 --set trials.values=[4])
 hector_scenario_test(biped_wet_grass biped_wet_grass.yaml 10.0 --set trials.values=[1])
 hector_scenario_test(seesaw_roll seesaw_roll.yaml 6.0)
+# load carrying (issue #15 item 5, docs/payloads.md), short versions: the full lengths and
+# every slat layout run in `hector suite`
+hector_scenario_test(carry_8kg carry_8kg.yaml 5.0)
+hector_scenario_test(step_4kg step_4kg.yaml 6.0)
+hector_scenario_test(varying_load varying_load.yaml 10.0)
+hector_scenario_test(carry_2p5kg carry_2p5kg.yaml 9.0 --set trials.values=[0])

@@ -165,12 +165,14 @@ void HectorController::UpdatePayload(double t) {
   // the payload's centre in B: the hands' midpoint (measured arm joints) plus the grasp
   // offset, or the strap offset from the trunk origin on a robot without arms
   Vec3 p_BO = offset_B;
+  payload_.v_o_B.setZero();
   if (arms_) {
-    Vec3 mid = Vec3::Zero();
     for (int arm = 0; arm < kNumArms; ++arm) {
-      mid += arms_->HandPosition(arm, model::ArmJointsOf(q_, arm));
+      model::ArmKinematics kin;
+      model::ComputeArmKinematics(model_, arm, model::ArmJointsOf(q_, arm), &kin);
+      p_BO += kin.p_BE / kNumArms;
+      payload_.v_o_B += kin.J_B.topRows<3>() * model::ArmJointsOf(qd_, arm) / kNumArms;
     }
-    p_BO += mid / kNumArms;
   }
   // from the robot CoM the MPC uses (p_c = p_WB + R_WB p_BC)
   payload_.r_o_B = p_BO - p_BC_;
@@ -232,14 +234,19 @@ void HectorController::UpdateObserver(double t) {
   // the held payload moves with the robot: its momentum is the robot's, not an external
   // force (without this the observer reads -m_o a as a push whenever the CoM accelerates,
   // and its lean and force feed back into an oscillation: 8 kg fell at 8 s in carry_8kg)
+  // and it swings on the arms (a stiff spring of the hands' PD): the observer tracks the
+  // momentum of both, (m + m_o) times the velocity of their combined CoM
   Mat3 inertia_W = base_.R_WB * params.inertia_B * base_.R_WB.transpose();
   const Vec3 r_o_W = base_.R_WB * payload_.r_o_B;
+  Vec3 v_W = v_WC_;
   if (held) {
     // the point payload's inertia about the robot CoM
     inertia_W += m_o * (r_o_W.squaredNorm() * Mat3::Identity() - r_o_W * r_o_W.transpose());
+    const Vec3 v_WO = v_WC_ + base_.w_W.cross(r_o_W) + base_.R_WB * payload_.v_o_B;
+    v_W = (params.mass * v_WC_ + m_o * v_WO) / (params.mass + m_o);
   }
-  observer_.SetMass(params.mass + m_o, v_WC_);
-  observer_.Update(config_.external_wrench, control_period_, v_WC_, inertia_W, base_.w_W, force,
+  observer_.SetMass(params.mass + m_o, v_W);
+  observer_.Update(config_.external_wrench, control_period_, v_W, inertia_W, base_.w_W, force,
                    moment);
 }
 

@@ -164,6 +164,7 @@ struct PayloadState {
   bool held = false;          // sigma_o now
   double mass = 0.0;          // m_o now [kg]
   Vec3 r_o_B = Vec3::Zero();  // m, payload CoM from the robot CoM (the MPC's p_c), in B
+  Vec3 v_o_B = Vec3::Zero();  // m/s, the hands' midpoint velocity relative to the trunk, in B
   int entry = -1;             // the load schedule's entry held now (-1: none)
 };
 
