@@ -288,7 +288,9 @@ TEST(HectorControllerTest, PayloadFromTheScheduleAndTheHandsIsAnticipatedByTheMp
     const double az = hz.steps[k].accel_affine.z();
     const bool held = std::abs(az + (m + 3.0) * kGravity / m) < 1e-9;
     if (held && first_held < 0) first_held = k;
-    if (!held) EXPECT_NEAR(az, -kGravity, 1e-9) << k;
+    if (!held) {
+      EXPECT_NEAR(az, -kGravity, 1e-9) << k;
+    }
   }
   EXPECT_GE(first_held, 3);
   EXPECT_LE(first_held, 5);
