@@ -280,20 +280,25 @@ TEST(HectorControllerTest, PayloadFromTheScheduleAndTheHandsIsAnticipatedByTheMp
   loop.Run(1.45);
   ASSERT_EQ(loop.controller.state(), FsmState::kBalance);
   EXPECT_FALSE(loop.controller.payload().held);
-  // the horizon from 1.45 s: the 3 kg box weighs from the step at or after 1.6 s on
+  // the horizon from about 1.45 s: the 3 kg box weighs from the step at or after 1.6 s on
   const mpc::MpcHorizon& hz = loop.controller.mpc().horizon();
   const double m = loop.controller.mpc().params().mass;
+  // (the observer's force estimate, constant over the horizon, is in every step's term)
   int first_held = -1;
+  const double az0 = hz.steps[0].accel_affine.z();
   for (int k = 0; k < hz.horizon; ++k) {
     const double az = hz.steps[k].accel_affine.z();
-    const bool held = std::abs(az + (m + 3.0) * kGravity / m) < 1e-9;
+    const bool held = std::abs(az - az0 + 3.0 * kGravity / m) < 1e-9;
     if (held && first_held < 0) first_held = k;
     if (!held) {
-      EXPECT_NEAR(az, -kGravity, 1e-9) << k;
+      EXPECT_NEAR(az, az0, 1e-9) << k;
     }
   }
-  EXPECT_GE(first_held, 3);
-  EXPECT_LE(first_held, 5);
+  // the last update was at most one MPC period (5 ms) before 1.45 s
+  const int expected = static_cast<int>(std::ceil((1.6 - 1.45) / hz.dt - 1e-9));
+  EXPECT_GE(first_held, expected);
+  EXPECT_LE(first_held, expected + 1);
+  ASSERT_LT(expected + 1, hz.horizon) << "the pick is inside the horizon";
   loop.Run(0.2);
   const PayloadState& held = loop.controller.payload();
   EXPECT_TRUE(held.held);
