@@ -117,5 +117,27 @@ TEST(ArmControlTest, ComputeDoesNotAllocate) {
   EXPECT_NE(sum, 0.0);
 }
 
+TEST(ArmControlTest, TargetsBeyondReachArePulledOntoTheReachSphere) {
+  const model::RobotModel& m = test::Humanoid();
+  ArmController arms(m, ArmConfig{});
+  for (int arm = 0; arm < kNumArms; ++arm) {
+    // the stretched arm (all joints zero) is just outside the sphere, the nominal hand inside
+    const Vec3 stretched = arms.HandPosition(arm, Vec3::Zero());
+    const double r_stretched = (stretched - arms.ShoulderPosition(arm)).norm();
+    EXPECT_GT(r_stretched, arms.max_reach(arm));
+    EXPECT_LT(r_stretched * 0.97, arms.max_reach(arm));
+    Vec3 p = arms.HandPosition(arm, model::ArmJointsOf(m.q_nominal, arm));
+    const Vec3 nominal = p;
+    EXPECT_FALSE(arms.ClampToReach(arm, &p));
+    EXPECT_EQ(p, nominal);
+    // far ahead: onto the sphere, in the same direction from the shoulder
+    p = arms.ShoulderPosition(arm) + Vec3(1.0, 0.0, 0.0);
+    EXPECT_TRUE(arms.ClampToReach(arm, &p));
+    EXPECT_NEAR((p - arms.ShoulderPosition(arm)).norm(), arms.max_reach(arm), 1e-12);
+    EXPECT_NEAR(p.y(), arms.ShoulderPosition(arm).y(), 1e-12);
+    EXPECT_GT(p.x(), 0.3);
+  }
+}
+
 }  // namespace
 }  // namespace hector::control

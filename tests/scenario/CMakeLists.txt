@@ -39,3 +39,8 @@ hector_scenario_test(slats slats.yaml 10.0)
 hector_scenario_test(biped_random_slats biped_random_slats.yaml 10.0 --set trials.values=[4])
 hector_scenario_test(biped_wet_grass biped_wet_grass.yaml 10.0 --set trials.values=[1])
 hector_scenario_test(seesaw_roll seesaw_roll.yaml 6.0)
+# loco-manipulation (issue #15): pick from a table and drop on the conveyor, combined and as
+# separate phases, and a throw while stepping (full length)
+hector_scenario_test(package package.yaml 9.0)
+hector_scenario_test(package_sequential package_sequential.yaml 11.5)
+hector_scenario_test(throw throw.yaml 8.8)

@@ -16,10 +16,13 @@
 #include <string>
 #include <vector>
 
+#include <mujoco/mujoco.h>
+
 #include "common/alloc_counter.h"
 #include "hector/common/error.h"
 #include "hector/estimation/estimator_source.h"
 #include "hector/estimation/ground_truth_source.h"
+#include "hector/scenario/command_script.h"
 #include "hector/scenario/log_reader.h"
 #include "hector/scenario/runner.h"
 
@@ -249,6 +252,110 @@ TEST(ClosedLoopTest, BadDumpFolderIsAConfigError) {
   ClosedLoopOptions options;
   options.dump_qp_dir = "/proc/hector_cannot_create_this";
   EXPECT_THROW(ClosedLoop(Load("stand.yaml"), options), ConfigError);
+}
+
+// the hand site of arm `arm` in the trunk frame B, from the plant's ground truth
+Vec3 TrueHandInTrunk(const sim::MujocoPlant& plant, int arm) {
+  const mjModel* m = plant.model();
+  const mjData* d = plant.data();
+  const int site = mj_name2id(m, mjOBJ_SITE, arm == kLeft ? "left_hand" : "right_hand");
+  const int trunk = mj_name2id(m, mjOBJ_BODY, "trunk");
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_WB(d->xmat + 9 * trunk);
+  const Vec3 p_WE(d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]);
+  const Vec3 p_WB(d->xpos[3 * trunk], d->xpos[3 * trunk + 1], d->xpos[3 * trunk + 2]);
+  return R_WB.transpose() * (p_WE - p_WB);
+}
+
+TEST(ClosedLoopTest, HandsTrackScriptedTargetsInTheTrunkFrameWithinTorqueLimits) {
+  // balancing on the MPC, the left hand reaches forward and up over 0.6 s, the right one
+  // forward and in; judged on the plant's hand sites
+  RunConfig config = Load("stand.yaml");
+  ClosedLoop probe(config);
+  const control::ArmController* arms = probe.controller()->arms();
+  ASSERT_NE(arms, nullptr);
+  std::array<Vec3, kNumArms> nominal;
+  for (int arm = 0; arm < kNumArms; ++arm) {
+    nominal[arm] = arms->HandPosition(arm, model::ArmJointsOf(probe.robot().q_nominal, arm));
+  }
+  const std::array<Vec3, kNumArms> goal = {nominal[kLeft] + Vec3(0.15, 0.0, 0.10),
+                                           nominal[kRight] + Vec3(0.12, 0.04, 0.05)};
+  for (int arm = 0; arm < kNumArms; ++arm) {
+    ASSERT_LT((goal[arm] - arms->ShoulderPosition(arm)).norm(), arms->max_reach(arm));
+  }
+  CommandEntry entry;
+  entry.t = 1.5;
+  entry.ramp_s = 0.6;
+  entry.hands.left = goal[kLeft];
+  entry.hands.right = goal[kRight];
+  config.scenario.control.commands.push_back(entry);
+  ClosedLoop loop(config);
+  const model::RobotModel& m = loop.robot();
+  // the arm joints' dofs in the plant
+  std::vector<int> arm_dofs;
+  for (int j = kLegJointsTotal; j < m.num_joints(); ++j) {
+    const model::ChainLink& link = m.arms[(j - kLegJointsTotal) / kArmJoints]
+                                       .links[(j - kLegJointsTotal) % kArmJoints];
+    const int jnt = mj_name2id(loop.plant().model(), mjOBJ_JOINT, link.joint_name.c_str());
+    ASSERT_GE(jnt, 0);
+    arm_dofs.push_back(loop.plant().model()->jnt_dofadr[jnt]);
+  }
+  double max_ramp_error = 0.0;
+  double max_arm_torque_ratio = 0.0;
+  for (int k = 0; k < 2700; ++k) {
+    ASSERT_TRUE(loop.Step().ok);
+    const double t = loop.time();
+    // torque limits: the arm motors' torque in the plant never exceeds the peak torque
+    for (int i = 0; i < static_cast<int>(arm_dofs.size()); ++i) {
+      const double tau_max = model::JointLimitsOf(m, kLegJointsTotal + i).tau_max;
+      const double tau = loop.plant().data()->qfrc_actuator[arm_dofs[i]];
+      ASSERT_LE(std::abs(tau), tau_max * (1.0 + 1e-9)) << "arm joint " << i << " t " << t;
+      max_arm_torque_ratio = std::max(max_arm_torque_ratio, std::abs(tau) / tau_max);
+    }
+    if (t > 1.5 && t < 2.1) {
+      for (int arm = 0; arm < kNumArms; ++arm) {
+        const HandTarget target = HandTargetAt(config.scenario.control.commands, arm,
+                                               nominal[arm], t);
+        max_ramp_error =
+            std::max(max_ramp_error, (TrueHandInTrunk(loop.plant(), arm) - target.p_BE).norm());
+      }
+    }
+  }
+  for (int arm = 0; arm < kNumArms; ++arm) {
+    EXPECT_LT((TrueHandInTrunk(loop.plant(), arm) - goal[arm]).norm(), 0.01) << "arm " << arm;
+  }
+  EXPECT_LT(max_ramp_error, 0.03);
+  EXPECT_EQ(loop.controller()->telemetry().hand_target_clamps, 0);
+  EXPECT_GT(max_arm_torque_ratio, 0.0);  // the arms did work
+  EXPECT_FALSE(loop.recorder().fell());
+}
+
+TEST(ClosedLoopTest, HandTargetsBeyondReachAreClampedOrRejected) {
+  // a little beyond reach: clamped and counted, the hand ends on the reach sphere
+  RunConfig config = Load("stand.yaml");
+  ClosedLoop probe(config);
+  const control::ArmController* arms = probe.controller()->arms();
+  const Vec3 shoulder = arms->ShoulderPosition(kLeft);
+  CommandEntry entry;
+  entry.t = 1.2;
+  entry.ramp_s = 0.5;
+  entry.hands.left = shoulder + Vec3(arms->max_reach(kLeft) + 0.05, 0.0, 0.0);
+  config.scenario.control.commands.push_back(entry);
+  ClosedLoop loop(config);
+  for (int k = 0; k < 2500; ++k) ASSERT_TRUE(loop.Step().ok);
+  const control::ControllerTelemetry& tm = loop.controller()->telemetry();
+  EXPECT_GT(tm.hand_target_clamps, 0);
+  EXPECT_NEAR((tm.p_BE_des[kLeft] - shoulder).norm(), arms->max_reach(kLeft), 1e-9);
+  EXPECT_LT((TrueHandInTrunk(loop.plant(), kLeft) - tm.p_BE_des[kLeft]).norm(), 0.02);
+
+  // far beyond: a ConfigError at setup naming the entry
+  config.scenario.control.commands.back().hands.left =
+      shoulder + Vec3(arms->max_reach(kLeft) + kMaxReachExcess + 0.1, 0.0, 0.0);
+  try {
+    ClosedLoop rejected(config);
+    FAIL() << "no ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("hands.left"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -143,6 +144,98 @@ TEST(CommandScriptTest, UnsortedScriptIsAConfigErrorNamingFileAndEntry) {
     EXPECT_NE(what.find("scenarios/walk.yaml"), std::string::npos) << what;
     EXPECT_NE(what.find("sorted"), std::string::npos) << what;
   }
+}
+
+// an entry moving one hand (kLeft / kRight) to p over ramp_s
+CommandEntry HandEntry(double t, int arm, const Vec3& p, double ramp_s) {
+  CommandEntry e = Entry(t, 0.0, 0.0, 0.0, ramp_s);
+  (arm == kLeft ? e.hands.left : e.hands.right) = p;
+  return e;
+}
+
+TEST(CommandScriptTest, HandTargetsHoldTheNominalPoseUntilAnEntryNamesTheHand) {
+  const Vec3 nominal(0.1, 0.2, -0.1);
+  const std::vector<CommandEntry> script = {Entry(0.0, 0.0),
+                                            HandEntry(1.0, kLeft, Vec3(0.3, 0.2, 0.0), 0.0)};
+  const HandTarget before = HandTargetAt(script, kLeft, nominal, 0.5);
+  EXPECT_FALSE(before.scripted);
+  EXPECT_EQ(before.p_BE, nominal);
+  const HandTarget after = HandTargetAt(script, kLeft, nominal, 1.0);
+  EXPECT_TRUE(after.scripted);
+  EXPECT_EQ(after.p_BE, Vec3(0.3, 0.2, 0.0));
+  EXPECT_EQ(after.v_BE, Vec3::Zero());
+  // the other hand is never named: nominal throughout
+  const HandTarget right = HandTargetAt(script, kRight, nominal, 5.0);
+  EXPECT_FALSE(right.scripted);
+  EXPECT_EQ(right.p_BE, nominal);
+}
+
+TEST(CommandScriptTest, HandRampIsSmoothAndItsVelocityIsTheDerivative) {
+  const Vec3 nominal(0.0, 0.15, -0.2);
+  const Vec3 goal(0.3, 0.1, 0.05);
+  const std::vector<CommandEntry> script = {HandEntry(1.0, kRight, goal, 0.8)};
+  // ends: at rest at both, halfway at the middle (the quintic is symmetric)
+  EXPECT_LT((HandTargetAt(script, kRight, nominal, 1.0).p_BE - nominal).norm(), 1e-12);
+  EXPECT_LT(HandTargetAt(script, kRight, nominal, 1.0).v_BE.norm(), 1e-12);
+  EXPECT_LT((HandTargetAt(script, kRight, nominal, 1.4).p_BE - 0.5 * (nominal + goal)).norm(),
+            1e-12);
+  EXPECT_LT((HandTargetAt(script, kRight, nominal, 1.8).p_BE - goal).norm(), 1e-12);
+  EXPECT_LT(HandTargetAt(script, kRight, nominal, 1.8).v_BE.norm(), 1e-12);
+  // v_BE against central differences of p_BE, and no jumps tick to tick
+  const double h = 1e-6;
+  double max_step = 0.0;
+  Vec3 prev = HandTargetAt(script, kRight, nominal, 0.9).p_BE;
+  for (double t = 0.9; t < 2.0; t += 0.001) {
+    const HandTarget c = HandTargetAt(script, kRight, nominal, t);
+    const Vec3 fd = (HandTargetAt(script, kRight, nominal, t + h).p_BE -
+                     HandTargetAt(script, kRight, nominal, t - h).p_BE) / (2.0 * h);
+    EXPECT_LT((c.v_BE - fd).norm(), 1e-5) << "t " << t;
+    max_step = std::max(max_step, (c.p_BE - prev).norm());
+    prev = c.p_BE;
+  }
+  // peak speed of the quintic: 1.875 |goal - nominal| / ramp per second
+  EXPECT_LT(max_step, 1.875 * (goal - nominal).norm() / 0.8 * 0.001 + 1e-9);
+}
+
+TEST(CommandScriptTest, ANewHandEntryStartsWhereTheTargetIsAndOthersKeepIt) {
+  const Vec3 nominal = Vec3::Zero();
+  const Vec3 a(0.2, 0.0, 0.0), b(0.2, 0.2, 0.0);
+  // a ramp to a from t = 1 over 1 s, interrupted at 1.5 s by a ramp to b; a velocity entry
+  // without hands in between leaves the target alone
+  std::vector<CommandEntry> script = {HandEntry(1.0, kLeft, a, 1.0), Entry(1.2, 0.3),
+                                      HandEntry(1.5, kLeft, b, 1.0)};
+  const Vec3 at_switch = HandTargetAt(script, kLeft, nominal, 1.5 - 1e-9).p_BE;
+  EXPECT_LT((HandTargetAt(script, kLeft, nominal, 1.5).p_BE - at_switch).norm(), 1e-6);
+  EXPECT_LT((at_switch - 0.5 * a).norm(), 1e-6);
+  EXPECT_LT((HandTargetAt(script, kLeft, nominal, 3.0).p_BE - b).norm(), 1e-12);
+  EXPECT_EQ(CommandAt(script, 3.0).vx, 0.0);
+  EXPECT_EQ(CommandAt(script, 1.3).vx, 0.3);
+}
+
+TEST(CommandScriptTest, TheHandsOwnRampReplacesTheEntrysRamp) {
+  // the yaw rate ramps over 0.5 s, the hand over 1.0 s
+  CommandEntry e = HandEntry(1.0, kLeft, Vec3(0.2, 0.0, 0.0), 0.5);
+  e.yaw_rate = 1.0;
+  e.hands.ramp_s = 1.0;
+  const std::vector<CommandEntry> script = {Entry(0.0, 0.0), e};
+  EXPECT_DOUBLE_EQ(CommandAt(script, 1.5).yaw_rate, 1.0);
+  EXPECT_NEAR(HandTargetAt(script, kLeft, Vec3::Zero(), 1.5).p_BE.x(), 0.1, 1e-12);
+  EXPECT_NEAR(HandTargetAt(script, kLeft, Vec3::Zero(), 2.0).p_BE.x(), 0.2, 1e-12);
+}
+
+TEST(CommandScriptTest, QuinticBlendHasZeroSlopeAtBothEnds) {
+  double s = 0.0, ds = 0.0;
+  QuinticBlend(0.0, &s, &ds);
+  EXPECT_EQ(s, 0.0);
+  EXPECT_EQ(ds, 0.0);
+  QuinticBlend(1.0, &s, &ds);
+  EXPECT_DOUBLE_EQ(s, 1.0);
+  EXPECT_NEAR(ds, 0.0, 1e-12);
+  QuinticBlend(0.5, &s, &ds);
+  EXPECT_DOUBLE_EQ(s, 0.5);
+  EXPECT_DOUBLE_EQ(ds, 1.875);
+  QuinticBlend(2.0, &s, &ds);  // clamped
+  EXPECT_DOUBLE_EQ(s, 1.0);
 }
 
 }  // namespace

@@ -669,5 +669,38 @@ TEST(MetricsTest, RecorderStopsAtItsCapacity) {
   EXPECT_NEAR(recorder.Finish().duration, 0.2, 1e-12);
 }
 
+TEST(MetricsTest, PayloadRestsOnNeedsEveryReleasedPayloadOnTheObjectAndMovingWithIt) {
+  ScenarioMetrics m;
+  PassCriteria pass;
+  pass.must_not_fall = false;
+  pass.payload_rests_on = sim::SceneObjectType::kConveyor;
+  // nothing released: no pass (the task was not done)
+  EXPECT_FALSE(Judge(m, pass).passed);
+  PayloadMetrics p;
+  p.picked = p.released = true;
+  p.rests_on = "object_conveyor_1";
+  p.final_speed_relative = 0.01;
+  m.payloads = {p};
+  Verdict v = Judge(m, pass);
+  EXPECT_TRUE(v.passed);
+  ASSERT_EQ(v.criteria.size(), 1u);
+  EXPECT_EQ(v.criteria[0].name, "payload_rests_on");
+  EXPECT_EQ(v.criteria[0].value, 1.0);
+  // sliding on it, on another object, on the floor: no pass
+  m.payloads[0].final_speed_relative = 0.2;
+  EXPECT_FALSE(Judge(m, pass).passed);
+  m.payloads[0].final_speed_relative = 0.0;
+  m.payloads[0].rests_on = "object_table_0";
+  EXPECT_FALSE(Judge(m, pass).passed);
+  m.payloads[0].rests_on = "floor";
+  EXPECT_FALSE(Judge(m, pass).passed);
+  // a payload never released does not count
+  m.payloads[0].rests_on = "object_conveyor_1";
+  PayloadMetrics kept;
+  kept.picked = true;
+  m.payloads.push_back(kept);
+  EXPECT_TRUE(Judge(m, pass).passed);
+}
+
 }  // namespace
 }  // namespace hector::scenario

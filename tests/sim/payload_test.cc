@@ -193,5 +193,100 @@ TEST(PayloadTest, ResetParksThePayloadAgain) {
   EXPECT_EQ(plant->payloads().held(), 0);
 }
 
+TEST(PayloadTest, AThrownPayloadLeavesWithTheHandsVelocityAndItsLandingIsRecorded) {
+  // a 1 kg ball handed over at 0.3 s; the arms swing forward at 5 rad/s from 0.5 s and the
+  // grip opens at 0.62 s, mid-swing
+  PayloadSpec ball;
+  ball.shape = PayloadShape::kBall;
+  ball.mass = 1.0;
+  ball.size = Vec3(0.1, 0.1, 0.1);
+  ball.t_pick = 0.3;
+  ball.t_drop = 0.62;
+  auto plant = PlantWith("hector_humanoid.xml", {ball});
+  robot::JointCommand hold = Hold(*plant);
+  const model::RobotModel& robot = plant->robot_model();
+  Step(plant.get(), hold, 500);
+  ASSERT_EQ(plant->payloads().held(), 0);
+  EXPECT_FALSE(plant->payloads().outcome(0).released);
+  const double rate = -5.0;  // rad/s, shoulder pitch (negative: forward)
+  const double t0 = plant->time();
+  while (!plant->payloads().outcome(0).released) {
+    for (int arm = 0; arm < kNumArms; ++arm) {
+      const int j = kLegJointsTotal + arm * kArmJoints + 1;  // shoulder pitch
+      hold.q_des[j] = robot.q_nominal[j] + rate * (plant->time() - t0);
+      hold.qd_des[j] = rate;
+    }
+    Step(plant.get(), hold, 1);
+    ASSERT_LT(plant->time(), 1.0);
+  }
+  const PayloadOutcome o = plant->payloads().outcome(0);
+  EXPECT_NEAR(o.t_release, ball.t_drop, 0.002);
+  // the weld carried the ball along: its velocity is the hands' (the weld is soft: within 10 %)
+  EXPECT_GT(o.v_hands_release_W.norm(), 1.0);
+  EXPECT_LT((o.v_release_W - o.v_hands_release_W).norm(), 0.1 * o.v_hands_release_W.norm());
+  EXPECT_GT(o.v_release_W.x(), 0.5);  // forward
+  // released: free flight keeps that velocity, gravity only (the grip is off)
+  const int vadr = plant->model()->jnt_dofadr[mj_name2id(plant->model(), mjOBJ_JOINT, "payload_0")];
+  hold.qd_des.setZero();
+  Step(plant.get(), hold, 30);
+  const double dt = plant->time() - o.t_release;
+  const mjtNum* v = plant->data()->qvel + vadr;
+  EXPECT_FALSE(plant->payloads().outcome(0).landed);
+  EXPECT_LT((Vec3(v[0], v[1], v[2]) - (o.v_release_W - Vec3(0.0, 0.0, kG * dt))).norm(), 0.02);
+  // it lands on the floor ahead of the release point
+  for (int k = 0; k < 1500 && !plant->payloads().outcome(0).landed; ++k) Step(plant.get(), hold, 1);
+  const PayloadOutcome landed = plant->payloads().outcome(0);
+  ASSERT_TRUE(landed.landed);
+  EXPECT_EQ(landed.land_geom, mj_name2id(plant->model(), mjOBJ_GEOM, "floor"));
+  EXPECT_NEAR(landed.p_land_W.z(), 0.0, 0.01);
+  EXPECT_GT(landed.p_land_W.x(), o.p_release_W.x() + 0.1);
+  EXPECT_GT(landed.t_land, o.t_release);
+}
+
+TEST(PayloadTest, TheConveyorCarriesWhatRestsOnItAndTheTableHoldsIt) {
+  // a box on a table and one on a conveyor running at 0.2 m/s along W x; the robot, held by
+  // a joint PD, stands between them (its geoms never touch the objects)
+  TerrainConfig terrain;
+  SceneObject table;
+  table.type = SceneObjectType::kTable;
+  table.position = Vec3(0.6, 0.0, 0.4);
+  table.size = Vec3(0.4, 0.4, 0.4);
+  SceneObject conveyor;
+  conveyor.type = SceneObjectType::kConveyor;
+  conveyor.position = Vec3(0.0, 0.6, 0.3);
+  conveyor.size = Vec3(2.0, 0.4, 0.3);
+  conveyor.speed = 0.2;
+  terrain.objects = {table, conveyor};
+  PayloadSpec on_table, on_belt;
+  on_table.p0_W = Vec3(0.6, 0.0, 0.4 + 0.075);
+  on_table.t_pick = 100.0;
+  on_table.size = Vec3(0.15, 0.15, 0.15);
+  on_belt = on_table;
+  on_belt.p0_W = Vec3(0.0, 0.6, 0.3 + 0.075);
+  auto plant = std::make_unique<MujocoPlant>(
+      BuildScene(terrain, "hector_humanoid.xml", "", {on_table, on_belt}), NoiselessConfig());
+  plant->Reset("stand");
+  const robot::JointCommand hold = Hold(*plant);
+  Step(plant.get(), hold, 1000);
+  const int b_table = plant->payloads().body(0);
+  const int b_belt = plant->payloads().body(1);
+  const Vec3 p_table = BodyPos(*plant, b_table);
+  const Vec3 p_belt = BodyPos(*plant, b_belt);
+  Step(plant.get(), hold, 1000);
+  // the table: it rests on the top, still
+  EXPECT_NEAR(BodyPos(*plant, b_table).z(), 0.475, 0.005);
+  EXPECT_LT((BodyPos(*plant, b_table) - p_table).norm(), 0.002);
+  EXPECT_EQ(plant->payloads().TouchedGeom(plant->model(), plant->data(), 0),
+            mj_name2id(plant->model(), mjOBJ_GEOM, SceneObjectName(table, 0).c_str()));
+  // the conveyor: 1 s at 0.2 m/s carries it 0.2 m along x, on the belt's top
+  EXPECT_NEAR(BodyPos(*plant, b_belt).x() - p_belt.x(), 0.2, 0.01);
+  EXPECT_NEAR(BodyPos(*plant, b_belt).z(), 0.375, 0.005);
+  EXPECT_NEAR(BodyPos(*plant, b_belt).y(), 0.6, 0.005);
+  EXPECT_EQ(plant->payloads().TouchedGeom(plant->model(), plant->data(), 1),
+            mj_name2id(plant->model(), mjOBJ_GEOM, SceneObjectName(conveyor, 1).c_str()));
+  // the robot stood through it (its trunk where it was: no contact with the objects)
+  EXPECT_GT(plant->ground_truth().p_WB.z(), 0.5);
+}
+
 }  // namespace
 }  // namespace hector::sim

@@ -13,6 +13,21 @@ namespace hector::control {
 ArmController::ArmController(const model::RobotModel& model, const ArmConfig& config)
     : model_(&model), config_(config) {
   HECTOR_DEMAND(model.has_arms);
+  for (int arm = 0; arm < kNumArms; ++arm) {
+    const model::ArmChain& chain = model.arms[arm];
+    shoulder_B_[arm] = chain.links[0].p_PL;
+    const double lateral = chain.links[1].p_PL.norm();
+    const double length = chain.links[2].p_PL.norm() + chain.p_LE.norm();
+    max_reach_[arm] = std::hypot(lateral, kReachFraction * length);
+  }
+}
+
+bool ArmController::ClampToReach(int arm, Vec3* p_BE) const {
+  const Vec3 r = *p_BE - shoulder_B_[arm];
+  const double n = r.norm();
+  if (n <= max_reach_[arm]) return false;
+  *p_BE = shoulder_B_[arm] + (max_reach_[arm] / n) * r;
+  return true;
 }
 
 Vec3 ArmController::HandPosition(int arm, const Vec3& q) const {

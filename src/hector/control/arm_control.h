@@ -74,12 +74,27 @@ class ArmController {
 
   /// Hand position in B at joint angles q of arm `arm` (e.g. the nominal hand targets).
   Vec3 HandPosition(int arm, const Vec3& q) const;
+
+  /// Fraction of the full arm length (upper arm plus forearm) a target may ask for: a target
+  /// beyond it is pulled back onto that sphere (the arm stays off the stretched singularity).
+  static constexpr double kReachFraction = 0.97;
+  /// Centre of arm `arm`'s reach sphere in B: the shoulder yaw joint's origin [m].
+  Vec3 ShoulderPosition(int arm) const { return shoulder_B_[arm]; }
+  /// Radius [m] of the reach sphere about ShoulderPosition: sqrt(d^2 + (kReachFraction l)^2),
+  /// d the shoulder's lateral offset to the pitch joints' plane, l = upper arm + forearm (a
+  /// yaw-pitch-pitch arm: its pitch plane sits d off the yaw axis).
+  double max_reach(int arm) const { return max_reach_[arm]; }
+  /// Moves *p_BE [m, B] onto the reach sphere of arm `arm` when it lies outside; true if it
+  /// did.
+  bool ClampToReach(int arm, Vec3* p_BE) const;
   const ArmConfig& config() const { return config_; }
 
  private:
   const model::RobotModel* model_;
   ArmConfig config_;
   model::ArmKinematics kin_;
+  std::array<Vec3, kNumArms> shoulder_B_{Vec3::Zero(), Vec3::Zero()};
+  std::array<double, kNumArms> max_reach_{0.0, 0.0};
 };
 
 }  // namespace hector::control

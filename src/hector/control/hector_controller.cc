@@ -575,14 +575,27 @@ void HectorController::CommandArms(double t, JointVector* tau) {
   for (int arm = 0; arm < kNumArms; ++arm) {
     in.q[arm] = model::ArmJointsOf(q_, arm);
     in.qd[arm] = model::ArmJointsOf(qd_, arm);
-    in.p_BE_des[arm] = hand_target_B_[arm];
     in.q_des[arm] = model::ArmJointsOf(model_.q_nominal, arm);
+    // the commanded hand target, or the nominal pose; beyond reach: onto the reach sphere
+    if (arm_command_.active[arm]) {
+      in.p_BE_des[arm] = arm_command_.p_BE[arm];
+      in.v_BE_des[arm] = arm_command_.v_BE[arm];
+      if (arms_->ClampToReach(arm, &in.p_BE_des[arm])) {
+        in.v_BE_des[arm].setZero();
+        ++telemetry_.hand_target_clamps;
+      }
+    } else {
+      in.p_BE_des[arm] = hand_target_B_[arm];
+    }
+    // the held payload's weight, half per hand
     in.load_mass[arm] = held ? 0.5 * payload_.schedule.mass : 0.0;
   }
   ArmOutput out;
   arms_->Compute(in, &out);
   for (int arm = 0; arm < kNumArms; ++arm) {
     tau->segment<kArmJoints>(kLegJointsTotal + arm * kArmJoints) = out.tau[arm];
+    telemetry_.p_BE_des[arm] = in.p_BE_des[arm];
+    telemetry_.p_BE[arm] = out.p_BE[arm];
   }
 }
 

@@ -154,6 +154,16 @@ struct OperatorCommand {
                           // balance (a key, a gamepad button, the link's reset mode)
 };
 
+/// Arm command (humanoid form): hand targets in the trunk frame B, set each tick beside the
+/// OperatorCommand (from the scenario's command script, scenario/command_script.h). A hand
+/// without a target holds its nominal pose. Targets beyond the arm's reach are pulled back
+/// onto it (ArmController::ClampToReach) and counted in the telemetry.
+struct ArmCommand {
+  std::array<bool, kNumArms> active{false, false};               // the hand has a target
+  std::array<Vec3, kNumArms> p_BE{Vec3::Zero(), Vec3::Zero()};   // m, hand target, B
+  std::array<Vec3, kNumArms> v_BE{Vec3::Zero(), Vec3::Zero()};   // m/s, feed-forward, B
+};
+
 /// A payload held in the hands (external-force model, SPEC section 4).
 struct PayloadState {
   gait::LoadSchedule schedule;      // pick/drop times and mass m_o
@@ -190,6 +200,10 @@ struct ControllerTelemetry {
   int mpc_status = 0;             // mpc::MpcStatus of the last update
   std::int64_t mpc_failures = 0;
   LimitsReport limits;
+  // arms (humanoid form): hand targets after the reach clamp and the hands, both in B
+  std::array<Vec3, kNumArms> p_BE_des{Vec3::Zero(), Vec3::Zero()};  // m
+  std::array<Vec3, kNumArms> p_BE{Vec3::Zero(), Vec3::Zero()};      // m, from the joint angles
+  std::int64_t hand_target_clamps = 0;  // ticks x hands with a target beyond reach so far
 };
 
 class HectorController {
@@ -204,6 +218,10 @@ class HectorController {
              const gait::GaitLibrary& gaits, double control_period);
 
   void SetCommand(const OperatorCommand& command) { command_ = command; }
+  /// Hand targets from now on (ignored by the biped form).
+  void SetArmCommand(const ArmCommand& command) { arm_command_ = command; }
+  /// The arm controller (null in the biped form).
+  const ArmController* arms() const { return arms_.get(); }
   void SetPayload(const PayloadState& payload) { payload_ = payload; has_payload_ = true; }
 
   /// One 1 kHz tick: the sensors and the trunk state of the state source in (the estimator's
@@ -263,7 +281,8 @@ class HectorController {
   std::array<std::unique_ptr<SwingLeg>, kNumLegs> swing_;
   std::unique_ptr<ArmController> arms_;
   std::unique_ptr<JointLimiter> limiter_;
-  std::array<Vec3, kNumArms> hand_target_B_{Vec3::Zero(), Vec3::Zero()};
+  std::array<Vec3, kNumArms> hand_target_B_{Vec3::Zero(), Vec3::Zero()};  // nominal, B
+  ArmCommand arm_command_;
   double control_period_ = 0.001;
   int mpc_every_ = 5;
   // MPC latency: wrenches solved but not applied yet (ring buffer, oldest first)

@@ -8,6 +8,8 @@
 #include <optional>
 #include <span>
 
+#include <mujoco/mujoco.h>
+
 #include "hector/common/error.h"
 #include "hector/common/rotation.h"
 #include "hector/estimation/estimator_source.h"
@@ -214,6 +216,38 @@ control::OperatorCommand ScriptCommand(const ScenarioConfig& scenario, double t)
   return op;
 }
 
+control::ArmCommand ScriptArmCommand(const ScenarioConfig& scenario,
+                                     const std::array<Vec3, kNumArms>& p_nominal_B, double t) {
+  control::ArmCommand arm_command;
+  for (int arm = 0; arm < kNumArms; ++arm) {
+    const HandTarget h = HandTargetAt(scenario.control.commands, arm, p_nominal_B[arm], t);
+    arm_command.active[arm] = h.scripted;
+    arm_command.p_BE[arm] = h.p_BE;
+    arm_command.v_BE[arm] = h.v_BE;
+  }
+  return arm_command;
+}
+
+void ValidateHandTargets(const std::vector<CommandEntry>& entries,
+                         const control::ArmController* arms, const std::string& file) {
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    for (int arm = 0; arm < kNumArms; ++arm) {
+      const std::optional<Vec3>& p = arm == kLeft ? entries[i].hands.left : entries[i].hands.right;
+      if (!p) continue;
+      const std::string key = "control.commands[" + std::to_string(i) + "].hands." +
+                              (arm == kLeft ? "left" : "right");
+      if (arms == nullptr) throw ConfigError(file, 0, key, "the robot form has no arms");
+      const double distance = (*p - arms->ShoulderPosition(arm)).norm();
+      if (distance > arms->max_reach(arm) + kMaxReachExcess) {
+        throw ConfigError(file, 0, key,
+                          "out of reach: " + std::to_string(distance) +
+                              " m from the shoulder, the arm reaches " +
+                              std::to_string(arms->max_reach(arm)) + " m");
+      }
+    }
+  }
+}
+
 // ---- the controller's half ----
 
 ControlSide::ControlSide(const RunConfig& config, const model::RobotModel& robot,
@@ -231,6 +265,14 @@ ControlSide::ControlSide(const RunConfig& config, const model::RobotModel& robot
   controller_ = std::make_unique<control::HectorController>();
   controller_->Setup(robot, config_.controller, config_.mpc, config_.gains, config_.gaits,
                      control_period);
+  // hand targets: checked against the arms' reach; unnamed hands hold the nominal pose
+  ValidateHandTargets(sc.control.commands, controller_->arms(), sc.name);
+  if (controller_->arms() != nullptr) {
+    for (int arm = 0; arm < kNumArms; ++arm) {
+      hand_nominal_B_[arm] =
+          controller_->arms()->HandPosition(arm, model::ArmJointsOf(robot.q_nominal, arm));
+    }
+  }
   if (!sc.payloads.empty()) {
     const PayloadConfig& p = sc.payloads.front();
     control::PayloadState payload;
@@ -282,6 +324,7 @@ bool ControlSide::Compute(const robot::Sensors& sensors, robot::JointCommand* co
   const auto t0 = Clock::now();
   if (controller_ != nullptr) {
     controller_->SetCommand(command_in_);
+    controller_->SetArmCommand(ScriptArmCommand(config_.scenario, hand_nominal_B_, sensors.time));
     controller_->Compute(sensors, base_, command);
   } else {
     fixture_->Compute(sensors, command);
@@ -302,6 +345,57 @@ bool ControlSide::Compute(const robot::Sensors& sensors, robot::JointCommand* co
 }
 
 // ---- the plant's half ----
+
+namespace {
+
+// linear velocity [m/s, W] of body b's origin
+Vec3 BodyVelocity(const mjModel* m, const mjData* d, int b) {
+  mjtNum v6[6];
+  mj_objectVelocity(m, d, mjOBJ_BODY, b, v6, 0);
+  return Vec3(v6[3], v6[4], v6[5]);
+}
+
+std::string GeomName(const mjModel* m, int g) {
+  if (g < 0) return "";
+  const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+  return name != nullptr ? name : "geom_" + std::to_string(g);
+}
+
+}  // namespace
+
+ScenarioMetrics PlantSide::ComputeMetrics() const {
+  ScenarioMetrics metrics = recorder_.Finish();
+  const sim::PayloadSet& set = plant_->payloads();
+  const mjModel* m = plant_->model();
+  const mjData* d = plant_->data();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto horizontal = [](const Vec3& a, const Vec3& b) { return (a - b).head<2>().norm(); };
+  for (int i = 0; i < set.size(); ++i) {
+    const sim::PayloadOutcome& o = set.outcome(i);
+    PayloadMetrics p;
+    p.picked = set.picked(i);
+    p.released = o.released;
+    p.release_time = o.released ? o.t_release : nan;
+    p.release_point = o.released ? o.p_release_W : Vec3::Constant(nan);
+    p.release_speed = o.released ? o.v_release_W.norm() : nan;
+    p.hands_speed = o.released ? o.v_hands_release_W.norm() : nan;
+    p.landed = o.landed;
+    p.landing_time = o.landed ? o.t_land : nan;
+    p.landing_point = o.landed ? o.p_land_W : Vec3::Constant(nan);
+    p.landing_on = o.landed ? GeomName(m, o.land_geom) : "";
+    p.landing_distance_release = o.landed ? horizontal(o.p_land_W, o.p_release_W) : nan;
+    p.landing_distance_trunk = o.landed ? horizontal(o.p_land_W, o.p_trunk_release_W) : nan;
+    const int b = set.body(i);
+    p.final_position = Vec3(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
+    const int touched = set.TouchedGeom(m, d, i);
+    p.rests_on = GeomName(m, touched);
+    Vec3 v_rel = BodyVelocity(m, d, b);
+    if (touched >= 0) v_rel -= BodyVelocity(m, d, m->geom_bodyid[touched]);
+    p.final_speed_relative = v_rel.norm();
+    metrics.payloads.push_back(p);
+  }
+  return metrics;
+}
 
 PlantSide::PlantSide(const RunConfig& config, const ClosedLoopOptions& options)
     : config_(config),

@@ -110,6 +110,19 @@ InitialPose PoseOf(const sim::MujocoPlant& plant);
 /// The scenario's command script at time t [s], as the controller takes it.
 control::OperatorCommand ScriptCommand(const ScenarioConfig& scenario, double t);
 
+/// The script's hand targets at time t [s] (command_script.h) as the controller takes them,
+/// a hand not named yet at p_nominal_B (the nominal hand positions, B).
+control::ArmCommand ScriptArmCommand(const ScenarioConfig& scenario,
+                                     const std::array<Vec3, kNumArms>& p_nominal_B, double t);
+/// Throws ConfigError(file, "control.commands[i].hands.<side>") when a scripted hand target
+/// is clearly out of reach (more than kMaxReachExcess beyond `arms`' reach sphere) or names
+/// hands on a robot without arms (`arms` null).
+void ValidateHandTargets(const std::vector<CommandEntry>& entries,
+                         const control::ArmController* arms, const std::string& file);
+/// Distance [m] beyond the reach sphere at which a hand target is a ConfigError (closer ones
+/// are clamped onto it at run time and counted).
+inline constexpr double kMaxReachExcess = 0.15;
+
 /// The controller's half of a tick (SPEC section 2): state source -> command input ->
 /// controller (or the PD fixture) -> joint command. The same object runs in ClosedLoop
 /// (in-process, next to the plant) and in `hector control` (across the hardware link, no
@@ -155,6 +168,7 @@ class ControlSide {
   estimation::BaseState base_;
   control::OperatorCommand command_in_;
   bool external_command_ = false;
+  std::array<Vec3, kNumArms> hand_nominal_B_{Vec3::Zero(), Vec3::Zero()};  // m, B
   std::int64_t mpc_updates_seen_ = 0;
   const char* stop_reason_ = "";
 };
@@ -182,7 +196,8 @@ class PlantSide {
   /// Writes the buffered log rows and closes the log (idempotent).
   void CloseLog() noexcept;
 
-  ScenarioMetrics ComputeMetrics() const { return recorder_.Finish(); }
+  /// The recorder's metrics plus the payloads' outcomes (sim/payload.h) read from the plant.
+  ScenarioMetrics ComputeMetrics() const;
   const RunConfig& config() const { return config_; }
   sim::MujocoPlant& plant() { return *plant_; }
   const sim::MujocoPlant& plant() const { return *plant_; }

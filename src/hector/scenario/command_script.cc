@@ -45,6 +45,47 @@ Command CommandAt(const std::vector<CommandEntry>& entries, double t) {
   return c;
 }
 
+void QuinticBlend(double u, double* s, double* ds_du) {
+  u = std::clamp(u, 0.0, 1.0);
+  const double u2 = u * u;
+  *s = u2 * u * (10.0 - 15.0 * u + 6.0 * u2);
+  *ds_du = 30.0 * u2 * (1.0 - 2.0 * u + u2);
+}
+
+HandTarget HandTargetAt(const std::vector<CommandEntry>& entries, int arm,
+                        const Vec3& p_nominal_B, double t) {
+  HandTarget target;
+  target.p_BE = p_nominal_B;
+  // the segment in effect: from p_from at t_from to p_to over ramp
+  Vec3 p_from = p_nominal_B, p_to = p_nominal_B;
+  double t_from = 0.0, ramp = 0.0;
+  const auto position_at = [&](double time, Vec3* p, Vec3* v) {
+    if (ramp <= 0.0 || time >= t_from + ramp) {
+      *p = p_to;
+      v->setZero();
+      return;
+    }
+    double s = 0.0, ds = 0.0;
+    QuinticBlend((time - t_from) / ramp, &s, &ds);
+    *p = p_from + s * (p_to - p_from);
+    *v = (ds / ramp) * (p_to - p_from);
+  };
+  for (const CommandEntry& e : entries) {
+    if (e.t > t) break;
+    const std::optional<Vec3>& p = arm == kLeft ? e.hands.left : e.hands.right;
+    if (!p) continue;
+    // the new segment starts where the target is at the entry's time
+    Vec3 v_unused;
+    position_at(e.t, &p_from, &v_unused);
+    p_to = *p;
+    t_from = e.t;
+    ramp = e.hands.ramp_s.value_or(e.ramp_s);
+    target.scripted = true;
+  }
+  position_at(t, &target.p_BE, &target.v_BE);
+  return target;
+}
+
 void ValidateCommandScript(const std::vector<CommandEntry>& entries, const std::string& file) {
   for (std::size_t i = 1; i < entries.size(); ++i) {
     if (entries[i].t < entries[i - 1].t) {

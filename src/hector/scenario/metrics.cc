@@ -287,6 +287,22 @@ Verdict Judge(const ScenarioMetrics& m, const PassCriteria& pass) {
     v.passed = v.passed && r.passed;
     v.criteria.push_back(r);
   }
+  if (pass.payload_rests_on) {
+    // every released payload: on an object of that type at the end, moving with it
+    const std::string prefix = "object_" + std::string(EnumToName(*pass.payload_rests_on));
+    int resting = 0, released = 0;
+    for (const PayloadMetrics& p : m.payloads) {
+      if (!p.released) continue;
+      ++released;
+      if (p.rests_on.rfind(prefix, 0) == 0 && p.final_speed_relative <= pass.payload_rest_speed) {
+        ++resting;
+      }
+    }
+    CriterionResult r{"payload_rests_on", static_cast<double>(resting),
+                      static_cast<double>(released), released > 0 && resting == released};
+    v.passed = v.passed && r.passed;
+    v.criteria.push_back(r);
+  }
   if (pass.min_duration) {
     const double balanced = m.fell ? m.fall_time : m.duration;
     CriterionResult r{"min_duration", balanced, *pass.min_duration,

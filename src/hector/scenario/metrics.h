@@ -44,6 +44,26 @@ struct MetricsSample {
   Vec3 true_p_WB = Vec3::Zero();   // m, the truth the estimate is judged against
 };
 
+/// What happened to one payload of the scene (ground truth, W, SI units; NaN: not
+/// applicable, e.g. landing values of a payload never released).
+struct PayloadMetrics {
+  bool picked = false;
+  bool released = false;
+  double release_time = 0.0;            // s
+  Vec3 release_point = Vec3::Zero();    // m, payload centre at the release
+  double release_speed = 0.0;           // m/s, payload speed at the release
+  double hands_speed = 0.0;             // m/s, the hands' speed at the release
+  bool landed = false;                  // touched something after the release
+  double landing_time = 0.0;            // s, first contact after the release
+  Vec3 landing_point = Vec3::Zero();    // m, its contact point
+  std::string landing_on;               // geom it first touched (e.g. floor, object_conveyor_1)
+  double landing_distance_release = 0.0;  // m, horizontal, landing point - release point
+  double landing_distance_trunk = 0.0;    // m, horizontal, landing point - trunk at release
+  Vec3 final_position = Vec3::Zero();   // m, payload centre at the end
+  double final_speed_relative = 0.0;    // m/s, |v_payload - v_touched body| at the end
+  std::string rests_on;                 // geom it touches at the end ("" none)
+};
+
 /// Metrics of a run (SI units). Values not applicable to the scenario are NaN (JSON null).
 struct ScenarioMetrics {
   double duration = 0.0;            // s simulated
@@ -81,6 +101,7 @@ struct ScenarioMetrics {
   double est_roll_error_max = 0.0;        // rad
   double est_pitch_error_max = 0.0;       // rad
   double est_yaw_error_max = 0.0;         // rad
+  std::vector<PayloadMetrics> payloads;   // one per payloads[] entry (filled by the plant side)
 };
 
 /// One line of the verdict.

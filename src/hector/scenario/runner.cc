@@ -110,6 +110,28 @@ void WriteMetricsJson(const RunConfig& config, const RunResult& r, const std::st
   json.Key("pitch_error_max_rad").Value(m.est_pitch_error_max);
   json.Key("yaw_error_max_rad").Value(m.est_yaw_error_max);
   json.EndObject();
+  // the payloads' ground truth (sim/payload.h): release, landing (a throw's distance), end
+  json.Key("payloads").BeginArray();
+  for (const PayloadMetrics& p : m.payloads) {
+    json.BeginObject();
+    json.Key("picked").Value(p.picked);
+    json.Key("released").Value(p.released);
+    json.Key("release_time_s").Value(p.release_time);
+    json.Key("release_point_m").Value(std::span<const double>(p.release_point.data(), 3));
+    json.Key("release_speed_mps").Value(p.release_speed);
+    json.Key("hands_speed_at_release_mps").Value(p.hands_speed);
+    json.Key("landed").Value(p.landed);
+    json.Key("landing_time_s").Value(p.landing_time);
+    json.Key("landing_point_m").Value(std::span<const double>(p.landing_point.data(), 3));
+    json.Key("landing_on").Value(p.landing_on);
+    json.Key("landing_distance_from_release_m").Value(p.landing_distance_release);
+    json.Key("landing_distance_from_trunk_m").Value(p.landing_distance_trunk);
+    json.Key("final_position_m").Value(std::span<const double>(p.final_position.data(), 3));
+    json.Key("final_speed_relative_mps").Value(p.final_speed_relative);
+    json.Key("rests_on").Value(p.rests_on);
+    json.EndObject();
+  }
+  json.EndArray();
   json.EndObject();
   WriteCriteriaJson(r.verdict, &json);
   json.Key("mpc").BeginObject();

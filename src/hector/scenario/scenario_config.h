@@ -56,8 +56,29 @@ struct InitialStateConfig {
   }
 };
 
+/// Hand targets of a command script entry (key `hands`, humanoid form): Cartesian positions
+/// of the hand sites in the trunk frame B [m], per hand; a hand not named keeps its target.
+/// The hand moves there over ramp_s (default: the entry's ramp_s; a quintic blend from where
+/// its target was at the entry's t), then holds; before any entry names it, a hand holds its
+/// nominal pose.
+struct HandTargets {
+  std::optional<Vec3> left;   // m, p_BE of the left hand, B
+  std::optional<Vec3> right;  // m, p_BE of the right hand, B
+  std::optional<double> ramp_s;  // s, the hands' blend time (none: the entry's ramp_s)
+
+  template <typename Archive>
+  void Visit(Archive* a) {
+    a->Visit("left", &left, "left hand target p_BE in the trunk frame B [m]", Range{-2.0, 2.0});
+    a->Visit("right", &right, "right hand target p_BE in the trunk frame B [m]",
+             Range{-2.0, 2.0});
+    a->Visit("ramp_s", &ramp_s, "hands' blend time [s] (none: the entry's ramp_s)",
+             Range{0.0, 1e3});
+  }
+};
+
 /// One entry of the command script: held from t until the next entry (steps), or reached
-/// linearly over ramp_s from the previous entry's values.
+/// linearly over ramp_s from the previous entry's values. Hand targets (`hands`) persist until
+/// a later entry names that hand again.
 struct CommandEntry {
   double t = 0.0;          // s
   double vx = 0.0;         // m/s, forward velocity in the yaw frame Y
@@ -66,6 +87,7 @@ struct CommandEntry {
   double height = 0.0;     // m, trunk height command; 0 keeps the nominal height
   std::optional<gait::GaitId> gait;  // a gait of config/gaits.yaml; none keeps the current one
   double ramp_s = 0.0;     // s, linear blend from the previous entry (0: step)
+  HandTargets hands;       // hand targets in B (none named: the hands keep theirs)
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -77,6 +99,9 @@ struct CommandEntry {
     a->Visit("gait", &gait, "gait of config/gaits.yaml from t on (none: keep the current one)");
     a->Visit("ramp_s", &ramp_s, "blend time from the previous entry [s] (0: step)",
              Range{0.0, 1e3});
+    a->Visit("hands", &hands,
+             "hand targets in the trunk frame B, {left: [x,y,z], right: [x,y,z], ramp_s} [m, s], "
+             "reached over ramp_s (quintic) and held until named again");
   }
 };
 
@@ -148,6 +173,10 @@ struct PassCriteria {
   bool cross = false;
   double cross_margin = 0.5;                    // m past the end of the terrain field
   std::optional<double> min_duration;           // s, must run at least this long balanced
+  // every dropped payload ends resting on a scene object of this type (terrain.objects):
+  // touching it and moving with it (within payload_rest_speed)
+  std::optional<sim::SceneObjectType> payload_rests_on;
+  double payload_rest_speed = 0.05;             // m/s, |v_payload - v_object| at the end
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -187,6 +216,10 @@ struct PassCriteria {
              Range{0.0, 100.0});
     a->Visit("min_duration", &min_duration, "must stay balanced at least this long [s]",
              Range{0.0, 1e6});
+    a->Visit("payload_rests_on", &payload_rests_on,
+             "every dropped payload ends on a scene object of this type: table | conveyor");
+    a->Visit("payload_rest_speed", &payload_rest_speed,
+             "largest payload speed relative to that object at the end [m/s]", Range{0, 10});
   }
 };
 

@@ -198,7 +198,8 @@ void MujocoPlant::ClassifyGeoms() {
       }
       // the terrain height below the trunk (scenario fall check) is measured to static
       // terrain only (floor, ramps, pads, the mocap seesaw plate), never to a loose board
-      if (is_static) ground_geoms_.push_back(g);
+      // nor to a scene object the robot cannot touch (a table, terrain.h kObjectContactBit)
+      if (is_static && (m->geom_conaffinity[g] & 1) != 0) ground_geoms_.push_back(g);
       continue;
     }
     // foot: the foot site's body or a body below it

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "hector/common/error.h"
+#include "hector/sim/terrain.h"
 
 namespace hector::sim {
 namespace {
@@ -88,7 +89,9 @@ std::string PayloadSceneXml(const std::vector<PayloadSpec>& payloads,
         << inertia.x() << " " << inertia.y() << " " << inertia.z() << "\"/>\n";
     // like the robot's geoms (contype 1, conaffinity 0): it rests on the floor and terrain
     // but never collides with the robot, which holds it through the welds
-    xml << "      <geom name=\"" << name << "\" contype=\"1\" conaffinity=\"0\" condim=\"3\""
+    // and on the scene objects (their conaffinity bit)
+    xml << "      <geom name=\"" << name << "\" contype=\"" << (1 | kObjectContactBit)
+        << "\" conaffinity=\"0\" condim=\"3\""
         << " friction=\"0.8 0.005 0.0001\" rgba=\"0.85 0.55 0.15 1\" ";
     if (p.shape == PayloadShape::kBall) {
       xml << "type=\"sphere\" size=\"" << 0.5 * p.size.x() << "\"/>\n";
@@ -161,6 +164,7 @@ void PayloadSet::Reset(mjModel* m, mjData* d) {
   failed_picks_ = 0;
   for (Item& item : items_) {
     item.picked = item.dropped = item.pick_tried = false;
+    item.outcome = PayloadOutcome{};
     for (int e : item.grips) m->eq_active[e] = 0;
     m->body_mass[item.body] = item.mass0;
     for (int k = 0; k < 3; ++k) m->body_inertia[3 * item.body + k] = item.inertia0[k];
@@ -183,10 +187,8 @@ void PayloadSet::Reset(mjModel* m, mjData* d) {
   }
 }
 
-void PayloadSet::Pick(mjModel* m, mjData* d, Item* item) {
-  const int qadr = m->jnt_qposadr[item->joint];
-  const int vadr = m->jnt_dofadr[item->joint];
-  // the hands' centre and velocity (W); without hands, the trunk point trunk_offset_B
+void PayloadSet::HandsCentre(const mjModel* m, const mjData* d, const Item& item, Vec3* c_out,
+                             Vec3* v_out) const {
   Vec3 c = Vec3::Zero();
   Vec3 v = Vec3::Zero();
   mjtNum v6[6];
@@ -201,11 +203,56 @@ void PayloadSet::Pick(mjModel* m, mjData* d, Item* item) {
   } else {
     const int b = hand_bodies_.front();
     const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d->xmat + 9 * b);
-    const Vec3 r = R * item->spec.trunk_offset_B;
+    const Vec3 r = R * item.spec.trunk_offset_B;
     c = Vec3(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]) + r;
     mj_objectVelocity(m, d, mjOBJ_BODY, b, v6, 0);
     v = Vec3(v6[3], v6[4], v6[5]) + Vec3(v6[0], v6[1], v6[2]).cross(r);
   }
+  *c_out = c;
+  *v_out = v;
+}
+
+void PayloadSet::RecordRelease(const mjModel* m, const mjData* d, Item* item) const {
+  PayloadOutcome& o = item->outcome;
+  const int qadr = m->jnt_qposadr[item->joint];
+  const int vadr = m->jnt_dofadr[item->joint];
+  o.released = true;
+  o.t_release = d->time;
+  o.p_release_W = Vec3(d->qpos[qadr], d->qpos[qadr + 1], d->qpos[qadr + 2]);
+  o.v_release_W = Vec3(d->qvel[vadr], d->qvel[vadr + 1], d->qvel[vadr + 2]);
+  Vec3 c;
+  HandsCentre(m, d, *item, &c, &o.v_hands_release_W);
+  const int trunk = mj_name2id(m, mjOBJ_BODY, "trunk");
+  if (trunk >= 0) {
+    o.p_trunk_release_W = Vec3(d->xpos[3 * trunk], d->xpos[3 * trunk + 1], d->xpos[3 * trunk + 2]);
+  }
+}
+
+int PayloadSet::TouchedGeom(const mjModel* m, const mjData* d, int i) const {
+  (void)m;
+  return ContactOf(d, items_[i], nullptr);
+}
+
+int PayloadSet::ContactOf(const mjData* d, const Item& item, Vec3* pos_W) {
+  for (int k = 0; k < d->ncon; ++k) {
+    const mjContact& con = d->contact[k];
+    const auto mine = [&](int g) {
+      return std::find(item.geoms.begin(), item.geoms.end(), g) != item.geoms.end();
+    };
+    const bool mine1 = mine(con.geom1), mine2 = mine(con.geom2);
+    if (mine1 == mine2) continue;
+    if (pos_W != nullptr) *pos_W = Vec3(con.pos[0], con.pos[1], con.pos[2]);
+    return mine1 ? con.geom2 : con.geom1;
+  }
+  return -1;
+}
+
+void PayloadSet::Pick(mjModel* m, mjData* d, Item* item) {
+  const int qadr = m->jnt_qposadr[item->joint];
+  const int vadr = m->jnt_dofadr[item->joint];
+  // the hands' centre and velocity (W); without hands, the trunk point trunk_offset_B
+  Vec3 c, v;
+  HandsCentre(m, d, *item, &c, &v);
   if (item->park >= 0) {
     // handed over: the payload appears between the hands, upright in the trunk's yaw, moving
     // with them
@@ -256,6 +303,18 @@ void PayloadSet::Update(mjModel* m, mjData* d) {
       item.dropped = true;
       for (int e : item.grips) m->eq_active[e] = 0;
       if (held_ == i) held_ = -1;
+      RecordRelease(m, d, &item);
+    }
+    // the first contact after the release (the contacts of the last step)
+    if (item.outcome.released && !item.outcome.landed) {
+      Vec3 p;
+      const int g = ContactOf(d, item, &p);
+      if (g >= 0) {
+        item.outcome.landed = true;
+        item.outcome.t_land = t;
+        item.outcome.p_land_W = p;
+        item.outcome.land_geom = g;
+      }
     }
     if (held_ == i && !item.spec.mass_profile.empty()) {
       const double mass = PayloadMassAt(item.spec, t);

@@ -19,6 +19,11 @@
 // `mass_profile` (t [s], m [kg]) breakpoints, linear in between, scale the body's mass and
 // inertia while it is held.
 //
+// Each payload's release (position, velocity, the hands' velocity, the trunk) and its first
+// contact after it (the landing point of a throw, the touchdown on a conveyor) are recorded
+// for the metrics (PayloadOutcome). The payloads' geoms also collide with the scene objects
+// (terrain.objects: table, conveyor), which the robot never touches.
+//
 // Frames and units: W world; SI units. No heap in Update().
 #pragma once
 
@@ -46,6 +51,20 @@ std::string PayloadSceneXml(const std::vector<PayloadSpec>& payloads,
 /// sites left_hand / right_hand mark where it is held), the trunk in the biped form.
 std::vector<std::string> PayloadHandBodies(const mjModel* m);
 
+/// What happened to one payload (ground truth for the metrics), W, SI units.
+struct PayloadOutcome {
+  bool released = false;          // dropped (or thrown) after a pick
+  double t_release = 0.0;         // s
+  Vec3 p_release_W = Vec3::Zero();      // m, payload centre at the release
+  Vec3 v_release_W = Vec3::Zero();      // m/s, payload centre velocity at the release
+  Vec3 v_hands_release_W = Vec3::Zero();  // m/s, hands' centre velocity at the release
+  Vec3 p_trunk_release_W = Vec3::Zero();  // m, trunk origin at the release
+  bool landed = false;            // touched anything after the release
+  double t_land = 0.0;            // s, first contact after the release
+  Vec3 p_land_W = Vec3::Zero();   // m, that contact's point
+  int land_geom = -1;             // the geom it first touched
+};
+
 /// What happens to the payloads at run time (see the file comment).
 class PayloadSet {
  public:
@@ -71,6 +90,10 @@ class PayloadSet {
   int failed_picks() const { return failed_picks_; }
   /// Body id of payload i.
   int body(int i) const { return items_[i].body; }
+  /// Release and first contact after it of payload i.
+  const PayloadOutcome& outcome(int i) const { return items_[i].outcome; }
+  /// A geom (not payload i's own) that payload i touches in d's contacts now, or -1.
+  int TouchedGeom(const mjModel* m, const mjData* d, int i) const;
 
  private:
   struct Item {
@@ -85,8 +108,15 @@ class PayloadSet {
     bool picked = false;
     bool dropped = false;
     bool pick_tried = false;
+    PayloadOutcome outcome;
   };
   void Pick(mjModel* m, mjData* d, Item* item);
+  /// The hands' centre and its velocity (W); without hands the trunk point trunk_offset_B.
+  void HandsCentre(const mjModel* m, const mjData* d, const Item& item, Vec3* c, Vec3* v) const;
+  void RecordRelease(const mjModel* m, const mjData* d, Item* item) const;
+  /// A geom (not the item's) touching the item in d's contacts (its point in *pos_W if not
+  /// null), or -1.
+  static int ContactOf(const mjData* d, const Item& item, Vec3* pos_W);
   std::vector<Item> items_;
   std::vector<int> hand_bodies_;
   std::vector<int> hand_sites_;       // left_hand, right_hand; empty: the trunk (biped)

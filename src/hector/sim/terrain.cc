@@ -298,6 +298,47 @@ std::string StripKeyframes(const std::string& xml) {
   return out;
 }
 
+std::string SceneObjectName(const SceneObject& object, int i) {
+  return "object_" + std::string(EnumToName(object.type)) + "_" + std::to_string(i);
+}
+
+namespace {
+
+// tables (static world geoms) and conveyors (plates on a driven slide joint), and the
+// conveyors' velocity servos: force = kv (speed - v) through an affine bias
+void SceneObjectsXml(const TerrainConfig& terrain, std::ostringstream* world,
+                     std::ostringstream* actuators) {
+  constexpr double kPlateMass = 50.0;  // kg, conveyor plate
+  constexpr double kServoGain = 5000.0;  // N s/m: time constant kPlateMass / kServoGain
+  for (std::size_t i = 0; i < terrain.objects.size(); ++i) {
+    const SceneObject& o = terrain.objects[i];
+    const std::string name = SceneObjectName(o, static_cast<int>(i));
+    const Vec3 c = o.position - Vec3(0.0, 0.0, 0.5 * o.size.z());
+    std::ostringstream geom;
+    geom.precision(17);
+    geom << "type=\"box\" size=\"" << 0.5 * o.size.x() << " " << 0.5 * o.size.y() << " "
+         << 0.5 * o.size.z() << "\" contype=\"0\" conaffinity=\"" << kObjectContactBit
+         << "\" condim=\"3\" friction=\"" << o.friction << " 0.005 0.0001\"";
+    if (o.type == SceneObjectType::kTable) {
+      *world << "    <geom name=\"" << name << "\" pos=\"" << c.x() << " " << c.y() << " "
+             << c.z() << "\" " << geom.str() << " rgba=\"0.6 0.5 0.35 1\"/>\n";
+    } else {
+      *world << "    <body name=\"" << name << "\" pos=\"" << c.x() << " " << c.y() << " "
+             << c.z() << "\">\n"
+             << "      <joint name=\"" << name << "\" type=\"slide\" axis=\"1 0 0\"/>\n"
+             << "      <inertial pos=\"0 0 0\" mass=\"" << kPlateMass
+             << "\" diaginertia=\"1 1 1\"/>\n"
+             << "      <geom name=\"" << name << "\" " << geom.str()
+             << " rgba=\"0.25 0.25 0.25 1\"/>\n    </body>\n";
+      *actuators << "    <general name=\"" << name << "\" joint=\"" << name
+                 << "\" gainprm=\"0\" biastype=\"affine\" biasprm=\""
+                 << kServoGain * o.speed << " 0 " << -kServoGain << "\"/>\n";
+    }
+  }
+}
+
+}  // namespace
+
 std::string TerrainSceneXml(const TerrainConfig& terrain, const std::string& robot_file,
                             bool add_floor, const std::string& robot_inner,
                             const std::string& objects_xml) {
@@ -333,7 +374,11 @@ std::string TerrainSceneXml(const TerrainConfig& terrain, const std::string& rob
       SeesawXml(terrain, &xml);
       break;
   }
-  xml << "  </worldbody>\n" << objects_xml << "</mujoco>\n";
+  std::ostringstream actuators;
+  SceneObjectsXml(terrain, &xml, &actuators);
+  xml << "  </worldbody>\n";
+  if (!actuators.str().empty()) xml << "  <actuator>\n" << actuators.str() << "  </actuator>\n";
+  xml << objects_xml << "</mujoco>\n";
   return xml.str();
 }
 

@@ -65,6 +65,14 @@ int SlatBoardCount(const TerrainConfig& terrain, double height);
 /// any slat).
 std::optional<double> TerrainFieldEndX(const TerrainConfig& terrain);
 
+/// Contact bit of the scene objects (terrain.objects): their geoms have contype 0 and this
+/// conaffinity, the payloads' geoms contype 1 | kObjectContactBit; the robot's (contype 1)
+/// and the floor's never meet them.
+inline constexpr int kObjectContactBit = 2;
+
+/// Body (conveyor) or geom (table) name of scene object i: object_<type>_<i>.
+std::string SceneObjectName(const SceneObject& object, int i);
+
 /// MJCF text of the scene: the robot plus floor and terrain. The robot is
 /// <include file="robot_file"/>, or, when `robot_inner` is given, that text (the children of
 /// the robot's <mujoco> element) pasted in place. `add_floor` false when the robot file

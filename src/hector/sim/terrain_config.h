@@ -42,6 +42,40 @@ inline constexpr EnumName<SeesawAxis> kSeesawAxisNames[] = {{SeesawAxis::kPitch,
 /// Name table of SeesawAxis (common/visit.h).
 constexpr std::span<const EnumName<SeesawAxis>> EnumNames(SeesawAxis) { return kSeesawAxisNames; }
 
+/// Kind of scene object (terrain.objects[].type): a static table, or a conveyor (a plate on a
+/// slide joint along W x, driven at a constant belt speed).
+enum class SceneObjectType { kTable, kConveyor };
+inline constexpr EnumName<SceneObjectType> kSceneObjectTypeNames[] = {
+    {SceneObjectType::kTable, "table"}, {SceneObjectType::kConveyor, "conveyor"}};
+/// Name table of SceneObjectType (common/visit.h).
+constexpr std::span<const EnumName<SceneObjectType>> EnumNames(SceneObjectType) {
+  return kSceneObjectTypeNames;
+}
+
+/// A scene object the payload experiments need (issue #15): a box, axis-aligned in W. Only
+/// payloads touch it (its geom's contype/conaffinity bits leave the robot out: the hands reach
+/// over the table without counting as a body contact, and the feet never step on it).
+/// The conveyor is a plate on a slide joint along W x, driven by a velocity servo at `speed`
+/// (an actuator with an affine bias, no control input), so what rests on it is carried by
+/// friction at the belt speed: a mocap plate would move kinematically but contacts with mocap
+/// bodies see no body velocity, so friction would not carry the load.
+struct SceneObject {
+  SceneObjectType type = SceneObjectType::kTable;
+  Vec3 position = Vec3(0.5, 0.0, 0.5);   // m, W: centre of the top surface
+  Vec3 size = Vec3(0.4, 0.6, 0.5);       // m, full length (x), width (y), height (z)
+  double speed = 0.1;                    // m/s, conveyor belt speed along W x
+  double friction = 1.0;                 // sliding friction of the top
+
+  template <typename Archive>
+  void Visit(Archive* a) {
+    a->Visit("type", &type, "scene object: table | conveyor");
+    a->Visit("position", &position, "centre of the top surface, W [m]", Range{-100, 100});
+    a->Visit("size", &size, "full length (x), width (y), height (z) [m]", Range{0.01, 20});
+    a->Visit("speed", &speed, "conveyor belt speed along W x [m/s]", Range{-5, 5});
+    a->Visit("friction", &friction, "sliding friction of the top", Range{0.01, 5});
+  }
+};
+
 /// Terrain description (YAML key `terrain`). Lengths in m, x forward from the robot's start.
 struct TerrainConfig {
   TerrainType type = TerrainType::kFlat;
@@ -84,6 +118,8 @@ struct TerrainConfig {
   double seesaw_frequency_hz = 0.5;
   double seesaw_foot_y = 0.1;              // m, |y| of the plate and pad centres
   Vec3 seesaw_plate_size{0.4, 0.16, 0.02}; // m, full length (x), width (y), thickness
+  // scene objects (table, conveyor) on any terrain, named object_<type>_<index>
+  std::vector<SceneObject> objects;
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -128,6 +164,9 @@ struct TerrainConfig {
              Range{0, 1});
     a->Visit("seesaw_plate_size", &seesaw_plate_size, "plate length, width, thickness [m]",
              Range{0.001, 5});
+    a->Visit("objects", &objects,
+             "scene objects only payloads touch: [{type: table | conveyor, position (top "
+             "centre), size, speed, friction}]");
   }
 };
 
