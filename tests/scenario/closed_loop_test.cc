@@ -344,6 +344,7 @@ TEST(ClosedLoopTest, HandTargetsBeyondReachAreClampedOrRejected) {
   for (int k = 0; k < 2500; ++k) ASSERT_TRUE(loop.Step().ok);
   const control::ControllerTelemetry& tm = loop.controller()->telemetry();
   EXPECT_GT(tm.hand_target_clamps, 0);
+  EXPECT_EQ(loop.ComputeMetrics().hand_target_clamps, tm.hand_target_clamps);
   EXPECT_NEAR((tm.p_BE_des[kLeft] - shoulder).norm(), arms->max_reach(kLeft), 1e-9);
   EXPECT_LT((TrueHandInTrunk(loop.plant(), kLeft) - tm.p_BE_des[kLeft]).norm(), 0.02);
 

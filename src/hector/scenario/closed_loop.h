@@ -249,8 +249,15 @@ class ClosedLoop {
   /// it on every exit path of a run; the destructor does it too.
   void CloseLog() noexcept { plant_side_->CloseLog(); }
 
-  /// Metrics over the recorded ticks (MetricsRecorder::Finish).
-  ScenarioMetrics ComputeMetrics() const { return plant_side_->ComputeMetrics(); }
+  /// Metrics over the recorded ticks (MetricsRecorder::Finish), the payloads' outcomes and
+  /// the controller's hand target clamps.
+  ScenarioMetrics ComputeMetrics() const {
+    ScenarioMetrics metrics = plant_side_->ComputeMetrics();
+    if (controller() != nullptr) {
+      metrics.hand_target_clamps = controller()->telemetry().hand_target_clamps;
+    }
+    return metrics;
+  }
   /// The MPC updates so far (zeros with the fixture); sorts a copy of the update times.
   MpcStats ComputeMpcStats() const { return control_->ComputeMpcStats(); }
 

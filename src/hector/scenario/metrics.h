@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -102,6 +103,9 @@ struct ScenarioMetrics {
   double est_pitch_error_max = 0.0;       // rad
   double est_yaw_error_max = 0.0;         // rad
   std::vector<PayloadMetrics> payloads;   // one per payloads[] entry (filled by the plant side)
+  // ticks x hands whose scripted target lay beyond the arm's reach and was pulled onto it
+  // (the controller's count; 0 with the fixture or across a link)
+  std::int64_t hand_target_clamps = 0;
 };
 
 /// One line of the verdict.

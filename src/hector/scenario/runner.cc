@@ -99,6 +99,7 @@ void WriteMetricsJson(const RunConfig& config, const RunResult& r, const std::st
   json.Key("cross_x_m").Value(m.cross_x);
   json.Key("cross_time_s").Value(m.cross_time);
   json.Key("final_trunk_height_m").Value(m.final_height);
+  json.Key("hand_target_clamps").Value(static_cast<double>(m.hand_target_clamps));
   // the state estimator against ground truth (null on ground truth)
   json.Key("estimator").BeginObject();
   json.Key("position_error_final_m").Value(m.est_position_error_final);
