@@ -301,8 +301,14 @@ TEST(ClosedLoopTest, HandsTrackScriptedTargetsInTheTrunkFrameWithinTorqueLimits)
   }
   double max_ramp_error = 0.0;
   double max_arm_torque_ratio = 0.0;
+  std::int64_t ramp_allocations = 0;  // heap allocations of the ticks of the ramp
   for (int k = 0; k < 2700; ++k) {
-    ASSERT_TRUE(loop.Step().ok);
+    const bool in_ramp = loop.time() > 1.5 && loop.time() < 2.1;
+    {
+      test::AllocCounter counter;
+      ASSERT_TRUE(loop.Step().ok);
+      if (in_ramp) ramp_allocations += counter.count();
+    }
     const double t = loop.time();
     // torque limits: the arm motors' torque in the plant never exceeds the peak torque
     for (int i = 0; i < static_cast<int>(arm_dofs.size()); ++i) {
@@ -321,9 +327,15 @@ TEST(ClosedLoopTest, HandsTrackScriptedTargetsInTheTrunkFrameWithinTorqueLimits)
     }
   }
   for (int arm = 0; arm < kNumArms; ++arm) {
-    EXPECT_LT((TrueHandInTrunk(loop.plant(), arm) - goal[arm]).norm(), 0.01) << "arm " << arm;
+    const double final_error = (TrueHandInTrunk(loop.plant(), arm) - goal[arm]).norm();
+    RecordProperty(arm == kLeft ? "final_error_left_m" : "final_error_right_m",
+                   std::to_string(final_error));
+    EXPECT_LT(final_error, 0.01) << "arm " << arm;
   }
+  RecordProperty("max_ramp_error_m", std::to_string(max_ramp_error));
+  RecordProperty("max_arm_torque_ratio", std::to_string(max_arm_torque_ratio));
   EXPECT_LT(max_ramp_error, 0.03);
+  EXPECT_EQ(ramp_allocations, 0) << "heap allocations while the hands follow their ramps";
   EXPECT_EQ(loop.controller()->telemetry().hand_target_clamps, 0);
   EXPECT_GT(max_arm_torque_ratio, 0.0);  // the arms did work
   EXPECT_FALSE(loop.recorder().fell());
