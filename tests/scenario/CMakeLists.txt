@@ -45,3 +45,8 @@ hector_scenario_test(carry_8kg carry_8kg.yaml 5.0)
 hector_scenario_test(step_4kg step_4kg.yaml 6.0)
 hector_scenario_test(varying_load varying_load.yaml 10.0)
 hector_scenario_test(carry_2p5kg carry_2p5kg.yaml 9.0 --set trials.values=[0])
+# loco-manipulation (issue #15): pick from a table and drop on the conveyor, combined and as
+# separate phases, and a throw while stepping (full length)
+hector_scenario_test(package package.yaml 9.0)
+hector_scenario_test(package_sequential package_sequential.yaml 11.5)
+hector_scenario_test(throw throw.yaml 8.8)
