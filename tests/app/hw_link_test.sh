@@ -33,6 +33,17 @@ truth_metrics() {  # truth_metrics METRICS_JSON
   sed -n '/"metrics": {/,/"estimator"/p; /"criteria"/,/"mpc"/p' "$1" | grep -v '"estimator"'
 }
 
+# the named columns of a CSV log, in the order given
+columns() {  # columns LOG NAME...
+  local log=$1; shift
+  awk -F, -v names="$*" 'NR == 1 { n = split(names, want, " "); for (k = 1; k <= n; ++k) for (i = 1; i <= NF; ++i) if ($i == want[k]) col[k] = i; next }
+           { line = ""; for (k = 1; k <= n; ++k) line = line (k in col ? $col[k] : "missing") ","; print line }' "$log"
+}
+# what the controller knows, logged by both `hector control` and `hector run`
+controller_columns="fsm_state cmd_vx_mps cmd_yaw_rate_radps est_trunk_x_m est_trunk_y_m est_trunk_z_m \
+  est_trunk_vx_W_mps est_roll_rad est_pitch_rad est_yaw_rad mpc_left_Fz_N mpc_right_Fz_N \
+  mpc_left_My_Nm mpc_right_Mx_Nm left_stance right_stance ext_fx_W_N"
+
 link_run() {  # link_run NAME SCENARIO
   local name=$1 scenario=$2 port="" rc run_pid
   # the in-process run alongside (the two link processes take turns on one core)
@@ -66,6 +77,15 @@ link_run() {  # link_run NAME SCENARIO
   truth_metrics "$tmp/$name/run/metrics.json" > "$tmp/$name.run.metrics"
   truth_metrics "$tmp/$name/sim/metrics.json" > "$tmp/$name.sim.metrics"
   same "$name metrics (in-process vs link)" "$tmp/$name.run.metrics" "$tmp/$name.sim.metrics"
+  # the controller's own log: its estimate, state machine and MPC, as in the in-process run
+  contains "$name control log written" "$tmp/$name.control.txt" "log:     "
+  columns "$tmp/$name/run/log.csv" $controller_columns > "$tmp/$name.run.ctl"
+  columns "$tmp/$name/control/log.csv" $controller_columns > "$tmp/$name.control.ctl"
+  if grep -q missing "$tmp/$name.control.ctl"; then
+    echo "FAIL: $name control log lacks a column of: $controller_columns"; fails=$((fails + 1))
+  else
+    same "$name controller log (in-process vs link)" "$tmp/$name.run.ctl" "$tmp/$name.control.ctl"
+  fi
 }
 
 # --help, and bad input exits 2 naming the option
@@ -88,6 +108,11 @@ check "soak 60 s" 0 $?
 contains "soak counts" "$tmp/soak/soak.json" '"unsafe_reaching_plant": 0,'
 contains "soak controller" "$tmp/soak/soak.json" '"controller_bad_commands": 0,'
 contains "soak outages" "$tmp/soak/soak.json" '"long_outages_undamped": 0,'
+# every damping or fall is recorded with its cause and the last fault before it
+events=$(sed -n 's/.*"dampings": \([0-9]*\),.*/\1/p' "$tmp/soak/soak.json")
+falls=$(sed -n 's/.*"falls": \([0-9]*\),.*/\1/p' "$tmp/soak/soak.json")
+records=$(grep -c '"controller_cause"' "$tmp/soak/soak.json")
+check "soak event records (dampings $events + falls $falls)" $((events + falls)) "$records"
 cat "$tmp/soak.txt"
 
 echo "hw_link_test: $passes passed, $fails failed"

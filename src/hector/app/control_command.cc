@@ -10,12 +10,14 @@
 #include <vector>
 
 #include "hector/app/exit_code.h"
+#include "hector/app/telemetry_sink.h"
 #include "hector/common/error.h"
 #include "hector/hw/robot_server.h"
 #include "hector/hw/rt_loop.h"
 #include "hector/hw/udp_robot.h"
 #include "hector/io/json_writer.h"
 #include "hector/scenario/closed_loop.h"
+#include "hector/scenario/control_log.h"
 #include "hector/scenario/runner.h"
 
 namespace hector::app {
@@ -32,6 +34,9 @@ struct ControlArgs {
   bool lock_memory = false;
   double connect_timeout_s = 20.0;
   double state_timeout_s = 0.25;
+  bool no_log = false;
+  std::string telemetry;  // --telemetry udp://HOST:PORT; empty: none
+  int telemetry_decimation = 1;
 };
 
 void WriteTimingJson(const hw::LoopTimingStats& t, io::JsonWriter* json) {
@@ -75,6 +80,27 @@ void Control(const ControlArgs& args) {
   scenario::ClosedLoopOptions options;
   options.max_duration_s = sc.duration_s;
   scenario::ControlSide control(config, model, dt, pose, nullptr, options);
+
+  // the controller's log (log.csv in the output folder) and live telemetry of its rows
+  std::unique_ptr<TelemetrySink> telemetry;
+  if (!args.telemetry.empty()) {
+    const hw::UdpAddress to = hw::ParseUdpAddress(args.telemetry, "--telemetry");
+    if (args.telemetry_decimation < 1) {
+      throw ConfigError("", 0, "--telemetry-decimation", "must be at least 1");
+    }
+    hw::TelemetryConfig tc;
+    tc.enabled = true;
+    tc.host = to.host;
+    tc.port = to.port;
+    tc.decimation = args.telemetry_decimation;
+    telemetry = std::make_unique<TelemetrySink>(tc);
+  }
+  const std::string log_path = args.no_log ? std::string() : (out / "log.csv").string();
+  std::unique_ptr<scenario::ControlLog> log;
+  if (!log_path.empty() || telemetry != nullptr) {
+    log = std::make_unique<scenario::ControlLog>(model, log_path, telemetry.get(),
+                                                 std::max(1, sc.log_decimation));
+  }
 
   hw::UdpRobotOptions robot_options;
   robot_options.lockstep = args.lockstep;
@@ -121,6 +147,11 @@ void Control(const ControlArgs& args) {
     }
     robot.WriteCommand(command);
     ++done;
+    if (log != nullptr) {
+      log->Append(sensors, control, command);
+      // file writes right after the command went out, long before the buffer fills
+      if (tick % 1000 == 999) log->Flush();
+    }
     if (control.controller() != nullptr &&
         control.controller()->state() == control::FsmState::kDamping) {
       ++damping_ticks;
@@ -133,6 +164,7 @@ void Control(const ControlArgs& args) {
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  if (log != nullptr) log->Flush();
   const hw::LoopTimingStats timing = loop.Stats();
   const scenario::MpcStats mpc = control.ComputeMpcStats();
 
@@ -192,6 +224,7 @@ void Control(const ControlArgs& args) {
                 mpc.median_us, mpc.p99_us, mpc.max_us);
   }
   std::printf("  metrics: %s\n", path.c_str());
+  if (!log_path.empty()) std::printf("  log:     %s\n", log_path.c_str());
   std::fflush(stdout);
   SetExitCode(done == ticks && !lost ? 0 : 1);
 }
@@ -203,7 +236,8 @@ void AddControlCommand(CLI::App* app) {
   CLI::App* cmd = app->add_subcommand(
       "control", "The controller (state estimator, state machine, MPC) against a robot over "
                  "the UDP link (docs/hw_link.md); the command script comes from the scenario; "
-                 "writes control_metrics.json (loop timing, packet statistics, MPC)");
+                 "writes log.csv (what the controller saw and sent) and control_metrics.json "
+                 "(loop timing, packet statistics, MPC)");
   cmd->add_option("--robot", args->robot, "The robot: udp://HOST:PORT")->required();
   cmd->add_option("scenario", args->scenario, "Scenario YAML (default scenarios/stand.yaml)");
   cmd->add_flag("--lockstep", args->lockstep,
@@ -218,6 +252,11 @@ void AddControlCommand(CLI::App* app) {
                   "Lockstep: wall time to wait for each state before going on (default 0.25)");
   cmd->add_option("--set", args->overrides, "Override a key (repeatable)");
   cmd->add_option("--out", args->out_dir, "Output folder (default out/<scenario>_control)");
+  cmd->add_flag("--no-log", args->no_log, "Do not write the controller's log.csv");
+  cmd->add_option("--telemetry", args->telemetry,
+                  "Stream the log's rows as JSON over UDP to udp://HOST:PORT (PlotJuggler)");
+  cmd->add_option("--telemetry-decimation", args->telemetry_decimation,
+                  "Stream every N-th row (default 1)");
   cmd->callback([args] { Control(*args); });
 }
 

@@ -9,6 +9,7 @@
 #include "hector/app/exit_code.h"
 #include "hector/common/error.h"
 #include "hector/hw/soak.h"
+#include "hector/control/fsm/fsm.h"
 #include "hector/io/json_writer.h"
 #include "hector/scenario/runner.h"
 
@@ -71,6 +72,34 @@ void Soak(const SoakArgs& args) {
     json.Key(hw::SoakFaultName(static_cast<hw::SoakFault>(k))).Value(c.events_after[k]);
   }
   json.EndObject();
+  json.Key("events").BeginArray();
+  for (const hw::SoakEvent& e : c.events) {
+    json.BeginObject();
+    json.Key("t_s").Value(e.t_s);
+    json.Key("kind").Value(e.fell ? "fall" : "damping");
+    json.Key("controller_cause")
+        .Value(std::string(control::DampingCauseName(
+            static_cast<control::DampingCause>(e.controller_cause))));
+    json.Key("robot_watchdog").Value(e.robot_watchdog);
+    json.Key("phase").Value(e.walking ? "walking" : "standing");
+    json.Key("trunk_height_m").Value(e.trunk_height_m);
+    json.Key("roll").Value(e.roll);
+    json.Key("pitch").Value(e.pitch);
+    const hw::SoakFaultRecord& f = e.last_fault;
+    json.Key("last_fault").BeginObject();
+    json.Key("kind").Value(f.kind >= 0 ? hw::SoakFaultName(static_cast<hw::SoakFault>(f.kind))
+                                       : "none");
+    json.Key("t_s").Value(f.t_s);
+    json.Key("since_s").Value(e.t_s - f.t_s);
+    json.Key("direction").Value(f.direction == 0 ? "states" : f.direction == 1 ? "commands"
+                                                                               : "both");
+    json.Key("joint").Value(f.joint);
+    json.Key("count").Value(f.count);
+    json.Key("duration_s").Value(f.duration_s);
+    json.EndObject();
+    json.EndObject();
+  }
+  json.EndArray();
   json.Key("state_link");
   hw::WriteLinkStatsJson(c.state_link, &json);
   json.Key("command_link");

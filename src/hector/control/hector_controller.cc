@@ -648,6 +648,7 @@ void HectorController::Compute(const robot::Sensors& sensors,
   const FsmState next = NextState(state_, in);
   if (next != state_) {
     state_entry_time_ = t;
+    damping_cause_ = next == FsmState::kDamping ? DampingCauseOf(in) : DampingCause::kNone;
     if (next == FsmState::kStandUp) q_stand_start_ = q_;
     if (next == FsmState::kBalance) EnterBalance();
     if (next == FsmState::kWalk) {

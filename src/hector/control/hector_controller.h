@@ -214,6 +214,8 @@ class HectorController {
   const estimation::FootContactHint& contact_hint() const { return contact_hint_; }
 
   FsmState state() const { return state_; }
+  /// Why the controller is in damping (kNone in any other state).
+  DampingCause damping_cause() const { return damping_cause_; }
   /// Control ticks since the sensors' time last advanced (0 while the state is fresh).
   std::int64_t stale_ticks() const { return stale_ticks_; }
   const ControllerTelemetry& telemetry() const { return telemetry_; }
@@ -287,6 +289,7 @@ class HectorController {
   std::int64_t stale_ticks_ = 0;       // ticks since it last advanced
   JointVector q_stand_start_ = JointVector::Zero();
   OperatorCommand command_;
+  DampingCause damping_cause_ = DampingCause::kNone;
   PayloadState payload_;
   bool has_payload_ = false;
   mpc::StanceSetpoint setpoint_;

@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "hector/common/rotation.h"
 #include "hector/control/fsm/fsm.h"
 #include "hector/hw/udp_robot.h"
 #include "hector/scenario/closed_loop.h"
@@ -86,6 +87,7 @@ SoakCounts RunSoak(const scenario::RunConfig& config, const SoakOptions& options
   SoakCounts counts;
   std::vector<double> recoveries;
   recoveries.reserve(static_cast<std::size_t>(options.duration_s) + 16);
+  counts.events.reserve(static_cast<std::size_t>(options.duration_s) + 16);
   std::vector<OutageCheck> checks;
   checks.reserve(64);
   robot::Sensors sensors;
@@ -95,7 +97,7 @@ SoakCounts RunSoak(const scenario::RunConfig& config, const SoakOptions& options
   const auto fault_every = static_cast<std::int64_t>(std::llround(options.fault_interval_s / dt));
   const auto first_fault = static_cast<std::int64_t>(std::llround(options.first_fault_s / dt));
   const std::int64_t settle_ticks = 60;  // after an event, before the reset (checks complete)
-  int last_fault = -1;
+  SoakFaultRecord last_fault;
   bool recovering = false;
   std::int64_t event_tick = -1, reset_tick = -1;
   int bad_command = -1;  // the bad command to inject this tick (SoakFault), -1: none
@@ -106,22 +108,32 @@ SoakCounts RunSoak(const scenario::RunConfig& config, const SoakOptions& options
     // one fault per interval, while not recovering
     if (!recovering && tick >= first_fault && (tick - first_fault) % fault_every == 0) {
       const auto fault = static_cast<SoakFault>(pick(0, kNumSoakFaults - 1));
-      last_fault = static_cast<int>(fault);
       ++counts.faults[static_cast<int>(fault)];
       // link faults hit the states, the commands or (outages) both
       const int direction = pick(0, 2);  // 0 states, 1 commands, 2 both
       FaultInjector& one = direction == 1 ? command_faults : state_faults;
       const int joint = pick(0, n - 1);
+      last_fault = SoakFaultRecord{};
+      last_fault.kind = static_cast<int>(fault);
+      last_fault.t_s = t;
+      last_fault.direction = direction;
+      // the fault's size, drawn here so the record keeps it
+      const auto count = [&](int lo, int hi) { return last_fault.count = pick(lo, hi); };
+      const auto ticks_of = [&](int lo, int hi) { return last_fault.duration_s = dt * pick(lo, hi); };
       switch (fault) {
-        case SoakFault::kLoss: one.DropNext(1); break;
-        case SoakFault::kBurst: one.DropNext(pick(2, 4)); break;
-        case SoakFault::kDelay: one.DelayNext(pick(1, 5), dt * pick(1, 3)); break;
-        case SoakFault::kReorder: one.ReorderNext(1); break;
-        case SoakFault::kDuplicate: one.DuplicateNext(pick(1, 5)); break;
-        case SoakFault::kCorrupt: one.CorruptNext(pick(1, 3)); break;
+        case SoakFault::kLoss: one.DropNext(count(1, 1)); break;
+        case SoakFault::kBurst: one.DropNext(count(2, 4)); break;
+        case SoakFault::kDelay: {
+          const int k = count(1, 5);
+          one.DelayNext(k, ticks_of(1, 3));
+          break;
+        }
+        case SoakFault::kReorder: one.ReorderNext(count(1, 1)); break;
+        case SoakFault::kDuplicate: one.DuplicateNext(count(1, 5)); break;
+        case SoakFault::kCorrupt: one.CorruptNext(count(1, 3)); break;
         case SoakFault::kShortOutage:
         case SoakFault::kLongOutage: {
-          const double d = fault == SoakFault::kShortOutage ? dt * pick(2, 4) : dt * pick(15, 40);
+          const double d = fault == SoakFault::kShortOutage ? ticks_of(2, 4) : ticks_of(15, 40);
           if (direction != 1) state_faults.StartOutage(t, d);
           // the command link's clock is the controller's estimate of the robot time (the
           // last state's + one period): half a tick early, so rounding cannot let the first
@@ -135,14 +147,19 @@ SoakCounts RunSoak(const scenario::RunConfig& config, const SoakOptions& options
           }
           break;
         }
-        case SoakFault::kImuSpike: sensor_faults.StartImuSpike(t, dt * pick(2, 4)); break;
+        case SoakFault::kImuSpike: sensor_faults.StartImuSpike(t, ticks_of(2, 4)); break;
         case SoakFault::kStuckEncoder:
-          sensor_faults.StartStuckEncoder(joint, t, dt * pick(5, 20));
+          last_fault.joint = joint;
+          sensor_faults.StartStuckEncoder(joint, t, ticks_of(5, 20));
           break;
         case SoakFault::kVelocityGlitch:
-          sensor_faults.StartVelocityGlitch(joint, t, dt * pick(2, 4));
+          last_fault.joint = joint;
+          sensor_faults.StartVelocityGlitch(joint, t, ticks_of(2, 4));
           break;
-        case SoakFault::kTorqueLoss: sensor_faults.StartTorqueLoss(joint, t, dt * pick(5, 20)); break;
+        case SoakFault::kTorqueLoss:
+          last_fault.joint = joint;
+          sensor_faults.StartTorqueLoss(joint, t, ticks_of(5, 20));
+          break;
         case SoakFault::kNanCommand:
         case SoakFault::kLimitCommand: bad_command = static_cast<int>(fault); break;
       }
@@ -170,6 +187,7 @@ SoakCounts RunSoak(const scenario::RunConfig& config, const SoakOptions& options
     // bad commands on purpose, between the controller and the link
     if (bad_command >= 0) {
       const int j = pick(0, n - 1);
+      last_fault.joint = j;
       if (bad_command == static_cast<int>(SoakFault::kNanCommand)) {
         command.tau_ff(j) = std::numeric_limits<double>::quiet_NaN();
       } else {
@@ -222,7 +240,32 @@ SoakCounts RunSoak(const scenario::RunConfig& config, const SoakOptions& options
       } else {
         ++counts.dampings;
       }
-      if (last_fault >= 0) ++counts.events_after[last_fault];
+      if (last_fault.kind >= 0) ++counts.events_after[last_fault.kind];
+      SoakEvent event;
+      event.t_s = t;
+      event.fell = fell;
+      event.robot_watchdog = server.safety().status().watchdog_tripped;
+      event.controller_cause = static_cast<int>(control.controller()->damping_cause());
+      event.walking = walking;
+      event.last_fault = last_fault;
+      event.trunk_height_m = truth.p_WB.z();
+      const Vec3 rpy = EulerZyxFromRotation(RotationFromQuat(
+          truth.quat_WB(0), truth.quat_WB(1), truth.quat_WB(2), truth.quat_WB(3)));
+      event.roll = rpy.x();
+      event.pitch = rpy.y();
+      counts.events.push_back(event);
+      if (progress != nullptr) {
+        std::fprintf(progress,
+                     "soak t %.3f s: %s (controller %s, robot watchdog %d), %s, last fault %s "
+                     "at %.3f s\n",
+                     t, fell ? "fall" : "damping",
+                     std::string(control::DampingCauseName(control.controller()->damping_cause()))
+                         .c_str(),
+                     event.robot_watchdog ? 1 : 0, walking ? "walking" : "standing",
+                     last_fault.kind >= 0 ? SoakFaultName(static_cast<SoakFault>(last_fault.kind))
+                                          : "none",
+                     last_fault.t_s);
+      }
     }
     if (recovering && tick == reset_tick) {
       // the robot back at its start pose, the estimator restarted there, damping first

@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "hector/hw/fault_injector.h"
 #include "hector/hw/link_stats.h"
@@ -61,6 +62,28 @@ struct SoakOptions {
   RobotServerOptions server;      // lockstep; timeouts are short (one thread, loopback)
 };
 
+/// One injected fault, as drawn.
+struct SoakFaultRecord {
+  int kind = -1;            // SoakFault, -1: none yet
+  double t_s = 0.0;         // s, robot time of the injection
+  int direction = 0;        // link faults: 0 states, 1 commands, 2 both
+  int joint = -1;           // joint faults and bad commands: the joint, else -1
+  int count = 0;            // datagrams (loss, burst, delay, reorder, duplicate, corrupt)
+  double duration_s = 0.0;  // s, outages and sensor / actuator faults
+};
+
+/// One damping or fall of the soak, with the last fault before it.
+struct SoakEvent {
+  double t_s = 0.0;            // s, robot time of the event
+  bool fell = false;           // ground truth: trunk on the ground or below half its height
+  bool robot_watchdog = false; // the robot's watchdog had tripped
+  int controller_cause = 0;    // control::DampingCause of the controller (0: not damping)
+  bool walking = false;        // the soak's walking phase
+  SoakFaultRecord last_fault;  // the last fault injected before the event
+  double trunk_height_m = 0.0; // ground truth trunk height, roll and pitch at the event
+  double roll = 0.0, pitch = 0.0;  // rad
+};
+
 /// What a soak counted.
 struct SoakCounts {
   std::int64_t ticks = 0;
@@ -82,6 +105,7 @@ struct SoakCounts {
   double recovery_max_s = 0.0;
   std::array<std::int64_t, kNumSoakFaults> events_after{};  // damping/fall events by the
                                                             // last fault before them
+  std::vector<SoakEvent> events;  // every damping and fall, in time order
   LinkStats state_link;    // received by the controller
   LinkStats command_link;  // received by the robot
   FaultCounts state_faults, command_faults;

@@ -99,5 +99,34 @@ TEST(FsmTest, ResetIsRefusedWhileTheInputsAreBadOrTheEstopHolds) {
   EXPECT_EQ(NextState(FsmState::kDamping, in), FsmState::kPassive);
 }
 
+TEST(FsmTest, DampingCauseNamesTheFaultThatSentTheStateMachineToDamping) {
+  FsmInputs in;
+  EXPECT_EQ(DampingCauseOf(in), DampingCause::kNone);
+  in.mpc_failed_repeatedly = true;
+  EXPECT_EQ(DampingCauseOf(in), DampingCause::kMpcFailed);
+  in.fall_detected = true;
+  EXPECT_EQ(DampingCauseOf(in), DampingCause::kFall);
+  in.damping_requested = true;
+  EXPECT_EQ(DampingCauseOf(in), DampingCause::kRequested);
+  in.state_stale = true;
+  EXPECT_EQ(DampingCauseOf(in), DampingCause::kStaleState);
+  in.inputs_non_finite = true;
+  EXPECT_EQ(DampingCauseOf(in), DampingCause::kNonFinite);
+  EXPECT_EQ(DampingCauseName(DampingCause::kStaleState), "stale_state");
+  // every cause that DampingCauseOf reports does send balance to damping
+  for (const DampingCause c : {DampingCause::kNonFinite, DampingCause::kStaleState,
+                               DampingCause::kRequested, DampingCause::kFall,
+                               DampingCause::kMpcFailed}) {
+    FsmInputs one;
+    one.inputs_non_finite = c == DampingCause::kNonFinite;
+    one.state_stale = c == DampingCause::kStaleState;
+    one.damping_requested = c == DampingCause::kRequested;
+    one.fall_detected = c == DampingCause::kFall;
+    one.mpc_failed_repeatedly = c == DampingCause::kMpcFailed;
+    EXPECT_EQ(DampingCauseOf(one), c);
+    EXPECT_EQ(NextState(FsmState::kBalance, one), FsmState::kDamping);
+  }
+}
+
 }  // namespace
 }  // namespace hector::control

@@ -13,6 +13,27 @@ std::string_view FsmStateName(FsmState s) {
   return "unknown";
 }
 
+std::string_view DampingCauseName(DampingCause c) {
+  switch (c) {
+    case DampingCause::kNone: return "none";
+    case DampingCause::kNonFinite: return "non_finite";
+    case DampingCause::kStaleState: return "stale_state";
+    case DampingCause::kRequested: return "requested";
+    case DampingCause::kFall: return "fall";
+    case DampingCause::kMpcFailed: return "mpc_failed";
+  }
+  return "unknown";
+}
+
+DampingCause DampingCauseOf(const FsmInputs& in) {
+  if (in.inputs_non_finite) return DampingCause::kNonFinite;
+  if (in.state_stale) return DampingCause::kStaleState;
+  if (in.damping_requested) return DampingCause::kRequested;
+  if (in.fall_detected) return DampingCause::kFall;
+  if (in.mpc_failed_repeatedly) return DampingCause::kMpcFailed;
+  return DampingCause::kNone;
+}
+
 FsmState NextState(FsmState current, const FsmInputs& in) {
   // faults, from any state; damping is latched until a reset with healthy inputs
   const bool input_fault = in.inputs_non_finite || in.state_stale;

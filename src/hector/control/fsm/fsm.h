@@ -34,6 +34,21 @@ struct FsmInputs {
   bool reset_requested = false;   // operator asks for the way back from damping
 };
 
+/// Why the state machine entered damping (the first fault that holds, in NextState's order).
+enum class DampingCause : int {
+  kNone = 0,       // not in damping
+  kNonFinite,      // a sensor value or the state estimate was NaN/inf
+  kStaleState,     // no new robot state for longer than the allowed age
+  kRequested,      // operator e-stop
+  kFall,           // the fall detector (tilt or trunk height over the feet)
+  kMpcFailed,      // consecutive MPC failures over the limit
+};
+
+std::string_view DampingCauseName(DampingCause cause);
+
+/// The cause of a transition into damping from `in` (kNone when no fault holds).
+DampingCause DampingCauseOf(const FsmInputs& in);
+
 /// The state after `current` given `in`. Faults win over everything; the fall detector only
 /// acts in balance and walk. Damping is latched until a reset request arrives with finite,
 /// fresh inputs and no e-stop; it then goes to passive (and passive to stand up on a start).
