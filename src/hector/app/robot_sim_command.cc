@@ -32,6 +32,8 @@ struct RobotSimArgs {
   double command_timeout_s = 0.05;
   double connect_timeout_s = 60.0;
   bool quiet = false;
+  bool sched_fifo = false;
+  bool lock_memory = false;
 };
 
 void RobotSim(const RobotSimArgs& args) {
@@ -74,7 +76,10 @@ void RobotSim(const RobotSimArgs& args) {
   const auto fall_ticks = static_cast<std::int64_t>(0.5 / dt);
   hw::RealTimeOptions rt;
   rt.period_s = dt;
+  rt.sched_fifo = args.sched_fifo;
+  rt.lock_memory = args.lock_memory;
   hw::RealTimeLoop loop(rt, args.lockstep ? 0 : ticks);
+  for (const std::string& w : loop.Prepare()) std::fprintf(stderr, "warning: %s\n", w.c_str());
   std::int64_t fall_tick = -1;
   const auto wall_start = std::chrono::steady_clock::now();
   if (!args.lockstep) loop.Start();
@@ -114,6 +119,25 @@ void RobotSim(const RobotSimArgs& args) {
   hw::WriteLinkStatsJson(server.command_stats(), &json);
   json.Key("safety");
   hw::WriteRobotStatusJson(server.safety().status(), &json);
+  if (!args.lockstep) {
+    // the robot's own 1 kHz loop: a late plant tick is a stale state for the controller
+    const hw::LoopTimingStats timing = loop.Stats();
+    json.Key("loop_timing").BeginObject();
+    json.Key("ticks").Value(timing.ticks);
+    json.Key("overruns").Value(timing.overruns);
+    json.Key("missed_deadlines").Value(timing.missed_deadlines);
+    json.Key("jitter_median_us").Value(timing.jitter_median_us);
+    json.Key("jitter_p99_us").Value(timing.jitter_p99_us);
+    json.Key("jitter_max_us").Value(timing.jitter_max_us);
+    json.Key("sched_fifo").Value(timing.sched_fifo);
+    json.Key("memory_locked").Value(timing.memory_locked);
+    json.EndObject();
+    if (!args.quiet) std::printf("  loop:    real-time factor %.2f, period jitter median %.1f us, p99 %.1f us, "
+                "max %.1f us; %lld overruns; SCHED_FIFO %s, mlockall %s\n",
+                result.realtime_factor, timing.jitter_median_us, timing.jitter_p99_us,
+                timing.jitter_max_us, static_cast<long long>(timing.overruns),
+                timing.sched_fifo ? "on" : "off", timing.memory_locked ? "on" : "off");
+  }
   json.EndObject();
   const std::string link_path = (out / "link.json").string();
   json.WriteFile(link_path);
@@ -156,6 +180,10 @@ void AddRobotSimCommand(CLI::App* app) {
   cmd->add_option("--set", args->overrides, "Override a key (repeatable)");
   cmd->add_option("--out", args->out_dir, "Output folder (default out/<scenario>_robot_sim)");
   cmd->add_flag("--quiet", args->quiet, "Print only the verdict line");
+  cmd->add_flag("--sched-fifo", args->sched_fifo,
+                "Real time: ask for SCHED_FIFO (a warning and the default scheduler when refused)");
+  cmd->add_flag("--mlockall", args->lock_memory,
+                "Real time: lock the process memory (a warning when refused)");
   cmd->callback([args] { RobotSim(*args); });
 }
 
