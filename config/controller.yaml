@@ -79,3 +79,14 @@ friction:
   recovery_time: 5.0          # s, time constant back towards mpc.mu
   slope_margin: 1.15          # the estimate stays >= sqrt(2) x this x the ground slope (a robot
                               # standing on a slope proves that much friction)
+# stepping recovery (control/step_recovery.h): standing, a capture point (p + v / omega) more
+# than `margin` outside the stance feet's support polygon starts stepping in place, first with
+# the leg on the capture point's side; stepping ends once the CoM is slower than settle_speed
+# with its capture point within settle_radius of the feet's midpoint for settle_time
+step_recovery:
+  enabled: true
+  margin: 0.01                # m
+  settle_speed: 0.12          # m/s
+  settle_radius: 0.06         # m
+  settle_time: 0.4            # s
+  min_duration: 0.6           # s

@@ -39,3 +39,8 @@ still_rate: 0.02              # rad/s, rate below which it stands still
 still_time: 0.2               # s, how long both must hold (zero-rate gyro bias update)
 compensate_linear_acceleration: true  # tilt reference: accel minus the filter's acceleration
 linear_acceleration_tau: 0.01 # s, low-pass of that acceleration
+imu_gate:                     # IMU spike rejection (estimation/imu_gate.h)
+  enabled: true
+  gyro_jump: 5.0              # rad/s per sample, any axis
+  accel_jump: 80.0            # m/s^2 per sample, any axis
+  max_hold_s: 0.008           # s, a jump held longer is accepted as real

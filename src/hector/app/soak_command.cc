@@ -15,6 +15,21 @@
 
 namespace hector::app {
 namespace {
+
+// one injected fault of a soak event record; t_event: the event's time
+void WriteFaultJson(const hw::SoakFaultRecord& f, double t_event, io::JsonWriter* json) {
+  json->BeginObject();
+  json->Key("kind").Value(f.kind >= 0 ? hw::SoakFaultName(static_cast<hw::SoakFault>(f.kind))
+                                      : "none");
+  json->Key("t_s").Value(f.t_s);
+  json->Key("before_event_s").Value(t_event - f.t_s);
+  json->Key("direction").Value(f.direction == 0 ? "states" : f.direction == 1 ? "commands"
+                                                                              : "both");
+  json->Key("joint").Value(f.joint);
+  json->Key("count").Value(f.count);
+  json->Key("duration_s").Value(f.duration_s);
+  json->EndObject();
+}
 namespace fs = std::filesystem;
 
 struct SoakArgs {
@@ -85,18 +100,13 @@ void Soak(const SoakArgs& args) {
     json.Key("trunk_height_m").Value(e.trunk_height_m);
     json.Key("roll").Value(e.roll);
     json.Key("pitch").Value(e.pitch);
-    const hw::SoakFaultRecord& f = e.last_fault;
-    json.Key("last_fault").BeginObject();
-    json.Key("kind").Value(f.kind >= 0 ? hw::SoakFaultName(static_cast<hw::SoakFault>(f.kind))
-                                       : "none");
-    json.Key("t_s").Value(f.t_s);
-    json.Key("since_s").Value(e.t_s - f.t_s);
-    json.Key("direction").Value(f.direction == 0 ? "states" : f.direction == 1 ? "commands"
-                                                                               : "both");
-    json.Key("joint").Value(f.joint);
-    json.Key("count").Value(f.count);
-    json.Key("duration_s").Value(f.duration_s);
-    json.EndObject();
+    json.Key("last_fault");
+    WriteFaultJson(e.last_fault, e.t_s, &json);
+    json.Key("earlier_faults").BeginArray();
+    for (const hw::SoakFaultRecord& f : e.earlier_faults) {
+      if (f.kind >= 0) WriteFaultJson(f, e.t_s, &json);
+    }
+    json.EndArray();
     json.EndObject();
   }
   json.EndArray();

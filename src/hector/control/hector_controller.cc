@@ -37,6 +37,7 @@ void HectorController::Setup(const model::RobotModel& model, const ControllerCon
   model_ = model;
   config_ = config;
   gains_ = gains;
+  recovery_ = StepRecovery(config.step_recovery);
   control_period_ = control_period;
   num_joints_ = model_.num_joints();
   mpc_every_ = std::max(1, static_cast<int>(std::lround(1.0 / (config.mpc_rate_hz * control_period))));
@@ -608,17 +609,41 @@ void HectorController::Compute(const robot::Sensors& sensors,
   command_.yaw_rate = std::clamp(command_.yaw_rate, -config_.max_yaw_rate, config_.max_yaw_rate);
   const bool moving = std::hypot(command_.vx, command_.vy) > config_.walk_speed_deadband ||
                       std::abs(command_.yaw_rate) > 1e-3;
-  const bool walk_requested = command_.gait != gait::GaitId::kStanding || moving;
+  const bool operator_walk = command_.gait != gait::GaitId::kStanding || moving;
+
+  // stepping recovery (step_recovery.h): standing on the MPC, a capture point out of the feet
+  StepRecoveryOutput recovery;
+  if (finite) {
+    const std::array<Vec3, kNumLegs> p_feet{legs_[kLeft].p_WE, legs_[kRight].p_WE};
+    const Vec2 p_mid = 0.5 * (p_feet[kLeft].head<2>() + p_feet[kRight].head<2>());
+    const double h_com = p_WC_.z() - 0.5 * (p_feet[kLeft].z() + p_feet[kRight].z());
+    const Vec2 cp = CapturePoint(p_WC_.head<2>(), v_WC_.head<2>(), h_com);
+    const mpc::SrbdParams& pr = mpc_->params();
+    const SupportPolygon support =
+        LineFeetSupport(p_feet, {legs_[kLeft].R_WE, legs_[kRight].R_WE}, stance_,
+                        pr.toe_length, pr.heel_length);
+    const bool on_mpc = state_ == FsmState::kBalance || state_ == FsmState::kWalk;
+    const bool balancing = state_ == FsmState::kBalance && !operator_walk &&
+                           gait_.current_gait() == gait::GaitId::kStanding &&
+                           !gait_.switch_pending();
+    recovery = recovery_.Update(t, balancing, on_mpc && !operator_walk, support, cp, p_mid,
+                                v_WC_.head<2>(), rpy_.z());
+  }
+  telemetry_.step_recovery = recovery.stepping;
+  telemetry_.cp_outside = recovery.cp_outside;
+  const bool walk_requested = operator_walk || recovery.stepping;
 
   // gait requests while on the MPC
   if (state_ == FsmState::kWalk || state_ == FsmState::kBalance) {
-    const gait::GaitId wanted = walk_requested
-                                    ? (command_.gait == gait::GaitId::kStanding ? gait::GaitId::kWalk
-                                                                                : command_.gait)
-                                    : gait::GaitId::kStanding;
+    gait::GaitId wanted = gait::GaitId::kStanding;
+    if (operator_walk) {
+      wanted = command_.gait == gait::GaitId::kStanding ? gait::GaitId::kWalk : command_.gait;
+    } else if (recovery.stepping) {
+      wanted = gait::GaitId::kStepInPlace;
+    }
     const gait::GaitId target = gait_.switch_pending() ? *gait_.pending_gait() : gait_.current_gait();
     if (wanted != target && (state_ == FsmState::kWalk || walk_requested)) {
-      gait_.RequestGait(wanted, t);
+      gait_.RequestGait(wanted, t, recovery.started ? recovery.first_swing_leg : -1);
     }
   }
 

@@ -16,6 +16,7 @@
 #include "hector/control/contact_estimator.h"
 #include "hector/control/friction_estimator.h"
 #include "hector/control/fsm/fsm.h"
+#include "hector/control/step_recovery.h"
 #include "hector/control/gains_config.h"
 #include "hector/control/ground_plane.h"
 #include "hector/control/joint_limits.h"
@@ -85,6 +86,8 @@ struct ControllerConfig {
   GroundPlaneConfig ground_plane;
   // the MPC's friction coefficient, lowered when stance feet slip (wet grass)
   FrictionEstimatorConfig friction;
+  // stepping when a push moves the capture point out of the feet's support (standing)
+  StepRecoveryConfig step_recovery;
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -139,6 +142,8 @@ struct ControllerConfig {
              "friction estimate: the MPC's mu drops when stance feet slip, then recovers");
     a->Visit("ground_plane", &ground_plane,
              "ground plane estimated from the footholds: height and pitch reference, foot tilt");
+    a->Visit("step_recovery", &step_recovery,
+             "recovery steps when the capture point leaves the support polygon (standing)");
   }
 };
 
@@ -182,6 +187,8 @@ struct ControllerTelemetry {
   Vec2 ground_gradient = Vec2::Zero();  // estimated ground dz/dx, dz/dy (W)
   double ground_height = 0.0;     // m, estimated ground height under the CoM
   double mu = 0.0;                // friction coefficient of the last MPC update
+  bool step_recovery = false;     // stepping to recover (step_recovery.h)
+  double cp_outside = 0.0;        // m, capture point outside the stance feet's support
   Vec3 f_ext_W = Vec3::Zero();    // observer's external force estimate [N] (0 when off)
   Vec3 m_ext_W = Vec3::Zero();    // observer's external moment estimate [N m]
   bool f_ext_used = false;        // the estimate entered this tick's MPC
@@ -290,6 +297,7 @@ class HectorController {
   JointVector q_stand_start_ = JointVector::Zero();
   OperatorCommand command_;
   DampingCause damping_cause_ = DampingCause::kNone;
+  StepRecovery recovery_;
   PayloadState payload_;
   bool has_payload_ = false;
   mpc::StanceSetpoint setpoint_;

@@ -3,5 +3,5 @@
 # filter and the linear Kalman filter of trunk and feet with delayed VIO fusion, and the
 # estimator as a state source (leg kinematics from the robot model). Reads robot/ types and
 # the robot model only: no MuJoCo, sim or control.
-hector_add_library(estimation SOURCES attitude_filter.cc state_estimator.cc estimator_source.cc
+hector_add_library(estimation SOURCES attitude_filter.cc imu_gate.cc state_estimator.cc estimator_source.cc
                    DEPS hector_common hector_robot hector_model)

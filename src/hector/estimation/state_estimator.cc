@@ -25,6 +25,7 @@ void Symmetrize(Matrix* P) {
 void StateEstimator::Setup(const EstimatorConfig& config, double dt) {
   HECTOR_DEMAND(dt > 0.0);
   config_ = config;
+  imu_gate_ = ImuGate(config.imu_gate);
   dt_ = dt;
   AttitudeConfig attitude = config_.attitude;
   attitude.history_s = std::max(attitude.history_s, config_.vio.history_s);
@@ -45,6 +46,7 @@ void StateEstimator::Reset(double time, const Vec3& p_WB, const Mat3& R_WB,
   HECTOR_DEMAND(!history_.empty());
   const KalmanConfig& kc = config_.kalman;
   attitude_.Reset(time, R_WB);
+  imu_gate_.Reset();
   Tick& tick = history_[0];
   tick = Tick{};
   tick.time = time;
@@ -226,7 +228,10 @@ void StateEstimator::Update(const EstimatorInput& in, Estimate* out) {
     v_lp += lp * (li.v_BF - v_lp);
     still_now = still_now && li.trust >= kStillTrust && v_lp.norm() < config_.still_speed;
   }
-  w_B_lp_ += lp * ((in.gyro_B - attitude_.gyro_bias_B()) - w_B_lp_);
+  // IMU spikes replaced by the last plausible sample (imu_gate.h)
+  Vec3 gyro_B = in.gyro_B, accel_B = in.accel_B;
+  imu_gate_.Filter(dt_, &gyro_B, &accel_B);
+  w_B_lp_ += lp * ((gyro_B - attitude_.gyro_bias_B()) - w_B_lp_);
   still_now = still_now && w_B_lp_.norm() < config_.still_rate;
   if (!still_now) {
     still_since_ = -1.0;
@@ -236,11 +241,11 @@ void StateEstimator::Update(const EstimatorInput& in, Estimate* out) {
   still_ = still_now && in.time - still_since_ >= config_.still_time;
 
   // attitude: gravity reference with the trunk's own acceleration removed
-  Vec3 gravity_ref_B = in.accel_B;
+  Vec3 gravity_ref_B = accel_B;
   if (config_.compensate_linear_acceleration) {
     gravity_ref_B -= attitude_.R_WB().transpose() * a_lin_W_;
   }
-  attitude_.Update(in.time, in.gyro_B, gravity_ref_B, still_);
+  attitude_.Update(in.time, gyro_B, gravity_ref_B, still_);
 
   // this tick's inputs
   const int n = static_cast<int>(history_.size());
@@ -249,7 +254,7 @@ void StateEstimator::Update(const EstimatorInput& in, Estimate* out) {
   Tick& tick = history_[static_cast<std::size_t>(next)];
   tick.time = in.time;
   tick.R_WB = attitude_.R_WB();
-  tick.accel_B = in.accel_B;
+  tick.accel_B = accel_B;
   const Vec3& w_B = attitude_.w_B();
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const LegInput& li = in.legs[static_cast<std::size_t>(leg)];

@@ -36,6 +36,7 @@
 #include "hector/common/types.h"
 #include "hector/common/visit.h"
 #include "hector/estimation/attitude_filter.h"
+#include "hector/estimation/imu_gate.h"
 #include "hector/robot/robot_interface.h"
 
 namespace hector::estimation {
@@ -157,6 +158,7 @@ struct EstimatorConfig {
   AttitudeConfig attitude;
   KalmanConfig kalman;
   VioFusionConfig vio;
+  ImuGateConfig imu_gate;
   double still_speed = 0.02;     // m/s, leg speed below which (both feet trusted) the robot
                                  // stands still (zero-rate gyro bias update)
   double still_rate = 0.02;      // rad/s, bias-corrected rate below which it stands still
@@ -169,6 +171,7 @@ struct EstimatorConfig {
     a->Visit("attitude", &attitude, "attitude filter");
     a->Visit("kalman", &kalman, "position and velocity Kalman filter");
     a->Visit("vio", &vio, "VIO fusion");
+    a->Visit("imu_gate", &imu_gate, "IMU spike rejection");
     a->Visit("still_speed", &still_speed, "standing-still leg speed threshold [m/s]",
              Range{0, 10});
     a->Visit("still_rate", &still_rate, "standing-still rate threshold [rad/s]", Range{0, 10});
@@ -241,6 +244,7 @@ class StateEstimator {
   EstimatorConfig config_;
   double dt_ = 1e-3;
   AttitudeFilter attitude_;
+  ImuGate imu_gate_;
   std::vector<Tick> history_;  // ring, sized in Setup()
   int head_ = -1;              // newest tick
   int count_ = 0;              // valid ticks

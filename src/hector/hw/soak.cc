@@ -98,6 +98,7 @@ SoakCounts RunSoak(const scenario::RunConfig& config, const SoakOptions& options
   const auto first_fault = static_cast<std::int64_t>(std::llround(options.first_fault_s / dt));
   const std::int64_t settle_ticks = 60;  // after an event, before the reset (checks complete)
   SoakFaultRecord last_fault;
+  std::array<SoakFaultRecord, 3> earlier{};  // the faults before last_fault, latest first
   bool recovering = false;
   std::int64_t event_tick = -1, reset_tick = -1;
   int bad_command = -1;  // the bad command to inject this tick (SoakFault), -1: none
@@ -113,6 +114,8 @@ SoakCounts RunSoak(const scenario::RunConfig& config, const SoakOptions& options
       const int direction = pick(0, 2);  // 0 states, 1 commands, 2 both
       FaultInjector& one = direction == 1 ? command_faults : state_faults;
       const int joint = pick(0, n - 1);
+      for (int k = static_cast<int>(earlier.size()) - 1; k > 0; --k) earlier[k] = earlier[k - 1];
+      earlier[0] = last_fault;
       last_fault = SoakFaultRecord{};
       last_fault.kind = static_cast<int>(fault);
       last_fault.t_s = t;
@@ -248,6 +251,7 @@ SoakCounts RunSoak(const scenario::RunConfig& config, const SoakOptions& options
       event.controller_cause = static_cast<int>(control.controller()->damping_cause());
       event.walking = walking;
       event.last_fault = last_fault;
+      event.earlier_faults = earlier;
       event.trunk_height_m = truth.p_WB.z();
       const Vec3 rpy = EulerZyxFromRotation(RotationFromQuat(
           truth.quat_WB(0), truth.quat_WB(1), truth.quat_WB(2), truth.quat_WB(3)));

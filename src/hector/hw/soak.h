@@ -80,6 +80,7 @@ struct SoakEvent {
   int controller_cause = 0;    // control::DampingCause of the controller (0: not damping)
   bool walking = false;        // the soak's walking phase
   SoakFaultRecord last_fault;  // the last fault injected before the event
+  std::array<SoakFaultRecord, 3> earlier_faults{};  // the three before it, latest first
   double trunk_height_m = 0.0; // ground truth trunk height, roll and pitch at the event
   double roll = 0.0, pitch = 0.0;  // rad
 };
