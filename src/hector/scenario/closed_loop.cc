@@ -27,7 +27,7 @@ struct LogColumns {
       grm[kNumLegs], cmd;
   int com_ref, com_ref_v, yaw_ref, yaw_rate_W, mpc_F[kNumLegs], mpc_M[kNumLegs], mpc_us, fsm,
       stance[kNumLegs], saturated, push, f_ext, m_ext, f_ext_used, L_legs, L_plan, m_legs,
-      ground, foot_pitch, mu;
+      ground, foot_pitch, mu, step_recovery, cp_outside;
   int trunk_v, est_p, est_v, est_rpy, vio_fresh, vio_age, est_slip[kNumLegs];
   int q, qd, tau_cmd, tau;
 };
@@ -77,6 +77,8 @@ void DeclareColumns(const model::RobotModel& robot, io::CsvLog* log, LogColumns*
   c->ground = log->AddColumns({"ground_dzdx", "ground_dzdy", "ground_z_m"});
   c->foot_pitch = log->AddColumns({"left_foot_pitch_rad", "right_foot_pitch_rad"});
   c->mu = log->AddColumn("mpc_mu");  // friction coefficient the MPC planned with
+  c->step_recovery = log->AddColumn("step_recovery");  // stepping to recover (0/1)
+  c->cp_outside = log->AddColumn("cp_outside_m");  // capture point outside the support
   // the trunk state the controller ran on (the estimator's, or the truth read at the tick's
   // start with ground truth), the true trunk velocity, the VIO samples and the slip flags
   c->trunk_v = log->AddColumns({"trunk_vx_W_mps", "trunk_vy_W_mps", "trunk_vz_W_mps"});
@@ -440,6 +442,8 @@ void PlantSide::Record(const control::OperatorCommand& command_in,
     row[col.foot_pitch] = tm.foot_pitch[kLeft];
     row[col.foot_pitch + 1] = tm.foot_pitch[kRight];
     row[col.mu] = tm.mu;
+    row[col.step_recovery] = tm.step_recovery ? 1.0 : 0.0;
+    row[col.cp_outside] = tm.cp_outside;
   }
   Put3(row, col.trunk_v, truth.v_WB);
   Put3(row, col.est_p, base.p_WB);
