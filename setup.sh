@@ -17,6 +17,7 @@ PACKAGES=(
   libglfw3-dev
   gnuplot-nox                                   # PNG plots of runs
   xvfb xauth ffmpeg                             # headless video
+  parallel slurm-wlm munge                      # sweep shards: GNU parallel, one-node Slurm test
 )
 
 missing=()

@@ -36,3 +36,8 @@ vio:
   dropouts: []               # scheduled outages, e.g. [{t: 6.0, duration: 2.0}]
   outage_rate_hz: 0.0        # 1/s, mean rate of random outages (0: none)
   outage_duration: 2.0       # s, length of a random outage
+model_error:                 # the plant differs from the controller's model (sweeps); 1/0: none
+  trunk_mass_scale: 1.0
+  trunk_com_offset: [0.0, 0.0, 0.0]   # m, trunk frame
+  trunk_inertia_scale: 1.0
+  motor_strength: 1.0

@@ -243,6 +243,34 @@ TEST(MujocoPlantTest, CtrlrangeClamp) {
   EXPECT_EQ(r.num_saturated(), 2);
 }
 
+TEST(MujocoPlantTest, ModelErrorChangesThePlantOnly) {
+  // heavier trunk with a shifted CoM and weaker motors in the plant; the RobotModel the
+  // controller gets keeps the model file's limits
+  SimConfig c = NoiselessConfig();
+  c.actuator.torque_speed_envelope = false;
+  c.command_latency_ticks = 0;
+  MujocoPlant nominal(TestBiped(), c);
+  c.model_error.trunk_mass_scale = 1.1;
+  c.model_error.trunk_com_offset_B = Vec3(0.02, -0.01, 0.0);
+  c.model_error.trunk_inertia_scale = 1.5;
+  c.model_error.motor_strength = 0.5;
+  MujocoPlant plant(TestBiped(), c);
+  const int b = plant.trunk_body();
+  EXPECT_NEAR(plant.model()->body_mass[b], 1.1 * nominal.model()->body_mass[b], 1e-12);
+  EXPECT_NEAR(plant.model()->body_ipos[3 * b], nominal.model()->body_ipos[3 * b] + 0.02, 1e-12);
+  EXPECT_NEAR(plant.model()->body_ipos[3 * b + 1], nominal.model()->body_ipos[3 * b + 1] - 0.01,
+              1e-12);
+  EXPECT_NEAR(plant.model()->body_inertia[3 * b + 2],
+              1.65 * nominal.model()->body_inertia[3 * b + 2], 1e-12);
+  const int hip = robot::LegJointIndex(kLeft, 2);
+  EXPECT_DOUBLE_EQ(model::JointLimitsOf(plant.robot_model(), hip).tau_max, 33.5);
+  JointCommand cmd;
+  cmd.tau_ff[hip] = 100.0;
+  plant.WriteCommand(cmd);
+  ASSERT_TRUE(plant.Advance());
+  EXPECT_NEAR(plant.torque_record().applied[hip], 0.5 * 33.5, 1e-9);
+}
+
 TEST(MujocoPlantTest, AccelerometerAtRestMeasuresGravityUpInBodyFrame) {
   SimConfig c = NoiselessConfig();
   c.imu.orientation_sensor = true;  // the opt-in orientation sensor, checked here too

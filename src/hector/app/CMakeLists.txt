@@ -7,6 +7,9 @@ target_link_libraries(hector PRIVATE hector_common hector_qp hector_io hector_co
 # the hardware link's processes and soak (docs/hw_link.md)
 target_sources(hector PRIVATE robot_sim_command.cc control_command.cc soak_command.cc)
 target_link_libraries(hector PRIVATE hector_hw_sim)
+# randomized sweeps, shards, merge and push capacity (docs/sweeps.md)
+target_sources(hector PRIVATE sweep_command.cc)
+target_link_libraries(hector PRIVATE hector_sweep)
 target_include_directories(hector PRIVATE ${HECTOR_SOURCE_DIR}/src)
 # `hector render` draws a scene offscreen: only with the viewer module
 if(HECTOR_BUILD_VIEWER)

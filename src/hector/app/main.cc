@@ -20,6 +20,7 @@
 #include "hector/app/run_command.h"
 #include "hector/app/soak_command.h"
 #include "hector/app/suite_command.h"
+#include "hector/app/sweep_command.h"
 #include "hector/common/error.h"
 
 namespace {
@@ -66,6 +67,7 @@ int main(int argc, char** argv) {
   hector::app::AddRobotSimCommand(&app);
   hector::app::AddControlCommand(&app);
   hector::app::AddSoakCommand(&app);
+  hector::app::AddSweepCommand(&app);
 #ifdef HECTOR_WITH_VIEWER
   hector::app::AddRenderCommand(&app);
   hector::app::AddViewCommand(&app);

@@ -36,6 +36,24 @@ int TorqueRecord::num_saturated() const {
 
 // ---------------------------------------------------------------- construction
 
+void MujocoPlant::ApplyModelError() {
+  // the plant only: the controller's RobotModel was built from the nominal model
+  const ModelErrorConfig& e = config_.model_error;
+  mjModel* m = model_.get();
+  const int b = trunk_body_;
+  m->body_mass[b] *= e.trunk_mass_scale;
+  for (int i = 0; i < 3; ++i) {
+    m->body_inertia[3 * b + i] *= e.trunk_mass_scale * e.trunk_inertia_scale;
+    m->body_ipos[3 * b + i] += e.trunk_com_offset_B(i);
+  }
+  for (int j = 0; j < num_joints_; ++j) {
+    peak_torque_[j] *= e.motor_strength;
+    const int act = actuator_id_[j];
+    m->actuator_ctrlrange[2 * act] *= e.motor_strength;
+    m->actuator_ctrlrange[2 * act + 1] *= e.motor_strength;
+  }
+}
+
 MujocoPlant::MujocoPlant(const std::string& model_path, const SimConfig& config)
     : config_(config), model_(LoadModelFile(model_path)) {
   robot_ = BuildRobotModel(*model_, model_path);
@@ -111,6 +129,8 @@ void MujocoPlant::Setup() {
     if (foot_site_[leg] < 0) throw ConfigError(where, 0, site, "missing foot site");
   }
   imu_site_ = mj_name2id(m, mjOBJ_SITE, "imu");
+
+  ApplyModelError();
 
   // robot mass: the trunk's tree
   robot_mass_ = 0.0;

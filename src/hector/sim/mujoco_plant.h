@@ -129,6 +129,8 @@ class MujocoPlant : public robot::RobotInterface {
 
  private:
   void Setup();
+  // scales the trunk and the motors of the plant by config_.model_error (plant-side only)
+  void ApplyModelError();
   void ClassifyGeoms();
   void ResetCommon();
   void ApplyMotorBoards(const robot::JointCommand& command, bool first_substep);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "hector/common/types.h"
 #include "hector/common/visit.h"
 
 namespace hector::sim {
@@ -134,6 +135,29 @@ struct VioConfig {
   }
 };
 
+/// Model errors of the plant (issue #18 sweeps): the simulated robot differs from the MJCF that
+/// the controller's RobotModel is built from, which stays nominal. Defaults leave the plant as
+/// the model file says. Applied once at plant setup (MujocoPlant).
+struct ModelErrorConfig {
+  double trunk_mass_scale = 1.0;          // trunk body mass x this (its inertia scales with it)
+  Vec3 trunk_com_offset_B = Vec3::Zero(); // m, added to the trunk CoM position, trunk frame B
+  double trunk_inertia_scale = 1.0;       // trunk rotational inertia x this (on top of the mass)
+  double motor_strength = 1.0;            // peak torque of every joint (envelope, ctrlrange) x this
+
+  template <typename Archive>
+  void Visit(Archive* a) {
+    a->Visit("trunk_mass_scale", &trunk_mass_scale,
+             "plant trunk mass / model trunk mass (inertia scales with it)", Range{0.1, 10.0});
+    a->Visit("trunk_com_offset", &trunk_com_offset_B,
+             "offset of the plant trunk CoM from the model's, trunk frame B [m]",
+             Range{-0.5, 0.5});
+    a->Visit("trunk_inertia_scale", &trunk_inertia_scale,
+             "extra factor on the plant trunk's rotational inertia", Range{0.1, 10.0});
+    a->Visit("motor_strength", &motor_strength,
+             "plant peak torque / model peak torque, every joint", Range{0.1, 10.0});
+  }
+};
+
 /// The whole plant configuration.
 struct SimConfig {
   double timestep = 0.0005;       // s, physics step; 0 keeps the model's <option timestep>
@@ -145,6 +169,7 @@ struct SimConfig {
   ImuNoiseConfig imu;
   EncoderConfig encoder;
   VioConfig vio;
+  ModelErrorConfig model_error;
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -159,6 +184,8 @@ struct SimConfig {
     a->Visit("imu", &imu, "IMU noise");
     a->Visit("encoder", &encoder, "joint encoders");
     a->Visit("vio", &vio, "visual-inertial odometry");
+    a->Visit("model_error", &model_error,
+             "plant differs from the controller's model: trunk mass, CoM, inertia, motor strength");
   }
 };
 
