@@ -18,3 +18,7 @@ endforeach()
 add_test(NAME sweep_cluster COMMAND ${HECTOR_SOURCE_DIR}/tests/sweep/cluster_sweep_test.sh
          $<TARGET_FILE:hector> ${HECTOR_SOURCE_DIR})
 set_tests_properties(sweep_cluster PROPERTIES LABELS cluster TIMEOUT 180 RUN_SERIAL TRUE)
+# `hector sweep` end to end: exit codes and messages, a short real sweep, --trial K
+add_test(NAME sweep_cli_test COMMAND ${HECTOR_SOURCE_DIR}/tests/sweep/sweep_cli_test.sh
+         $<TARGET_FILE:hector> ${HECTOR_SOURCE_DIR})
+set_tests_properties(sweep_cli_test PROPERTIES LABELS "unit;scenario" TIMEOUT 300)
