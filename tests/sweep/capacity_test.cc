@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "hector/common/error.h"
 #include "hector/scenario/runner.h"
+#include "hector/sweep/sweep_config.h"
 #include "sweep/test_util.h"
 
 namespace hector::sweep {
@@ -87,6 +89,30 @@ TEST(CapacityTest, LoadsStandingAndWalkingFilesAndMakesTheProbes) {
   EXPECT_THAT(script, HasSubstr("title 'SPEC 3 N s'"));
   EXPECT_THAT(script, HasSubstr("title 'SPEC 4 N s'"));
   EXPECT_THAT(script, HasSubstr("'capacity.dat' index 0"));
+}
+
+TEST(SweepFilesTest, EverySweepAndCapacityFileOfTheRepositoryLoads) {
+  // sweeps/: capacity_*.yaml are capacity files, the others sweep files
+  const std::filesystem::path dir = std::filesystem::path(HECTOR_SOURCE_DIR) / "sweeps";
+  int sweeps = 0;
+  int capacities = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    const std::string file = entry.path().string();
+    if (entry.path().filename().string().rfind("capacity_", 0) == 0) {
+      const CapacityConfig c = LoadCapacityFile(file);
+      EXPECT_EQ(c.direction_step_deg, 15.0) << file;
+      EXPECT_EQ(c.duration, 0.1) << file;
+      EXPECT_EQ(c.marks, (std::vector<double>{3, 4})) << file;
+      ++capacities;
+    } else {
+      const SweepConfig c = LoadSweepFile(file);
+      EXPECT_GT(c.trials, 0) << file;
+      ++sweeps;
+    }
+  }
+  EXPECT_GE(sweeps, 5);
+  EXPECT_GE(capacities, 2);
 }
 
 TEST(CapacityTest, BadCapacityFilesNameTheKey) {

@@ -191,7 +191,7 @@ std::string CapacityPlotScript(const CapacityConfig& config,
     << "set title \"" << config.name << ": largest " << io::JsonWriter::FormatNumber(config.duration)
     << " s push impulse survived [N s] per direction\\n(0 deg = +x forward, 90 deg = +y "
        "left; bisection tolerance "
-    << io::JsonWriter::FormatNumber(config.tolerance) << " N s)\"\n"
+    << io::JsonWriter::FormatNumber(config.tolerance) << " N s)\" noenhanced\n"
     << "set polar\nset angles degrees\nset theta top ccw\nset size square\n"
     << "unset border\nunset xtics\nunset ytics\nset grid polar 15\n"
     << "set rrange [0:" << r_max << "]\nset trange [0:360]\n"
