@@ -79,3 +79,17 @@ friction:
   recovery_time: 5.0          # s, time constant back towards mpc.mu
   slope_margin: 1.15          # the estimate stays >= sqrt(2) x this x the ground slope (a robot
                               # standing on a slope proves that much friction)
+# online payload estimate (control/payload_estimator.h): the held mass and its CoM from the
+# arm joint torques (each arm's static balance, least squares over both hands with
+# exponential forgetting); used by the controller with the scenario's
+# control.payload_source: estimated, logged always
+payload_estimator:
+  time_constant: 0.1          # s, memory of the least squares (forgetting factor exp(-dt/T))
+  filter_time_constant: 0.02  # s, low pass of torques, rates and specific force (filtered
+                              # derivatives give the hands' acceleration)
+  pick_mass: 0.25             # kg, a load counts as held above this estimate
+  drop_mass: 0.12             # kg, ... and as dropped below this one (hysteresis)
+  use_imu_acceleration: true  # the load's specific force from the IMU (false: gravity alone)
+  offset_prior_weight: 0.1    # weight of the prior "CoM at the hands' centre"
+  jacobian_damping: 0.001     # m, damped least squares of the hand forces
+  max_mass: 30.0              # kg, largest estimate

@@ -4,7 +4,7 @@ hector_add_test(control_test
   SOURCES chain_gravity_test.cc stance_leg_test.cc swing_leg_test.cc arm_control_test.cc
           joint_limits_test.cc gains_config_test.cc wrench_observer_test.cc
           stand_pd_controller_test.cc leg_momentum_plan_test.cc balance_setpoint_test.cc contact_estimator_test.cc
-          ground_plane_test.cc friction_estimator_test.cc
+          ground_plane_test.cc friction_estimator_test.cc payload_estimator_test.cc
   DEPS hector_control hector_sim hector_io hector_test_support)
 hector_add_test(control_sim_test SOURCES stance_sim_test.cc
   DEPS hector_control hector_sim hector_test_support LABELS sim)

@@ -39,3 +39,7 @@ hector_scenario_test(slats slats.yaml 10.0)
 hector_scenario_test(biped_random_slats biped_random_slats.yaml 10.0 --set trials.values=[4])
 hector_scenario_test(biped_wet_grass biped_wet_grass.yaml 10.0 --set trials.values=[1])
 hector_scenario_test(seesaw_roll seesaw_roll.yaml 6.0)
+# the online payload estimate in closed loop (payload_source: estimated): pick, drop and a
+# changing mass while standing (short runs)
+hector_add_test(payload_estimate_test SOURCES payload_estimate_test.cc
+  DEPS hector_scenario hector_io LABELS sim)

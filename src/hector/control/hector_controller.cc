@@ -78,6 +78,10 @@ void HectorController::Setup(const model::RobotModel& model, const ControllerCon
       hand_target_B_[arm] = arms_->HandPosition(arm, model::ArmJointsOf(model_.q_nominal, arm));
     }
   }
+  if (model_.has_arms) {
+    payload_estimator_ =
+        std::make_unique<PayloadEstimator>(model_, config.payload_estimator, control_period);
+  }
   limiter_ = std::make_unique<JointLimiter>(model_, gains_.limits);
   com_height_ = config.com_height > 0.0 ? config.com_height : model_.nominal_com_height;
   ContactEstimatorConfig contact_config;
@@ -123,6 +127,38 @@ void HectorController::UpdateKinematics(const robot::Sensors& s,
   p_WC_ = base_.p_WB + r_W;
   v_WC_ = base_.v_WB + base_.w_W.cross(r_W);
   rpy_ = EulerZyxFromRotation(base_.R_WB);
+}
+
+void HectorController::SetPayloadSource(PayloadSource source) {
+  if (source == PayloadSource::kEstimated && !payload_estimator_) {
+    throw ConfigError("", 0, "control.payload_source",
+                      "estimated needs the arms' torques (humanoid form); the biped has none");
+  }
+  payload_source_ = source;
+}
+
+void HectorController::UpdatePayloadEstimate(const robot::Sensors& s) {
+  if (!payload_estimator_) return;
+  PayloadEstimatorInput in;
+  for (int arm = 0; arm < kNumArms; ++arm) {
+    in.q[arm] = model::ArmJointsOf(q_, arm);
+    in.qd[arm] = model::ArmJointsOf(qd_, arm);
+    in.tau[arm] = model::ArmJointsOf(s.joints.tau, arm);
+  }
+  in.R_WB = base_.R_WB;
+  in.accel_B = s.imu.accel_B;
+  payload_estimator_->Update(in);
+  const PayloadEstimate& e = payload_estimator_->estimate();
+  telemetry_.payload_estimate = e;
+  if (payload_source_ != PayloadSource::kEstimated) return;
+  // the estimate as this tick's payload: held from now on with no known drop (the estimator
+  // cannot see the future), mass and CoM offset from the robot's CoM as estimated
+  const double inf = std::numeric_limits<double>::infinity();
+  payload_.schedule.pick_time = e.held ? -inf : inf;
+  payload_.schedule.drop_time = inf;
+  payload_.schedule.mass = e.held ? e.mass : 0.0;
+  payload_.r_o_B = e.p_BO - p_BC_;
+  has_payload_ = true;
 }
 
 void HectorController::EnterBalance() {
@@ -590,7 +626,10 @@ void HectorController::Compute(const robot::Sensors& sensors,
                                const estimation::BaseState& base, robot::JointCommand* cmd) {
   const double t = sensors.time;
   const bool finite = InputsFinite(sensors, base);
-  if (finite) UpdateKinematics(sensors, base);
+  if (finite) {
+    UpdateKinematics(sensors, base);
+    UpdatePayloadEstimate(sensors);
+  }
   // staleness: ticks since the robot's state last moved on (the link delivers no new state)
   if (sensors.time > last_sensor_time_) {
     last_sensor_time_ = sensors.time;

@@ -20,6 +20,7 @@
 #include "hector/control/ground_plane.h"
 #include "hector/control/joint_limits.h"
 #include "hector/control/leg_momentum_plan.h"
+#include "hector/control/payload_estimator.h"
 #include "hector/control/swing_leg.h"
 #include "hector/estimation/state_source.h"
 #include "hector/control/wrench_observer.h"
@@ -85,6 +86,8 @@ struct ControllerConfig {
   GroundPlaneConfig ground_plane;
   // the MPC's friction coefficient, lowered when stance feet slip (wet grass)
   FrictionEstimatorConfig friction;
+  // online payload estimate from the arm torques (payload_estimator.h)
+  PayloadEstimatorConfig payload_estimator;
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -139,6 +142,8 @@ struct ControllerConfig {
              "friction estimate: the MPC's mu drops when stance feet slip, then recovers");
     a->Visit("ground_plane", &ground_plane,
              "ground plane estimated from the footholds: height and pitch reference, foot tilt");
+    a->Visit("payload_estimator", &payload_estimator,
+             "online payload mass and CoM estimate from the arm joint torques");
   }
 };
 
@@ -190,6 +195,7 @@ struct ControllerTelemetry {
   int mpc_status = 0;             // mpc::MpcStatus of the last update
   std::int64_t mpc_failures = 0;
   LimitsReport limits;
+  PayloadEstimate payload_estimate;  // online payload estimate (mass 0 without arms)
 };
 
 class HectorController {
@@ -205,6 +211,9 @@ class HectorController {
 
   void SetCommand(const OperatorCommand& command) { command_ = command; }
   void SetPayload(const PayloadState& payload) { payload_ = payload; has_payload_ = true; }
+  /// Where the payload comes from: SetPayload (kScenario, the default) or the online
+  /// estimate, each tick (kEstimated; needs arms, else ConfigError). Setup-time only.
+  void SetPayloadSource(PayloadSource source);
 
   /// One 1 kHz tick: the sensors and the trunk state of the state source in (the estimator's
   /// on a robot), command out. No heap allocation.
@@ -250,6 +259,9 @@ class HectorController {
   /// pitch reference on the estimated ground at heading yaw.
   Vec3 FootGroundNormal() const;
   double GroundPitchReference(double yaw) const;
+  /// Runs the payload estimator on this tick's arm torques; with PayloadSource::kEstimated
+  /// the tick's payload (held, m_o, r_o) is the estimate (after UpdateKinematics).
+  void UpdatePayloadEstimate(const robot::Sensors& sensors);
   /// Swing apex of the gait in effect at t [m].
   double SwingApex(double t) const;
 
@@ -289,6 +301,8 @@ class HectorController {
   OperatorCommand command_;
   PayloadState payload_;
   bool has_payload_ = false;
+  PayloadSource payload_source_ = PayloadSource::kScenario;
+  std::unique_ptr<PayloadEstimator> payload_estimator_;  // null without arms
   mpc::StanceSetpoint setpoint_;
   Vec3 balance_p_W_ = Vec3::Zero();  // balance CoM set point before the lean into pushes
   WrenchObserver observer_;

@@ -30,6 +30,7 @@ struct LogColumns {
       ground, foot_pitch, mu;
   int trunk_v, est_p, est_v, est_rpy, vio_fresh, vio_age, est_slip[kNumLegs];
   int q, qd, tau_cmd, tau;
+  int payload_true, payload_est, payload_held, payload_p_est, payload_p_true;
 };
 
 namespace {
@@ -100,6 +101,22 @@ void DeclareColumns(const model::RobotModel& robot, io::CsvLog* log, LogColumns*
   c->qd = per_joint("qd_", "_radps");
   c->tau_cmd = per_joint("tau_cmd_", "_Nm");
   c->tau = per_joint("tau_", "_Nm");
+  // the payload (issue #15 item 4): the plant's held mass and the controller's online
+  // estimate from the arm torques, its pick detection and the load's CoM from the trunk
+  // origin in B, estimated and true (NaN when nothing is held)
+  c->payload_true = log->AddColumn("payload_mass_true_kg");
+  c->payload_est = log->AddColumn("payload_mass_est_kg");
+  c->payload_held = log->AddColumn("payload_held_est");
+  c->payload_p_est = log->AddColumns({"payload_x_B_est_m", "payload_y_B_est_m", "payload_z_B_est_m"});
+  c->payload_p_true = log->AddColumns({"payload_x_B_m", "payload_y_B_m", "payload_z_B_m"});
+}
+
+// the held payload's centre from the trunk origin in B (ground truth; NaN when none is held)
+Vec3 TruePayloadInTrunk(const robot::GroundTruth& truth) {
+  if (!(truth.payload_mass > 0.0)) return Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  const Mat3 R_WB = RotationFromQuat(truth.quat_WB(0), truth.quat_WB(1), truth.quat_WB(2),
+                                     truth.quat_WB(3));
+  return R_WB.transpose() * (truth.p_WO - truth.p_WB);
 }
 
 void Put3(std::span<double> row, int at, const Vec3& v) {
@@ -231,7 +248,9 @@ ControlSide::ControlSide(const RunConfig& config, const model::RobotModel& robot
   controller_ = std::make_unique<control::HectorController>();
   controller_->Setup(robot, config_.controller, config_.mpc, config_.gains, config_.gaits,
                      control_period);
-  if (!sc.payloads.empty()) {
+  if (sc.control.payload_source == control::PayloadSource::kEstimated) {
+    controller_->SetPayloadSource(control::PayloadSource::kEstimated);
+  } else if (!sc.payloads.empty()) {
     const PayloadConfig& p = sc.payloads.front();
     control::PayloadState payload;
     payload.schedule.pick_time = p.t_pick;
@@ -400,6 +419,14 @@ void PlantSide::Record(const control::OperatorCommand& command_in,
     s.est_v_err_W = base.v_WB - at_read.v_WB;
     s.est_rpy_err = EulerZyxFromRotation(R_true.transpose() * base.R_WB);
   }
+  s.payload_mass_true = truth.payload_mass;
+  const bool has_payload_estimate = controller != nullptr && controller->model().has_arms;
+  const Vec3 p_BO_true = TruePayloadInTrunk(truth);
+  if (has_payload_estimate) {
+    const control::PayloadEstimate& pe = controller->telemetry().payload_estimate;
+    s.payload_mass_est = pe.mass;
+    s.payload_offset_err = (pe.p_BO - p_BO_true).norm();
+  }
   recorder_.Record(s, truth);
 
   if (columns_ == nullptr || tick_ % config_.scenario.log_decimation != 0) return;
@@ -463,6 +490,17 @@ void PlantSide::Record(const control::OperatorCommand& command_in,
     row[col.tau_cmd + j] = torques.commanded(j);
     row[col.tau + j] = torques.applied(j);
   }
+  row[col.payload_true] = truth.payload_mass;
+  if (has_payload_estimate) {
+    const control::PayloadEstimate& pe = controller->telemetry().payload_estimate;
+    row[col.payload_est] = pe.mass;
+    row[col.payload_held] = pe.held ? 1.0 : 0.0;
+    Put3(row, col.payload_p_est, pe.p_BO);
+  } else {
+    row[col.payload_est] = row[col.payload_held] = nan;
+    Put3(row, col.payload_p_est, Vec3::Constant(nan));
+  }
+  Put3(row, col.payload_p_true, p_BO_true);
   if (options_.row_sink != nullptr) options_.row_sink->OnRow(s.t, row);
   // keep file I/O out of most ticks: flush when half full
   if (log_.buffered_rows() * 2 > log_.capacity_rows()) log_.Flush();

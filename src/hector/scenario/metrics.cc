@@ -239,10 +239,82 @@ ScenarioMetrics MetricsRecorder::Finish() const {
     }
     i = j;
   }
+  ComputePayloadMetrics(n, &m);
+
   m.max_yaw_rate_rmse = 0.0;
   for (double r : m.yaw_rate_rmse_per_hold) m.max_yaw_rate_rmse = std::max(m.max_yaw_rate_rmse, r);
   if (m.yaw_rate_rmse_per_hold.empty()) m.max_yaw_rate_rmse = kNaN;
   return m;
+}
+
+void MetricsRecorder::ComputePayloadMetrics(int n, ScenarioMetrics* m) const {
+  m->payload_est_rms = m->payload_est_error_after_pick = m->payload_est_converge_time = kNaN;
+  m->payload_est_after_drop = m->payload_offset_rms = kNaN;
+  auto index_at = [&](double t) {
+    int lo = 0, hi = n - 1;
+    while (lo < hi) {
+      const int mid = (lo + hi) / 2;
+      if (samples_[mid].t < t) lo = mid + 1;
+      else hi = mid;
+    }
+    return lo;
+  };
+  const auto held = [&](int i) { return samples_[i].payload_mass_true > 0.0; };
+  const auto error = [&](int i) {
+    return samples_[i].payload_mass_est - samples_[i].payload_mass_true;
+  };
+  // RMS over the held time
+  double e_sq = 0.0, o_sq = 0.0;
+  int count = 0, o_count = 0;
+  for (int i = 0; i < n; ++i) {
+    if (!held(i) || !std::isfinite(samples_[i].payload_mass_est)) continue;
+    e_sq += error(i) * error(i);
+    ++count;
+    if (std::isfinite(samples_[i].payload_offset_err)) {
+      o_sq += samples_[i].payload_offset_err * samples_[i].payload_offset_err;
+      ++o_count;
+    }
+  }
+  if (count == 0) return;
+  m->payload_est_rms = std::sqrt(e_sq / count);
+  if (o_count > 0) m->payload_offset_rms = std::sqrt(o_sq / o_count);
+  // each pick: the error 1 s later, the time until it stays inside the band (until the drop)
+  double max_after_pick = 0.0, max_converge = 0.0, max_after_drop = 0.0;
+  bool any_pick = false, any_drop = false;
+  for (int i = 0; i < n; ++i) {
+    if (held(i) && (i == 0 || !held(i - 1))) {
+      int j = i;
+      while (j < n && held(j)) ++j;  // first sample after the held interval
+      const double t_pick = samples_[i].t;
+      if (samples_[j - 1].t >= t_pick + kPayloadCheckDelay) {
+        const double e = std::abs(error(index_at(t_pick + kPayloadCheckDelay)));
+        m->payload_est_error_after_pick_per_pick.push_back(e);
+        max_after_pick = std::max(max_after_pick, e);
+        any_pick = true;
+      }
+      // last sample outside the band; converged at the sample after it
+      int last_out = i - 1;
+      for (int k = i; k < j; ++k) {
+        const double band =
+            std::max(kPayloadBandFraction * samples_[k].payload_mass_true, kPayloadBandKg);
+        if (!(std::abs(error(k)) <= band)) last_out = k;
+      }
+      const double converge =
+          last_out + 1 < j ? samples_[last_out + 1].t - t_pick : kNaN;
+      m->payload_est_converge_time_per_pick.push_back(converge);
+      max_converge = std::isnan(converge) ? kNaN : std::max(max_converge, converge);
+    }
+    if (i > 0 && !held(i) && held(i - 1) && samples_[n - 1].t >= samples_[i].t + kPayloadCheckDelay) {
+      const int k = index_at(samples_[i].t + kPayloadCheckDelay);
+      max_after_drop = std::max(max_after_drop, std::abs(samples_[k].payload_mass_est));
+      any_drop = true;
+    }
+  }
+  if (any_pick) m->payload_est_error_after_pick = max_after_pick;
+  if (!m->payload_est_converge_time_per_pick.empty()) {
+    m->payload_est_converge_time = max_converge;
+  }
+  if (any_drop) m->payload_est_after_drop = max_after_drop;
 }
 
 Verdict Judge(const ScenarioMetrics& m, const PassCriteria& pass) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,11 @@ struct MetricsSample {
   Vec3 est_v_err_W = Vec3::Zero(); // m/s, estimate - truth of the trunk origin velocity
   Vec3 est_rpy_err = Vec3::Zero(); // rad, roll, pitch, yaw of R_true^T R_est
   Vec3 true_p_WB = Vec3::Zero();   // m, the truth the estimate is judged against
+  // the payload (issue #15 item 4): the mass held in the plant (ground truth) and the
+  // controller's online estimate (NaN without the product controller or without arms)
+  double payload_mass_true = 0.0;  // kg
+  double payload_mass_est = std::numeric_limits<double>::quiet_NaN();  // kg
+  double payload_offset_err = std::numeric_limits<double>::quiet_NaN();  // m, |p_BO est - true|
 };
 
 /// Metrics of a run (SI units). Values not applicable to the scenario are NaN (JSON null).
@@ -81,7 +87,24 @@ struct ScenarioMetrics {
   double est_roll_error_max = 0.0;        // rad
   double est_pitch_error_max = 0.0;       // rad
   double est_yaw_error_max = 0.0;         // rad
+  // the online payload estimate against the plant's held mass (issue #15 item 4); NaN
+  // without a held payload or without an estimate. A pick is the truth's mass leaving 0, a
+  // drop its return to 0; the band is max(payload_band_fraction m, payload_band_kg)
+  double payload_est_rms = 0.0;           // kg, RMS of (estimate - truth) over the held time
+  double payload_est_error_after_pick = 0.0;  // kg, max over picks of |error| 1 s after it
+  double payload_est_converge_time = 0.0; // s, max over picks of the time from the pick until
+                                          // the error stays inside the band (until the drop)
+  double payload_est_after_drop = 0.0;    // kg, max over drops of the estimate 1 s after it
+  double payload_offset_rms = 0.0;        // m, RMS of |p_BO estimate - truth| over held time
+  std::vector<double> payload_est_error_after_pick_per_pick;  // kg
+  std::vector<double> payload_est_converge_time_per_pick;     // s (NaN: never inside)
 };
+
+/// Band of the payload convergence metrics (issue #15: within max(10 %, 0.2 kg) standing).
+inline constexpr double kPayloadBandFraction = 0.10;
+inline constexpr double kPayloadBandKg = 0.2;
+/// Time after a pick (or drop) at which the payload estimate error is taken [s].
+inline constexpr double kPayloadCheckDelay = 1.0;
 
 /// One line of the verdict.
 struct CriterionResult {
@@ -113,6 +136,8 @@ class MetricsRecorder {
   ScenarioMetrics Finish() const;
 
  private:
+  /// The payload_est_* and payload_offset_rms metrics of n samples.
+  void ComputePayloadMetrics(int n, ScenarioMetrics* m) const;
   ScenarioConfig scenario_;
   FallCheck fall_;
   std::vector<MetricsSample> samples_;

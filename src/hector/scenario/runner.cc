@@ -110,6 +110,18 @@ void WriteMetricsJson(const RunConfig& config, const RunResult& r, const std::st
   json.Key("pitch_error_max_rad").Value(m.est_pitch_error_max);
   json.Key("yaw_error_max_rad").Value(m.est_yaw_error_max);
   json.EndObject();
+  // the online payload estimate against the plant's held mass (null without one)
+  json.Key("payload_estimate").BeginObject();
+  json.Key("mass_rms_kg").Value(m.payload_est_rms);
+  json.Key("error_1s_after_pick_kg").Value(m.payload_est_error_after_pick);
+  json.Key("error_1s_after_pick_per_pick_kg")
+      .Value(std::span<const double>(m.payload_est_error_after_pick_per_pick));
+  json.Key("converge_time_s").Value(m.payload_est_converge_time);
+  json.Key("converge_time_per_pick_s")
+      .Value(std::span<const double>(m.payload_est_converge_time_per_pick));
+  json.Key("mass_1s_after_drop_kg").Value(m.payload_est_after_drop);
+  json.Key("offset_rms_m").Value(m.payload_offset_rms);
+  json.EndObject();
   json.EndObject();
   WriteCriteriaJson(r.verdict, &json);
   json.Key("mpc").BeginObject();

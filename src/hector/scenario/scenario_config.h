@@ -16,6 +16,7 @@
 
 #include "hector/common/types.h"
 #include "hector/common/visit.h"
+#include "hector/control/payload_estimator.h"
 #include "hector/estimation/base_state.h"
 #include "hector/gait/gait_scheduler.h"
 #include "hector/sim/disturbance_config.h"
@@ -114,12 +115,18 @@ struct ControlConfig {
   // the trunk state the controller runs on: the state estimator (what a robot has), or the
   // simulator's ground truth for comparisons (`--set control.state_source=ground_truth`)
   estimation::StateSourceKind state_source = estimation::StateSourceKind::kEstimator;
+  // the payload the controller uses: the payloads[] entries' times and masses, or the online
+  // estimate from the arm torques (the plant still builds and attaches the entries' bodies)
+  control::PayloadSource payload_source = control::PayloadSource::kScenario;
   std::vector<CommandEntry> commands;       // timed command script, sorted by t
 
   template <typename Archive>
   void Visit(Archive* a) {
     a->Visit("state_source", &state_source,
              "trunk state the controller runs on: estimator | ground_truth (simulator only)");
+    a->Visit("payload_source", &payload_source,
+             "payload the controller uses: scenario (payloads[] times and masses) | estimated "
+             "(online, from the arm torques; no mass or time from the scenario)");
     a->Visit("commands", &commands, "timed command script (sorted by t)");
   }
 };
