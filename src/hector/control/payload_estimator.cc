@@ -102,13 +102,14 @@ void PayloadEstimator::Update(const PayloadEstimatorInput& in) {
   const double mass = s_ff_ > 1e-9 ? std::clamp(s_fy_ / s_ff_, 0.0, config_.max_mass) : 0.0;
 
   // first moment c = m p_BO: M_sum = c x phi = -[phi]x c, plus the prior c = m p_mid
+  // along phi only (the direction the moments cannot see)
   const Mat3 S = Skew(phi);
-  a_c_ = lambda_ * a_c_ + S.transpose() * S;
-  b_c_ = lambda_ * b_c_ - S.transpose() * M_sum;
-  b_prior_ = lambda_ * b_prior_ + phi.squaredNorm() * p_mid;
+  const Mat3 P_phi = phi * phi.transpose();
   const double w2 = config_.offset_prior_weight * config_.offset_prior_weight;
-  const Mat3 A = a_c_ + w2 * s_ff_ * Mat3::Identity();
-  const Vec3 c = A.ldlt().solve(b_c_ + w2 * mass * b_prior_);
+  a_c_ = lambda_ * a_c_ + S.transpose() * S + w2 * P_phi;
+  b_c_ = lambda_ * b_c_ - S.transpose() * M_sum;
+  b_prior_ = lambda_ * b_prior_ + w2 * P_phi * p_mid;
+  const Vec3 c = a_c_.ldlt().solve(b_c_ + mass * b_prior_);
 
   // pick and drop with hysteresis
   if (!estimate_.held && mass > config_.pick_mass) estimate_.held = true;

@@ -26,9 +26,9 @@
 // mass. Both are solved by least squares with
 // exponential forgetting (recursive least squares, forgetting factor
 // lambda = exp(-dt / time_constant)): the mass from the force rows alone, so a CoM error never
-// biases it; the first moment from the moment rows plus a weak prior row c = m_o p_mid (p_mid
-// the hands' centre), because the component of c along f_B is not observable from a constant
-// load direction. The hands act on the load at two points side by side, so in practice the
+// biases it; the first moment from the moment rows plus a prior row along phi_B,
+// phi_B . (c - m_o p_mid) = 0 (p_mid the hands' centre), because the component of c along
+// phi_B is not observable from the moments. The hands act on the load at two points side by side, so in practice the
 // lateral (B y) offset follows the force imbalance between the hands, the other components
 // stay near the hands' centre.
 //
@@ -65,7 +65,7 @@ struct PayloadEstimatorConfig {
   double pick_mass = 0.25;       // kg, estimate above which the load counts as held
   double drop_mass = 0.12;       // kg, estimate below which a held load counts as dropped
   bool use_imu_acceleration = true;  // f_B from the IMU (false: gravity alone, R_WB^T g e_z)
-  double offset_prior_weight = 0.1;  // weight of the prior c = m_o p_mid against the moments
+  double offset_prior_weight = 1.0;  // weight of the prior c = m_o p_mid along phi_B
   double jacobian_damping = 0.001;   // m, damped least squares of the hand force
   double max_mass = 30.0;        // kg, estimates are clamped to [0, max_mass]
 
@@ -82,7 +82,7 @@ struct PayloadEstimatorConfig {
     a->Visit("use_imu_acceleration", &use_imu_acceleration,
              "the load's specific force from the IMU (false: gravity alone)");
     a->Visit("offset_prior_weight", &offset_prior_weight,
-             "weight of the prior 'CoM at the hands' centre' against the moment rows",
+             "weight of the prior 'CoM at the hands' centre' along the load's specific force",
              Range{1e-6, 100.0});
     a->Visit("jacobian_damping", &jacobian_damping,
              "damping of the hand-force least squares [m]", Range{0.0, 1.0});
@@ -138,11 +138,11 @@ class PayloadEstimator {
   std::array<Vec3, kNumArms> v_f_{Vec3::Zero(), Vec3::Zero()};
   Vec3 f_f_ = Vec3::Zero();       // filtered specific force of the trunk
   // decayed sums of the least squares: mass (scalar), first moment (3 x 3)
-  double s_ff_ = 0.0;             // sum |f|^2
-  double s_fy_ = 0.0;             // sum f . F
-  Mat3 a_c_ = Mat3::Zero();       // sum [f]x^T [f]x
-  Vec3 b_c_ = Vec3::Zero();       // sum -[f]x^T M
-  Vec3 b_prior_ = Vec3::Zero();   // sum |f|^2 p_mid
+  double s_ff_ = 0.0;             // sum |phi|^2
+  double s_fy_ = 0.0;             // sum phi . F
+  Mat3 a_c_ = Mat3::Zero();       // sum [phi]x^T [phi]x + w^2 phi phi^T
+  Vec3 b_c_ = Vec3::Zero();       // sum -[phi]x^T M
+  Vec3 b_prior_ = Vec3::Zero();   // sum w^2 phi phi^T p_mid
   model::ArmKinematics kin_;
   PayloadEstimate estimate_;
 };
