@@ -669,5 +669,38 @@ TEST(MetricsTest, RecorderStopsAtItsCapacity) {
   EXPECT_NEAR(recorder.Finish().duration, 0.2, 1e-12);
 }
 
+// The payload estimate metrics on a synthetic run: picked 3 kg at 1 s, the estimate rising
+// linearly to it over 0.5 s, dropped at 4 s, the estimate back at 0 0.3 s later.
+TEST(MetricsTest, PayloadEstimateErrorsAreTakenOverTheHeldTime) {
+  ScenarioConfig scenario;
+  const ScenarioMetrics m = Metrics(scenario, 6.0, [](double t) {
+    Tick k = Standing();
+    const bool held = t >= 1.0 && t < 4.0;
+    k.sample.payload_mass_true = held ? 3.0 : 0.0;
+    k.sample.payload_mass_est = held ? 3.0 * std::min((t - 1.0) / 0.5, 1.0) + 0.05
+                                     : (t >= 4.0 && t < 4.3 ? 3.0 : 0.0);
+    k.sample.payload_offset_err = held ? 0.01 : std::numeric_limits<double>::quiet_NaN();
+    return k;
+  });
+  ASSERT_EQ(m.payload_est_error_after_pick_per_pick.size(), 1u);
+  EXPECT_NEAR(m.payload_est_error_after_pick, 0.05, 1e-9);
+  // inside the band (0.3 kg) once the estimate is above 2.7 kg: 0.5 x 2.65 / 3 s after
+  EXPECT_NEAR(m.payload_est_converge_time, 0.5 * 2.65 / 3.0, kDt + 1e-9);
+  EXPECT_NEAR(m.payload_est_after_drop, 0.0, 1e-12);
+  EXPECT_NEAR(m.payload_offset_rms, 0.01, 1e-12);
+  // the RMS is over the held ticks only: the ramp's error dominates it
+  EXPECT_GT(m.payload_est_rms, 0.05);
+  EXPECT_LT(m.payload_est_rms, 1.0);
+}
+
+TEST(MetricsTest, PayloadMetricsAreNanWithoutAHeldPayload) {
+  ScenarioConfig scenario;
+  const ScenarioMetrics m = Metrics(scenario, 1.0, [](double) { return Standing(); });
+  EXPECT_TRUE(std::isnan(m.payload_est_rms));
+  EXPECT_TRUE(std::isnan(m.payload_est_error_after_pick));
+  EXPECT_TRUE(std::isnan(m.payload_est_converge_time));
+  EXPECT_TRUE(std::isnan(m.payload_est_after_drop));
+}
+
 }  // namespace
 }  // namespace hector::scenario
