@@ -90,3 +90,17 @@ step_recovery:
   settle_radius: 0.06         # m
   settle_time: 0.4            # s
   min_duration: 0.6           # s
+# online payload estimate (control/payload_estimator.h): the held mass and its CoM from the
+# arm joint torques (each arm's static balance, least squares over both hands with
+# exponential forgetting); used by the controller with the scenario's
+# control.payload_source: estimated, logged always
+payload_estimator:
+  time_constant: 0.1          # s, memory of the least squares (forgetting factor exp(-dt/T))
+  filter_time_constant: 0.02  # s, low pass of torques, rates and specific force (filtered
+                              # derivatives give the hands' acceleration)
+  pick_mass: 0.25             # kg, a load counts as held above this estimate
+  drop_mass: 0.12             # kg, ... and as dropped below this one (hysteresis)
+  use_imu_acceleration: true  # the load's specific force from the IMU (false: gravity alone)
+  offset_prior_weight: 1.0    # weight of the prior "CoM at the hands' centre" along gravity
+  jacobian_damping: 0.001     # m, damped least squares of the hand forces
+  max_mass: 30.0              # kg, largest estimate

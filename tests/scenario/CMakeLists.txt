@@ -50,3 +50,7 @@ hector_scenario_test(carry_2p5kg carry_2p5kg.yaml 9.0 --set trials.values=[0])
 hector_scenario_test(package package.yaml 9.0)
 hector_scenario_test(package_sequential package_sequential.yaml 11.5)
 hector_scenario_test(throw throw.yaml 8.8)
+# the online payload estimate in closed loop (payload_source: estimated): pick, drop and a
+# changing mass while standing (short runs)
+hector_add_test(payload_estimate_test SOURCES payload_estimate_test.cc
+  DEPS hector_scenario hector_io LABELS sim)

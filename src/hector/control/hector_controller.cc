@@ -79,6 +79,10 @@ void HectorController::Setup(const model::RobotModel& model, const ControllerCon
       hand_target_B_[arm] = arms_->HandPosition(arm, model::ArmJointsOf(model_.q_nominal, arm));
     }
   }
+  if (model_.has_arms) {
+    payload_estimator_ =
+        std::make_unique<PayloadEstimator>(model_, config.payload_estimator, control_period);
+  }
   limiter_ = std::make_unique<JointLimiter>(model_, gains_.limits);
   com_height_ = config.com_height > 0.0 ? config.com_height : model_.nominal_com_height;
   ContactEstimatorConfig contact_config;
@@ -126,6 +130,29 @@ void HectorController::UpdateKinematics(const robot::Sensors& s,
   rpy_ = EulerZyxFromRotation(base_.R_WB);
 }
 
+void HectorController::SetPayloadSource(PayloadSource source) {
+  if (source == PayloadSource::kEstimated && !payload_estimator_) {
+    throw ConfigError("", 0, "control.payload_source",
+                      "estimated needs the arms' torques (humanoid form); the biped has none");
+  }
+  payload_source_ = source;
+}
+
+void HectorController::UpdatePayloadEstimate(const robot::Sensors& s) {
+  if (!payload_estimator_) return;
+  PayloadEstimatorInput in;
+  for (int arm = 0; arm < kNumArms; ++arm) {
+    in.q[arm] = model::ArmJointsOf(q_, arm);
+    in.qd[arm] = model::ArmJointsOf(qd_, arm);
+    in.tau[arm] = model::ArmJointsOf(s.joints.tau, arm);
+  }
+  in.R_WB = base_.R_WB;
+  in.accel_B = s.imu.accel_B;
+  payload_estimator_->Update(in);
+  const PayloadEstimate& e = payload_estimator_->estimate();
+  telemetry_.payload_estimate = e;
+}
+
 void HectorController::EnterBalance() {
   // stance set point: CoM above the middle of the feet at the commanded height, current yaw
   const double height = command_.height > 0.0 ? command_.height : com_height_;
@@ -158,6 +185,22 @@ bool HectorController::PayloadModelled() const {
 }
 
 void HectorController::UpdatePayload(double t) {
+  if (payload_source_ == PayloadSource::kEstimated && payload_estimator_) {
+    // the online estimate (payload_estimator.h): held from its pick detection on, with no
+    // known drop (the estimator cannot see the future); its CoM from the robot's CoM
+    const PayloadEstimate& e = payload_estimator_->estimate();
+    payload_.entry = -1;
+    payload_.held = e.held;
+    payload_.mass = e.held ? e.mass : 0.0;
+    payload_.v_o_B.setZero();
+    for (int arm = 0; arm < kNumArms; ++arm) {
+      model::ArmKinematics kin;
+      model::ComputeArmKinematics(model_, arm, model::ArmJointsOf(q_, arm), &kin);
+      payload_.v_o_B += kin.J_B.topRows<3>() * model::ArmJointsOf(qd_, arm) / kNumArms;
+    }
+    payload_.r_o_B = e.p_BO - p_BC_;
+    return;
+  }
   const int entry = load_.EntryAt(t);
   payload_.entry = entry;
   payload_.held = entry >= 0;
@@ -680,6 +723,7 @@ void HectorController::Compute(const robot::Sensors& sensors,
   const bool finite = InputsFinite(sensors, base);
   if (finite) {
     UpdateKinematics(sensors, base);
+    UpdatePayloadEstimate(sensors);
     UpdatePayload(t);
   }
   // staleness: ticks since the robot's state last moved on (the link delivers no new state)

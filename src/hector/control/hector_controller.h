@@ -21,6 +21,7 @@
 #include "hector/control/ground_plane.h"
 #include "hector/control/joint_limits.h"
 #include "hector/control/leg_momentum_plan.h"
+#include "hector/control/payload_estimator.h"
 #include "hector/control/swing_leg.h"
 #include "hector/estimation/state_source.h"
 #include "hector/control/wrench_observer.h"
@@ -89,6 +90,8 @@ struct ControllerConfig {
   FrictionEstimatorConfig friction;
   // stepping when a push moves the capture point out of the feet's support (standing)
   StepRecoveryConfig step_recovery;
+  // online payload estimate from the arm torques (payload_estimator.h)
+  PayloadEstimatorConfig payload_estimator;
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -145,6 +148,8 @@ struct ControllerConfig {
              "ground plane estimated from the footholds: height and pitch reference, foot tilt");
     a->Visit("step_recovery", &step_recovery,
              "recovery steps when the capture point leaves the support polygon (standing)");
+    a->Visit("payload_estimator", &payload_estimator,
+             "online payload mass and CoM estimate from the arm joint torques");
   }
 };
 
@@ -220,6 +225,7 @@ struct ControllerTelemetry {
   std::array<Vec3, kNumArms> p_BE_des{Vec3::Zero(), Vec3::Zero()};  // m
   std::array<Vec3, kNumArms> p_BE{Vec3::Zero(), Vec3::Zero()};      // m, from the joint angles
   std::int64_t hand_target_clamps = 0;  // ticks x hands with a target beyond reach so far
+  PayloadEstimate payload_estimate;  // online payload estimate (mass 0 without arms)
 };
 
 class HectorController {
@@ -244,6 +250,9 @@ class HectorController {
   void SetArmCommand(const ArmCommand& command) { arm_command_ = command; }
   /// The arm controller (null in the biped form).
   const ArmController* arms() const { return arms_.get(); }
+  /// Where the payload comes from: the load schedule (kScenario, the default) or the online
+  /// estimate, each tick (kEstimated; needs arms, else ConfigError). Setup-time only.
+  void SetPayloadSource(PayloadSource source);
 
   /// One 1 kHz tick: the sensors and the trunk state of the state source in (the estimator's
   /// on a robot), command out. No heap allocation.
@@ -305,6 +314,9 @@ class HectorController {
   /// pitch reference on the estimated ground at heading yaw.
   Vec3 FootGroundNormal() const;
   double GroundPitchReference(double yaw) const;
+  /// Runs the payload estimator on this tick's arm torques; with PayloadSource::kEstimated
+  /// the tick's payload (held, m_o, r_o) is the estimate (after UpdateKinematics).
+  void UpdatePayloadEstimate(const robot::Sensors& sensors);
   /// Swing apex of the gait in effect at t [m].
   double SwingApex(double t) const;
 
@@ -347,6 +359,8 @@ class HectorController {
   DampingCause damping_cause_ = DampingCause::kNone;
   StepRecovery recovery_;
   PayloadState payload_;
+  PayloadSource payload_source_ = PayloadSource::kScenario;
+  std::unique_ptr<PayloadEstimator> payload_estimator_;  // null without arms
   mpc::StanceSetpoint setpoint_;
   Vec3 balance_p_W_ = Vec3::Zero();  // balance CoM set point before the lean into pushes
   WrenchObserver observer_;
