@@ -8,7 +8,7 @@ hector_add_test(scenario_test
 # folder, the scenario, --set), the runner and the suite on short runs of the baseline PD
 # stand controller in MuJoCo, trial sets (a scenario run once per value of one key)
 hector_add_test(scenario_runner_test
-  SOURCES closed_loop_test.cc runner_test.cc suite_test.cc trials_test.cc
+  SOURCES closed_loop_test.cc runner_test.cc suite_test.cc trials_test.cc control_log_test.cc
   DEPS hector_scenario hector_io hector_test_support LABELS sim)
 
 # Short closed-loop scenarios in MuJoCo, judged on ground truth (SPEC section 10). Each runs
@@ -54,3 +54,7 @@ hector_scenario_test(throw throw.yaml 8.8)
 # changing mass while standing (short runs)
 hector_add_test(payload_estimate_test SOURCES payload_estimate_test.cc
   DEPS hector_scenario hector_io LABELS sim)
+# stepping recovery: pushes beyond the stance's capacity survived by stepping, and not without
+add_test(NAME step_recovery_test COMMAND ${HECTOR_SOURCE_DIR}/tests/scenario/step_recovery_test.sh
+         $<TARGET_FILE:hector> ${HECTOR_SOURCE_DIR})
+set_tests_properties(step_recovery_test PROPERTIES LABELS "scenario" TIMEOUT 300)

@@ -700,6 +700,8 @@ TEST(MetricsTest, PayloadRestsOnNeedsEveryReleasedPayloadOnTheObjectAndMovingWit
   kept.picked = true;
   m.payloads.push_back(kept);
   EXPECT_TRUE(Judge(m, pass).passed);
+}
+
 // The payload estimate metrics on a synthetic run: picked 3 kg at 1 s, the estimate rising
 // linearly to it over 0.5 s, dropped at 4 s, the estimate back at 0 0.3 s later.
 TEST(MetricsTest, PayloadEstimateErrorsAreTakenOverTheHeldTime) {

@@ -28,6 +28,7 @@ struct SweepArgs {
   int min_passed = -1;              // --min-passed K
   bool keep_runs = false;
   bool quiet = false;
+  std::vector<std::string> ablations;  // --ablate KEY=VALUE: controller changes of every run
 };
 
 int Jobs(const SweepArgs& args) {
@@ -81,7 +82,16 @@ void RunCapacity(const SweepArgs& args) {
   if (!args.inputs.empty() || !args.shard.empty() || args.trial >= 0) {
     throw ConfigError("", 0, "--capacity", "takes no sweep file, --shard or --trial");
   }
-  const sweep::CapacityConfig config = sweep::LoadCapacityFile(args.capacity);
+  sweep::CapacityConfig config = sweep::LoadCapacityFile(args.capacity);
+  // an ablation (e.g. controller.step_recovery.enabled=false) changes the controller of every
+  // probe, on purpose: a capacity file itself never tunes the controller
+  for (const std::string& a : args.ablations) {
+    if (a.find('=') == std::string::npos) {
+      throw ConfigError("", 0, "--ablate", "'" + a + "' is not KEY=VALUE");
+    }
+    config.set.push_back(a);
+    config.ablations.push_back(a);
+  }
   sweep::CapacityRunOptions options;
   options.out_dir = args.out_dir;
   options.jobs = Jobs(args);
@@ -169,6 +179,9 @@ void AddSweepCommand(CLI::App* app) {
   cmd->add_flag("--keep-runs", args->keep_runs,
                 "Keep every trial's folder and log (default: only failed ones, without log)");
   cmd->add_flag("--quiet", args->quiet, "Print only the summary");
+  cmd->add_option("--ablate", args->ablations,
+                  "With --capacity: KEY=VALUE set in every run, controller keys included (an "
+                  "ablation, e.g. controller.step_recovery.enabled=false; in capacity.json)");
   cmd->callback([args] { Run(*args); });
 }
 

@@ -290,6 +290,9 @@ CapacityResult RunCapacity(const CapacityConfig& config, const CapacityRunOption
   json.Key("tolerance_Ns").Value(config.tolerance);
   json.Key("direction_convention").Value("deg in W from +x (forward) towards +y (left)");
   json.Key("marks_Ns").Value(std::span<const double>(config.marks));
+  json.Key("ablations").BeginArray();
+  for (const std::string& a : config.ablations) json.Value(a);
+  json.EndArray();
   json.Key("curves").BeginArray();
   std::ostringstream dat;
   for (const CapacityCurve& curve : result.curves) {

@@ -34,6 +34,7 @@ struct CapacityConfig {
   std::string name;
   std::string base;                // resolved against the file's folder
   std::vector<std::string> set;    // fixed overrides of every run
+  std::vector<std::string> ablations;  // controller changes from `--ablate` (also in set)
   double timeout_s = 600.0;        // s of wall time per run
   double direction_step_deg = 15.0;
   double duration = 0.1;           // s
