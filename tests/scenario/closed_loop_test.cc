@@ -134,9 +134,10 @@ TEST(ClosedLoopTest, LogRowsAreTheGroundTruthOfTheirTick) {
   // 77 state, command, MPC, external-force and leg-momentum columns, 6 of the measured contact
   // moments, 5 of the ground plane and the feet's pitch, the MPC's friction coefficient, 16 of
   // the state the controller ran on (estimate, true trunk velocity, VIO, slip), plus 4 per
-  // joint, names from the model, and 9 of the payload (true and estimated mass and centre,
-  // the estimate's pick detection)
-  EXPECT_EQ(header.size(), 114u + 4u * static_cast<size_t>(robot.num_joints()));
+  // joint, names from the model, 2 of the stepping recovery, 8 of the payload the controller
+  // used and the plant's (mass, offset) and 8 of the online estimate (estimated mass and
+  // centre, the estimate's pick detection, the true centre in B)
+  EXPECT_EQ(header.size(), 123u + 4u * static_cast<size_t>(robot.num_joints()));
   EXPECT_EQ(header.front(), "t_s");
   for (int j = 0; j < robot.num_joints(); ++j) {
     const std::string& name = model::JointOf(robot, j).joint_name;
