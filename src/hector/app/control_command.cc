@@ -39,20 +39,6 @@ struct ControlArgs {
   int telemetry_decimation = 1;
 };
 
-void WriteTimingJson(const hw::LoopTimingStats& t, io::JsonWriter* json) {
-  json->BeginObject();
-  json->Key("ticks").Value(t.ticks);
-  json->Key("overruns").Value(t.overruns);
-  json->Key("missed_deadlines").Value(t.missed_deadlines);
-  json->Key("jitter_median_us").Value(t.jitter_median_us);
-  json->Key("jitter_p99_us").Value(t.jitter_p99_us);
-  json->Key("jitter_max_us").Value(t.jitter_max_us);
-  json->Key("lateness_median_us").Value(t.lateness_median_us);
-  json->Key("lateness_max_us").Value(t.lateness_max_us);
-  json->Key("sched_fifo").Value(t.sched_fifo);
-  json->Key("memory_locked").Value(t.memory_locked);
-  json->EndObject();
-}
 
 void Control(const ControlArgs& args) {
   scenario::LoadOptions load;
@@ -182,7 +168,7 @@ void Control(const ControlArgs& args) {
                  : std::string("fixture"));
   json.Key("wall_time_s").Value(wall);
   json.Key("loop_timing");
-  WriteTimingJson(timing, &json);
+  hw::WriteLoopTimingJson(timing, &json);
   json.Key("state_link");
   hw::WriteLinkStatsJson(robot.stats(), &json);
   json.Key("robot_status");

@@ -122,16 +122,8 @@ void RobotSim(const RobotSimArgs& args) {
   if (!args.lockstep) {
     // the robot's own 1 kHz loop: a late plant tick is a stale state for the controller
     const hw::LoopTimingStats timing = loop.Stats();
-    json.Key("loop_timing").BeginObject();
-    json.Key("ticks").Value(timing.ticks);
-    json.Key("overruns").Value(timing.overruns);
-    json.Key("missed_deadlines").Value(timing.missed_deadlines);
-    json.Key("jitter_median_us").Value(timing.jitter_median_us);
-    json.Key("jitter_p99_us").Value(timing.jitter_p99_us);
-    json.Key("jitter_max_us").Value(timing.jitter_max_us);
-    json.Key("sched_fifo").Value(timing.sched_fifo);
-    json.Key("memory_locked").Value(timing.memory_locked);
-    json.EndObject();
+    json.Key("loop_timing");
+    hw::WriteLoopTimingJson(timing, &json);
     if (!args.quiet) std::printf("  loop:    real-time factor %.2f, period jitter median %.1f us, p99 %.1f us, "
                 "max %.1f us; %lld overruns; SCHED_FIFO %s, mlockall %s\n",
                 result.realtime_factor, timing.jitter_median_us, timing.jitter_p99_us,

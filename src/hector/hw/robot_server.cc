@@ -5,6 +5,21 @@
 
 namespace hector::hw {
 
+void WriteLoopTimingJson(const LoopTimingStats& t, io::JsonWriter* json) {
+  json->BeginObject();
+  json->Key("ticks").Value(t.ticks);
+  json->Key("overruns").Value(t.overruns);
+  json->Key("missed_deadlines").Value(t.missed_deadlines);
+  json->Key("jitter_median_us").Value(t.jitter_median_us);
+  json->Key("jitter_p99_us").Value(t.jitter_p99_us);
+  json->Key("jitter_max_us").Value(t.jitter_max_us);
+  json->Key("lateness_median_us").Value(t.lateness_median_us);
+  json->Key("lateness_max_us").Value(t.lateness_max_us);
+  json->Key("sched_fifo").Value(t.sched_fifo);
+  json->Key("memory_locked").Value(t.memory_locked);
+  json->EndObject();
+}
+
 void WriteLinkStatsJson(const LinkStats& s, io::JsonWriter* json) {
   json->BeginObject();
   json->Key("received").Value(s.received);

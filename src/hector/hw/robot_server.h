@@ -17,6 +17,7 @@
 #include <cstdint>
 
 #include "hector/hw/robot_safety.h"
+#include "hector/hw/rt_loop.h"
 #include "hector/io/json_writer.h"
 #include "hector/hw/udp_link.h"
 #include "hector/scenario/closed_loop.h"
@@ -96,6 +97,9 @@ class RobotServer {
 /// Writes a link's packet counters as a JSON object (the metrics files of robot-sim, control
 /// and soak).
 void WriteLinkStatsJson(const LinkStats& stats, io::JsonWriter* json);
+/// Writes a real-time loop's timing statistics as a JSON object (control_metrics.json of
+/// `hector control`, link.json of `hector robot-sim`).
+void WriteLoopTimingJson(const LoopTimingStats& timing, io::JsonWriter* json);
 /// Writes the robot-side status counters as a JSON object.
 void WriteRobotStatusJson(const RobotStatus& status, io::JsonWriter* json);
 
