@@ -12,6 +12,7 @@
 #include "hector/control/yaw_frame.h"
 #include "hector/model/leg_motion.h"
 #include "hector/model/srbd_params.h"
+#include "hector/mpc/contact_constraints.h"
 #include "hector/mpc/reference.h"
 
 namespace hector::control {
@@ -385,7 +386,7 @@ void HectorController::PredictOverLatency(double t, mpc::StateVector* x0) const 
   mpc::SrbdStepInput si;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     si.stance[leg] = stance_[leg];
-    si.R_WF[leg] = legs_[leg].R_WE;
+    si.R_WF[leg] = mpc::SoleContactFrame(legs_[leg].R_WE, FootGroundNormal());
   }
   si.payload_held = payload_.held;
   si.payload_mass = payload_.mass;
@@ -495,8 +496,11 @@ void HectorController::UpdateMpc(double t_now) {
     // a late foot is planned at its foothold, not in the air
     const bool late = !stance_[leg] && phase_[leg].contact;
     p_now[leg] = late ? foothold_W_[leg] : legs_[leg].p_WE;
-    // a foot in the air lands on the estimated ground (reference.h keeps R_now's tilt)
-    R_now[leg] = stance_[leg] ? legs_[leg].R_WE : PlaneFrame(YawOf(legs_[leg].R_WE), foot_normal);
+    // a stance foot's constraints in its sole's contact frame (the sole's line on the
+    // estimated ground, not the foot's roll); a foot in the air lands on the estimated ground
+    // (reference.h keeps R_now's tilt)
+    R_now[leg] = stance_[leg] ? mpc::SoleContactFrame(legs_[leg].R_WE, foot_normal)
+                              : PlaneFrame(YawOf(legs_[leg].R_WE), foot_normal);
     if (stance_[leg]) {
       next[leg] = p_now[leg] + step_W;
       td_yaw[leg] = yaw + step_yaw;

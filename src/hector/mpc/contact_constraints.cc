@@ -11,6 +11,19 @@ double ContactLimits::mu_inscribed() const { return mu / std::sqrt(2.0); }
 
 bool FootIsFlat(const Mat3& R_WF) { return std::abs(R_WF(2, 2) - 1.0) < 1e-12; }
 
+Mat3 SoleContactFrame(const Mat3& R_WF, const Vec3& n_W) {
+  const Vec3 x = R_WF.col(0).normalized();
+  Vec3 z = n_W - n_W.dot(x) * x;
+  const double norm = z.norm();
+  if (!(norm > 1e-6 * n_W.norm())) return R_WF;
+  z /= norm;
+  Mat3 R;
+  R.col(0) = x;
+  R.col(1) = z.cross(x);
+  R.col(2) = z;
+  return R;
+}
+
 namespace {
 // Rows on the foot-frame wrench (F_f (3), M_f (3)): 11 inequality rows, SPEC section 5.
 // Row order: fx - mu'fz <= 0, fx + mu'fz >= 0, fy - mu'fz <= 0, fy + mu'fz >= 0,

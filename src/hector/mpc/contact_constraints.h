@@ -36,6 +36,17 @@ inline constexpr int kFootRowsSloped = 11;
 using FootRows = Eigen::Matrix<double, kFootRowsSloped, kFootInputs>;
 using FootRowBounds = Eigen::Matrix<double, kFootRowsSloped, 1>;
 
+/// The contact frame of a line foot (the frame the constraints above are written in): x along
+/// the sole (the foot's x axis, R_WF e_x), z the ground normal n_W made perpendicular to the
+/// sole, y = z x x. The sole is a capsule segment, so it rests on the ground along a line and
+/// its roll about that line says nothing about the ground: a leg spread sideways rolls the foot
+/// by its abduction angle while the sole still touches flat ground with normal e_z. Taking the
+/// roll from the foot frame instead tilted the friction pyramid by that angle and let the MPC
+/// ask a wide stance foot for lateral forces beyond the ground's friction (issue #14, wet
+/// grass). M about x is zero in both frames (same x), so the 5-input form is unchanged.
+/// n_W need not be unit; if it is (nearly) parallel to the sole, R_WF is returned.
+Mat3 SoleContactFrame(const Mat3& R_WF, const Vec3& n_W);
+
 /// True if the foot's sole normal is the world z axis (then F_f,z = F_W,z and the normal
 /// force bound is a simple bound on the variable F_z).
 bool FootIsFlat(const Mat3& R_WF);
