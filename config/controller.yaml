@@ -66,13 +66,15 @@ ground_plane:
   foot_gain: 1.0              # fraction of the ground tilt the swing foot lands with
 # friction estimate (control/friction_estimator.h): the MPC plans with mpc.mu until a stance
 # foot slides; each slip lowers its mu (x decrease, down to mu_min), then it recovers
-# Off by default: with it on, humanoid wet_grass crosses 8 of 10 layouts (4 of 10 off), but
-# a sole rotating onto the foot of the 18 deg ramp reads as a slip and both slope scenarios
-# fall (docs/terrain.md)
+# On since the contact constraints are written in the sole's contact frame (mpc/
+# contact_constraints.h SoleContactFrame), the slope under a stance sole bounds it from below,
+# and a slip must slide slip_distance: wet grass 10 layouts biped 9/10 and humanoid 9/10
+# (3/10 and 4/10 with it off before those changes), both 18 deg slopes pass (docs/terrain.md)
 friction:
-  use: false
+  use: true
   slip_speed: 0.2             # m/s, stance foot horizontal speed counted as slip
   slip_ticks: 5               # consecutive ticks above slip_speed
+  slip_distance: 0.02         # m slid in those ticks (ramp touchdown skids stop within 1.5 cm)
   settle_time: 0.03           # s in contact before a foot can slip (touchdown impact)
   decrease: 0.8               # factor on the estimate at each slip
   mu_min: 0.4                 # lowest estimate

@@ -60,8 +60,20 @@ TEST(FrictionEstimatorTest, TouchdownImpactsAndShortBlipsAreNoSlip) {
   // a blip shorter than slip_ticks
   LeftStance(&f, c.slip_ticks - 1, 1.0);
   LeftStance(&f, 100, 0.0);
+  // a skid that stops before slip_distance (a foot landing on a ramp's foot): 0.5 m/s for
+  // just under slip_distance, twice, with a stop between (each run counts on its own)
+  const int skid = static_cast<int>(c.slip_distance / (0.5 * kDt)) - 1;
+  ASSERT_GT(skid, c.slip_ticks);
+  LeftStance(&f, skid, 0.5);
+  LeftStance(&f, 10, 0.0);
+  LeftStance(&f, skid, 0.5);
+  LeftStance(&f, 100, 0.0);
   EXPECT_EQ(f.slips(), 0);
   EXPECT_NEAR(f.mu(), 0.6, 1e-12);
+  // the same skid two ticks longer is a slip
+  LeftStance(&f, skid + 2, 0.5);
+  EXPECT_EQ(f.slips(), 1);
+  EXPECT_LT(f.mu(), 0.6);
 }
 
 TEST(FrictionEstimatorTest, RecoversWithoutSlipsAndOffKeepsTheNominal) {
@@ -70,7 +82,7 @@ TEST(FrictionEstimatorTest, RecoversWithoutSlipsAndOffKeepsTheNominal) {
   FrictionEstimator f;
   f.Setup(c, 0.6);
   LeftStance(&f, 40, 0.0);
-  LeftStance(&f, 20, 0.5);
+  LeftStance(&f, 60, 0.5);  // 3 cm
   const double low = f.mu();
   ASSERT_LT(low, 0.6);
   // one recovery time constant later: 1 - 1/e of the way back

@@ -24,6 +24,7 @@ void FrictionEstimator::Reset() {
   mu_ = nominal_;
   in_contact_s_ = {0.0, 0.0};
   fast_ticks_ = {0, 0};
+  slid_m_ = {0.0, 0.0};
   slipped_this_stance_ = {false, false};
 }
 
@@ -39,6 +40,7 @@ void FrictionEstimator::Update(double dt, const std::array<bool, kNumLegs>& cont
     if (!contact[leg]) {
       in_contact_s_[leg] = 0.0;
       fast_ticks_[leg] = 0;
+      slid_m_[leg] = 0.0;
       slipped_this_stance_[leg] = false;
       continue;
     }
@@ -46,7 +48,9 @@ void FrictionEstimator::Update(double dt, const std::array<bool, kNumLegs>& cont
     const bool fast = in_contact_s_[leg] >= config_.settle_time &&
                       slip_speed[leg] > config_.slip_speed;
     fast_ticks_[leg] = fast ? fast_ticks_[leg] + 1 : 0;
-    if (fast_ticks_[leg] >= config_.slip_ticks && !slipped_this_stance_[leg]) {
+    slid_m_[leg] = fast ? slid_m_[leg] + slip_speed[leg] * dt : 0.0;
+    if (fast_ticks_[leg] >= config_.slip_ticks && slid_m_[leg] >= config_.slip_distance &&
+        !slipped_this_stance_[leg]) {
       slipped_this_stance_[leg] = true;
       slip = true;
     }

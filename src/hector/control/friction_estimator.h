@@ -1,7 +1,7 @@
 // Friction estimate from slipping stance feet (issue #14: wet grass, mu 0.4, walked blind).
 // The MPC's friction pyramid starts at the configured mu (mpc.mu, 0.6); a stance foot that
 // slides (in contact for at least settle_time, its horizontal speed above slip_speed for
-// slip_ticks consecutive ticks) is evidence of less friction: the estimate drops to
+// slip_ticks consecutive ticks and, in that run of ticks, over slip_distance) is evidence of less friction: the estimate drops to
 // max(mu_min, decrease * estimate), at most once per stance of each foot. Without slips it
 // recovers towards the configured mu with time constant recovery_time, so one slippery patch
 // does not make the robot timid for good. A robot walking on a slope of gradient g without
@@ -25,9 +25,13 @@ namespace hector::control {
 
 /// Friction estimate settings (config/controller.yaml, key friction).
 struct FrictionEstimatorConfig {
-  bool use = false;             // false: the MPC keeps mpc.mu (off by default: docs/terrain.md)
+  bool use = true;              // false: the MPC keeps mpc.mu
   double slip_speed = 0.2;      // m/s, stance foot horizontal speed counted as slip
   int slip_ticks = 5;           // consecutive ticks above slip_speed
+  // m, distance slid in those ticks: a foot touching down on a ramp skids up to ~1.5 cm and
+  // stops (40 ms at most, measured on the 18 deg slopes, mu 0.7); on wet grass (mu 0.4) the
+  // slides that precede falls run 1.5-9 cm over 50-140 ms (docs/terrain.md)
+  double slip_distance = 0.02;
   double settle_time = 0.03;    // s in contact before a foot can slip (touchdown impact)
   double decrease = 0.8;        // factor on the estimate at each slip
   double mu_min = 0.4;          // lowest estimate
@@ -40,6 +44,8 @@ struct FrictionEstimatorConfig {
     a->Visit("slip_speed", &slip_speed, "stance foot speed counted as slip [m/s]",
              Range{0.01, 10});
     a->Visit("slip_ticks", &slip_ticks, "consecutive ticks of slip speed", Range{1, 1000});
+    a->Visit("slip_distance", &slip_distance,
+             "distance slid in those consecutive ticks counted as a slip [m]", Range{0, 1});
     a->Visit("settle_time", &settle_time, "time in contact before a foot can slip [s]",
              Range{0, 1});
     a->Visit("decrease", &decrease, "factor on the estimate at each slip", Range{0.1, 1});
@@ -78,6 +84,7 @@ class FrictionEstimator {
   int slips_ = 0;
   std::array<double, kNumLegs> in_contact_s_{};
   std::array<int, kNumLegs> fast_ticks_{};
+  std::array<double, kNumLegs> slid_m_{};  // distance slid in the current run of fast ticks
   std::array<bool, kNumLegs> slipped_this_stance_{};
 };
 

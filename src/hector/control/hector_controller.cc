@@ -357,7 +357,16 @@ bool HectorController::UpdateContacts(double t) {
     slip_speed[leg] = SoleSlipSpeed(obs[leg].v_WF, w_WF, legs_[leg].R_WE, model_.toe_length,
                                     model_.heel_length);
   }
-  friction_.Update(control_period_, contact, slip_speed, ground_.plane().gradient.norm());
+  // the slope the robot stands on: the estimated plane's, or steeper under a stance sole (the
+  // plane lags at the top and foot of a ramp while a sole already lies on it)
+  double slope = ground_.plane().gradient.norm();
+  const Vec3 ground_normal = FootGroundNormal();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (!contact[leg]) continue;
+    const double nz = mpc::SoleContactFrame(legs_[leg].R_WE, ground_normal)(2, 2);
+    if (nz > 0.1) slope = std::max(slope, std::sqrt(std::max(1.0 - nz * nz, 0.0)) / nz);
+  }
+  friction_.Update(control_period_, contact, slip_speed, slope);
   bool changed = false;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     liftoff_[leg] = contacts_[leg].liftoff;
