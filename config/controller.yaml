@@ -82,7 +82,11 @@ friction:
 # stepping recovery (control/step_recovery.h): standing, a capture point (p + v / omega) more
 # than `margin` outside the stance feet's support polygon starts stepping in place, first with
 # the leg on the capture point's side; stepping ends once the CoM is slower than settle_speed
-# with its capture point within settle_radius of the feet's midpoint for settle_time
+# with its capture point within settle_radius of the feet's midpoint for settle_time.
+# Recovery steps reach wider than walking's 0.40 m (gains.swing.max_step_width): laterally to
+# max_step_width from the stance foot, which the hip-roll range (+-30 deg) truncates at about
+# 0.6 m (both hip rolls at their limits at touchdown), and at most max_step_length from it in
+# total (a diagonal step backward of 0.64 m folded the stance leg: trunk height fall)
 step_recovery:
   enabled: true
   margin: 0.01                # m
@@ -90,6 +94,8 @@ step_recovery:
   settle_radius: 0.06         # m
   settle_time: 0.4            # s
   min_duration: 0.6           # s
+  max_step_width: 0.7         # m
+  max_step_length: 0.65       # m
 # online payload estimate (control/payload_estimator.h): the held mass and its CoM from the
 # arm joint torques (each arm's static balance, least squares over both hands with
 # exponential forgetting); used by the controller with the scenario's

@@ -672,6 +672,11 @@ void HectorController::CommandLegs(double t, JointVector* tau) {
       in.p_WC = p_WC_;
       in.p_WS = legs_[other].p_WE;
       in.step_duration = 0.5 * (phase.stance_duration + phase.swing_duration);
+      if (recovery_.stepping()) {
+        // recovery steps reach wider than walking's (step_recovery.h)
+        in.max_step_width = recovery_.config().max_step_width;
+        in.max_step_length = recovery_.config().max_step_length;
+      }
       SwingOutput out;
       swing_[leg]->Compute(in, &out);
       tau_leg = out.tau;

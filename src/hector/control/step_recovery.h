@@ -28,6 +28,10 @@ struct StepRecoveryConfig {
   double settle_radius = 0.06;   // m, capture point this close to the feet's midpoint
   double settle_time = 0.4;      // s, both conditions held this long end the stepping
   double min_duration = 0.6;     // s, stepping lasts at least this long
+  // the recovery steps' lateral foothold limit from the stance foot (walking keeps
+  // gains.swing.max_step_width) and their length limit from it (<= 0: none)
+  double max_step_width = 0.7;   // m
+  double max_step_length = 0.65; // m
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -43,6 +47,12 @@ struct StepRecoveryConfig {
     a->Visit("settle_time", &settle_time, "time both settle conditions hold to stop [s]",
              Range{0.0, 10.0});
     a->Visit("min_duration", &min_duration, "shortest stepping recovery [s]", Range{0.0, 10.0});
+    a->Visit("max_step_width", &max_step_width,
+             "lateral foothold limit of recovery steps from the stance foot [m]",
+             Range{0.0, 2.0});
+    a->Visit("max_step_length", &max_step_length,
+             "length limit of recovery steps from the stance foot [m] (<= 0: none)",
+             Range{-1.0, 2.0});
   }
 };
 

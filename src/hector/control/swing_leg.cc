@@ -136,8 +136,14 @@ Vec3 CaptureFoothold(const SwingConfig& config, int leg, const Vec2& hip_offset_
   // lateral limits in the touchdown yaw frame: from the stance foot, and the centre line
   const Vec2 c_now = in.p_WC.head<2>();
   Vec2 from_stance = td_frame.ToYaw(p_xy - in.p_WS.head<2>());
-  from_stance.y() = side * std::clamp(side * from_stance.y(), config.min_step_width,
-                                      config.max_step_width);
+  double max_width = in.max_step_width >= 0.0 ? in.max_step_width : config.max_step_width;
+  if (in.max_step_length > 0.0) {
+    const double dx = from_stance.x();
+    const double rest = in.max_step_length * in.max_step_length - dx * dx;
+    max_width = std::min(max_width, std::sqrt(std::max(rest, 0.0)));
+  }
+  max_width = std::max(max_width, config.min_step_width);
+  from_stance.y() = side * std::clamp(side * from_stance.y(), config.min_step_width, max_width);
   p_xy = in.p_WS.head<2>() + td_frame.ToWorld(from_stance);
   Vec2 from_trunk = td_frame.ToYaw(p_xy - c_now);
   if (side * from_trunk.y() < config.min_foot_width) {
@@ -195,6 +201,8 @@ void SwingLeg::Compute(const SwingInput& in, SwingOutput* out) {
   fh.p_WC = in.p_WC;
   fh.p_WS = in.p_WS;
   fh.step_duration = in.step_duration;
+  fh.max_step_width = in.max_step_width;
+  fh.max_step_length = in.max_step_length;
   out->foothold_W = config_.lip_foothold ? CaptureFoothold(config_, leg_, hip_offset_Y_, fh)
                                          : RaibertFoothold(config_, leg_, hip_offset_Y_, fh);
   if (in.ground != nullptr) {

@@ -121,6 +121,10 @@ struct FootholdInput {
   Vec3 p_WC = Vec3::Zero();        // m, CoM
   Vec3 p_WS = Vec3::Zero();        // m, the other (stance) foot
   double step_duration = 0.2;      // s, touchdown to the other leg's next touchdown
+  // stepping recovery only (step_recovery.h): the lateral foothold limit from the stance foot
+  // (< 0: config max_step_width) and the step length limit from it (<= 0: none)
+  double max_step_width = -1.0;    // m
+  double max_step_length = -1.0;   // m
 };
 
 /// Raibert foothold in W for a hip at hip_offset_Y (x, y in the yaw frame, incl. the extra
@@ -138,7 +142,9 @@ Vec3 RaibertFoothold(const SwingConfig& config, int leg, const Vec2& hip_offset_
 /// speed of the periodic in-place orbit at touchdown, and K = coth(omega T) / omega (the
 /// deadbeat gain of the LIP step-to-step map) unless lip_velocity_gain > 0. The foothold's
 /// lateral distance from the stance foot is kept in [min_step_width, max_step_width] on the
-/// leg's own side, and at least min_foot_width from the trunk's centre line.
+/// leg's own side (in.max_step_width instead when >= 0; with in.max_step_length > 0 also at
+/// most sqrt(max_step_length^2 - dx^2), dx the forward distance from the stance foot, but not
+/// below min_step_width), and at least min_foot_width from the trunk's centre line.
 Vec3 CaptureFoothold(const SwingConfig& config, int leg, const Vec2& hip_offset_Y,
                      const FootholdInput& in);
 
@@ -183,6 +189,8 @@ struct SwingInput {
   Vec3 p_WS = Vec3::Zero();      // m, the stance foot (CaptureFoothold)
   double step_duration = 0.2;    // s, touchdown to the other leg's next touchdown
   double late_s = 0.0;           // s, time since the scheduled touchdown without contact
+  double max_step_width = -1.0;  // m, FootholdInput::max_step_width (stepping recovery)
+  double max_step_length = -1.0; // m, FootholdInput::max_step_length (stepping recovery)
 };
 
 /// Results of one tick.
