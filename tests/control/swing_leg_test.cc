@@ -210,6 +210,36 @@ TEST(CaptureFootholdTest, StepsOutwardWithTheLateralVelocityAndNeverCrosses) {
   EXPECT_LE(CaptureFoothold(c, kRight, Vec2(0.0, -0.09), in).y(), 0.09 - c.min_step_width);
 }
 
+TEST(CaptureFootholdTest, RecoveryLimitsWidenTheStepAndBoundItsLength) {
+  SwingConfig c;
+  FootholdInput in = CaptureInput();
+  in.v_W = Vec3(0.0, 1.5, 0.0);  // far outward: the walking limit binds
+  const Vec2 hip(0.0, 0.09);
+  const double walking = CaptureFoothold(c, kLeft, hip, in).y() - in.p_WS.y();
+  EXPECT_NEAR(walking, c.max_step_width, 1e-12);
+  // the recovery's own lateral limit
+  in.max_step_width = 0.7;
+  const Vec3 wide = CaptureFoothold(c, kLeft, hip, in);
+  EXPECT_GT(wide.y() - in.p_WS.y(), c.max_step_width + 0.1);
+  EXPECT_LE(wide.y() - in.p_WS.y(), 0.7 + 1e-12);
+  // a length limit: lateral <= sqrt(L^2 - dx^2) with the forward distance dx from the stance foot
+  in.max_step_length = 0.5;
+  in.v_W = Vec3(-1.0, 1.5, 0.0);
+  const Vec3 diag = CaptureFoothold(c, kLeft, hip, in);
+  const Vec2 d = diag.head<2>() - in.p_WS.head<2>();
+  EXPECT_LT(d.x(), -0.1);
+  EXPECT_NEAR(d.norm(), 0.5, 1e-9);
+  // never below min_step_width, even when the forward distance alone exceeds the length (CoM
+  // over the stance foot, so that the centre-line distance min_foot_width does not bind)
+  in.max_step_length = 0.05;
+  in.p_WC.y() = in.p_WS.y();
+  EXPECT_NEAR(CaptureFoothold(c, kLeft, hip, in).y() - in.p_WS.y(), c.min_step_width, 1e-12);
+  // no limit given (the defaults): the walking width
+  FootholdInput walk = CaptureInput();
+  walk.v_W = Vec3(-1.0, 1.5, 0.0);
+  EXPECT_NEAR(CaptureFoothold(c, kLeft, hip, walk).y() - walk.p_WS.y(), c.max_step_width, 1e-12);
+}
+
 TEST(CaptureFootholdTest, ForwardSpeedLandsAheadOfTheCom) {
   SwingConfig c;
   FootholdInput in = CaptureInput();

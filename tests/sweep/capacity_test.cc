@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "hector/common/error.h"
 #include "hector/scenario/runner.h"
@@ -113,6 +115,95 @@ TEST(SweepFilesTest, EverySweepAndCapacityFileOfTheRepositoryLoads) {
   }
   EXPECT_GE(sweeps, 5);
   EXPECT_GE(capacities, 2);
+}
+
+// one standing curve of four directions with the given capacities
+std::vector<CapacityCurve> FourDirections(const std::vector<double>& capacity) {
+  CapacityCurve c;
+  c.label = "standing";
+  for (std::size_t i = 0; i < capacity.size(); ++i) {
+    CapacityPoint p;
+    p.direction_deg = 90.0 * static_cast<double>(i);
+    p.survived = capacity[i];
+    p.failed = capacity[i] + 0.375;
+    p.censored = capacity[i] >= 24.0;
+    p.runs = 6;
+    c.points.push_back(p);
+  }
+  return {c};
+}
+
+TEST(CapacityTest, OverlayReadsTheFoldersBackAndPlotsEveryCurve) {
+  test::TempDir dir("capacity_overlay");
+  CapacityConfig c;
+  c.name = "cap";
+  c.base = "push.yaml";
+  c.start = 2.0;
+  c.duration = 0.1;
+  c.impulse_max = 24.0;
+  c.tolerance = 0.5;
+  c.marks = {3.0, 4.0};
+  const std::filesystem::path step = dir.path() / "step", stance = dir.path() / "stance";
+  std::filesystem::create_directories(step);
+  std::filesystem::create_directories(stance);
+  WriteCapacityJson(c, FourDirections({16.5, 24.0, 12.0, 11.25}), (step / "capacity.json").string());
+  c.ablations = {"controller.step_recovery.enabled=false"};
+  WriteCapacityJson(c, FourDirections({6.375, 6.0, 3.375, 6.375}),
+                    (stance / "capacity.json").string());
+  // read back as written
+  const CapacityRecord r = ReadCapacityJson(stance.string());
+  EXPECT_EQ(r.config.name, "cap");
+  EXPECT_DOUBLE_EQ(r.config.duration, 0.1);
+  ASSERT_EQ(r.config.ablations.size(), 1u);
+  ASSERT_EQ(r.curves.size(), 1u);
+  ASSERT_EQ(r.curves[0].points.size(), 4u);
+  EXPECT_DOUBLE_EQ(r.curves[0].points[2].direction_deg, 180.0);
+  EXPECT_DOUBLE_EQ(r.curves[0].points[2].capacity(), 3.375);
+  EXPECT_DOUBLE_EQ(r.curves[0].points[2].failed, 3.75);
+  EXPECT_TRUE(ReadCapacityJson(step.string()).curves[0].points[1].censored);
+
+  const std::filesystem::path out = dir.path() / "overlay";
+  const CapacityResult o =
+      PlotCapacityOverlay({step.string(), stance.string()}, {}, out.string());
+  ASSERT_EQ(o.curves.size(), 2u);
+  EXPECT_EQ(o.curves[0].label, "as configured");
+  EXPECT_EQ(o.curves[1].label, "controller.step_recovery.enabled=false");
+  EXPECT_DOUBLE_EQ(o.curves[1].points[0].capacity(), 6.375);
+  std::ifstream gp(out / "capacity_overlay.gp");
+  const std::string script((std::istreambuf_iterator<char>(gp)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(script, HasSubstr("'capacity_overlay.dat' index 0"));
+  EXPECT_THAT(script, HasSubstr("'capacity_overlay.dat' index 1"));
+  EXPECT_THAT(script, HasSubstr("set output 'capacity_overlay.png'"));
+  std::ifstream dat(out / "capacity_overlay.dat");
+  const std::string data((std::istreambuf_iterator<char>(dat)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(data, HasSubstr("180 12 12.375\n"));
+  EXPECT_THAT(data, HasSubstr("180 3.375 3.75\n"));
+  EXPECT_THAT(data, HasSubstr("360 6.375 6.75\n"));  // closed
+  // setup.sh installs gnuplot: the plot is drawn
+  EXPECT_TRUE(std::filesystem::is_regular_file(out / "capacity_overlay.png")) << o.plot_error;
+  // labels given
+  EXPECT_EQ(PlotCapacityOverlay({step.string(), stance.string()}, {"stepping", "stance"},
+                                out.string())
+                .curves[1]
+                .label,
+            "stance");
+  // bad input
+  auto error = [&](const std::vector<std::string>& dirs, const std::vector<std::string>& labels) {
+    try {
+      PlotCapacityOverlay(dirs, labels, out.string());
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    ADD_FAILURE();
+    return std::string();
+  };
+  EXPECT_THAT(error({step.string()}, {}), HasSubstr("at least two"));
+  EXPECT_THAT(error({step.string(), stance.string()}, {"a"}), HasSubstr("one label per folder"));
+  EXPECT_THAT(error({step.string(), (dir.path() / "none").string()}, {}), HasSubstr("missing"));
+  const std::filesystem::path few = dir.path() / "few";
+  std::filesystem::create_directories(few);
+  WriteCapacityJson(c, FourDirections({1.0, 2.0}), (few / "capacity.json").string());
+  EXPECT_THAT(error({step.string(), few.string()}, {}), HasSubstr("other directions"));
 }
 
 TEST(CapacityTest, BadCapacityFilesNameTheKey) {

@@ -29,6 +29,7 @@ struct SweepArgs {
   bool keep_runs = false;
   bool quiet = false;
   std::vector<std::string> ablations;  // --ablate KEY=VALUE: controller changes of every run
+  std::vector<std::string> labels;     // --label: curve names of `sweep overlay`
 };
 
 int Jobs(const SweepArgs& args) {
@@ -119,12 +120,45 @@ void RunCapacity(const SweepArgs& args) {
   SetExitCode(result.plot_path.empty() ? 1 : 0);
 }
 
+// `sweep overlay DIR... --out DIR`: the capacity curves of several folders in one polar plot,
+// and per direction each curve's capacity with its ratio to the first folder's
+void Overlay(const SweepArgs& args) {
+  const std::vector<std::string> dirs(args.inputs.begin() + 1, args.inputs.end());
+  const sweep::CapacityResult r = sweep::PlotCapacityOverlay(dirs, args.labels, args.out_dir);
+  std::printf("direction_deg");
+  for (const sweep::CapacityCurve& c : r.curves) std::printf(" | %s", c.label.c_str());
+  std::printf("\n");
+  const std::vector<sweep::CapacityPoint>& first = r.curves.front().points;
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    std::printf("%g", first[i].direction_deg);
+    for (std::size_t c = 0; c < r.curves.size(); ++c) {
+      const sweep::CapacityPoint& p = r.curves[c].points[i];
+      std::printf(" | %s%.2f", p.censored ? ">=" : "", p.capacity());
+      if (c > 0 && first[i].capacity() > 0.0) {
+        std::printf(" (x%.2f)", p.capacity() / first[i].capacity());
+      }
+    }
+    std::printf("\n");
+  }
+  if (!r.plot_path.empty()) {
+    std::printf("  plot: %s\n", r.plot_path.c_str());
+  } else {
+    std::printf("  plot failed: %s\n", r.plot_error.c_str());
+  }
+  std::fflush(stdout);
+  SetExitCode(r.plot_path.empty() ? 1 : 0);
+}
+
 void Run(const SweepArgs& args) {
   if (!args.capacity.empty()) {
     RunCapacity(args);
     return;
   }
   RequireOut(args);
+  if (!args.inputs.empty() && args.inputs.front() == "overlay") {
+    Overlay(args);
+    return;
+  }
   if (!args.inputs.empty() && args.inputs.front() == "merge") {
     const std::vector<std::string> dirs(args.inputs.begin() + 1, args.inputs.end());
     Finish(sweep::MergeSweeps(dirs, args.out_dir), args);
@@ -165,8 +199,9 @@ void AddSweepCommand(CLI::App* app) {
   CLI::App* cmd = app->add_subcommand(
       "sweep", "Randomized trials of a base scenario over worker processes: success rates "
                "with 95 % Wilson intervals (docs/sweeps.md); `sweep merge DIR... --out DIR` "
-               "combines shards; --capacity finds the largest push per direction");
-  cmd->add_option("inputs", args->inputs, "SWEEP.yaml, or: merge DIR...");
+               "combines shards; --capacity finds the largest push per direction; `sweep overlay "
+               "DIR... --out DIR` draws several capacity folders in one polar plot");
+  cmd->add_option("inputs", args->inputs, "SWEEP.yaml, or: merge DIR..., or: overlay DIR...");
   cmd->add_option("--out", args->out_dir, "Output folder")->required();
   cmd->add_option("--jobs", args->jobs, "Worker processes at a time (default: nproc)");
   cmd->add_option("--shard", args->shard, "Run only the trials K with K % N == I (I/N)");
@@ -182,6 +217,9 @@ void AddSweepCommand(CLI::App* app) {
   cmd->add_option("--ablate", args->ablations,
                   "With --capacity: KEY=VALUE set in every run, controller keys included (an "
                   "ablation, e.g. controller.step_recovery.enabled=false; in capacity.json)");
+  cmd->add_option("--label", args->labels,
+                  "With overlay: the curve name of each folder, in order (default: its "
+                  "ablations)");
   cmd->callback([args] { Run(*args); });
 }
 

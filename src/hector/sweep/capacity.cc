@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -177,7 +178,8 @@ void RecordProbe(double impulse, bool survived, const CapacityConfig& config,
 }
 
 std::string CapacityPlotScript(const CapacityConfig& config,
-                               const std::vector<CapacityCurve>& curves) {
+                               const std::vector<CapacityCurve>& curves,
+                               const std::string& stem) {
   double r_max = 0.0;
   for (const CapacityCurve& c : curves) {
     for (const CapacityPoint& p : c.points) r_max = std::max(r_max, p.failed);
@@ -187,7 +189,7 @@ std::string CapacityPlotScript(const CapacityConfig& config,
   std::ostringstream s;
   s << "hector_terminal = strstrt(GPVAL_TERMINALS, \"pngcairo\") > 0 ? \"pngcairo\" : \"png\"\n"
     << "eval sprintf(\"set terminal %s size 900,900\", hector_terminal)\n"
-    << "set output 'capacity.png'\n"
+    << "set output '" << stem << ".png'\n"
     << "set title \"" << config.name << ": largest " << io::JsonWriter::FormatNumber(config.duration)
     << " s push impulse survived [N s] per direction\\n(0 deg = +x forward, 90 deg = +y "
        "left; bisection tolerance "
@@ -200,8 +202,8 @@ std::string CapacityPlotScript(const CapacityConfig& config,
     << "set samples 361\n";
   s << "plot ";
   for (std::size_t i = 0; i < curves.size(); ++i) {
-    s << "'capacity.dat' index " << i << " using 1:2 with linespoints lw 2 pt 7 ps 0.8 title '"
-      << curves[i].label << "', ";
+    s << "'" << stem << ".dat' index " << i << " using 1:2 with linespoints lw 2 pt 7 ps 0.8 title '"
+      << curves[i].label << "' noenhanced, ";
   }
   for (double m : config.marks) {
     s << io::JsonWriter::FormatNumber(m) << " with lines dt 2 lw 1.5 lc rgb 'gray30' title 'SPEC "
@@ -281,6 +283,21 @@ CapacityResult RunCapacity(const CapacityConfig& config, const CapacityRunOption
   }
   fs::remove_all(out / "runs", ec);
   // capacity.json and capacity.dat
+  result.json_path = (out / "capacity.json").string();
+  WriteCapacityJson(config, result.curves, result.json_path);
+  std::ofstream(out / "capacity.dat") << CapacityData(result.curves);
+  std::ofstream(out / "capacity.gp") << CapacityPlotScript(config, result.curves);
+  const io::ProcessResult gnuplot = io::RunProcess({"gnuplot", "capacity.gp"}, out.string());
+  if (gnuplot.exit_status == 0 && fs::is_regular_file(out / "capacity.png")) {
+    result.plot_path = (out / "capacity.png").string();
+  } else {
+    result.plot_error = "gnuplot failed: " + gnuplot.output;
+  }
+  return result;
+}
+
+void WriteCapacityJson(const CapacityConfig& config, const std::vector<CapacityCurve>& curves,
+                       const std::string& path) {
   io::JsonWriter json;
   json.BeginObject();
   json.Key("name").Value(config.name);
@@ -294,8 +311,7 @@ CapacityResult RunCapacity(const CapacityConfig& config, const CapacityRunOption
   for (const std::string& a : config.ablations) json.Value(a);
   json.EndArray();
   json.Key("curves").BeginArray();
-  std::ostringstream dat;
-  for (const CapacityCurve& curve : result.curves) {
+  for (const CapacityCurve& curve : curves) {
     json.BeginObject();
     json.Key("label").Value(curve.label);
     if (curve.phase) {
@@ -305,7 +321,6 @@ CapacityResult RunCapacity(const CapacityConfig& config, const CapacityRunOption
       json.Key("push_start_s").Value(*config.start);
     }
     json.Key("points").BeginArray();
-    dat << "# " << curve.label << ": direction_deg capacity_Ns failed_Ns\n";
     for (const CapacityPoint& p : curve.points) {
       json.BeginObject();
       json.Key("direction_deg").Value(p.direction_deg);
@@ -314,6 +329,20 @@ CapacityResult RunCapacity(const CapacityConfig& config, const CapacityRunOption
       json.Key("censored").Value(p.censored);
       json.Key("runs").Value(p.runs);
       json.EndObject();
+    }
+    json.EndArray();
+    json.EndObject();
+  }
+  json.EndArray();
+  json.EndObject();
+  json.WriteFile(path);
+}
+
+std::string CapacityData(const std::vector<CapacityCurve>& curves) {
+  std::ostringstream dat;
+  for (const CapacityCurve& curve : curves) {
+    dat << "# " << curve.label << ": direction_deg capacity_Ns failed_Ns\n";
+    for (const CapacityPoint& p : curve.points) {
       dat << Fmt(p.direction_deg) << " " << Fmt(p.capacity()) << " " << Fmt(p.failed) << "\n";
     }
     // close the curve
@@ -323,18 +352,127 @@ CapacityResult RunCapacity(const CapacityConfig& config, const CapacityRunOption
           << "\n";
     }
     dat << "\n\n";
-    json.EndArray();
-    json.EndObject();
   }
-  json.EndArray();
-  json.EndObject();
-  result.json_path = (out / "capacity.json").string();
-  json.WriteFile(result.json_path);
-  std::ofstream(out / "capacity.dat") << dat.str();
-  std::ofstream(out / "capacity.gp") << CapacityPlotScript(config, result.curves);
-  const io::ProcessResult gnuplot = io::RunProcess({"gnuplot", "capacity.gp"}, out.string());
-  if (gnuplot.exit_status == 0 && fs::is_regular_file(out / "capacity.png")) {
-    result.plot_path = (out / "capacity.png").string();
+  return dat.str();
+}
+
+CapacityRecord ReadCapacityJson(const std::string& dir) {
+  const std::string path = (fs::path(dir) / "capacity.json").string();
+  if (!fs::is_regular_file(path)) {
+    throw ConfigError(path, 0, "capacity.json", "missing (not a capacity folder)");
+  }
+  const YAML::Node root = io::ParseYamlFile(path);
+  ReadContext ctx;
+  ctx.file = path;
+  const auto need = [&](const YAML::Node& node, const std::string& key) {
+    const YAML::Node v = node[key];
+    if (!v) Fail(ctx, node, 0, key, "missing");
+    return v;
+  };
+  CapacityRecord r;
+  r.config.file = path;
+  const YAML::Node name = need(root, "name");
+  if (!name.IsScalar()) Fail(ctx, name, 0, "name", "expected a string");
+  r.config.name = name.Scalar();
+  r.config.duration = Number(need(root, "push_duration_s"), "push_duration_s", 1e-6, 1e6, ctx);
+  r.config.impulse_max = Number(need(root, "impulse_max_Ns"), "impulse_max_Ns", 0.0, 1e9, ctx);
+  r.config.tolerance = Number(need(root, "tolerance_Ns"), "tolerance_Ns", 0.0, 1e9, ctx);
+  r.config.marks = Numbers(need(root, "marks_Ns"), "marks_Ns", 0.0, 1e9, ctx);
+  const YAML::Node ablations = need(root, "ablations");
+  if (!ablations.IsSequence()) Fail(ctx, ablations, 0, "ablations", "expected a list");
+  for (std::size_t i = 0; i < ablations.size(); ++i) {
+    r.config.ablations.push_back(ablations[i].Scalar());
+  }
+  const YAML::Node curves = need(root, "curves");
+  if (!curves.IsSequence() || curves.size() == 0) {
+    Fail(ctx, curves, 0, "curves", "expected a non-empty list");
+  }
+  for (std::size_t c = 0; c < curves.size(); ++c) {
+    const std::string key = "curves[" + std::to_string(c) + "]";
+    CapacityCurve curve;
+    const YAML::Node label = need(curves[c], "label");
+    curve.label = label.Scalar();
+    if (curves[c]["phase"]) {
+      curve.phase = Number(curves[c]["phase"], key + ".phase", 0.0, 1.0, ctx);
+    }
+    const YAML::Node points = need(curves[c], "points");
+    if (!points.IsSequence()) Fail(ctx, points, 0, key + ".points", "expected a list");
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const std::string pk = key + ".points[" + std::to_string(i) + "]";
+      CapacityPoint p;
+      p.direction_deg =
+          Number(need(points[i], "direction_deg"), pk + ".direction_deg", -360.0, 720.0, ctx);
+      p.survived = Number(need(points[i], "capacity_Ns"), pk + ".capacity_Ns", 0.0, 1e9, ctx);
+      p.failed = Number(need(points[i], "failed_Ns"), pk + ".failed_Ns", 0.0, 1e9, ctx);
+      p.censored = need(points[i], "censored").as<bool>(false);
+      p.runs = static_cast<int>(Number(need(points[i], "runs"), pk + ".runs", 0.0, 1e9, ctx));
+      curve.points.push_back(p);
+    }
+    r.curves.push_back(curve);
+  }
+  return r;
+}
+
+CapacityResult PlotCapacityOverlay(const std::vector<std::string>& dirs,
+                                   const std::vector<std::string>& labels,
+                                   const std::string& out_dir) {
+  if (dirs.size() < 2) throw ConfigError("", 0, "overlay", "give at least two capacity folders");
+  if (!labels.empty() && labels.size() != dirs.size()) {
+    throw ConfigError("", 0, "--label",
+                      "give one label per folder (" + std::to_string(dirs.size()) + "), got " +
+                          std::to_string(labels.size()));
+  }
+  CapacityResult result;
+  CapacityConfig plot;
+  for (std::size_t k = 0; k < dirs.size(); ++k) {
+    const CapacityRecord r = ReadCapacityJson(dirs[k]);
+    if (k == 0) {
+      plot = r.config;
+    } else {
+      if (r.config.duration != plot.duration) {
+        throw ConfigError(r.config.file, 0, "push_duration_s",
+                          "differs from " + plot.file + "'s: the curves are not comparable");
+      }
+      for (double m : r.config.marks) {
+        if (std::find(plot.marks.begin(), plot.marks.end(), m) == plot.marks.end()) {
+          plot.marks.push_back(m);
+        }
+      }
+      plot.tolerance = std::max(plot.tolerance, r.config.tolerance);
+    }
+    std::string base = labels.empty() ? std::string() : labels[k];
+    if (base.empty()) {
+      for (const std::string& a : r.config.ablations) base += (base.empty() ? "" : ", ") + a;
+      if (base.empty()) base = "as configured";
+    }
+    for (CapacityCurve curve : r.curves) {
+      const std::vector<CapacityCurve>& first = result.curves;
+      if (!first.empty() && curve.points.size() != first.front().points.size()) {
+        throw ConfigError(r.config.file, 0, "curves",
+                          "other directions than " + dirs.front() + "'s");
+      }
+      for (std::size_t i = 0; !first.empty() && i < curve.points.size(); ++i) {
+        if (std::abs(curve.points[i].direction_deg - first.front().points[i].direction_deg) >
+            1e-9) {
+          throw ConfigError(r.config.file, 0, "curves",
+                            "other directions than " + dirs.front() + "'s");
+        }
+      }
+      curve.label = r.curves.size() > 1 ? base + ", " + curve.label : base;
+      result.curves.push_back(curve);
+    }
+  }
+  const fs::path out(out_dir);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw ConfigError(out_dir, 0, "--out", "cannot create: " + ec.message());
+  std::ofstream(out / "capacity_overlay.dat") << CapacityData(result.curves);
+  std::ofstream(out / "capacity_overlay.gp")
+      << CapacityPlotScript(plot, result.curves, "capacity_overlay");
+  const io::ProcessResult gnuplot =
+      io::RunProcess({"gnuplot", "capacity_overlay.gp"}, out.string());
+  if (gnuplot.exit_status == 0 && fs::is_regular_file(out / "capacity_overlay.png")) {
+    result.plot_path = (out / "capacity_overlay.png").string();
   } else {
     result.plot_error = "gnuplot failed: " + gnuplot.output;
   }

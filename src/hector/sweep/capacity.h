@@ -16,7 +16,8 @@
 //   tolerance: 0.5         # N s, the bracket is narrowed until hi - lo <= tolerance
 //   marks: [3, 4]          # N s, circles in the plot (SPEC section 10's pushes)
 //
-// Writes DIR/capacity.json, DIR/capacity.dat and DIR/capacity.png (gnuplot polar plot).
+// Writes DIR/capacity.json, DIR/capacity.dat and DIR/capacity.png (gnuplot polar plot);
+// PlotCapacityOverlay draws the curves of several such folders in one polar plot.
 #pragma once
 
 #include <functional>
@@ -101,8 +102,38 @@ struct CapacityResult {
 /// Runs the bisections and writes capacity.json, capacity.dat and the polar plot.
 CapacityResult RunCapacity(const CapacityConfig& config, const CapacityRunOptions& options);
 
-/// The gnuplot script of the polar plot of curves (data in capacity.dat, output capacity.png).
+/// The gnuplot script of the polar plot of curves (data in STEM.dat, output STEM.png).
 std::string CapacityPlotScript(const CapacityConfig& config,
-                               const std::vector<CapacityCurve>& curves);
+                               const std::vector<CapacityCurve>& curves,
+                               const std::string& stem = "capacity");
+
+/// The curves as gnuplot data: one block per curve (direction_deg capacity_Ns failed_Ns, the
+/// first direction repeated at +360 deg to close the curve), blocks two blank lines apart.
+std::string CapacityData(const std::vector<CapacityCurve>& curves);
+
+/// Writes capacity.json of the curves to path (the config's name, push, bracket, marks and
+/// ablations, and each point's bracket).
+void WriteCapacityJson(const CapacityConfig& config, const std::vector<CapacityCurve>& curves,
+                       const std::string& path);
+
+/// A capacity folder read back from its capacity.json.
+struct CapacityRecord {
+  CapacityConfig config;               // name, duration, impulse_max, tolerance, marks, ablations
+  std::vector<CapacityCurve> curves;
+};
+
+/// Reads DIR/capacity.json (as RunCapacity writes it); ConfigError naming the file, the key
+/// and the reason.
+CapacityRecord ReadCapacityJson(const std::string& dir);
+
+/// One polar plot of the curves of several capacity folders (`hector sweep overlay DIR...
+/// --out DIR`, e.g. with and without stepping): writes OUT/capacity_overlay.dat, .gp and
+/// .png. The curves of folder k are labelled labels[k] (default: its ablations, or "as
+/// configured" without), followed by the curve's own label when the folder has several.
+/// The folders must agree on the push duration and the directions. Returns the labelled
+/// curves in folder order and the plot path (empty, with plot_error, when gnuplot failed).
+CapacityResult PlotCapacityOverlay(const std::vector<std::string>& dirs,
+                                   const std::vector<std::string>& labels,
+                                   const std::string& out_dir);
 
 }  // namespace hector::sweep
