@@ -6,6 +6,7 @@
 #   hector sweep --capacity sweeps/capacity_standing_stepping.yaml --out out/cap_step --jobs 2
 #   hector sweep --capacity sweeps/capacity_standing_stepping.yaml --out out/cap_stance --jobs 2 \
 #     --ablate controller.step_recovery.enabled=false
+#   hector sweep overlay out/cap_stance out/cap_step --out out/cap_both   # both in one plot
 name: capacity_standing_stepping
 base: ../scenarios/push.yaml
 set: [duration_s=5.0, pass.max_recovery_error=100, pass.max_foot_slip=100]
