@@ -101,6 +101,8 @@ payload_estimator:
   pick_mass: 0.25             # kg, a load counts as held above this estimate
   drop_mass: 0.12             # kg, ... and as dropped below this one (hysteresis)
   use_imu_acceleration: true  # the load's specific force from the IMU (false: gravity alone)
+  use_trunk_rotation: true    # the trunk's rate and angular acceleration (gyro) in the load's
+                              # and the arm links' acceleration
   offset_prior_weight: 1.0    # weight of the prior "CoM at the hands' centre" along gravity
   jacobian_damping: 0.001     # m, damped least squares of the hand forces
   max_mass: 30.0              # kg, largest estimate

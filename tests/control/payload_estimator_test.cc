@@ -8,40 +8,53 @@
 #include "common/alloc_counter.h"
 #include "control/control_test_util.h"
 #include "hector/common/rotation.h"
-#include "hector/control/chain_gravity.h"
 
 namespace hector::control {
 namespace {
 
 constexpr double kDt = 0.001;
 
-// A load of mass m held by both hands of the model at the arms' joint angles q: the hands'
-// forces on it (B) split so that their moment about the trunk origin is the load's,
-// F_left = alpha m f, F_right = (1 - alpha) m f, and the arm torques that hold them and the
-// arm links against the specific force f_B (the arms' static balance,
-// tau = g_links(f) + J_v^T F). The load's CoM then lies on the line of action through
-// alpha p_left + (1 - alpha) p_right.
+// A load of mass m held by both hands of the model at the arms' joint angles q (arms still
+// relative to the trunk): the hands' forces on it (B) split so that their moment about the
+// trunk origin is the load's, F_left = alpha m phi, F_right = (1 - alpha) m phi, and the arm
+// torques that hold them and the arm links (the arms' balance, tau = sum_k J_c,k^T m_k phi_k
+// + J_v^T F). phi at a point p (B) is the specific force of a trunk rotating about its origin,
+// f_B + alpha_B x p + w_B x (w_B x p); the load's phi is taken at the hands' centre. The
+// load's CoM then lies on the line of action through alpha p_left + (1 - alpha) p_right.
 struct SyntheticLoad {
   const model::RobotModel* model;
   std::array<Vec3, kNumArms> q;
   Mat3 R_WB = Mat3::Identity();
+  Vec3 w_B = Vec3::Zero();      // rad/s, trunk rate
+  Vec3 alpha_B = Vec3::Zero();  // rad/s^2, trunk angular acceleration
 
-  // f_B: specific force of the load and the arm links, B
+  // specific force of a point p fixed in B, trunk origin specific force f_B
+  Vec3 Phi(const Vec3& f_B, const Vec3& p) const {
+    return f_B + alpha_B.cross(p) + w_B.cross(w_B.cross(p));
+  }
+  // f_B: specific force of the trunk origin, B
   PayloadEstimatorInput Input(double mass, double alpha, const Vec3& f_B) const {
     PayloadEstimatorInput in;
     in.R_WB = R_WB;
     in.accel_B = f_B;
+    in.gyro_B = w_B;
     const double share[kNumArms] = {alpha, 1.0 - alpha};
-    // a rotation whose "up" is f_B scales the model's link gravity to f_B
-    const Mat3 R_up =
-        Quat::FromTwoVectors(f_B.normalized(), Vec3::UnitZ()).toRotationMatrix();
+    const Vec3 phi_load = Phi(f_B, 0.5 * (Hand(kLeft) + Hand(kRight)));
     for (int arm = 0; arm < kNumArms; ++arm) {
+      const model::ArmChain& chain = model->arms[arm];
       model::ArmKinematics kin;
       model::ComputeArmKinematics(*model, arm, q[arm], &kin);
-      const Vec3 F = share[arm] * mass * f_B;
       in.q[arm] = q[arm];
-      in.tau[arm] = f_B.norm() / kGravity * ChainGravityTorque(model->arms[arm], kin, R_up) +
-                    kin.J_B.topRows<3>().transpose() * F;
+      in.tau[arm] = kin.J_B.topRows<3>().transpose() * (share[arm] * mass * phi_load);
+      // the links: revolute joint j <= k carries (a_j x (p_Ck - p_Lj)) . m_k phi(p_Ck)
+      for (int k = 0; k < kArmJoints; ++k) {
+        const Vec3 p_BC = kin.p_BL[k] + kin.R_BL[k] * chain.links[k].inertia.p_LC;
+        const Vec3 f_link = chain.links[k].inertia.mass * Phi(f_B, p_BC);
+        for (int j = 0; j <= k; ++j) {
+          const Vec3 axis_B = kin.R_BL[j] * chain.links[j].axis_L;
+          in.tau[arm](j) += axis_B.cross(p_BC - kin.p_BL[j]).dot(f_link);
+        }
+      }
     }
     return in;
   }
@@ -190,6 +203,77 @@ TEST(PayloadEstimatorTest, TheImuAccelerationRemovesTheTrunkBounceFromTheMass) {
   }
   EXPECT_LT(max_error_imu, 1e-3);
   EXPECT_GT(max_error_gravity, 0.1);  // the bounce passes through the gravity-only filter
+}
+
+// trunk rotation R_WB = Rz(yaw) Ry(pitch): turning at yaw_rate while rocking in pitch
+// (stepping in place); rate and acceleration in B
+struct TurningTrunk {
+  double yaw_rate = 0.8;      // rad/s
+  double pitch_amp = 0.05;    // rad
+  double pitch_freq = 2.0;    // Hz
+  double Pitch(double t) const { return pitch_amp * std::sin(2.0 * M_PI * pitch_freq * t); }
+  Mat3 R_WB(double t) const { return RotationFromEulerZyx(Vec3(0.0, Pitch(t), yaw_rate * t)); }
+  // w_B = Ry(pitch)^T (0, 0, yaw rate) + (0, pitch rate, 0)
+  Vec3 w_B(double t) const {
+    const double rate = 2.0 * M_PI * pitch_freq * pitch_amp * std::cos(2.0 * M_PI * pitch_freq * t);
+    const Mat3 R_y = RotationFromEulerZyx(Vec3(0.0, Pitch(t), 0.0));
+    return R_y.transpose() * Vec3(0.0, 0.0, yaw_rate) + Vec3(0.0, rate, 0.0);
+  }
+  Vec3 alpha_B(double t) const {
+    const double h = 1e-5;
+    return (w_B(t + h) - w_B(t - h)) / (2.0 * h);
+  }
+};
+
+// the largest mass error over 1..3 s of a trunk turning and rocking about its origin
+double MaxMassErrorWhileTurning(const PayloadEstimatorConfig& config, double mass) {
+  const model::RobotModel& m = test::Humanoid();
+  PayloadEstimator est(m, config, kDt);
+  SyntheticLoad load = HoldingPose(m);
+  const TurningTrunk trunk;
+  double max_error = 0.0;
+  for (int k = 0; k < 3000; ++k) {
+    const double t = k * kDt;
+    load.R_WB = trunk.R_WB(t);
+    load.w_B = trunk.w_B(t);
+    load.alpha_B = trunk.alpha_B(t);
+    est.Update(load.Input(mass, 0.5, Gravity(load.R_WB)));
+    if (t >= 1.0) max_error = std::max(max_error, std::abs(est.estimate().mass - mass));
+  }
+  return max_error;
+}
+
+TEST(PayloadEstimatorTest, TheTrunkRotationTermsKeepTheMassWhileTurningAndRocking) {
+  // turning 0.8 rad/s while the trunk rocks +-0.05 rad in pitch at 2 Hz (alpha up to
+  // 7.9 rad/s^2: +-1.6 m/s^2 vertical at the hands 0.2 m in front)
+  const double mass = 2.0;
+  PayloadEstimatorConfig with_rotation;
+  PayloadEstimatorConfig without_rotation;
+  without_rotation.use_trunk_rotation = false;
+  const double error = MaxMassErrorWhileTurning(with_rotation, mass);
+  const double error_without = MaxMassErrorWhileTurning(without_rotation, mass);
+  // the filtered regressor is exact for the linear terms; w x (w x p) of the filtered rate
+  // differs slightly from the filtered w x (w x p)
+  EXPECT_LT(error, 0.01 * mass);
+  EXPECT_GT(error_without, 0.05 * mass);  // the rocking reads as mass without the terms
+}
+
+TEST(PayloadEstimatorTest, AHandPressingOnASupportIsNoLoad) {
+  const model::RobotModel& m = test::Humanoid();
+  PayloadEstimator est(m, PayloadEstimatorConfig{}, kDt);
+  const SyntheticLoad load = HoldingPose(m);
+  const Vec3 f = Gravity(load.R_WB);
+  // the left hand pushes a table down with 30 N (its force on the support along -phi), the
+  // right hand is free: the estimate reads no load, nothing is held
+  PayloadEstimatorInput in = load.Input(0.0, 0.5, f);
+  model::ArmKinematics kin;
+  model::ComputeArmKinematics(m, kLeft, load.q[kLeft], &kin);
+  in.tau[kLeft] += kin.J_B.topRows<3>().transpose() * (-30.0 * f.normalized());
+  for (int k = 0; k < 1000; ++k) {
+    est.Update(in);
+    ASSERT_FALSE(est.estimate().held);
+  }
+  EXPECT_EQ(est.estimate().mass, 0.0);
 }
 
 TEST(PayloadEstimatorTest, UpdateDoesNotAllocate) {

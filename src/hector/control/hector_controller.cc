@@ -148,6 +148,7 @@ void HectorController::UpdatePayloadEstimate(const robot::Sensors& s) {
   }
   in.R_WB = base_.R_WB;
   in.accel_B = s.imu.accel_B;
+  in.gyro_B = s.imu.gyro_B;
   payload_estimator_->Update(in);
   const PayloadEstimate& e = payload_estimator_->estimate();
   telemetry_.payload_estimate = e;
