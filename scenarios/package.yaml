@@ -32,7 +32,7 @@ control:
        hands: {left: [0.20, 0.10, -0.08], right: [0.20, -0.10, -0.08], ramp_s: 0.8}}
     # reach out over the conveyor during the end of the turn
     - {t: 4.2, yaw_rate: 0.8,
-       hands: {left: [0.28, 0.10, -0.05], right: [0.28, -0.10, -0.05], ramp_s: 0.8}}
+       hands: {left: [0.35, 0.10, 0.05], right: [0.35, -0.10, 0.05], ramp_s: 0.8}}
     - {t: 4.66, yaw_rate: 0.0, ramp_s: 0.5}
     # released at 5.3 s; hands back, stepping ends
     - {t: 5.5, ramp_s: 0.8,

@@ -29,7 +29,7 @@ control:
     - {t: 5.56, yaw_rate: 0.0, ramp_s: 0.5}
     - {t: 6.4, gait: standing}
     # drop: reach out over the conveyor, released at 7.9 s, hands back
-    - {t: 7.0, ramp_s: 0.8, hands: {left: [0.28, 0.10, -0.05], right: [0.28, -0.10, -0.05]}}
+    - {t: 7.0, ramp_s: 0.8, hands: {left: [0.35, 0.10, 0.05], right: [0.35, -0.10, 0.05]}}
     - {t: 8.1, ramp_s: 0.8,
        hands: {left: [0.096, 0.119, -0.203], right: [0.096, -0.119, -0.203]}}
 pass:

@@ -48,6 +48,17 @@ void CaptureRelpose(const mjData* d, int body1, int body2, mjtNum* eq_data) {
   mju_copy4(eq_data + 6, relquat);
 }
 
+// connect anchors of a point grasp at the hand site: the site in body1's frame and the same
+// point in body2's frame, from the current poses
+void CaptureHandPoint(const mjData* d, int body1, int site, int body2, mjtNum* eq_data) {
+  for (int j = 0; j < 2; ++j) {
+    const int b = j == 0 ? body1 : body2;
+    mjtNum dp[3];
+    for (int k = 0; k < 3; ++k) dp[k] = d->site_xpos[3 * site + k] - d->xpos[3 * b + k];
+    mju_mulMatTVec(eq_data + 3 * j, d->xmat + 9 * b, dp, 3, 3);
+  }
+}
+
 int Lookup(const mjModel* m, mjtObj type, const std::string& name) {
   const int id = mj_name2id(m, type, name.c_str());
   if (id < 0) throw ConfigError("payloads", 0, name, "not in the scene (built without payloads?)");
@@ -105,8 +116,13 @@ std::string PayloadSceneXml(const std::vector<PayloadSpec>& payloads,
   for (std::size_t i = 0; i < payloads.size(); ++i) {
     const std::string name = Name(static_cast<int>(i));
     for (std::size_t h = 0; h < hand_bodies.size(); ++h) {
-      xml << "    <weld name=\"" << name << "_grip_" << h << "\" body1=\"" << hand_bodies[h]
-          << "\" body2=\"" << name << "\" active=\"false\"/>\n";
+      // two hands: a point grasp at each hand (connect, set at the pick): 3-DoF arms cannot
+      // move a body welded rigidly to both forearms (the loop would have no freedom left);
+      // one hand body (the trunk, no arms): a weld
+      const char* kind = hand_bodies.size() > 1 ? "connect" : "weld";
+      xml << "    <" << kind << " name=\"" << name << "_grip_" << h << "\" body1=\""
+          << hand_bodies[h] << "\" body2=\"" << name << "\""
+          << (hand_bodies.size() > 1 ? " anchor=\"0 0 0\"" : "") << " active=\"false\"/>\n";
     }
     if (!payloads[i].p0_W) {
       xml << "    <weld name=\"" << name << "_park\" body1=\"world\" body2=\"" << name
@@ -284,7 +300,12 @@ void PayloadSet::Pick(mjModel* m, mjData* d, Item* item) {
     }
   }
   for (std::size_t h = 0; h < hand_bodies_.size(); ++h) {
-    CaptureRelpose(d, hand_bodies_[h], item->body, m->eq_data + mjNEQDATA * item->grips[h]);
+    mjtNum* data = m->eq_data + mjNEQDATA * item->grips[h];
+    if (hand_sites_.empty()) {
+      CaptureRelpose(d, hand_bodies_[h], item->body, data);
+    } else {
+      CaptureHandPoint(d, hand_bodies_[h], hand_sites_[h], item->body, data);
+    }
     m->eq_active[item->grips[h]] = 1;
   }
   item->picked = true;
