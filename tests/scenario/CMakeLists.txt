@@ -50,6 +50,11 @@ hector_scenario_test(carry_2p5kg carry_2p5kg.yaml 9.0 --set trials.values=[0])
 hector_scenario_test(package package.yaml 9.0)
 hector_scenario_test(package_sequential package_sequential.yaml 11.5)
 hector_scenario_test(throw throw.yaml 8.8)
+# the same on the online payload estimate (NAME_estimated rows of `hector suite`): the package
+# while turning, the stepping carry and the throw
+hector_scenario_test(package_estimated package.yaml 9.0 --set control.payload_source=estimated)
+hector_scenario_test(step_4kg_estimated step_4kg.yaml 6.0 --set control.payload_source=estimated)
+hector_scenario_test(throw_estimated throw.yaml 8.8 --set control.payload_source=estimated)
 # the online payload estimate in closed loop (payload_source: estimated): pick, drop and a
 # changing mass while standing (short runs)
 hector_add_test(payload_estimate_test SOURCES payload_estimate_test.cc

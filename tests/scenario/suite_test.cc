@@ -119,6 +119,58 @@ TEST(SuiteTest, RunsEachScenarioAndReportsABadFileWithoutStopping) {
 }
 
 
+TEST(SuiteTest, EveryLoadScenarioOfTheHumanoidAlsoRunsOnTheEstimate) {
+  // issue #15 item 5: the repository's load scenarios, each with both payload sources
+  const fs::path scenarios = fs::path(HECTOR_SOURCE_DIR) / "scenarios";
+  for (const char* load : {"carry_8kg", "step_4kg", "carry_2p5kg", "varying_load", "package",
+                           "package_sequential", "throw"}) {
+    const std::vector<SuiteVariant> v =
+        SuiteVariants((scenarios / (std::string(load) + ".yaml")).string(), {});
+    ASSERT_EQ(v.size(), 2u) << load;
+    EXPECT_EQ(v[0].suffix, "");
+    EXPECT_TRUE(v[0].overrides.empty());
+    EXPECT_EQ(v[1].suffix, "_estimated");
+    EXPECT_EQ(v[1].overrides, std::vector<std::string>{"control.payload_source=estimated"});
+  }
+  // no payload, the biped, or already on the estimate: the file alone
+  for (const char* other : {"stand.yaml", "walk.yaml", "biped_walk.yaml"}) {
+    EXPECT_EQ(SuiteVariants((scenarios / other).string(), {}).size(), 1u) << other;
+  }
+  EXPECT_EQ(SuiteVariants((scenarios / "package.yaml").string(),
+                          {"control.payload_source=estimated"})
+                .size(),
+            1u);
+}
+
+TEST(SuiteTest, ALoadScenarioIsTwoRowsTheSecondOnTheEstimate) {
+  const fs::path dir = FreshDir("variants");
+  WriteStandScenario(dir, "a_load.yaml", "a_load", 0.4,
+                     "payloads:\n  - {t_pick: 0.1, mass: 1.0}\n");
+  WriteStandScenario(dir, "b_stand.yaml", "b_stand", 0.3);
+  SuiteOptions options;
+  options.scenario_dir = dir.string();
+  options.out_dir = (dir / "out").string();
+  options.plots = false;
+  options.overrides = {"log_decimation=50"};
+  const std::vector<SuiteEntry> entries = RunSuite(options);
+  ASSERT_EQ(entries.size(), 3u);
+  EXPECT_EQ(entries[0].name, "a_load");
+  EXPECT_EQ(entries[1].name, "a_load_estimated");
+  EXPECT_EQ(entries[2].name, "b_stand");
+  for (const SuiteEntry& e : entries) EXPECT_TRUE(e.error.empty()) << e.name << ": " << e.error;
+  // each in its own folder, the variant's config with the estimate as the payload source
+  const std::string base = test::ReadFile(dir / "out" / "a_load" / "config.yaml");
+  const std::string variant = test::ReadFile(dir / "out" / "a_load_estimated" / "config.yaml");
+  EXPECT_NE(base.find("payload_source: scenario"), std::string::npos) << base;
+  EXPECT_NE(variant.find("payload_source: estimated"), std::string::npos) << variant;
+  // --only picks a variant by its name
+  options.only = {"a_load_estimated"};
+  const std::vector<SuiteEntry> one = RunSuite(options);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].name, "a_load_estimated");
+}
+
+
 TEST(SuiteTest, ATrialSetIsOneRowWithItsPassCountAndFailedValues) {
   SuiteEntry set;
   set.name = "random_slats";

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include "common/alloc_counter.h"
 #include "hector/sim/mujoco_plant.h"
 #include "hector/sim/terrain.h"
@@ -120,6 +122,51 @@ TEST(PayloadTest, HandedOverPayloadLoadsTheFeetAndFallsWhenDropped) {
   EXPECT_NEAR(MeanGroundForce(plant.get(), hold, 200), robot_weight, 0.03 * robot_weight);
 }
 
+Mat3 BodyRotation(const MujocoPlant& plant, int b) {
+  return Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(plant.data()->xmat +
+                                                                        9 * b);
+}
+
+// rotation angle [rad] of body b since R0 while a torque tau_W acts on it for `ticks` ticks
+double TurnUnderTorque(MujocoPlant* plant, const robot::JointCommand& hold, int b,
+                       const Vec3& tau_W, int ticks) {
+  const Mat3 R0 = BodyRotation(*plant, b);
+  mjtNum* xfrc = plant->mutable_data()->xfrc_applied + 6 * b;
+  for (int k = 0; k < 3; ++k) xfrc[3 + k] = tau_W[k];
+  Step(plant, hold, ticks);
+  for (int k = 0; k < 3; ++k) xfrc[3 + k] = 0.0;
+  return Eigen::AngleAxisd(R0.transpose() * BodyRotation(*plant, b)).angle();
+}
+
+TEST(PayloadTest, TwoHandsHoldAtTwoPointsTheBoxTurnsOnlyAboutTheirLine) {
+  // a point grasp at each hand: the box turns about the line through the two hands and about
+  // no other axis (welded to both 3-DoF forearms it would leave the arms no freedom at all)
+  PayloadSpec box;
+  box.mass = 1.0;
+  box.size = Vec3(0.12, 0.12, 0.12);
+  box.t_pick = 0.3;
+  auto plant = PlantWith("hector_humanoid.xml", {box});
+  const robot::JointCommand hold = Hold(*plant);
+  Step(plant.get(), hold, 400);
+  ASSERT_EQ(plant->payloads().held(), 0);
+  const int body = plant->payloads().body(0);
+  const int left_hand = mj_name2id(plant->model(), mjOBJ_SITE, "left_hand");
+  const int right_hand = mj_name2id(plant->model(), mjOBJ_SITE, "right_hand");
+  const auto site = [&](int s) {
+    const mjtNum* p = plant->data()->site_xpos + 3 * s;
+    return Vec3(p[0], p[1], p[2]);
+  };
+  const Vec3 line = (site(left_hand) - site(right_hand)).normalized();
+  const Vec3 across = line.cross(Vec3::UnitZ()).normalized();
+  // 0.2 N m about the vertical or across the line: the two points hold it
+  EXPECT_LT(TurnUnderTorque(plant.get(), hold, body, 0.2 * Vec3::UnitZ(), 300), 0.02);
+  EXPECT_LT(TurnUnderTorque(plant.get(), hold, body, 0.2 * across, 300), 0.02);
+  // 0.02 N m about the hands' line turns it (1 kg, 0.12 m cube: ~0.37 rad in 0.3 s)
+  EXPECT_GT(TurnUnderTorque(plant.get(), hold, body, 0.02 * line, 300), 0.1);
+  // still held at the hands' centre
+  EXPECT_LT((BodyPos(*plant, body) - 0.5 * (site(left_hand) + site(right_hand))).norm(), 0.02);
+}
+
 TEST(PayloadTest, VaryingMassIsFeltAndUpdateDoesNotAllocate) {
   PayloadSpec can;
   can.shape = PayloadShape::kBall;
@@ -221,7 +268,7 @@ TEST(PayloadTest, AThrownPayloadLeavesWithTheHandsVelocityAndItsLandingIsRecorde
   }
   const PayloadOutcome o = plant->payloads().outcome(0);
   EXPECT_NEAR(o.t_release, ball.t_drop, 0.002);
-  // the weld carried the ball along: its velocity is the hands' (the weld is soft: within 10 %)
+  // the grip carried the ball along: its velocity is the hands' (the grip is soft: within 10 %)
   EXPECT_GT(o.v_hands_release_W.norm(), 1.0);
   EXPECT_LT((o.v_release_W - o.v_hands_release_W).norm(), 0.1 * o.v_hands_release_W.norm());
   EXPECT_GT(o.v_release_W.x(), 0.5);  // forward

@@ -82,10 +82,32 @@ bool IsSelected(const std::string& file, const std::vector<std::string>& only) {
   } catch (const std::exception&) {
     // the row of this file is decided by the load with the overrides below
   }
-  return std::find(only.begin(), only.end(), name) != only.end();
+  for (const std::string& o : only) {
+    if (o == name || o == name + kEstimatedSuffix) return true;
+  }
+  return false;
 }
 
 }  // namespace
+
+std::vector<SuiteVariant> SuiteVariants(const std::string& file,
+                                        const std::vector<std::string>& overrides) {
+  std::vector<SuiteVariant> variants{SuiteVariant{}};
+  try {
+    LoadOptions load;
+    load.overrides = overrides;
+    const RunConfig config = LoadRunConfig(file, load);
+    // issue #15 item 5: a load scenario of the humanoid also runs on the online estimate
+    if (config.scenario.robot == RobotForm::kHumanoid && !config.scenario.payloads.empty() &&
+        config.scenario.control.payload_source == control::PayloadSource::kScenario) {
+      variants.push_back(
+          SuiteVariant{kEstimatedSuffix, {"control.payload_source=estimated"}});
+    }
+  } catch (const std::exception&) {
+    // a file that does not load is one row, with its error
+  }
+  return variants;
+}
 
 std::vector<std::string> ListSuiteScenarios(const std::string& dir) {
   std::vector<std::string> files;
@@ -120,21 +142,21 @@ std::vector<SuiteEntry> RunSuite(const SuiteOptions& options) {
   std::fflush(stdout);
 
   std::vector<SuiteEntry> entries;
-  for (const std::string& file : files) {
+  // one row: the file with the suite's overrides plus the variant's, named name + suffix
+  const auto run_entry = [&](const std::string& file, const SuiteVariant& variant) {
     SuiteEntry e;
     e.file = file;
-    e.name = fs::path(file).stem().string();
-    // --only: a scenario left out is not loaded with the overrides (an override meant for the
-    // chosen ones, e.g. trials.values=[3], may not apply to the others)
-    if (!options.only.empty() && !IsSelected(file, options.only)) continue;
+    e.name = fs::path(file).stem().string() + variant.suffix;
     try {
       LoadOptions load;
       load.overrides = options.overrides;
+      load.overrides.insert(load.overrides.end(), variant.overrides.begin(),
+                            variant.overrides.end());
       const RunConfig config = LoadRunConfig(file, load);
-      e.name = config.scenario.name;
+      e.name = config.scenario.name + variant.suffix;
       if (!options.only.empty() &&
           std::find(options.only.begin(), options.only.end(), e.name) == options.only.end()) {
-        continue;
+        return;
       }
       RunOptions run;
       run.out_dir = (fs::path(options.out_dir) / e.name).string();
@@ -161,6 +183,14 @@ std::vector<SuiteEntry> RunSuite(const SuiteOptions& options) {
     std::printf("%-16s %s  %s\n", e.name.c_str(), e.passed ? "PASS" : "FAIL", KeyMetrics(e).c_str());
     std::fflush(stdout);
     entries.push_back(std::move(e));
+  };
+  for (const std::string& file : files) {
+    // --only: a scenario left out is not loaded with the overrides (an override meant for the
+    // chosen ones, e.g. trials.values=[3], may not apply to the others)
+    if (!options.only.empty() && !IsSelected(file, options.only)) continue;
+    for (const SuiteVariant& variant : SuiteVariants(file, options.overrides)) {
+      run_entry(file, variant);
+    }
   }
 
   fs::create_directories(options.out_dir);
