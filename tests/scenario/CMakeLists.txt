@@ -54,6 +54,9 @@ hector_scenario_test(throw throw.yaml 8.8)
 # changing mass while standing (short runs)
 hector_add_test(payload_estimate_test SOURCES payload_estimate_test.cc
   DEPS hector_scenario hector_io LABELS sim)
+# a held payload in closed loop: the ground force rise of a pick, the payload log columns
+hector_add_test(payload_log_test SOURCES payload_log_test.cc
+  DEPS hector_scenario hector_io LABELS sim)
 # stepping recovery: pushes beyond the stance's capacity survived by stepping, and not without
 add_test(NAME step_recovery_test COMMAND ${HECTOR_SOURCE_DIR}/tests/scenario/step_recovery_test.sh
          $<TARGET_FILE:hector> ${HECTOR_SOURCE_DIR})

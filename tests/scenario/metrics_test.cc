@@ -735,5 +735,40 @@ TEST(MetricsTest, PayloadMetricsAreNanWithoutAHeldPayload) {
   EXPECT_TRUE(std::isnan(m.payload_est_after_drop));
 }
 
+// The ground force rise of a pick (PickForceRise) on a synthetic run: the feet carry 160 N,
+// a 2.5 kg payload picked at 2 s adds its weight after a 0.3 s transient (a 40 N overshoot,
+// inside the settling time the after window leaves out), dropped at 5 s.
+TEST(MetricsTest, GroundForceRiseIsTheMeanForceAfterThePickMinusTheMeanBefore) {
+  ScenarioConfig scenario;
+  const double m_o = 2.5;
+  const MetricsRecorder recorder = RecordRun(scenario, 6.0, [&](double t) {
+    Tick k = Standing();
+    const bool held = t >= 2.0 && t < 5.0;
+    k.sample.payload_mass_true = held ? m_o : 0.0;
+    k.sample.ground_force_z = 160.0 + (held ? m_o * kGravity : 0.0) +
+                              (t >= 2.0 && t < 2.3 ? 40.0 : 0.0) + 2.0 * std::sin(40.0 * t);
+    return k;
+  });
+  const PickForceRise r = recorder.GroundForceRise(2.0, 5.0);
+  EXPECT_DOUBLE_EQ(r.window_before[0], 1.5);
+  EXPECT_DOUBLE_EQ(r.window_before[1], 2.0);
+  EXPECT_DOUBLE_EQ(r.window_after[0], 2.5);
+  EXPECT_DOUBLE_EQ(r.window_after[1], 3.5);
+  // the 2 N ripple averages out to within 0.25 N over 0.5 s and 1 s (3 and 6 periods)
+  EXPECT_NEAR(r.force_before, 160.0, 0.25);
+  EXPECT_NEAR(r.force_after, 160.0 + m_o * kGravity, 0.25);
+  EXPECT_NEAR(r.rise, m_o * kGravity, 0.5);
+  EXPECT_DOUBLE_EQ(r.mass, m_o);
+  EXPECT_DOUBLE_EQ(r.weight, m_o * kGravity);
+  EXPECT_NEAR(r.ratio, 1.0, 0.5 / (m_o * kGravity));
+  // a drop 0.6 s after the pick leaves 0.1 s of the after window: too short, NaN
+  const PickForceRise early = recorder.GroundForceRise(2.0, 2.6);
+  EXPECT_DOUBLE_EQ(early.window_after[1], 2.6);
+  EXPECT_TRUE(std::isnan(early.force_after));
+  EXPECT_TRUE(std::isnan(early.ratio));
+  // a pick at 0.1 s: the before window is cut at the start, too short, NaN
+  EXPECT_TRUE(std::isnan(recorder.GroundForceRise(0.1, 5.0).force_before));
+}
+
 }  // namespace
 }  // namespace hector::scenario

@@ -593,5 +593,127 @@ TEST(PlotsTest, RendersPngFiguresWithoutMpcColumns) {
   ExpectFigures(dir, written, false);
 }
 
+// the walk log with the payload columns of closed_loop.cc: 2.5 kg held from 3 s to 8 s (plant
+// and schedule), the estimate rising to it over 0.5 s, the hands 2 cm off their targets in x
+CsvTable PayloadTable() {
+  std::vector<std::string> columns = LogColumns(true);
+  const std::vector<std::string> payload = {"payload_true_kg", "payload_scheduled_kg",
+                                            "payload_mass_est_kg"};
+  columns.insert(columns.end(), payload.begin(), payload.end());
+  for (const char* side : {"left", "right"}) {
+    for (const char* a : {"x", "y", "z"}) {
+      columns.push_back(std::string("hand_") + side + "_" + a + "_B_m");
+      columns.push_back(std::string("hand_") + side + "_target_" + a + "_B_m");
+    }
+  }
+  CsvTable table = SyntheticTable(columns);
+  const std::vector<double>& t = ColumnOf(&table, "t_s");
+  for (size_t r = 0; r < t.size(); ++r) {
+    const bool held = t[r] >= 3.0 && t[r] < 8.0;
+    ColumnOf(&table, "payload_true_kg")[r] = held ? 2.5 : 0.0;
+    ColumnOf(&table, "payload_scheduled_kg")[r] = held ? 2.5 : 0.0;
+    ColumnOf(&table, "payload_mass_est_kg")[r] = held ? 2.5 * std::min((t[r] - 3.0) / 0.5, 1.0) : 0.0;
+    for (int side = 0; side < 2; ++side) {
+      const std::string s = side == 0 ? "left" : "right";
+      const double y = side == 0 ? 0.12 : -0.12;
+      const double x = 0.1 + 0.1 * std::sin(t[r]);
+      ColumnOf(&table, "hand_" + s + "_target_x_B_m")[r] = x;
+      ColumnOf(&table, "hand_" + s + "_x_B_m")[r] = x - 0.02;
+      ColumnOf(&table, "hand_" + s + "_target_y_B_m")[r] = y;
+      ColumnOf(&table, "hand_" + s + "_y_B_m")[r] = y;
+      ColumnOf(&table, "hand_" + s + "_target_z_B_m")[r] = -0.2;
+      ColumnOf(&table, "hand_" + s + "_z_B_m")[r] = -0.21;
+    }
+  }
+  return table;
+}
+
+TEST(PlotsTest, PayloadFigureDrawsTheMassesAndTheHandsAgainstTheirTargets) {
+  PlotOptions options = HumanoidOptions("carry");
+  options.payloads = {{3.0, 8.0, 2.5}};
+  const PlotScript script = BuildPlotScript(PayloadTable(), "carry", options);
+  ASSERT_NE(std::find(script.figures.begin(), script.figures.end(), "payload.png"),
+            script.figures.end());
+  const std::string section = FigureSection(script.text, "payload.png");
+  // two columns: the mass and the left hand per axis, the tracking errors and the right hand
+  EXPECT_TRUE(Contains(section, "set multiplot layout 4,2")) << section.substr(0, 600);
+  EXPECT_TRUE(Contains(section, "set ylabel \"m_o [kg]\""));
+  for (const char* title : {"true (plant)", "scheduled", "estimated"}) {
+    EXPECT_TRUE(Contains(section, std::string("title \"") + title + "\"")) << title;
+  }
+  EXPECT_TRUE(Contains(section, "using \"t_s\":\"payload_scheduled_kg\""));
+  for (const char* a : {"x", "y", "z"}) {
+    EXPECT_TRUE(Contains(section, std::string("set ylabel \"") + a + "_B [m]\"")) << a;
+    for (const char* side : {"left", "right"}) {
+      const std::string s = std::string("hand_") + side + "_";
+      EXPECT_TRUE(Contains(section, "\"" + s + a + "_B_m\"")) << s << a;
+      EXPECT_TRUE(Contains(section, "\"" + s + "target_" + a + "_B_m\"")) << s << a;
+    }
+  }
+  EXPECT_EQ(CountOf(section, "title \"target\""), 6u);
+  EXPECT_TRUE(Contains(section, "set title \"left hand x (B, from the trunk origin)\""));
+  EXPECT_TRUE(Contains(section, "set title \"right hand z (B, from the trunk origin)\""));
+  // the tracking error: the hands are 2 cm off their targets in x and 1 cm in z
+  const double off = 1000.0 * std::hypot(0.02, 0.01);
+  const std::array<double, 2> error =
+      YRangeOf(section, "hand tracking error |p_BE - p_BE,target|");
+  EXPECT_LT(error[0], off);
+  EXPECT_GT(error[1], off);
+  EXPECT_LT(error[1], 1.5 * off);
+  // the mass panel's range spans 0 to the held 2.5 kg
+  const std::array<double, 2> range = YRangeOf(section, "payload mass");
+  EXPECT_LT(range[0], 0.0);
+  EXPECT_GT(range[1], 2.5);
+  // the pick and drop marked
+  EXPECT_TRUE(Contains(section, "\"pick 2.5 kg\""));
+  // the torques: the arm joints hold the payload, their y range is their torques and 0 (the
+  // synthetic 20 N m amplitude), not the 33.5 N m peak; the legs keep the peak in range
+  const std::string torques = FigureSection(script.text, "torques.png");
+  const std::array<double, 2> elbow = YRangeOf(torques, "elbow, holds the payload (peak ±33.5 N m)");
+  EXPECT_GT(elbow[1], 20.0);
+  EXPECT_LT(elbow[1], 33.5);
+  EXPECT_GT(YRangeOf(torques, "thigh (peak ±33.5 N m)")[1], 33.5);
+  // without payloads (none in the scenario, none held in the log): no payload figure
+  CsvTable unloaded = PayloadTable();
+  for (const char* name : {"payload_true_kg", "payload_scheduled_kg"}) {
+    for (double& v : ColumnOf(&unloaded, name)) v = 0.0;
+  }
+  const PlotScript plain = BuildPlotScript(unloaded, "stand", HumanoidOptions("stand"));
+  EXPECT_EQ(std::find(plain.figures.begin(), plain.figures.end(), "payload.png"),
+            plain.figures.end());
+  // held in the log but not in the options (a run folder without its config): drawn
+  const PlotScript from_log = BuildPlotScript(PayloadTable(), "carry", HumanoidOptions("carry"));
+  EXPECT_NE(std::find(from_log.figures.begin(), from_log.figures.end(), "payload.png"),
+            from_log.figures.end());
+}
+
+TEST(PlotsTest, RendersThePayloadFigure) {
+  ASSERT_TRUE(OnPath("gnuplot")) << "gnuplot is not on PATH (setup.sh installs gnuplot-nox)";
+  const fs::path dir = FreshDir("render_payload");
+  const CsvTable table = PayloadTable();
+  {
+    std::ofstream out(dir / "log.csv");
+    for (size_t i = 0; i < table.columns.size(); ++i) out << (i ? "," : "") << table.columns[i];
+    out << "\n";
+    for (size_t r = 0; r < table.values.front().size(); ++r) {
+      for (size_t i = 0; i < table.columns.size(); ++i) {
+        char buffer[32];
+        std::snprintf(buffer, sizeof(buffer), "%.9g", table.values[i][r]);
+        out << (i ? "," : "") << buffer;
+      }
+      out << "\n";
+    }
+  }
+  PlotOptions options = HumanoidOptions("carry_synthetic");
+  options.payloads = {{3.0, 8.0, 2.5}};
+  std::string error;
+  const std::vector<std::string> written = WritePlots(dir.string(), options, &error);
+  EXPECT_TRUE(error.empty()) << error;
+  const fs::path png = dir / "payload.png";
+  EXPECT_NE(std::find(written.begin(), written.end(), png.string()), written.end());
+  ASSERT_TRUE(fs::exists(png));
+  EXPECT_GT(fs::file_size(png), 20000u);
+}
+
 }  // namespace
 }  // namespace hector::scenario

@@ -102,6 +102,8 @@ TEST(PayloadTest, HandedOverPayloadLoadsTheFeetAndFallsWhenDropped) {
   const mjtNum* sr = plant->data()->site_xpos + 3 * right_hand;
   const Vec3 hands = 0.5 * (Vec3(sl[0], sl[1], sl[2]) + Vec3(sr[0], sr[1], sr[2]));
   EXPECT_LT((BodyPos(*plant, body) - hands).norm(), 0.02);
+  // handed over: it appears at the hands' centre, a zero grasp offset
+  EXPECT_LT(plant->payloads().outcome(0).grasp_offset_B.norm(), 1e-9);
   // held: the feet carry robot and payload, and the payload stays with the left hand
   Step(plant.get(), hold, 300);
   const Vec3 rel0 = BodyPos(*plant, body) - BodyPos(*plant, left);
@@ -286,6 +288,71 @@ TEST(PayloadTest, TheConveyorCarriesWhatRestsOnItAndTheTableHoldsIt) {
             mj_name2id(plant->model(), mjOBJ_GEOM, SceneObjectName(conveyor, 1).c_str()));
   // the robot stood through it (its trunk where it was: no contact with the objects)
   EXPECT_GT(plant->ground_truth().p_WB.z(), 0.5);
+}
+
+// the hands' centre [m, W] (the midpoint of the hand sites)
+Vec3 HandsCentre(const MujocoPlant& plant) {
+  const mjModel* m = plant.model();
+  const mjtNum* l = plant.data()->site_xpos + 3 * mj_name2id(m, mjOBJ_SITE, "left_hand");
+  const mjtNum* r = plant.data()->site_xpos + 3 * mj_name2id(m, mjOBJ_SITE, "right_hand");
+  return 0.5 * (Vec3(l[0], l[1], l[2]) + Vec3(r[0], r[1], r[2]));
+}
+
+TEST(PayloadTest, ARestingPayloadIsWeldedWhereItIsWithoutAJump) {
+  // where the hands are after 0.8 s of the joint PD hold (the run is deterministic)
+  constexpr double kPick = 0.8;
+  constexpr int kPickTick = 800;
+  Vec3 hands = Vec3::Zero();
+  {
+    auto plant = PlantWith("hector_humanoid.xml", {});
+    const robot::JointCommand hold = Hold(*plant);
+    Step(plant.get(), hold, kPickTick);
+    hands = HandsCentre(*plant);
+  }
+  // a 1 kg box resting on a small table, its centre 3 cm ahead of and 1 cm above the hands'
+  // centre (within the grasp reach), picked at 0.8 s
+  const Vec3 offset(0.03, 0.0, 0.01);
+  PayloadSpec box;
+  box.mass = 1.0;
+  box.size = Vec3(0.1, 0.1, 0.1);
+  box.p0_W = hands + offset;
+  box.t_pick = kPick;
+  SceneObject table;
+  table.type = SceneObjectType::kTable;
+  table.position = Vec3(box.p0_W->x(), box.p0_W->y(), box.p0_W->z() - 0.05);
+  table.size = Vec3(0.12, 0.12, table.position.z());
+  TerrainConfig terrain;
+  terrain.objects = {table};
+  auto plant = std::make_unique<MujocoPlant>(
+      BuildScene(terrain, "hector_humanoid.xml", "", {box}), NoiselessConfig());
+  plant->Reset("stand");
+  const robot::JointCommand hold = Hold(*plant);
+  const int body = plant->payloads().body(0);
+  Step(plant.get(), hold, kPickTick - 1);
+  ASSERT_EQ(plant->payloads().held(), -1);
+  const Vec3 before = BodyPos(*plant, body);
+  EXPECT_LT((before - *box.p0_W).norm(), 0.002);  // settled on the table
+  // the weld switches on at its own pose: no jump onto the hands' centre, no shake after
+  Step(plant.get(), hold, 2);
+  ASSERT_EQ(plant->payloads().held(), 0);
+  double max_step = 0.0;
+  Vec3 previous = BodyPos(*plant, body);
+  EXPECT_LT((previous - before).norm(), 5e-4);
+  const int left = mj_name2id(plant->model(), mjOBJ_BODY, "left_forearm");
+  const Vec3 rel0 = previous - BodyPos(*plant, left);
+  for (int k = 0; k < 300; ++k) {
+    Step(plant.get(), hold, 1);
+    const Vec3 p = BodyPos(*plant, body);
+    max_step = std::max(max_step, (p - previous).norm());
+    previous = p;
+  }
+  EXPECT_LT(max_step, 2e-4);  // m per 1 ms tick: below 0.2 m/s
+  EXPECT_LT((previous - before).norm(), 0.003);
+  EXPECT_LT((previous - BodyPos(*plant, left) - rel0).norm(), 0.002);
+  // the grasp offset recorded at the pick is where it rested: 3 cm ahead, 1 cm up (B ~ W
+  // standing), not the hands' centre
+  const Vec3 grasp = plant->payloads().outcome(0).grasp_offset_B;
+  EXPECT_LT((grasp - offset).norm(), 0.005) << grasp.transpose();
 }
 
 }  // namespace

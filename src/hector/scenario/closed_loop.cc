@@ -34,6 +34,7 @@ struct LogColumns {
   int trunk_v, est_p, est_v, est_rpy, vio_fresh, vio_age, est_slip[kNumLegs];
   int q, qd, tau_cmd, tau;
   int payload_est, payload_held, payload_p_est, payload_p_true;
+  int payload_scheduled, hand[kNumArms], hand_target[kNumArms];
 };
 
 namespace {
@@ -119,6 +120,19 @@ void DeclareColumns(const model::RobotModel& robot, io::CsvLog* log, LogColumns*
   c->payload_held = log->AddColumn("payload_held_est");
   c->payload_p_est = log->AddColumns({"payload_x_B_est_m", "payload_y_B_est_m", "payload_z_B_est_m"});
   c->payload_p_true = log->AddColumns({"payload_x_B_m", "payload_y_B_m", "payload_z_B_m"});
+  // the mass of the scenario's load schedule (what the controller uses with payload_source
+  // scenario; 0 when nothing is scheduled), the hands from the trunk origin in B (the plant's
+  // hand sites) and their targets after the reach clamp (the controller's; NaN without arms
+  // and outside balance and walking, where the arms hold a joint pose)
+  c->payload_scheduled = log->AddColumn("payload_scheduled_kg");
+  for (int arm = 0; arm < kNumArms; ++arm) {
+    const std::string s = std::string("hand_") + model::kSideNames[arm] + "_";
+    c->hand[arm] = log->AddColumns({s + "x_B_m", s + "y_B_m", s + "z_B_m"});
+  }
+  for (int arm = 0; arm < kNumArms; ++arm) {
+    const std::string s = std::string("hand_") + model::kSideNames[arm] + "_target_";
+    c->hand_target[arm] = log->AddColumns({s + "x_B_m", s + "y_B_m", s + "z_B_m"});
+  }
 }
 
 // the held payload's centre from the trunk origin in B (ground truth; NaN when none is held)
@@ -184,6 +198,7 @@ MetricsSample GroundTruthSample(const sim::MujocoPlant& plant, const JointVector
   s.yaw_rate_W = (R_WB * truth.w_B).z();
   s.p_WF = truth.p_WF;
   s.contact = truth.foot_contact;
+  s.ground_force_z = truth.contact_force_W[kLeft].z() + truth.contact_force_W[kRight].z();
   for (int j = 0; j < plant.num_joints(); ++j) {
     s.max_torque_fraction =
         std::max(s.max_torque_fraction, torques.commanded_max_abs(j) / peak_torque(j));
@@ -415,6 +430,11 @@ ScenarioMetrics PlantSide::ComputeMetrics() const {
     Vec3 v_rel = BodyVelocity(m, d, b);
     if (touched >= 0) v_rel -= BodyVelocity(m, d, m->geom_bodyid[touched]);
     p.final_speed_relative = v_rel.norm();
+    if (p.picked) {
+      p.grasp_offset_B = o.grasp_offset_B;
+      const PayloadConfig& entry = config_.scenario.payloads[static_cast<std::size_t>(i)];
+      p.ground_force = recorder_.GroundForceRise(entry.t_pick, entry.t_drop);
+    }
     metrics.payloads.push_back(p);
   }
   return metrics;
@@ -428,6 +448,13 @@ PlantSide::PlantSide(const RunConfig& config, const ClosedLoopOptions& options)
   const model::RobotModel& robot = plant_->robot_model();
   for (int j = 0; j < robot.num_joints(); ++j) {
     peak_torque_(j) = model::JointLimitsOf(robot, j).tau_max;
+  }
+  load_schedule_ = LoadScheduleOf(config_.scenario.payloads, robot.has_arms);
+  if (robot.has_arms) {
+    for (int arm = 0; arm < kNumArms; ++arm) {
+      hand_sites_[arm] = mj_name2id(plant_->model(), mjOBJ_SITE,
+                                    model::SidedName(arm, "hand").c_str());
+    }
   }
   // the log: header now, rows from the first tick on
   if (options_.record && !options_.log_path.empty()) {
@@ -605,6 +632,24 @@ void PlantSide::Record(const control::OperatorCommand& command_in,
     Put3(row, col.payload_p_est, Vec3::Constant(nan));
   }
   Put3(row, col.payload_p_true, p_BO_true);
+  row[col.payload_scheduled] = load_schedule_.MassAt(s.t);
+  const Mat3 R_WB = RotationFromQuat(truth.quat_WB(0), truth.quat_WB(1), truth.quat_WB(2),
+                                     truth.quat_WB(3));
+  // the hand targets exist while the arms track them (the MPC states; joint PD before)
+  const bool arms = controller != nullptr && controller->arms() != nullptr &&
+                    (controller->telemetry().state == control::FsmState::kBalance ||
+                     controller->telemetry().state == control::FsmState::kWalk);
+  for (int arm = 0; arm < kNumArms; ++arm) {
+    const int site = hand_sites_[arm];
+    if (site >= 0) {
+      const mjtNum* p = plant.data()->site_xpos + 3 * site;
+      Put3(row, col.hand[arm], R_WB.transpose() * (Vec3(p[0], p[1], p[2]) - truth.p_WB));
+    } else {
+      Put3(row, col.hand[arm], Vec3::Constant(nan));
+    }
+    Put3(row, col.hand_target[arm],
+         arms ? controller->telemetry().p_BE_des[arm] : Vec3::Constant(nan));
+  }
   if (options_.row_sink != nullptr) options_.row_sink->OnRow(s.t, row);
   // keep file I/O out of most ticks: flush when half full
   if (log_.buffered_rows() * 2 > log_.capacity_rows()) log_.Flush();

@@ -38,6 +38,7 @@
 #include "hector/control/stand_pd_controller.h"
 #include "hector/control/hector_controller.h"
 #include "hector/estimation/estimator_source.h"
+#include "hector/gait/load_schedule.h"
 #include "hector/estimation/state_source.h"
 #include "hector/robot/ground_truth.h"
 #include "hector/io/csv_log.h"
@@ -219,6 +220,10 @@ class PlantSide {
   MetricsRecorder recorder_;
   io::CsvLog log_;
   std::unique_ptr<LogColumns> columns_;  // the log's column indices; null without a log
+  // the scenario's load schedule (payloads[]) as the controller uses it in scenario mode,
+  // logged beside the plant's and the estimated mass; the hand sites (-1: no arms)
+  gait::LoadSchedule load_schedule_;
+  std::array<int, kNumArms> hand_sites_{-1, -1};
   std::int64_t tick_ = 0;
 };
 

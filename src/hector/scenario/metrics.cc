@@ -317,6 +317,37 @@ void MetricsRecorder::ComputePayloadMetrics(int n, ScenarioMetrics* m) const {
   if (any_drop) m->payload_est_after_drop = max_after_drop;
 }
 
+PickForceRise MetricsRecorder::GroundForceRise(double t_pick, double t_drop) const {
+  PickForceRise r;
+  const int n = num_samples_;
+  if (n == 0) return r;
+  const double t_end = samples_[n - 1].t;
+  r.window_before = {std::max(0.0, t_pick + kPickForceWindowBefore[0]),
+                     t_pick + kPickForceWindowBefore[1]};
+  r.window_after = {t_pick + kPickForceWindowAfter[0],
+                    std::min({t_pick + kPickForceWindowAfter[1], t_drop, t_end})};
+  // means over [t0, t1) of the ground force and the held mass
+  const auto mean = [&](const std::array<double, 2>& w, auto value) {
+    if (!(w[1] - w[0] >= kPickForceMinWindow)) return kNaN;
+    double sum = 0.0;
+    int count = 0;
+    for (int i = 0; i < n; ++i) {
+      if (samples_[i].t < w[0] || samples_[i].t >= w[1]) continue;
+      sum += value(samples_[i]);
+      ++count;
+    }
+    return count > 0 ? sum / count : kNaN;
+  };
+  const auto force = [](const MetricsSample& s) { return s.ground_force_z; };
+  r.force_before = mean(r.window_before, force);
+  r.force_after = mean(r.window_after, force);
+  r.rise = r.force_after - r.force_before;
+  r.mass = mean(r.window_after, [](const MetricsSample& s) { return s.payload_mass_true; });
+  r.weight = r.mass * kGravity;
+  r.ratio = r.weight > 0.0 ? r.rise / r.weight : kNaN;
+  return r;
+}
+
 Verdict Judge(const ScenarioMetrics& m, const PassCriteria& pass) {
   Verdict v;
   auto check_max = [&](const char* name, double value, const std::optional<double>& limit) {

@@ -49,6 +49,35 @@ struct MetricsSample {
   double payload_mass_true = 0.0;  // kg
   double payload_mass_est = std::numeric_limits<double>::quiet_NaN();  // kg
   double payload_offset_err = std::numeric_limits<double>::quiet_NaN();  // m, |p_BO est - true|
+  // N, the plant's total vertical contact force of the ground on both feet (W z)
+  double ground_force_z = 0.0;
+};
+
+/// Windows of the ground force rise at a pick [s], relative to the pick time: before it (the
+/// robot alone) and after it, once the pick's transient has settled (robot and payload).
+inline constexpr std::array<double, 2> kPickForceWindowBefore = {-0.5, 0.0};
+inline constexpr std::array<double, 2> kPickForceWindowAfter = {0.5, 1.5};
+/// Shortest window [s] a ground force mean is taken over (the after window is cut at the
+/// drop and at the end of the run).
+inline constexpr double kPickForceMinWindow = 0.25;
+
+/// The vertical ground force rise at one pick (issue #15 "Done when": the measured vertical
+/// ground force rises by m_o g after each pick), on the plant's ground truth: the mean of
+/// MetricsSample::ground_force_z over a window before the pick and one after it
+/// (kPickForceWindowBefore / kPickForceWindowAfter, the after window cut at the drop and the
+/// run's end). NaN when a window is shorter than kPickForceMinWindow.
+struct PickForceRise {
+  std::array<double, 2> window_before{kNaN2};  // s, absolute [t0, t1)
+  std::array<double, 2> window_after{kNaN2};   // s, absolute [t0, t1)
+  double force_before = std::numeric_limits<double>::quiet_NaN();  // N, mean F_z
+  double force_after = std::numeric_limits<double>::quiet_NaN();   // N, mean F_z
+  double rise = std::numeric_limits<double>::quiet_NaN();          // N, after - before
+  double mass = std::numeric_limits<double>::quiet_NaN();  // kg, mean held m_o, after window
+  double weight = std::numeric_limits<double>::quiet_NaN();  // N, m_o g
+  double ratio = std::numeric_limits<double>::quiet_NaN();   // rise / (m_o g)
+
+  static constexpr std::array<double, 2> kNaN2 = {std::numeric_limits<double>::quiet_NaN(),
+                                                  std::numeric_limits<double>::quiet_NaN()};
 };
 
 /// What happened to one payload of the scene (ground truth, W, SI units; NaN: not
@@ -69,6 +98,10 @@ struct PayloadMetrics {
   Vec3 final_position = Vec3::Zero();   // m, payload centre at the end
   double final_speed_relative = 0.0;    // m/s, |v_payload - v_touched body| at the end
   std::string rests_on;                 // geom it touches at the end ("" none)
+  // m, B: the payload's centre from the hands' midpoint (biped: from its strap point) at the
+  // pick, where the weld holds it (NaN when not picked)
+  Vec3 grasp_offset_B = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  PickForceRise ground_force;           // the feet's load before and after the pick
 };
 
 /// Metrics of a run (SI units). Values not applicable to the scenario are NaN (JSON null).
@@ -159,6 +192,10 @@ class MetricsRecorder {
 
   /// Computes the metrics over the recorded ticks.
   ScenarioMetrics Finish() const;
+
+  /// The ground force rise of a pick at t_pick of a payload dropped at t_drop [s] over the
+  /// recorded ticks (PickForceRise; m_o g with kGravity).
+  PickForceRise GroundForceRise(double t_pick, double t_drop) const;
 
  private:
   /// The payload_est_* and payload_offset_rms metrics of n samples.

@@ -63,12 +63,16 @@ struct Curve {
   std::vector<double> samples = {};
   // a measured contact quantity: its touchdown spikes are left out of the y range
   bool touchdown_spikes = false;
+  // a constant that sets the y range (false: drawn only when the data reach it)
+  bool sets_range = true;
 };
 
 struct Panel {
   std::string title;
   std::string ylabel;
   std::vector<Curve> curves;
+  // room above the data for the legend, a fraction of the data range
+  double margin_above = kMarginAbove;
 };
 
 bool HasFlagCurve(const Panel& panel) {
@@ -287,6 +291,14 @@ Figure ForcesFigure(const LogData& log, const std::optional<TimeWindow>& window)
   return figure;
 }
 
+// whether the run has payloads: the scenario's entries, or a held mass in the log
+bool HasPayloads(const LogData& log, const PlotOptions& options) {
+  if (!options.payloads.empty()) return true;
+  const std::vector<double>* held = log.Values("payload_true_kg");
+  return held != nullptr &&
+         std::any_of(held->begin(), held->end(), [](double m) { return m > 0.0; });
+}
+
 // +-peak and +-limit_fraction*peak lines for a torque panel
 void AddTorqueLimits(double peak, const PlotOptions& options, Panel* panel) {
   panel->title += " (peak ±" + FormatNumber(peak) + " N m)";
@@ -310,10 +322,13 @@ double PeakTorque(const PlotOptions& options, const char* suffix) {
   return peak;
 }
 
-// one panel per joint suffix with both sides' torques; false when no column has data
+// one panel per joint suffix with both sides' torques; false when no column has data. A
+// loaded joint (an arm joint holding a payload) is titled so, and its y range is its torques
+// and 0 (the limit lines only when the torques reach them), so the load is readable
 bool AddJointPanel(const LogData& log, const std::string& prefix, const char* suffix,
-                   const PlotOptions& options, Figure* figure) {
-  Panel panel{suffix, "torque [N m]", {}};
+                   const PlotOptions& options, bool loaded, Figure* figure) {
+  Panel panel{loaded ? std::string(suffix) + ", holds the payload" : std::string(suffix),
+              "torque [N m]", {}};
   for (int side = 0; side < kNumLegs; ++side) {
     AddColumnCurve(log, prefix + model::SidedName(side, suffix) + "_Nm", kSideNames[side],
                    side == 0 ? kStyleLeft : kStyleRight, &panel);
@@ -321,6 +336,16 @@ bool AddJointPanel(const LogData& log, const std::string& prefix, const char* su
   if (!HasData(panel)) return false;
   const double peak = PeakTorque(options, suffix);
   if (peak > 0.0) AddTorqueLimits(peak, options, &panel);
+  if (loaded) {
+    // the limit lines off the scale: no legend entries (the title gives the peak)
+    for (Curve& curve : panel.curves) {
+      if (!curve.y.empty()) continue;
+      curve.sets_range = false;
+      curve.title.clear();
+    }
+    Curve zero{"", 0.0, "", kStyleLimit};
+    panel.curves.push_back(zero);
+  }
   figure->panels.push_back(std::move(panel));
   return true;
 }
@@ -333,11 +358,13 @@ Figure TorquesFigure(const LogData& log, const PlotOptions& options) {
                 commanded ? "commanded joint torques (before saturation)" : "applied joint torques",
                 {}};
   for (const char* joint : model::kLegJointSuffixes) {
-    AddJointPanel(log, prefix, joint, options, &figure);
+    AddJointPanel(log, prefix, joint, options, false, &figure);
   }
   const int num_leg_panels = static_cast<int>(figure.panels.size());
+  // the arms hold the payloads: with payloads, their panels are scaled to their torques
+  const bool loaded = HasPayloads(log, options);
   for (const char* joint : model::kArmJointSuffixes) {
-    AddJointPanel(log, prefix, joint, options, &figure);
+    AddJointPanel(log, prefix, joint, options, loaded, &figure);
   }
   // legs in the left column, arms (humanoid) in the right one
   if (static_cast<int>(figure.panels.size()) > num_leg_panels && num_leg_panels > 0) {
@@ -485,6 +512,67 @@ Figure AttitudeFigure(const LogData& log) {
   return figure;
 }
 
+// (h) the payload (issue #15 item 6), for runs with payloads: its mass as the plant holds
+// it, as the scenario's load schedule gives it and as the controller estimates it, the hands'
+// tracking errors, and each hand (B, from the trunk origin) against its target, one panel per
+// axis: left hand in the first column under the mass, right hand in the second
+Figure PayloadFigure(const LogData& log, const PlotOptions& options) {
+  Figure figure{"payload.png", "payload mass and hands (B frame) against their targets", {}, 4};
+  if (!HasPayloads(log, options)) return figure;
+  // its legend (four entries in a half-width panel) takes two rows: more room above
+  Panel mass{"payload mass", "m_o [kg]", {}, 0.6};
+  AddColumnCurve(log, "payload_true_kg", "true (plant)", kStyleLeft, &mass);
+  AddColumnCurve(log, "payload_scheduled_kg", "scheduled", kStyleReference, &mass);
+  AddColumnCurve(log, "payload_mass_est_kg", "estimated", kStyleRight, &mass);
+  AddPanel(std::move(mass), &figure);
+  const char* axes[] = {"x", "y", "z"};
+  std::vector<Panel> sides[kNumLegs];
+  for (int side = 0; side < kNumLegs; ++side) {
+    const std::string s = kSideNames[side];
+    for (const char* a : axes) {
+      Panel hand{s + " hand " + a + " (B, from the trunk origin)", std::string(a) + "_B [m]", {}};
+      AddColumnCurve(log, "hand_" + s + "_" + a + "_B_m", s + " hand " + a,
+                     side == 0 ? kStyleLeft : kStyleRight, &hand);
+      if (HasData(hand)) {
+        AddColumnCurve(log, "hand_" + s + "_target_" + a + "_B_m", "target", kStyleReference,
+                       &hand);
+      }
+      if (HasData(hand)) sides[side].push_back(std::move(hand));
+    }
+  }
+  // |hand - target| per hand [mm]
+  Panel error{"hand tracking error |p_BE - p_BE,target|", "error [mm]", {}};
+  for (int side = 0; side < kNumLegs; ++side) {
+    const std::string s = kSideNames[side];
+    std::vector<std::string> names;
+    std::string sum;
+    for (const char* a : axes) {
+      const std::string hand = "hand_" + s + "_" + std::string(a) + "_B_m";
+      const std::string target = "hand_" + s + "_target_" + std::string(a) + "_B_m";
+      if (!log.HasAll({hand, target})) break;
+      names.push_back(hand);
+      names.push_back(target);
+      sum += std::string(sum.empty() ? "" : " + ") + "(column(" + Col(hand) + ") - column(" +
+             Col(target) + "))**2";
+    }
+    if (names.size() != 6) continue;
+    Curve curve{"(1000*sqrt(" + sum + "))", 0.0, s + " hand", side == 0 ? kStyleLeft : kStyleRight};
+    curve.samples = log.Derived({names[0], names[1], names[2], names[3], names[4], names[5]},
+                                [](const std::vector<double>& v) {
+                                  return 1000.0 * std::sqrt(std::pow(v[0] - v[1], 2) +
+                                                            std::pow(v[2] - v[3], 2) +
+                                                            std::pow(v[4] - v[5], 2));
+                                });
+    error.curves.push_back(std::move(curve));
+  }
+  // filled column by column: mass and the left hand, then the errors and the right hand
+  for (Panel& panel : sides[kLeft]) figure.panels.push_back(std::move(panel));
+  AddPanel(std::move(error), &figure);
+  for (Panel& panel : sides[kRight]) figure.panels.push_back(std::move(panel));
+  if (figure.panels.size() == 1) figure.rows = 1;  // no hands (the biped): the mass alone
+  return figure;
+}
+
 // what every panel of a figure marks: the log's pushes and the scenario's payload events
 struct Marks {
   std::vector<PushWindow> pushes;
@@ -532,14 +620,17 @@ std::optional<std::array<double, 2>> PanelRange(const Panel& panel,
   }
   if (!any) return std::nullopt;
   for (const Curve& curve : panel.curves) {
-    if (!curve.y.empty()) continue;
+    if (!curve.y.empty() || !curve.sets_range) continue;
     lo = std::min(lo, curve.constant);
     hi = std::max(hi, curve.constant);
   }
-  // a flat curve still gets a visible span around its value
+  // a flat curve (flat within the script's 6 significant digits, FormatNumber) still gets
+  // a visible span around its value
   double span = hi - lo;
-  if (span < 1e-9) span = std::max(1e-3, 0.2 * std::abs(hi));
-  return std::array<double, 2>{lo - kMarginBelow * span, hi + kMarginAbove * span};
+  if (span < std::max(1e-9, 1e-5 * std::max(std::abs(lo), std::abs(hi)))) {
+    span = std::max(1e-3, 0.2 * std::abs(hi));
+  }
+  return std::array<double, 2>{lo - kMarginBelow * span, hi + panel.margin_above * span};
 }
 
 void WriteFigure(const Figure& figure, const std::string& title, const PlotOptions& options,
@@ -707,7 +798,7 @@ PlotScript BuildScript(const std::vector<std::string>& columns, const CsvTable* 
   const Figure figures[] = {ComFigure(log),      ForcesFigure(log, detail),
                             TorquesFigure(log, options), YawFigure(log),
                             AttitudeFigure(log), ExternalForceFigure(log),
-                            EstimatorFigure(log)};
+                            EstimatorFigure(log),  PayloadFigure(log, options)};
   for (const Figure& figure : figures) {
     if (figure.panels.empty()) continue;
     WriteFigure(figure, title, options, table, marks, &s);

@@ -130,6 +130,20 @@ void WriteMetricsJson(const RunConfig& config, const RunResult& r, const std::st
     json.Key("final_position_m").Value(std::span<const double>(p.final_position.data(), 3));
     json.Key("final_speed_relative_mps").Value(p.final_speed_relative);
     json.Key("rests_on").Value(p.rests_on);
+    json.Key("grasp_offset_B_m").Value(std::span<const double>(p.grasp_offset_B.data(), 3));
+    // the plant's vertical ground force on the feet before and after the pick (metrics.h
+    // PickForceRise; windows in s, absolute)
+    const PickForceRise& f = p.ground_force;
+    json.Key("ground_force").BeginObject();
+    json.Key("window_before_s").Value(std::span<const double>(f.window_before));
+    json.Key("window_after_s").Value(std::span<const double>(f.window_after));
+    json.Key("fz_before_N").Value(f.force_before);
+    json.Key("fz_after_N").Value(f.force_after);
+    json.Key("rise_N").Value(f.rise);
+    json.Key("held_mass_kg").Value(f.mass);
+    json.Key("m_o_g_N").Value(f.weight);
+    json.Key("rise_over_m_o_g").Value(f.ratio);
+    json.EndObject();
     json.EndObject();
   }
   json.EndArray();

@@ -283,11 +283,22 @@ void PayloadSet::Pick(mjModel* m, mjData* d, Item* item) {
       return;
     }
   }
+  // welded where it is now: each grip holds the payload's current pose relative to its hand
   for (std::size_t h = 0; h < hand_bodies_.size(); ++h) {
     CaptureRelpose(d, hand_bodies_[h], item->body, m->eq_data + mjNEQDATA * item->grips[h]);
     m->eq_active[item->grips[h]] = 1;
   }
   item->picked = true;
+  // the grasp offset: the payload's centre from the hands' centre, in the trunk frame
+  const int trunk = mj_name2id(m, mjOBJ_BODY, "trunk");
+  const Vec3 p_WO(d->xpos[3 * item->body], d->xpos[3 * item->body + 1],
+                  d->xpos[3 * item->body + 2]);
+  if (trunk >= 0) {
+    const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R_WB(d->xmat + 9 * trunk);
+    item->outcome.grasp_offset_B = R_WB.transpose() * (p_WO - c);
+  } else {
+    item->outcome.grasp_offset_B = p_WO - c;
+  }
 }
 
 void PayloadSet::Update(mjModel* m, mjData* d) {

@@ -53,6 +53,10 @@ std::vector<std::string> PayloadHandBodies(const mjModel* m);
 
 /// What happened to one payload (ground truth for the metrics), W, SI units.
 struct PayloadOutcome {
+  // m, B (trunk frame): the payload's centre from the hands' centre (without hands: from
+  // the strap point trunk_offset_B) at the pick, the offset the welds hold from then on;
+  // 0 for a handed-over payload, which appears there
+  Vec3 grasp_offset_B = Vec3::Zero();
   bool released = false;          // dropped (or thrown) after a pick
   double t_release = 0.0;         // s
   Vec3 p_release_W = Vec3::Zero();      // m, payload centre at the release
