@@ -745,6 +745,7 @@ TEST(MetricsTest, GroundForceRiseIsTheMeanForceAfterThePickMinusTheMeanBefore) {
     Tick k = Standing();
     const bool held = t >= 2.0 && t < 5.0;
     k.sample.payload_mass_true = held ? m_o : 0.0;
+    k.sample.payload_support_z = held ? 1.5 : 0.0;
     k.sample.ground_force_z = 160.0 + (held ? m_o * kGravity : 0.0) +
                               (t >= 2.0 && t < 2.3 ? 40.0 : 0.0) + 2.0 * std::sin(40.0 * t);
     return k;
@@ -761,6 +762,7 @@ TEST(MetricsTest, GroundForceRiseIsTheMeanForceAfterThePickMinusTheMeanBefore) {
   EXPECT_DOUBLE_EQ(r.mass, m_o);
   EXPECT_DOUBLE_EQ(r.weight, m_o * kGravity);
   EXPECT_NEAR(r.ratio, 1.0, 0.5 / (m_o * kGravity));
+  EXPECT_DOUBLE_EQ(r.support_after, 1.5);
   // a drop 0.6 s after the pick leaves 0.1 s of the after window: too short, NaN
   const PickForceRise early = recorder.GroundForceRise(2.0, 2.6);
   EXPECT_DOUBLE_EQ(early.window_after[1], 2.6);

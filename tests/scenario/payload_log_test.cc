@@ -67,6 +67,7 @@ TEST(PayloadLogTest, AShortCarryRaisesTheGroundForceByTheHeldWeightAndLogsTheHan
   EXPECT_NEAR(f.mass, 8.0, 1e-9);
   EXPECT_NEAR(f.rise, 8.0 * kGravity, 0.1 * 8.0 * kGravity) << f.rise;
   EXPECT_NEAR(f.ratio, 1.0, 0.1);
+  EXPECT_EQ(f.support_after, 0.0);  // held in the air: nothing else carries it
   // handed over: it appears at the hands' centre
   EXPECT_LT(p.grasp_offset_B.norm(), 1e-6);
 

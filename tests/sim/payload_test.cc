@@ -332,6 +332,10 @@ TEST(PayloadTest, ARestingPayloadIsWeldedWhereItIsWithoutAJump) {
   ASSERT_EQ(plant->payloads().held(), -1);
   const Vec3 before = BodyPos(*plant, body);
   EXPECT_LT((before - *box.p0_W).norm(), 0.002);  // settled on the table
+  // the table carries its weight
+  const Vec3 support = plant->payloads().ContactForce(plant->model(), plant->data(), 0);
+  EXPECT_NEAR(support.z(), box.mass * kG, 0.02 * box.mass * kG);
+  EXPECT_LT(support.head<2>().norm(), 0.05);
   // the weld switches on at its own pose: no jump onto the hands' centre, no shake after
   Step(plant.get(), hold, 2);
   ASSERT_EQ(plant->payloads().held(), 0);

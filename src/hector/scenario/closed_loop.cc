@@ -34,7 +34,7 @@ struct LogColumns {
   int trunk_v, est_p, est_v, est_rpy, vio_fresh, vio_age, est_slip[kNumLegs];
   int q, qd, tau_cmd, tau;
   int payload_est, payload_held, payload_p_est, payload_p_true;
-  int payload_scheduled, hand[kNumArms], hand_target[kNumArms];
+  int payload_scheduled, hand[kNumArms], hand_target[kNumArms], payload_support;
 };
 
 namespace {
@@ -133,6 +133,8 @@ void DeclareColumns(const model::RobotModel& robot, io::CsvLog* log, LogColumns*
     const std::string s = std::string("hand_") + model::kSideNames[arm] + "_target_";
     c->hand_target[arm] = log->AddColumns({s + "x_B_m", s + "y_B_m", s + "z_B_m"});
   }
+  // the scene's vertical contact force on the held payload (a table it still touches)
+  c->payload_support = log->AddColumn("payload_support_z_W_N");
 }
 
 // the held payload's centre from the trunk origin in B (ground truth; NaN when none is held)
@@ -199,6 +201,10 @@ MetricsSample GroundTruthSample(const sim::MujocoPlant& plant, const JointVector
   s.p_WF = truth.p_WF;
   s.contact = truth.foot_contact;
   s.ground_force_z = truth.contact_force_W[kLeft].z() + truth.contact_force_W[kRight].z();
+  const sim::PayloadSet& payloads = plant.payloads();
+  if (payloads.held() >= 0) {
+    s.payload_support_z = payloads.ContactForce(plant.model(), plant.data(), payloads.held()).z();
+  }
   for (int j = 0; j < plant.num_joints(); ++j) {
     s.max_torque_fraction =
         std::max(s.max_torque_fraction, torques.commanded_max_abs(j) / peak_torque(j));
@@ -633,6 +639,7 @@ void PlantSide::Record(const control::OperatorCommand& command_in,
   }
   Put3(row, col.payload_p_true, p_BO_true);
   row[col.payload_scheduled] = load_schedule_.MassAt(s.t);
+  row[col.payload_support] = s.payload_support_z;
   const Mat3 R_WB = RotationFromQuat(truth.quat_WB(0), truth.quat_WB(1), truth.quat_WB(2),
                                      truth.quat_WB(3));
   // the hand targets exist while the arms track them (the MPC states; joint PD before)

@@ -197,7 +197,9 @@ class PlantSide {
   /// Writes the buffered log rows and closes the log (idempotent).
   void CloseLog() noexcept;
 
-  /// The recorder's metrics plus the payloads' outcomes (sim/payload.h) read from the plant.
+  /// The recorder's metrics plus the payloads' outcomes (sim/payload.h) read from the plant,
+  /// with each picked payload's grasp offset and ground force rise
+  /// (MetricsRecorder::GroundForceRise at its entry's t_pick and t_drop).
   ScenarioMetrics ComputeMetrics() const;
   const RunConfig& config() const { return config_; }
   sim::MujocoPlant& plant() { return *plant_; }

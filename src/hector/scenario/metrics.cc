@@ -345,6 +345,8 @@ PickForceRise MetricsRecorder::GroundForceRise(double t_pick, double t_drop) con
   r.mass = mean(r.window_after, [](const MetricsSample& s) { return s.payload_mass_true; });
   r.weight = r.mass * kGravity;
   r.ratio = r.weight > 0.0 ? r.rise / r.weight : kNaN;
+  r.support_after =
+      mean(r.window_after, [](const MetricsSample& s) { return s.payload_support_z; });
   return r;
 }
 

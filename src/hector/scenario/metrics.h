@@ -51,6 +51,9 @@ struct MetricsSample {
   double payload_offset_err = std::numeric_limits<double>::quiet_NaN();  // m, |p_BO est - true|
   // N, the plant's total vertical contact force of the ground on both feet (W z)
   double ground_force_z = 0.0;
+  // N, the vertical contact force of the scene (floor, table, conveyor) on the held payload
+  // (W z; 0 without one): the part of its weight the robot does not carry
+  double payload_support_z = 0.0;
 };
 
 /// Windows of the ground force rise at a pick [s], relative to the pick time: before it (the
@@ -75,6 +78,9 @@ struct PickForceRise {
   double mass = std::numeric_limits<double>::quiet_NaN();  // kg, mean held m_o, after window
   double weight = std::numeric_limits<double>::quiet_NaN();  // N, m_o g
   double ratio = std::numeric_limits<double>::quiet_NaN();   // rise / (m_o g)
+  // N, mean over the after window of the scene's vertical contact force on the held payload
+  // (MetricsSample::payload_support_z): rise + support = m_o g when the robot carries the rest
+  double support_after = std::numeric_limits<double>::quiet_NaN();
 
   static constexpr std::array<double, 2> kNaN2 = {std::numeric_limits<double>::quiet_NaN(),
                                                   std::numeric_limits<double>::quiet_NaN()};

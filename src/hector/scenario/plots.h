@@ -9,7 +9,15 @@
 //                 of a few seconds (PlotOptions::detail_window, `--plot-window`, the
 //                 scenario's plot_window; else DetailWindow chooses 3 s from the log)
 //   torques.png   commanded joint torques per joint with the robot model's peak torque (and
-//                 90 % of it)
+//                 90 % of it); with payloads the arm joints, which hold them, are titled so
+//                 and scaled to their torques and 0 (the limit lines off the scale unless
+//                 reached), so the load is readable
+//   payload.png   only for runs with payloads (the scenario's, or a held mass in the log):
+//                 the payload mass as the plant holds it (payload_true_kg), as the load
+//                 schedule gives it (payload_scheduled_kg, what the controller uses with
+//                 payload_source scenario) and as the controller estimates it
+//                 (payload_mass_est_kg); each hand (B, from the trunk origin) against its
+//                 target per axis, and both hands' tracking errors
 //   yaw.png       yaw rate against the commanded yaw rate, yaw against the reference yaw
 //   attitude.png  trunk roll and pitch
 //   external.png  the applied push against the controller's external-force estimate
@@ -18,8 +26,8 @@
 //                 0.05 s) shaded and the feet's slip flags marked; only for runs on the
 //                 estimator (est_vio_age_s has data)
 // All but forces.png span the whole run. Every panel marks the pushes (shaded, from the log's
-// push_f*_W_N columns) and the payload picks and drops (vertical lines; the log has no payload
-// columns, so they come from the scenario: PlotOptions::payloads), and sets its y range from
+// push_f*_W_N columns) and the payload picks and drops (vertical lines, from the scenario:
+// PlotOptions::payloads, which also name the mass), and sets its y range from
 // the data in its time window (the measured contact forces and moments without their
 // touchdown spikes: RobustRange), not from constants.
 // Only columns present in the header with at least one finite value are drawn, so the same
@@ -73,9 +81,8 @@ struct PlotOptions {
   /// Time window [t0, t1] of the force and moment figure [s]; none: DetailWindow's choice.
   std::optional<TimeWindow> detail_window;
   double detail_window_s = 3.0;     // s, length of the window DetailWindow chooses
-  /// Payload picks and drops marked on every panel. The log has no payload columns, so they
-  /// come from the scenario's payloads[] (PlotOptionsFor(robot, scenario), `hector plot` from
-  /// the run folder's config.yaml); a log that records the grasp would replace this.
+  /// Payload picks and drops marked on every panel, from the scenario's payloads[]
+  /// (PlotOptionsFor(robot, scenario), `hector plot` from the run folder's config.yaml).
   std::vector<PayloadMark> payloads;
 };
 

@@ -143,6 +143,7 @@ void WriteMetricsJson(const RunConfig& config, const RunResult& r, const std::st
     json.Key("held_mass_kg").Value(f.mass);
     json.Key("m_o_g_N").Value(f.weight);
     json.Key("rise_over_m_o_g").Value(f.ratio);
+    json.Key("payload_support_after_N").Value(f.support_after);
     json.EndObject();
     json.EndObject();
   }

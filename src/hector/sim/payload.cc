@@ -233,6 +233,28 @@ int PayloadSet::TouchedGeom(const mjModel* m, const mjData* d, int i) const {
   return ContactOf(d, items_[i], nullptr);
 }
 
+Vec3 PayloadSet::ContactForce(const mjModel* m, const mjData* d, int i) const {
+  const Item& item = items_[i];
+  const auto mine = [&](int g) {
+    return std::find(item.geoms.begin(), item.geoms.end(), g) != item.geoms.end();
+  };
+  Vec3 force_W = Vec3::Zero();
+  for (int k = 0; k < d->ncon; ++k) {
+    const mjContact& con = d->contact[k];
+    const bool mine1 = mine(con.geom1), mine2 = mine(con.geom2);
+    if (mine1 == mine2) continue;
+    // MuJoCo: the force (contact frame, normal first) acts on geom2 with +, on geom1 with -
+    mjtNum f[6];
+    mj_contactForce(m, d, k, f);
+    Vec3 f_W = Vec3::Zero();
+    for (int r = 0; r < 3; ++r) {
+      f_W += f[r] * Vec3(con.frame[3 * r], con.frame[3 * r + 1], con.frame[3 * r + 2]);
+    }
+    force_W += mine2 ? f_W : Vec3(-f_W);
+  }
+  return force_W;
+}
+
 int PayloadSet::ContactOf(const mjData* d, const Item& item, Vec3* pos_W) {
   for (int k = 0; k < d->ncon; ++k) {
     const mjContact& con = d->contact[k];

@@ -10,7 +10,10 @@
 //
 // A payload with a start position (`p0_W`) rests in the scene from t = 0 (on the floor, a
 // table, a conveyor) and the pick only succeeds when the hands are within `grasp_reach` of
-// it; one without appears between the hands at t_pick, moving with them (handed over: the
+// it; it is then welded where it is (each grip holds its pose relative to that forearm at the
+// pick: no jump onto the hands, and its offset from the hands' centre, PayloadOutcome::
+// grasp_offset_B, is whatever the reach left); one without appears between the hands at
+// t_pick, moving with them (handed over: the
 // scenarios that only need a held mass; on the biped, strapped to the trunk at
 // trunk_offset_B). Parked payloads (not yet handed over) are welded to
 // the world below the floor with their collisions off.
@@ -98,6 +101,9 @@ class PayloadSet {
   const PayloadOutcome& outcome(int i) const { return items_[i].outcome; }
   /// A geom (not payload i's own) that payload i touches in d's contacts now, or -1.
   int TouchedGeom(const mjModel* m, const mjData* d, int i) const;
+  /// Force [N, W] of d's contacts on payload i (from the floor and the scene objects: a held
+  /// payload still touching the table it was picked from). No heap.
+  Vec3 ContactForce(const mjModel* m, const mjData* d, int i) const;
 
  private:
   struct Item {
