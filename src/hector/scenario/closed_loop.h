@@ -38,6 +38,7 @@
 #include "hector/control/stand_pd_controller.h"
 #include "hector/control/hector_controller.h"
 #include "hector/estimation/estimator_source.h"
+#include "hector/gait/load_schedule.h"
 #include "hector/estimation/state_source.h"
 #include "hector/robot/ground_truth.h"
 #include "hector/io/csv_log.h"
@@ -196,7 +197,9 @@ class PlantSide {
   /// Writes the buffered log rows and closes the log (idempotent).
   void CloseLog() noexcept;
 
-  /// The recorder's metrics plus the payloads' outcomes (sim/payload.h) read from the plant.
+  /// The recorder's metrics plus the payloads' outcomes (sim/payload.h) read from the plant,
+  /// with each picked payload's grasp offset and ground force rise
+  /// (MetricsRecorder::GroundForceRise at its entry's t_pick and t_drop).
   ScenarioMetrics ComputeMetrics() const;
   const RunConfig& config() const { return config_; }
   sim::MujocoPlant& plant() { return *plant_; }
@@ -219,6 +222,10 @@ class PlantSide {
   MetricsRecorder recorder_;
   io::CsvLog log_;
   std::unique_ptr<LogColumns> columns_;  // the log's column indices; null without a log
+  // the scenario's load schedule (payloads[]) as the controller uses it in scenario mode,
+  // logged beside the plant's and the estimated mass; the hand sites (-1: no arms)
+  gait::LoadSchedule load_schedule_;
+  std::array<int, kNumArms> hand_sites_{-1, -1};
   std::int64_t tick_ = 0;
 };
 

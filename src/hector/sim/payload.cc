@@ -249,6 +249,28 @@ int PayloadSet::TouchedGeom(const mjModel* m, const mjData* d, int i) const {
   return ContactOf(d, items_[i], nullptr);
 }
 
+Vec3 PayloadSet::ContactForce(const mjModel* m, const mjData* d, int i) const {
+  const Item& item = items_[i];
+  const auto mine = [&](int g) {
+    return std::find(item.geoms.begin(), item.geoms.end(), g) != item.geoms.end();
+  };
+  Vec3 force_W = Vec3::Zero();
+  for (int k = 0; k < d->ncon; ++k) {
+    const mjContact& con = d->contact[k];
+    const bool mine1 = mine(con.geom1), mine2 = mine(con.geom2);
+    if (mine1 == mine2) continue;
+    // MuJoCo: the force (contact frame, normal first) acts on geom2 with +, on geom1 with -
+    mjtNum f[6];
+    mj_contactForce(m, d, k, f);
+    Vec3 f_W = Vec3::Zero();
+    for (int r = 0; r < 3; ++r) {
+      f_W += f[r] * Vec3(con.frame[3 * r], con.frame[3 * r + 1], con.frame[3 * r + 2]);
+    }
+    force_W += mine2 ? f_W : Vec3(-f_W);
+  }
+  return force_W;
+}
+
 int PayloadSet::ContactOf(const mjData* d, const Item& item, Vec3* pos_W) {
   for (int k = 0; k < d->ncon; ++k) {
     const mjContact& con = d->contact[k];
@@ -299,6 +321,7 @@ void PayloadSet::Pick(mjModel* m, mjData* d, Item* item) {
       return;
     }
   }
+  // welded where it is now: each grip holds the payload's current pose relative to its hand
   for (std::size_t h = 0; h < hand_bodies_.size(); ++h) {
     mjtNum* data = m->eq_data + mjNEQDATA * item->grips[h];
     if (hand_sites_.empty()) {
@@ -309,6 +332,16 @@ void PayloadSet::Pick(mjModel* m, mjData* d, Item* item) {
     m->eq_active[item->grips[h]] = 1;
   }
   item->picked = true;
+  // the grasp offset: the payload's centre from the hands' centre, in the trunk frame
+  const int trunk = mj_name2id(m, mjOBJ_BODY, "trunk");
+  const Vec3 p_WO(d->xpos[3 * item->body], d->xpos[3 * item->body + 1],
+                  d->xpos[3 * item->body + 2]);
+  if (trunk >= 0) {
+    const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R_WB(d->xmat + 9 * trunk);
+    item->outcome.grasp_offset_B = R_WB.transpose() * (p_WO - c);
+  } else {
+    item->outcome.grasp_offset_B = p_WO - c;
+  }
 }
 
 void PayloadSet::Update(mjModel* m, mjData* d) {
