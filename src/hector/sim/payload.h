@@ -1,22 +1,25 @@
 // Payloads as real MuJoCo bodies (issue #15 item 1; SPEC sections 4 and 10): each payload is
 // a free body in the scene (a box or a ball, with its own mass and inertia). Picking it
-// switches on weld equalities between the payload and the hands (both forearms of the
-// humanoid; the trunk of the biped, which has no arms), with the relative pose captured at the
-// pick, so the robot feels the payload's weight, its inertia and the impulse of the pick;
+// switches on equality constraints between the payload and the hands, taken from the poses at
+// the pick, so the robot feels the payload's weight, its inertia and the impulse of the pick;
 // dropping switches them off and the payload falls (or flies off with the hands' velocity:
-// a throw). A weld rather than a contact grasp: HECTOR's hands are spheres without fingers
-// (the paper's payloads are held by a gripper or strapped), and a soft weld carries the full
-// wrench through the arms' joints, which is what the arm and leg torques must resist.
+// a throw). Two hands (the humanoid) hold it at two points, a connect at each hand site: a
+// weld to both forearms would leave two 3-DoF arms and one rigid body no freedom (6 + 6
+// against 12 constraints), and the hands could then move it only through the welds'
+// softness, with internal wrenches the arm torques read as load (docs/payload_estimation.md).
+// One hand body (the biped's trunk, no arms) holds it with a weld. Constraints rather than a
+// contact grasp: HECTOR's hands are spheres without fingers (the paper's payloads are held by
+// a gripper or strapped), and the constraints carry the full load through the arms' joints,
+// which is what the arm and leg torques must resist.
 //
 // A payload with a start position (`p0_W`) rests in the scene from t = 0 (on the floor, a
 // table, a conveyor) and the pick only succeeds when the hands are within `grasp_reach` of
-// it; it is then welded where it is (each grip holds its pose relative to that forearm at the
-// pick: no jump onto the hands, and its offset from the hands' centre, PayloadOutcome::
-// grasp_offset_B, is whatever the reach left); one without appears between the hands at
-// t_pick, moving with them (handed over: the
-// scenarios that only need a held mass; on the biped, strapped to the trunk at
-// trunk_offset_B). Parked payloads (not yet handed over) are welded to
-// the world below the floor with their collisions off.
+// it; it is then held where it is (each grip holds the payload's point at its hand, or its
+// pose relative to the trunk, as at the pick: no jump onto the hands, and its offset from the
+// hands' centre, PayloadOutcome::grasp_offset_B, is whatever the reach left); one without
+// appears between the hands at t_pick, moving with them (handed over: the scenarios that only
+// need a held mass; on the biped, strapped to the trunk at trunk_offset_B). Parked payloads
+// (not yet handed over) are welded to the world below the floor with their collisions off.
 //
 // The held mass may vary over time (SPEC "varying load": a container being filled):
 // `mass_profile` (t [s], m [kg]) breakpoints, linear in between, scale the body's mass and
