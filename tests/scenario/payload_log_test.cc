@@ -13,26 +13,17 @@
 #include "hector/scenario/closed_loop.h"
 #include "hector/scenario/log_reader.h"
 #include "hector/scenario/runner.h"
+#include "scenario/closed_loop_test_util.h"
 
 namespace hector::scenario {
 namespace {
 
 namespace fs = std::filesystem;
 
-RunConfig Load(const std::string& scenario, const std::vector<std::string>& overrides) {
-  LoadOptions options;
-  options.overrides = overrides;
-  return LoadRunConfig(std::string(HECTOR_SOURCE_DIR) + "/scenarios/" + scenario, options);
-}
+using test::RunToEnd;
 
-// runs the loop to its end; false at a stop
-bool RunToEnd(ClosedLoop* loop) {
-  const auto ticks = static_cast<std::int64_t>(
-      std::llround(loop->config().scenario.duration_s / loop->dt()));
-  while (loop->tick() < ticks) {
-    if (!loop->Step().ok) return false;
-  }
-  return true;
+RunConfig Load(const std::string& scenario, const std::vector<std::string>& overrides) {
+  return test::LoadRepoScenario(scenario, overrides);
 }
 
 const std::vector<double>& ColumnOf(const CsvTable& table, const std::string& name) {
