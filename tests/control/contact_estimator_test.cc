@@ -281,6 +281,40 @@ TEST(ContactEstimatorTest, LateTouchdownTimesOutAndTheOtherFootWaits) {
   EXPECT_EQ(right_liftoff_tick, timeout_tick);
 }
 
+// Walking down a slope: at its scheduled touchdown the left foot is at the right (stance)
+// foot's height but still 4 cm above the ground ahead, which the owner expects there. Measured
+// from the expected ground it is not down until it lands; measured from the stance foot (no
+// expectation given) it would count as down at once, in the air.
+TEST(ContactEstimatorTest, DownslopeFootMeasuresFromTheExpectedGround) {
+  const double drop = 0.04;  // m, the ground under the left foot below the right foot's
+  const int down_tick = kCycleTicks + 30;
+  for (const bool expect : {true, false}) {
+    ContactEstimator e = Started();
+    std::array<FootContact, kNumLegs> out;
+    int touchdown_tick = -1;
+    for (int k = 0; k < kCycleTicks + 100; ++k) {
+      FootObservation left = LateFoot(k, 0.0, 1 << 30);
+      if (k >= down_tick) {
+        StanceFoot(&left);
+        left.p_WF.z() = -drop;
+      }
+      FootObservation right = NominalFoot(kRight, k);
+      if (expect && k >= kCycleTicks - kSwingTicks) {
+        left.expected_ground_W = -drop;
+        right.expected_ground_W = 0.0;
+      }
+      e.Update({left, right}, &out);
+      if (out[kLeft].touchdown && touchdown_tick < 0 && k >= kCycleTicks) touchdown_tick = k;
+    }
+    if (expect) {
+      EXPECT_EQ(touchdown_tick, down_tick);
+      EXPECT_NEAR(out[kLeft].ground_height_W, -drop, 1e-3);
+    } else {
+      EXPECT_EQ(touchdown_tick, kCycleTicks);
+    }
+  }
+}
+
 TEST(ContactEstimatorTest, StepUpTouchesDownByForceAtTheSchedule) {
   // the left foot lands on a 3 cm step: too high for the height cue, but it stops and loads
   ContactEstimator e = Started();

@@ -83,7 +83,9 @@ void ContactEstimator::Update(const std::array<FootObservation, kNumLegs>& obs,
   // cues of both feet against the ground reference of the last tick
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const FootState& other = feet_[1 - leg];
-    const double ground = other.contact ? other.ground_height_W : feet_[leg].ground_height_W;
+    const double ground = std::isfinite(obs[leg].expected_ground_W) ? obs[leg].expected_ground_W
+                          : other.contact ? other.ground_height_W
+                                          : feet_[leg].ground_height_W;
     height[leg] = obs[leg].p_WF.z() - ground;
     probability[leg] = Logistic(FusedLogOdds(obs[leg], height[leg]));
     next[leg] = feet_[leg].contact;

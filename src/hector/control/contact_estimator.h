@@ -19,8 +19,12 @@
 //                    is in contact before the schedule, and stays so through the scheduled
 //                    stance that follows;
 //   liftoff          follows the schedule, but waits while the other foot is not in contact.
-// The ground reference for the height cue is the other foot's ground while it is in contact
-// (today's rule: "within contact_height of the stance foot"), else this foot's own last ground.
+// The ground reference for the height cue is the ground the owner expects under the foot
+// (FootObservation::expected_ground_W, the ground plane estimate) when given, else the other
+// foot's ground while it is in contact ("within contact_height of the stance foot"), else this
+// foot's own last ground. On a downslope the stance foot is higher than the ground ahead: a
+// swing foot measured from it counted as down 2-6 cm above the ramp, stance began in the air,
+// and the foot fell 2-5 cm backwards under the stance force before it landed (issue #14).
 // With detection false, contact is the schedule (no waiting, no early contact).
 //
 // Trust for the state estimator: 0 out of contact; in contact it rises linearly from 0 over
@@ -34,6 +38,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 
 #include "hector/common/types.h"
 #include "hector/common/visit.h"
@@ -117,6 +122,9 @@ struct FootObservation {
   Vec3 p_WF = Vec3::Zero();       // m, foot contact point in W (state estimate + kinematics)
   Vec3 v_WF = Vec3::Zero();       // m/s, its velocity in W
   Vec3 f_W = Vec3::Zero();        // N, ground force on the foot implied by the joint torques
+  /// m, the ground's height under the foot as the owner expects it (the ground plane estimate
+  /// at the foot's xy); NaN: none, the height cue then measures from the other foot's ground
+  double expected_ground_W = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The estimate of one foot this tick.

@@ -346,6 +346,9 @@ bool HectorController::UpdateContacts(double t) {
              legs_[leg].J_W.topRows<3>() * model::LegJointsOf(qd_, leg);
     o.f_W = FootForceFromTorques(model_, leg, model::LegJointsOf(q_, leg),
                                  model::LegJointsOf(tau_applied_, leg), base_.R_WB);
+    if (config_.ground_plane.use && !standing) {
+      o.expected_ground_W = ground_.plane().HeightAt(o.p_WF.x(), o.p_WF.y());
+    }
   }
   contact_.Update(obs, &contacts_);
   std::array<bool, kNumLegs> contact{};
