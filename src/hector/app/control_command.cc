@@ -173,13 +173,8 @@ void Control(const ControlArgs& args) {
   hw::WriteLinkStatsJson(robot.stats(), &json);
   json.Key("robot_status");
   hw::WriteRobotStatusJson(robot.state().status, &json);
-  json.Key("mpc").BeginObject();
-  json.Key("updates").Value(mpc.updates);
-  json.Key("failures").Value(mpc.failures);
-  json.Key("median_us").Value(mpc.median_us);
-  json.Key("p99_us").Value(mpc.p99_us);
-  json.Key("max_us").Value(mpc.max_us);
-  json.EndObject();
+  json.Key("mpc");
+  scenario::WriteMpcStatsJson(mpc, &json);
   json.EndObject();
   const std::string path = (out / "control_metrics.json").string();
   json.WriteFile(path);

@@ -16,6 +16,16 @@
 #include "hector/scenario/trials.h"
 
 namespace hector::scenario {
+
+void WriteMpcStatsJson(const MpcStats& mpc, io::JsonWriter* json) {
+  json->BeginObject();
+  json->Key("updates").Value(mpc.updates);
+  json->Key("failures").Value(mpc.failures);
+  json->Key("median_us").Value(mpc.median_us);
+  json->Key("p99_us").Value(mpc.p99_us);
+  json->Key("max_us").Value(mpc.max_us);
+  json->EndObject();
+}
 namespace fs = std::filesystem;
 namespace {
 
@@ -162,13 +172,8 @@ void WriteMetricsJson(const RunConfig& config, const RunResult& r, const std::st
   json.EndObject();
   json.EndObject();
   WriteCriteriaJson(r.verdict, &json);
-  json.Key("mpc").BeginObject();
-  json.Key("updates").Value(r.mpc.updates);
-  json.Key("failures").Value(r.mpc.failures);
-  json.Key("median_us").Value(r.mpc.median_us);
-  json.Key("p99_us").Value(r.mpc.p99_us);
-  json.Key("max_us").Value(r.mpc.max_us);
-  json.EndObject();
+  json.Key("mpc");
+  WriteMpcStatsJson(r.mpc, &json);
   json.Key("wall_time_s").Value(r.wall_time_s);
   json.Key("realtime_factor").Value(r.realtime_factor);
   json.Key("log").Value(r.log_path);

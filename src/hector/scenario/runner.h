@@ -32,6 +32,10 @@ struct LoadOptions {
 /// ConfigError, never a silent fall back to the compiled-in values.
 RunConfig LoadDefaultConfig(const std::string& config_dir);
 
+/// Writes a run's MPC update statistics as one JSON object (updates, failures, median_us,
+/// p99_us, max_us): metrics.json's and control_metrics.json's "mpc" block.
+void WriteMpcStatsJson(const MpcStats& mpc, io::JsonWriter* json);
+
 /// Loads the defaults (LoadDefaultConfig), the scenario file on top, then the overrides, and
 /// checks a trial set's key and values (trials.h ExpandTrials). Throws ConfigError (file,
 /// line, key, reason) on bad input.
