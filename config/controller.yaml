@@ -64,6 +64,10 @@ ground_plane:
                               # (0: level trunk; measured best on the 18 deg slope at 0.6 m/s:
                               # 0 crossed 2/2 robots, 0.25 1/2, 0.5 and 1 0/2; docs/terrain.md)
   foot_gain: 1.0              # fraction of the ground tilt the swing foot lands with
+  drop_height: 0.015          # m, a sole settling this far below the plane (its stance began
+                              # in the air: over the top of a ramp, off a stack) tells the slope
+                              # at once, not after the median of three stances (0: never);
+                              # biped_slope over sensor seeds 1-20: 12/20 without, see docs/terrain.md
 # friction estimate (control/friction_estimator.h): the MPC plans with mpc.mu until a stance
 # foot slides; each slip lowers its mu (x decrease, down to mu_min), then it recovers
 # On since the contact constraints are written in the sole's contact frame (mpc/

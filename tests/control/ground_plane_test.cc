@@ -8,6 +8,7 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <vector>
 
 #include "hector/common/rotation.h"
 
@@ -179,6 +180,52 @@ TEST(GroundPlaneTest, OneSoleRockingOnAnEdgeDoesNotTiltThePlane) {
   stance(kLeft, tilted);
   stance(kRight, tilted);
   EXPECT_NEAR(est.plane().gradient.x(), std::tan(30.0 * std::numbers::pi / 180.0), 1e-3);
+}
+
+}  // namespace
+}  // namespace hector::control
+
+namespace hector::control {
+namespace {
+
+// walks along x from level ground over the top of a ramp going down with gradient -0.3 from
+// x = 0.3 m; returns the plane's gradient along x at the end of each stance
+std::vector<double> WalkOverTheTop(const GroundPlaneConfig& config) {
+  const double top = 0.3, slope = -0.3;
+  auto z = [&](double x) { return x < top ? 0.0 : slope * (x - top); };
+  auto sole = [&](double x) { return x < top ? RotZ(0.0) : RotY(-std::atan(slope)); };
+  GroundPlaneEstimator est;
+  est.Setup(config);
+  std::array<double, kNumLegs> x{0.0, 0.0};
+  auto foot = [&](int leg) { return Vec3(x[leg], leg == kLeft ? 0.09 : -0.09, z(x[leg])); };
+  est.Reset({foot(kLeft), foot(kRight)});
+  std::vector<double> g;
+  for (int k = 0; k < 8; ++k) {
+    const int swing = k % 2;
+    x[swing] += 0.12 * (k == 0 ? 1.0 : 2.0);
+    for (int i = 0; i < 200; ++i) {
+      std::array<bool, kNumLegs> contact{true, true};
+      contact[1 - swing] = i < 20;  // a short double stance, then single stance on `swing`
+      est.Update(kDt, contact, {foot(kLeft), foot(kRight)}, {sole(x[kLeft]), sole(x[kRight])});
+    }
+    g.push_back(est.plane().gradient.x());
+  }
+  return g;
+}
+
+TEST(GroundPlaneTest, ASoleSettlingBelowThePlaneTellsTheSlopeAtOnce) {
+  // footholds at x = 0.12, 0.24 (level), 0.36 (the first on the ramp, 1.8 cm below the
+  // level plane), 0.48, ...
+  GroundPlaneConfig config;
+  const std::vector<double> g = WalkOverTheTop(config);
+  EXPECT_NEAR(g[1], 0.0, 1e-9);  // both feet still on the level top
+  EXPECT_NEAR(g[2], -0.3, 0.015);  // the first stance on the ramp (low pass 0.05 s)
+  EXPECT_NEAR(g.back(), -0.3, 1e-3);
+  // without the rule the median of three stances waits for the second stance on the ramp
+  config.drop_height = 0.0;
+  const std::vector<double> g_median = WalkOverTheTop(config);
+  EXPECT_NEAR(g_median[2], 0.0, 1e-9);
+  EXPECT_NEAR(g_median[3], -0.3, 0.015);
 }
 
 }  // namespace

@@ -22,6 +22,7 @@ void GroundPlaneEstimator::Reset(const std::array<Vec3, kNumLegs>& p_WF) {
   in_contact_s_ = {0.0, 0.0};
   reading_sum_ = {0.0, 0.0};
   reading_count_ = {0, 0};
+  dropped_ = {false, false};
   finished_ = {0.0, 0.0};
   g_fwd_ = 0.0;
   g_lat_ = 0.0;
@@ -52,7 +53,13 @@ void GroundPlaneEstimator::Update(double dt, const std::array<bool, kNumLegs>& c
     }
     in_contact_s_[leg] = contact[leg] ? in_contact_s_[leg] + dt : 0.0;
     firm[leg] = contact[leg] && in_contact_s_[leg] >= config_.settle_time;
+    if (!contact[leg]) dropped_[leg] = false;
     if (!firm[leg]) continue;
+    if (reading_count_[leg] == 0) {
+      // the first firm tick: did the sole settle below the plane's height under it?
+      const double below = plane_.HeightAt(p_WF[leg].x(), p_WF[leg].y()) - p_WF[leg].z();
+      dropped_[leg] = config_.drop_height > 0.0 && below > config_.drop_height;
+    }
     last_p_W_[leg] = p_WF[leg];
     const Vec3 f = R_WF[leg].col(0);
     const double f_xy = f.head<2>().norm();
@@ -66,10 +73,12 @@ void GroundPlaneEstimator::Update(double dt, const std::array<bool, kNumLegs>& c
   // the stance in progress: the newer of the legs' readings in progress (double stance: mean)
   double current = 0.0;
   int n_current = 0;
+  bool dropped = false;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     if (reading_count_[leg] > 0) {
       current += reading_sum_[leg] / reading_count_[leg];
       ++n_current;
+      dropped = dropped || dropped_[leg];
     }
   }
   const double max_g = std::tan(config_.max_slope_deg * std::numbers::pi / 180.0);
@@ -78,7 +87,9 @@ void GroundPlaneEstimator::Update(double dt, const std::array<bool, kNumLegs>& c
   };
   if (config_.use && new_reading && n_current > 0) {
     const double a = current / n_current, b = finished_[0], c = finished_[1];
-    const double median = std::max(std::min(a, b), std::min(std::max(a, b), c));
+    // a sole that settled below the plane is believed at once: the ground fell away ahead
+    const double median =
+        dropped ? a : std::max(std::min(a, b), std::min(std::max(a, b), c));
     g_fwd_ = low_pass(g_fwd_, std::clamp(median, -max_g, max_g), config_.time_constant);
   }
   if (config_.use && firm[kLeft] && firm[kRight]) {

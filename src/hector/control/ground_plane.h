@@ -12,6 +12,11 @@
 //    low-passed (time_constant). So one foot rocking on the edge of a slat (a sole tilted by
 //    30 deg for one stance) does not tilt the plane, a slope is believed from its second step,
 //    and footholds at different heights (slats) do not tilt it: a flat top keeps the sole level.
+//    Except when a sole settles more than drop_height below the plane's height under it (its
+//    stance began in the air: the ground fell away ahead, over the top of a ramp): then the
+//    stance in progress alone tells the slope. Waiting for the second stance on a downslope
+//    let the second foot, too, touch down in the air, the stance force pushed both feet 3-7 cm
+//    back before they landed, and the robot ran away downhill (issue #14).
 //  - g_lat is not seen by a line foot (it rolls freely about its x axis): it comes from the
 //    height difference of the two feet when both are in firm contact side by side (|dx| <
 //    lateral_max_dx along h, |dy| > lateral_min_dy), (dz - g_fwd dx) / dy, low-passed with
@@ -41,6 +46,10 @@ struct GroundPlaneConfig {
   double pitch_gain = 0.0;           // fraction of the ground pitch along the heading that the
                                      // trunk pitch reference follows
   double foot_gain = 1.0;            // fraction of the ground tilt the swing foot lands with
+  /// m, a sole that settles this far below the plane's height (stance began in the air: the
+  /// ground fell away ahead, over the top of a ramp or off a stack) tells the slope at once,
+  /// without waiting for the median of three stances (0: never)
+  double drop_height = 0.015;
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -60,6 +69,9 @@ struct GroundPlaneConfig {
              "fraction of the ground pitch the trunk pitch reference follows", Range{0, 1});
     a->Visit("foot_gain", &foot_gain,
              "fraction of the ground tilt the swing foot lands with", Range{0, 1});
+    a->Visit("drop_height", &drop_height,
+             "a sole settling this far below the plane tells the slope at once [m] (0: never)",
+             Range{0, 1});
   }
 };
 
@@ -98,6 +110,7 @@ class GroundPlaneEstimator {
   // finished stances of either leg (newest first)
   std::array<double, kNumLegs> reading_sum_{};
   std::array<int, kNumLegs> reading_count_{};
+  std::array<bool, kNumLegs> dropped_{};  // the stance in progress settled below the plane
   std::array<double, 2> finished_{0.0, 0.0};
   double g_fwd_ = 0.0, g_lat_ = 0.0;             // slope along and across the heading
   double heading_ = 0.0;                         // rad, yaw of the feet's mean heading
