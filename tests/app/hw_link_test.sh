@@ -25,7 +25,7 @@ contains() {  # contains NAME FILE TEXT
 
 # the plant's columns of a log (everything but the controller's: those are NaN in robot-sim)
 plant_columns() {  # plant_columns LOG
-  awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) keep[i] = ($i !~ /^(mpc_|com_ref|yaw_ref|fsm_|ext_|legs_|ground_|left_foot_pitch|right_foot_pitch|left_stance|right_stance|est_|vio_|step_recovery|cp_outside|payload_kg|payload_r[xyz]_B_m|payload_mass_est|payload_held_est|payload_[xyz]_B_est|hand_left_target_|hand_right_target_)/) }
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) keep[i] = ($i !~ /^(mpc_|com_ref|yaw_ref|fsm_|ext_|legs_|ground_|left_foot_pitch|right_foot_pitch|left_foothold_|right_foothold_|left_stance|right_stance|est_|vio_|step_recovery|cp_outside|payload_kg|payload_r[xyz]_B_m|payload_mass_est|payload_held_est|payload_[xyz]_B_est|hand_left_target_|hand_right_target_)/) }
            { line = ""; for (i = 1; i <= NF; ++i) if (keep[i]) line = line $i ","; print line }' "$1"
 }
 # metrics.json's ground-truth metrics and criteria (not the estimator's errors)
