@@ -133,8 +133,8 @@ TEST(ClosedLoopTest, LogRowsAreTheGroundTruthOfTheirTick) {
   ASSERT_FALSE(header.empty()) << error;
   // 77 state, command, MPC, external-force and leg-momentum columns, 6 of the measured contact
   // moments, 5 of the ground plane and the feet's pitch, 6 of the footholds, the MPC's
-  // friction coefficient, 16 of
-  // the state the controller ran on (estimate, true trunk velocity, VIO, slip), plus 4 per
+  // friction coefficient, 16 of the state the controller ran on (estimate, true trunk
+  // velocity, VIO, slip), plus 4 per
   // joint, names from the model, 2 of the stepping recovery, 8 of the payload the controller
   // used and the plant's (mass, offset) and 8 of the online estimate (estimated mass and
   // centre, the estimate's pick detection, the true centre in B), 14 of the payload figure
