@@ -85,6 +85,9 @@ friction:
   recovery_time: 5.0          # s, time constant back towards mpc.mu
   slope_margin: 1.15          # the estimate stays >= sqrt(2) x this x the ground slope (a robot
                               # standing on a slope proves that much friction)
+  # off: both measured over seeds and layouts move falls between terrains (docs/terrain.md)
+  anisotropic: false          # floors along and across the sole apart (MPC mu and mu_lateral)
+  slip_force_fraction: 0.0    # of m g / 2, normal force a sliding foot must carry (0: any)
 # stepping recovery (control/step_recovery.h): standing, a capture point (p + v / omega) more
 # than `margin` outside the stance feet's support polygon starts stepping in place, first with
 # the leg on the capture point's side; stepping ends once the CoM is slower than settle_speed

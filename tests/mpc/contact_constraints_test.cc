@@ -9,59 +9,78 @@
 namespace hector::mpc {
 namespace {
 
-bool InPyramid(const Vec3& f, double mu) {
-  return f.z() >= -1e-12 && std::abs(f.x()) <= mu * f.z() + 1e-12 &&
-         std::abs(f.y()) <= mu * f.z() + 1e-12;
+// inside the pyramid |f_x| <= mu_x f_z, |f_y| <= mu_y f_z
+bool InPyramid(const Vec3& f, double mu_x, double mu_y) {
+  return f.z() >= -1e-12 && std::abs(f.x()) <= mu_x * f.z() + 1e-12 &&
+         std::abs(f.y()) <= mu_y * f.z() + 1e-12;
 }
 
-ContactLimits Limits() {
+// mu_lateral 0: the same friction along the sole and across it
+ContactLimits Limits(double mu_lateral = 0.0) {
   ContactLimits lim;
   lim.mu = 0.6;
+  lim.mu_lateral = mu_lateral;
   lim.f_min = 0.0;
   lim.f_max = 1e9;
   return lim;
 }
 
 // SPEC section 5, direction 1: any wrench the line-foot rows accept splits into toe and heel
-// forces inside their pyramids (F_x split in proportion to the normal forces).
+// forces inside their pyramids (F_x split in proportion to the normal forces), with the same
+// friction along and across the sole and with less across it.
 TEST(ContactConstraintsTest, AcceptedWrenchSplitsIntoToeAndHeelPyramids) {
-  const ContactLimits lim = Limits();
-  const double mu = lim.mu_inscribed();
-  std::mt19937 rng(17);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  int accepted = 0;
-  for (int i = 0; i < 200000; ++i) {
-    const double fz = 100.0 * (u(rng) + 1.0);
-    const Vec3 F(mu * fz * u(rng), mu * fz * u(rng), fz);
-    const Vec3 M(0.0, 0.1 * fz * u(rng), 0.1 * fz * u(rng));
-    if (FootConstraintViolation(F, M, lim) > 0.0) continue;
-    ++accepted;
-    Vec3 toe, heel;
-    SplitToeHeel(F, M, lim.toe_length, lim.heel_length, &toe, &heel);
-    EXPECT_TRUE(InPyramid(toe, mu)) << toe.transpose();
-    EXPECT_TRUE(InPyramid(heel, mu)) << heel.transpose();
-    // the split reproduces the wrench about the ankle projection
-    const Vec3 Mr = Vec3(lim.toe_length, 0, 0).cross(toe) + Vec3(-lim.heel_length, 0, 0).cross(heel);
-    EXPECT_NEAR((toe + heel - F).norm(), 0.0, 1e-9);
-    EXPECT_NEAR((Mr - M).norm(), 0.0, 1e-9);
+  for (const double mu_lateral : {0.0, 0.4}) {
+    const ContactLimits lim = Limits(mu_lateral);
+    const double mu = lim.mu_inscribed(), mu_y = lim.mu_lateral_inscribed();
+    EXPECT_EQ(mu_y, mu_lateral > 0.0 ? mu_lateral / std::sqrt(2.0) : mu);
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    int accepted = 0, lateral_beyond_mu_y = 0;
+    for (int i = 0; i < 200000; ++i) {
+      const double fz = 100.0 * (u(rng) + 1.0);
+      const Vec3 F(mu * fz * u(rng), mu * fz * u(rng), fz);
+      const Vec3 M(0.0, 0.1 * fz * u(rng), 0.1 * fz * u(rng));
+      if (FootConstraintViolation(F, M, lim) > 0.0) {
+        if (std::abs(F.y()) > mu_y * F.z()) ++lateral_beyond_mu_y;
+        continue;
+      }
+      ++accepted;
+      EXPECT_LE(std::abs(F.y()), mu_y * F.z() + 1e-9);
+      Vec3 toe, heel;
+      SplitToeHeel(F, M, lim.toe_length, lim.heel_length, &toe, &heel);
+      EXPECT_TRUE(InPyramid(toe, mu, mu_y)) << toe.transpose();
+      EXPECT_TRUE(InPyramid(heel, mu, mu_y)) << heel.transpose();
+      // the split reproduces the wrench about the ankle projection
+      const Vec3 Mr =
+          Vec3(lim.toe_length, 0, 0).cross(toe) + Vec3(-lim.heel_length, 0, 0).cross(heel);
+      EXPECT_NEAR((toe + heel - F).norm(), 0.0, 1e-9);
+      EXPECT_NEAR((Mr - M).norm(), 0.0, 1e-9);
+    }
+    EXPECT_GT(accepted, 1000);
+    // with less friction across the sole, lateral forces the isotropic pyramid takes are refused
+    if (mu_lateral > 0.0) {
+      EXPECT_GT(lateral_beyond_mu_y, 1000);
+    }
   }
-  EXPECT_GT(accepted, 1000);
 }
 
 // Direction 2: any toe and heel forces inside their pyramids give an accepted wrench.
 TEST(ContactConstraintsTest, ToeAndHeelPyramidForcesAreAccepted) {
-  const ContactLimits lim = Limits();
-  const double mu = lim.mu_inscribed();
-  std::mt19937 rng(19);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int i = 0; i < 100000; ++i) {
-    const double tz = 50.0 * (u(rng) + 1.0), hz = 50.0 * (u(rng) + 1.0);
-    const Vec3 toe(mu * tz * u(rng), mu * tz * u(rng), tz);
-    const Vec3 heel(mu * hz * u(rng), mu * hz * u(rng), hz);
-    const Vec3 F = toe + heel;
-    const Vec3 M = Vec3(lim.toe_length, 0, 0).cross(toe) + Vec3(-lim.heel_length, 0, 0).cross(heel);
-    EXPECT_NEAR(M.x(), 0.0, 1e-12);
-    EXPECT_LE(FootConstraintViolation(F, M, lim), 1e-9) << F.transpose() << " " << M.transpose();
+  for (const double mu_lateral : {0.0, 0.4}) {
+    const ContactLimits lim = Limits(mu_lateral);
+    const double mu = lim.mu_inscribed(), mu_y = lim.mu_lateral_inscribed();
+    std::mt19937 rng(19);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int i = 0; i < 100000; ++i) {
+      const double tz = 50.0 * (u(rng) + 1.0), hz = 50.0 * (u(rng) + 1.0);
+      const Vec3 toe(mu * tz * u(rng), mu_y * tz * u(rng), tz);
+      const Vec3 heel(mu * hz * u(rng), mu_y * hz * u(rng), hz);
+      const Vec3 F = toe + heel;
+      const Vec3 M =
+          Vec3(lim.toe_length, 0, 0).cross(toe) + Vec3(-lim.heel_length, 0, 0).cross(heel);
+      EXPECT_NEAR(M.x(), 0.0, 1e-12);
+      EXPECT_LE(FootConstraintViolation(F, M, lim), 1e-9) << F.transpose() << " " << M.transpose();
+    }
   }
 }
 
@@ -80,6 +99,7 @@ TEST(ContactConstraintsTest, NominalWrenchIsAccepted) {
 TEST(ContactConstraintsTest, QpRowsMatchFootFrameCheck) {
   ContactLimits lim;
   lim.mu = 0.7;
+  lim.mu_lateral = 0.5;  // less across the sole than along it
   lim.f_min = 2.0;
   lim.f_max = 250.0;
   std::mt19937 rng(23);

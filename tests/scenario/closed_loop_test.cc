@@ -133,14 +133,14 @@ TEST(ClosedLoopTest, LogRowsAreTheGroundTruthOfTheirTick) {
   ASSERT_FALSE(header.empty()) << error;
   // 77 state, command, MPC, external-force and leg-momentum columns, 6 of the measured contact
   // moments, 5 of the ground plane and the feet's pitch, 6 of the footholds, the MPC's
-  // friction coefficient, 16 of the state the controller ran on (estimate, true trunk
-  // velocity, VIO, slip), plus 4 per
+  // friction coefficients (along and across the soles), 16 of the state the controller ran on
+  // (estimate, true trunk velocity, VIO, slip), plus 4 per
   // joint, names from the model, 2 of the stepping recovery, 8 of the payload the controller
   // used and the plant's (mass, offset) and 8 of the online estimate (estimated mass and
   // centre, the estimate's pick detection, the true centre in B), 14 of the payload figure
   // and the pick's ground force (the scheduled mass, both hands and their targets in B, the
   // scene's support of the held payload)
-  EXPECT_EQ(header.size(), 143u + 4u * static_cast<size_t>(robot.num_joints()));
+  EXPECT_EQ(header.size(), 144u + 4u * static_cast<size_t>(robot.num_joints()));
   EXPECT_EQ(header.front(), "t_s");
   for (int j = 0; j < robot.num_joints(); ++j) {
     const std::string& name = model::JointOf(robot, j).joint_name;

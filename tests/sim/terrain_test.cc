@@ -195,6 +195,44 @@ TEST(TerrainTest, SlatsAreStacksOfLooseBoards) {
   EXPECT_NEAR(light.model()->body_mass[light_board], 0.5, 1e-12);
 }
 
+// The loose boards' geoms carry terrain.board_solref: a board pressed down with the 16 kg
+// robot's weight sinks into the board under it less than half as deep with the static boxes'
+// stiffness (0.005 s) as with MuJoCo's default (0.02 s, the default of the key): measured
+// 0.34 mm against 0.86 mm for the box on box.
+TEST(TerrainTest, LooseBoardsTakeTheirContactStiffness) {
+  TerrainConfig t;
+  t.type = TerrainType::kSlats;
+  t.slat_heights = {0.04};
+  t.slats_start_x = 1.0;
+  EXPECT_EQ(t.board_solref, Vec2(0.02, 1.0));  // MuJoCo's geom default
+  t.board_solref = Vec2(0.005, 1.0);
+  const auto pressed_depth = [&](const TerrainConfig& terrain) {
+    MujocoPlant plant(BuildScene(terrain, "hector_biped.xml"), Quiet());
+    plant.Reset("stand");
+    const mjModel* m = plant.model();
+    const int top = mj_name2id(m, mjOBJ_BODY, "terrain_slat_0_board_1");
+    EXPECT_GT(top, 0);
+    if (top <= 0) return 0.0;
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (m->geom_bodyid[g] != top) continue;
+      EXPECT_EQ(m->geom_solref[mjNREF * g], terrain.board_solref[0]);
+      EXPECT_EQ(m->geom_solref[mjNREF * g + 1], terrain.board_solref[1]);
+    }
+    HoldFor(&plant, 400);
+    plant.mutable_data()->xfrc_applied[6 * top + 2] = -16.0 * 9.81;  // N, down
+    HoldFor(&plant, 600);
+    return -DeepestLooseContact(m, plant.data());
+  };
+  const double stiff = pressed_depth(t);
+  EXPECT_LT(stiff, 0.0005);
+  TerrainConfig soft = t;
+  soft.board_solref = Vec2(0.02, 1.0);
+  const double deep = pressed_depth(soft);
+  std::printf("board pressed with 157 N sinks %.2f mm (solref 0.005), %.2f mm (0.02)\n",
+              1e3 * stiff, 1e3 * deep);
+  EXPECT_GT(deep, 2.0 * stiff);
+}
+
 TEST(TerrainTest, TerrainHeightIsMeasuredAboveStaticTerrainOnly) {
   // a trunk above a pile of loose slats: the floor height, not the top of the pile
   TerrainConfig t;

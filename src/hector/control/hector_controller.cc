@@ -93,7 +93,7 @@ void HectorController::Setup(const model::RobotModel& model, const ControllerCon
   contact_config.robot_mass = model_.total_mass;
   contact_.Setup(contact_config, control_period);
   ground_.Setup(config.ground_plane);
-  friction_.Setup(config.friction, mpc_config.mu);
+  friction_.Setup(config.friction, mpc_config.mu, 0.5 * model_.total_mass * kGravity);
   contact_hint_ = estimation::FootContactHint{};
   state_ = FsmState::kPassive;
   last_sensor_time_ = -1e300;
@@ -361,16 +361,20 @@ bool HectorController::UpdateContacts(double t) {
     slip_speed[leg] = SoleSlipSpeed(obs[leg].v_WF, w_WF, legs_[leg].R_WE, model_.toe_length,
                                     model_.heel_length);
   }
-  // the slope the robot stands on: the estimated plane's, or steeper under a stance sole (the
-  // plane lags at the top and foot of a ramp while a sole already lies on it)
-  double slope = ground_.plane().gradient.norm();
+  // the slope the robot stands on, along the soles and across them: the estimated plane's
+  // (along and across the heading) and each stance sole's
+  const Vec2& g = ground_.plane().gradient;
+  const Vec2 heading(std::cos(rpy_.z()), std::sin(rpy_.z()));
+  const SoleSlope plane_slope{std::abs(g.dot(heading)),
+                              std::abs(g.x() * heading.y() - g.y() * heading.x()), g.norm()};
   const Vec3 ground_normal = FootGroundNormal();
+  std::array<SoleSlope, kNumLegs> sole_slopes{};
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    if (!contact[leg]) continue;
-    const double nz = mpc::SoleContactFrame(legs_[leg].R_WE, ground_normal)(2, 2);
-    if (nz > 0.1) slope = std::max(slope, std::sqrt(std::max(1.0 - nz * nz, 0.0)) / nz);
+    sole_slopes[leg] = SoleSlopes(mpc::SoleContactFrame(legs_[leg].R_WE, ground_normal));
   }
-  friction_.Update(control_period_, contact, slip_speed, slope);
+  std::array<double, kNumLegs> normal_force{};
+  for (int leg = 0; leg < kNumLegs; ++leg) normal_force[leg] = obs[leg].f_W.z();
+  friction_.Update(control_period_, contact, slip_speed, normal_force, plane_slope, sole_slopes);
   bool changed = false;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     liftoff_[leg] = contacts_[leg].liftoff;
@@ -630,7 +634,9 @@ void HectorController::UpdateMpc(double t_now) {
     telemetry_.L_legs_plan_W = leg_plan_.L_W[0];
   }
   in.mu = friction_.mu();
+  in.mu_lateral = friction_.mu_lateral();
   telemetry_.mu = in.mu;
+  telemetry_.mu_lateral = in.mu_lateral;
   in.r_payload_W = base_.R_WB * payload_.r_o_B;
   const mpc::MpcStatus status = mpc_->Update(in);
   QueueWrench(mpc_->plan().valid ? mpc_->plan().wrench_W : mpc::WrenchVector::Zero());

@@ -209,7 +209,8 @@ struct ControllerTelemetry {
   Vec3 m_legs_W = Vec3::Zero();   // known leg moment of the last MPC's first step [N m]
   Vec2 ground_gradient = Vec2::Zero();  // estimated ground dz/dx, dz/dy (W)
   double ground_height = 0.0;     // m, estimated ground height under the CoM
-  double mu = 0.0;                // friction coefficient of the last MPC update
+  double mu = 0.0;                // friction coefficient of the last MPC update, along the soles
+  double mu_lateral = 0.0;        // ... and across them
   bool step_recovery = false;     // stepping to recover (step_recovery.h)
   double cp_outside = 0.0;        // m, capture point outside the stance feet's support
   Vec3 f_ext_W = Vec3::Zero();    // observer's external force estimate [N] (0 when off)

@@ -9,6 +9,10 @@ namespace hector::mpc {
 
 double ContactLimits::mu_inscribed() const { return mu / std::sqrt(2.0); }
 
+double ContactLimits::mu_lateral_inscribed() const {
+  return (mu_lateral > 0.0 ? mu_lateral : mu) / std::sqrt(2.0);
+}
+
 bool FootIsFlat(const Mat3& R_WF) { return std::abs(R_WF(2, 2) - 1.0) < 1e-12; }
 
 Mat3 SoleContactFrame(const Mat3& R_WF, const Vec3& n_W) {
@@ -26,26 +30,27 @@ Mat3 SoleContactFrame(const Mat3& R_WF, const Vec3& n_W) {
 
 namespace {
 // Rows on the foot-frame wrench (F_f (3), M_f (3)): 11 inequality rows, SPEC section 5.
-// Row order: fx - mu'fz <= 0, fx + mu'fz >= 0, fy - mu'fz <= 0, fy + mu'fz >= 0,
+// Row order: fx - mu'fz <= 0, fx + mu'fz >= 0, fy - mu_y'fz <= 0, fy + mu_y'fz >= 0,
 // My + l_t Fz >= 0, My - l_h Fz <= 0, four lateral rows <= 0, F_min <= Fz <= F_max.
 void FootFrameRows(const ContactLimits& lim, double inf_value,
                    Eigen::Matrix<double, kFootRowsSloped, 6>* W, FootRowBounds* lo,
                    FootRowBounds* hi) {
-  const double mu = lim.mu_inscribed(), lt = lim.toe_length, lh = lim.heel_length;
+  const double mu = lim.mu_inscribed(), mu_y = lim.mu_lateral_inscribed();
+  const double lt = lim.toe_length, lh = lim.heel_length;
   W->setZero();
   // friction pyramid
   (*W)(0, 0) = 1; (*W)(0, 2) = -mu;
   (*W)(1, 0) = 1; (*W)(1, 2) = mu;
-  (*W)(2, 1) = 1; (*W)(2, 2) = -mu;
-  (*W)(3, 1) = 1; (*W)(3, 2) = mu;
+  (*W)(2, 1) = 1; (*W)(2, 2) = -mu_y;
+  (*W)(3, 1) = 1; (*W)(3, 2) = mu_y;
   // no toe or heel lift: -l_t Fz <= My <= l_h Fz
   (*W)(4, 2) = lt; (*W)(4, 4) = 1;
   (*W)(5, 2) = -lh; (*W)(5, 4) = 1;
   // toe/heel lateral friction (SPEC section 5 rows; rows 2 and 4 of the paper are negated)
-  W->row(6) << 0, -lt, -mu * lt, 0, -mu, 1;
-  W->row(7) << 0, lt, -mu * lt, 0, -mu, -1;
-  W->row(8) << 0, -lh, -mu * lh, 0, mu, -1;
-  W->row(9) << 0, lh, -mu * lh, 0, mu, 1;
+  W->row(6) << 0, -lt, -mu_y * lt, 0, -mu_y, 1;
+  W->row(7) << 0, lt, -mu_y * lt, 0, -mu_y, -1;
+  W->row(8) << 0, -lh, -mu_y * lh, 0, mu_y, -1;
+  W->row(9) << 0, lh, -mu_y * lh, 0, mu_y, 1;
   // normal force
   (*W)(10, 2) = 1;
   *lo << -inf_value, 0, -inf_value, 0, 0, -inf_value, -inf_value, -inf_value, -inf_value,

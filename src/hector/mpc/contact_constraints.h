@@ -1,14 +1,17 @@
 // Contact constraints of one stance foot (SPEC section 5, P eqs. 12-15 corrected), written in
 // the foot frame F: F_f = R_WF^T F_W, M_f = R_WF^T M_W.
-//   friction pyramid (inscribed)  |F_f,x|, |F_f,y| <= mu' F_f,z,  mu' = mu / sqrt(2)
+//   friction pyramid (inscribed)  |F_f,x| <= mu' F_f,z, |F_f,y| <= mu_y' F_f,z,
+//                                 mu' = mu / sqrt(2), mu_y' = mu_lateral / sqrt(2) (mu_lateral
+//                                 is mu unless set: along the sole and across it the evidence
+//                                 of friction can differ, control/friction_estimator.h)
 //   normal force                  F_min <= F_f,z <= F_max
 //   line foot                     M_f,x = 0 (by construction in the 5-input form)
 //                                 -l_t F_f,z <= M_f,y <= l_h F_f,z (no toe or heel lift)
 //   toe/heel lateral friction (SPEC section 5 rows, each <= 0):
-//     [0, -l_t, -mu' l_t] F_f + [0, -mu',  1] M_f     heel, f_heel,y >= -mu' f_heel,z
-//     [0,  l_t, -mu' l_t] F_f + [0, -mu', -1] M_f     heel, f_heel,y <=  mu' f_heel,z
-//     [0, -l_h, -mu' l_h] F_f + [0,  mu', -1] M_f     toe,  f_toe,y  >= -mu' f_toe,z
-//     [0,  l_h, -mu' l_h] F_f + [0,  mu',  1] M_f     toe,  f_toe,y  <=  mu' f_toe,z
+//     [0, -l_t, -mu_y' l_t] F_f + [0, -mu_y',  1] M_f     heel, f_heel,y >= -mu_y' f_heel,z
+//     [0,  l_t, -mu_y' l_t] F_f + [0, -mu_y', -1] M_f     heel, f_heel,y <=  mu_y' f_heel,z
+//     [0, -l_h, -mu_y' l_h] F_f + [0,  mu_y', -1] M_f     toe,  f_toe,y  >= -mu_y' f_toe,z
+//     [0,  l_h, -mu_y' l_h] F_f + [0,  mu_y',  1] M_f     toe,  f_toe,y  <=  mu_y' f_toe,z
 // They are exactly "toe (x = +l_t) and heel (x = -l_h) point forces inside their pyramids":
 //   f_toe,z = (l_h F_z - M_y) / L, f_heel,z = (l_t F_z + M_y) / L,
 //   f_toe,y = (l_h F_y + M_z) / L, f_heel,y = (l_t F_y - M_z) / L, L = l_t + l_h.
@@ -22,11 +25,13 @@ namespace hector::mpc {
 /// Friction and foot geometry numbers of the constraints.
 struct ContactLimits {
   double mu = 0.6;            // friction coefficient (mu' = mu / sqrt 2 is applied here)
+  double mu_lateral = 0.0;    // across the sole (contact frame y); 0: mu
   double f_min = 1.0;         // N
   double f_max = 250.0;       // N
   double toe_length = 0.09;   // l_t [m]
   double heel_length = 0.05;  // l_h [m]
-  double mu_inscribed() const;  // mu' = mu / sqrt(2)
+  double mu_inscribed() const;          // mu' = mu / sqrt(2)
+  double mu_lateral_inscribed() const;  // mu_y' = (mu_lateral, or mu if 0) / sqrt(2)
 };
 
 /// Rows per stance foot in the 5-input form: 4 friction, 2 lift, 4 lateral, and (only when

@@ -56,6 +56,7 @@ void BuildHorizon(const SrbdParams& model_params, const MpcConfig& config, const
     hz->r[leg][kMz] = config.r_weights[6 + 3 * leg + 2];
   }
   hz->limits.mu = in.mu > 0.0 ? in.mu : config.mu;
+  hz->limits.mu_lateral = in.mu_lateral > 0.0 ? in.mu_lateral : hz->limits.mu;
   hz->limits.f_min = config.f_min;
   hz->limits.f_max = config.f_max;
   hz->limits.toe_length = params.toe_length;

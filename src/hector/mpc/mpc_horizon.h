@@ -51,6 +51,8 @@ struct MpcInput {
   // friction coefficient of this update's contact constraints (the controller's estimate,
   // control/friction_estimator.h); 0: the config's mu
   double mu = 0.0;
+  // across the sole (contact frame y); 0: mu
+  double mu_lateral = 0.0;
 };
 
 /// Linearized problem over the horizon. Allocate(h_max) once; Build...() reuses memory.

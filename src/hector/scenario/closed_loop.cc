@@ -29,7 +29,7 @@ struct LogColumns {
       grm[kNumLegs], cmd;
   int com_ref, com_ref_v, yaw_ref, yaw_rate_W, mpc_F[kNumLegs], mpc_M[kNumLegs], mpc_us, fsm,
       stance[kNumLegs], saturated, push, f_ext, m_ext, f_ext_used, L_legs, L_plan, m_legs,
-      ground, foot_pitch, foothold[kNumLegs], mu, step_recovery, cp_outside;
+      ground, foot_pitch, foothold[kNumLegs], mu, mu_lateral, step_recovery, cp_outside;
   int payload_mass, payload_r_o_B, payload_true_mass, payload_true_r_o_W;
   int trunk_v, est_p, est_v, est_rpy, vio_fresh, vio_age, est_slip[kNumLegs];
   int q, qd, tau_cmd, tau;
@@ -93,7 +93,8 @@ void DeclareColumns(const model::RobotModel& robot, io::CsvLog* log, LogColumns*
     c->foothold[leg] =
         log->AddColumns({s + "_foothold_x_m", s + "_foothold_y_m", s + "_foothold_z_m"});
   }
-  c->mu = log->AddColumn("mpc_mu");  // friction coefficient the MPC planned with
+  c->mu = log->AddColumn("mpc_mu");  // friction coefficient the MPC planned with (along the soles)
+  c->mu_lateral = log->AddColumn("mpc_mu_lateral");  // ... and across them
   c->step_recovery = log->AddColumn("step_recovery");  // stepping to recover (0/1)
   c->cp_outside = log->AddColumn("cp_outside_m");  // capture point outside the support
   // the trunk state the controller ran on (the estimator's, or the truth read at the tick's
@@ -610,6 +611,7 @@ void PlantSide::Record(const control::OperatorCommand& command_in,
     row[col.foot_pitch + 1] = tm.foot_pitch[kRight];
     for (int leg = 0; leg < kNumLegs; ++leg) Put3(row, col.foothold[leg], tm.foothold_W[leg]);
     row[col.mu] = tm.mu;
+    row[col.mu_lateral] = tm.mu_lateral;
     row[col.step_recovery] = tm.step_recovery ? 1.0 : 0.0;
     row[col.cp_outside] = tm.cp_outside;
   }

@@ -93,8 +93,9 @@ void LooseBox(std::ostringstream* xml, const std::string& name, const std::strin
        << Vec(mass * (yy + zz) / 12.0, mass * (xx + zz) / 12.0, mass * (xx + yy) / 12.0)
        << "\"/>\n      <geom type=\"box\" size=\""
        << Vec(0.5 * full_size[0], 0.5 * full_size[1], 0.5 * full_size[2]) << "\" friction=\""
-       << Friction(t)
-       << "\" condim=\"3\" contype=\"1\" conaffinity=\"1\" material=\"terrain_material\"/>\n"
+       << Friction(t) << "\" condim=\"3\" contype=\"1\" conaffinity=\"1\" solref=\""
+       << Num(t.board_solref[0]) << " " << Num(t.board_solref[1])
+       << "\" material=\"terrain_material\"/>\n"
        << "    </body>\n";
 }
 

@@ -110,6 +110,12 @@ struct TerrainConfig {
   // docs/terrain.md
   Vec2 grass_solref{0.03, 1.0};
   Vec3 grass_solimp{0.9, 0.95, 0.001};
+  // loose boards (slats, random slats): contact solref (time constant [s], damping ratio).
+  // MuJoCo's default (0.02 s, 1): the logs show loaded 1 cm capsule feet pulled into the boards
+  // at times (downward normal forces of 50-320 N), as on default ramp boxes, but boards as
+  // stiff as the static boxes (0.005 s) cost the controller more falls than they save
+  // (docs/terrain.md)
+  Vec2 board_solref{0.02, 1.0};
   // seesaw: a mocap plate under one foot tilting about its top centre, on a pad; a pad of the same height under
   // the other foot
   SeesawSide seesaw_side = SeesawSide::kLeft;
@@ -155,6 +161,8 @@ struct TerrainConfig {
              "wet grass floor solref: time constant [s], damping ratio", Range{0.001, 10});
     a->Visit("grass_solimp", &grass_solimp, "wet grass floor solimp: dmin, dmax, width [m]",
              Range{0.0001, 0.9999});
+    a->Visit("board_solref", &board_solref,
+             "loose boards' contact solref: time constant [s], damping ratio", Range{0.001, 10});
     a->Visit("seesaw_side", &seesaw_side, "foot on the seesaw");
     a->Visit("seesaw_axis", &seesaw_axis, "tilt axis (pitch: about y, roll: about x)");
     a->Visit("seesaw_amplitude_deg", &seesaw_amplitude_deg, "tilt amplitude [deg]",
