@@ -78,21 +78,16 @@ void FrictionEstimator::Update(double dt, const std::array<bool, kNumLegs>& cont
     return std::max(mu, std::min(nominal_, std::sqrt(2.0) * config_.slope_margin * tangent));
   };
   if (slip) ++slips_;
-  // the slope: the plane's, or steeper under a stance sole
+  // the slope: the plane's, or steeper under a stance sole; along and across the sole, or
+  // the full tilt (tan = |tangential| / normal of a vertical force) for both
   SoleSlope slope = plane;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     if (!contact[leg]) continue;
     slope.along = std::max(slope.along, soles[leg].along);
     slope.lateral = std::max(slope.lateral, soles[leg].lateral);
+    slope.tilt = std::max(slope.tilt, soles[leg].tilt);
   }
-  if (!config_.anisotropic) {
-    // the full tilt, tan = |tangential| / normal of a vertical force, for both
-    double tilt = plane.tilt;
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      if (contact[leg]) tilt = std::max(tilt, soles[leg].tilt);
-    }
-    slope = {tilt, tilt, tilt};
-  }
+  if (!config_.anisotropic) slope.along = slope.lateral = slope.tilt;
   mu_along_ = step(mu_along_, slope.along);
   mu_lateral_ = step(mu_lateral_, slope.lateral);
 }

@@ -364,9 +364,8 @@ bool HectorController::UpdateContacts(double t) {
   // the slope the robot stands on, along the soles and across them: the estimated plane's
   // (along and across the heading) and each stance sole's
   const Vec2& g = ground_.plane().gradient;
-  const Vec2 heading(std::cos(rpy_.z()), std::sin(rpy_.z()));
-  const SoleSlope plane_slope{std::abs(g.dot(heading)),
-                              std::abs(g.x() * heading.y() - g.y() * heading.x()), g.norm()};
+  const Vec2 g_Y = YawFrame(rpy_.z()).ToYaw(g);  // along the heading, across it
+  const SoleSlope plane_slope{std::abs(g_Y.x()), std::abs(g_Y.y()), g.norm()};
   const Vec3 ground_normal = FootGroundNormal();
   std::array<SoleSlope, kNumLegs> sole_slopes{};
   for (int leg = 0; leg < kNumLegs; ++leg) {
