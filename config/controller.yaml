@@ -88,6 +88,8 @@ friction:
   # off: both measured over seeds and layouts move falls between terrains (docs/terrain.md)
   anisotropic: false          # floors along and across the sole apart (MPC mu and mu_lateral)
   slip_force_fraction: 0.0    # of m g / 2, normal force a sliding foot must carry (0: any)
+  sole_slopes: false          # stance soles steeper than the plane raise the floor too (off:
+                              # a sole on a tilted loose board is no slope; docs/terrain.md)
 # stepping recovery (control/step_recovery.h): standing, a capture point (p + v / omega) more
 # than `margin` outside the stance feet's support polygon starts stepping in place, first with
 # the leg on the capture point's side; stepping ends once the CoM is slower than settle_speed

@@ -166,6 +166,7 @@ TEST(FrictionEstimatorTest, APitchedSoleBoundsTheEstimateAlongItNotAcross) {
   FrictionEstimatorConfig c;
   c.use = true;
   c.anisotropic = true;
+  c.sole_slopes = true;
   FrictionEstimator f;
   f.Setup(c, 0.6, kHalfWeight);
   const double along = 0.35, lateral = 0.05;
@@ -180,13 +181,20 @@ TEST(FrictionEstimatorTest, APitchedSoleBoundsTheEstimateAlongItNotAcross) {
   // and a lateral slope bounds the estimate across the sole in the same way
   f.Update(kDt, {true, false}, {0.0, 0.0}, {kLoaded, 0.0}, {0.0, along, along});
   EXPECT_GE(f.mu_lateral(), bound_along - 1e-12);
-  // not anisotropic (the default): one floor from the full tilt for both
+  // not anisotropic: one floor from the full tilt for both
   c.anisotropic = false;
   f.Setup(c, 0.6, kHalfWeight);
   SlipThreeStancesOnAPitchedSole(&f, along, lateral);
   const double bound_tilt = std::sqrt(2.0) * c.slope_margin * std::hypot(along, lateral);
   EXPECT_GE(f.mu(), bound_tilt - 1e-12);
   EXPECT_EQ(f.mu_lateral(), f.mu());
+  // without the soles' slopes (the default) only the level plane bounds it: the slips take it
+  // down
+  c.sole_slopes = false;
+  f.Setup(c, 0.6, kHalfWeight);
+  SlipThreeStancesOnAPitchedSole(&f, along, lateral);
+  EXPECT_NEAR(f.mu(), std::max(c.mu_min, 0.6 * std::pow(c.decrease, 3)), 0.005);
+  EXPECT_LT(f.mu(), bound_tilt - 0.1);
 }
 
 // the tangents of a stance sole's contact frame: a vertical support force needs tan(pitch) of

@@ -82,7 +82,7 @@ void FrictionEstimator::Update(double dt, const std::array<bool, kNumLegs>& cont
   // the full tilt (tan = |tangential| / normal of a vertical force) for both
   SoleSlope slope = plane;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    if (!contact[leg]) continue;
+    if (!contact[leg] || !config_.sole_slopes) continue;
     slope.along = std::max(slope.along, soles[leg].along);
     slope.lateral = std::max(slope.lateral, soles[leg].lateral);
     slope.tilt = std::max(slope.tilt, soles[leg].tilt);

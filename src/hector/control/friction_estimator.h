@@ -6,8 +6,12 @@
 // recovers towards the configured mu with time constant recovery_time, so one slippery patch
 // does not make the robot timid for good. A robot walking on a slope without sliding down
 // proves friction of at least the slope's tangent: the estimate stays above sqrt(2)
-// slope_margin times the steepest tilt, the estimated plane's or a stance sole's (the MPC's
-// inscribed pyramid then still holds the robot on it). With `anisotropic` the MPC gets two
+// slope_margin times the estimated plane's tilt (the MPC's inscribed pyramid then still holds
+// the robot on it), and with `sole_slopes` above a steeper stance sole's too. Off by default: a
+// sole pitched on a loose board's edge reads the tilted board as a slope, and its floor undid
+// the slip the board slid in (biped wet grass, issue #14); the plane's drop rule
+// (ground_plane.h) now tells a ramp's top edge at once, the case the sole's floor was for.
+// With `anisotropic` the MPC gets two
 // estimates, mu() along the sole (contact frame x) and mu_lateral() across it, each above its
 // own tangent: a sole pitched by theta needs tan(theta) of its normal force along it, and none
 // across it. A sole pitched on the edge of a loose board (30 deg for a stance) then no longer
@@ -62,6 +66,10 @@ struct FrictionEstimatorConfig {
   // true: the floors along the sole and across it apart (mu() and mu_lateral()); false: both
   // estimates above the steepest tilt (off, docs/terrain.md)
   bool anisotropic = false;
+  // true: a stance sole steeper than the estimated plane raises the floor too (the plane lags
+  // at a ramp's edges); false: the plane's slope alone (default: on loose boards a sole pitched
+  // on a board's edge read as a slope and undid the slip it slid in, docs/terrain.md)
+  bool sole_slopes = false;
 
   template <typename Archive>
   void Visit(Archive* a) {
@@ -81,6 +89,8 @@ struct FrictionEstimatorConfig {
              "time constant of the recovery towards mpc.mu [s]", Range{0.01, 1e4});
     a->Visit("anisotropic", &anisotropic,
              "slope floors along and across the sole apart (false: both from the full tilt)");
+    a->Visit("sole_slopes", &sole_slopes,
+             "a stance sole steeper than the estimated plane raises the slope floor");
     a->Visit("slope_margin", &slope_margin,
              "each estimate stays above sqrt(2) x this x its ground slope", Range{0, 10});
   }
