@@ -71,7 +71,7 @@ ground_plane:
 # friction estimate (control/friction_estimator.h): the MPC plans with mpc.mu until a stance
 # foot slides; each slip lowers its mu (x decrease, down to mu_min), then it recovers
 # On since the contact constraints are written in the sole's contact frame (mpc/
-# contact_constraints.h SoleContactFrame), the slope under a stance sole bounds it from below,
+# contact_constraints.h SoleContactFrame), the estimated ground slope bounds it from below,
 # and a slip must slide slip_distance: wet grass 10 layouts biped 9/10 and humanoid 9/10
 # (3/10 and 4/10 with it off before those changes), both 18 deg slopes pass (docs/terrain.md)
 friction:
