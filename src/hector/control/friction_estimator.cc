@@ -78,11 +78,11 @@ void FrictionEstimator::Update(double dt, const std::array<bool, kNumLegs>& cont
     return std::max(mu, std::min(nominal_, std::sqrt(2.0) * config_.slope_margin * tangent));
   };
   if (slip) ++slips_;
-  // the slope: the plane's, or steeper under a stance sole; along and across the sole, or
-  // the full tilt (tan = |tangential| / normal of a vertical force) for both
+  // the slope: the plane's (with sole_slopes, or steeper under a stance sole); along and
+  // across the sole, or the full tilt (tan = |tangential| / normal of a vertical force) for both
   SoleSlope slope = plane;
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    if (!contact[leg] || !config_.sole_slopes) continue;
+  for (int leg = 0; config_.sole_slopes && leg < kNumLegs; ++leg) {
+    if (!contact[leg]) continue;
     slope.along = std::max(slope.along, soles[leg].along);
     slope.lateral = std::max(slope.lateral, soles[leg].lateral);
     slope.tilt = std::max(slope.tilt, soles[leg].tilt);

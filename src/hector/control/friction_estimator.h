@@ -1,22 +1,21 @@
-// Friction estimate from slipping stance feet (issue #14: wet grass, mu 0.4, walked blind).
-// The MPC's friction pyramid starts at the configured mu (mpc.mu, 0.6); a stance foot that
-// slides (in contact for at least settle_time, its horizontal speed above slip_speed for
-// slip_ticks consecutive ticks and, in that run of ticks, over slip_distance) is evidence of less friction: the estimate drops to
-// max(mu_min, decrease * estimate), at most once per stance of each foot. Without slips it
-// recovers towards the configured mu with time constant recovery_time, so one slippery patch
-// does not make the robot timid for good. A robot walking on a slope without sliding down
-// proves friction of at least the slope's tangent: the estimate stays above sqrt(2)
-// slope_margin times the estimated plane's tilt (the MPC's inscribed pyramid then still holds
-// the robot on it), and with `sole_slopes` above a steeper stance sole's too. Off by default: a
-// sole pitched on a loose board's edge reads the tilted board as a slope, and its floor undid
-// the slip the board slid in (biped wet grass, issue #14); the plane's drop rule
-// (ground_plane.h) now tells a ramp's top edge at once, the case the sole's floor was for.
-// With `anisotropic` the MPC gets two
-// estimates, mu() along the sole (contact frame x) and mu_lateral() across it, each above its
-// own tangent: a sole pitched by theta needs tan(theta) of its normal force along it, and none
-// across it. A sole pitched on the edge of a loose board (30 deg for a stance) then no longer
-// lifts the lateral estimate after a slip: that lift let the biped's sway ask a board on wet
-// grass (mu 0.4) for 0.44 of the normal force sideways, and it slid out (issue #14). Off by
+// Friction estimate from slipping stance feet (issue #14: wet grass, mu 0.4, walked blind). The
+// MPC's friction pyramid starts at the configured mu (mpc.mu, 0.6); a stance foot that slides (in
+// contact for at least settle_time, its horizontal speed above slip_speed for slip_ticks
+// consecutive ticks and, in that run of ticks, over slip_distance) is evidence of less friction:
+// the estimate drops to max(mu_min, decrease * estimate), at most once per stance of each foot.
+// Without slips it recovers towards the configured mu with time constant recovery_time, so one
+// slippery patch does not make the robot timid for good. A robot walking on a slope without
+// sliding down proves friction of at least the slope's tangent: the estimate stays above sqrt(2)
+// slope_margin times the estimated plane's tilt (the MPC's inscribed pyramid then still holds the
+// robot on it), and with `sole_slopes` above a steeper stance sole's too. Off by default: a sole
+// pitched on a loose board's edge reads the tilted board as a slope, and its floor undid the slip
+// the board slid in (biped wet grass, issue #14); the plane's drop rule (ground_plane.h) now
+// tells a ramp's top edge at once, the case the sole's floor was for. With `anisotropic` the MPC
+// gets two estimates, mu() along the sole (contact frame x) and mu_lateral() across it, each
+// above its own tangent: a sole pitched by theta needs tan(theta) of its normal force along it,
+// and none across it. A sole pitched on the edge of a loose board (30 deg for a stance) then no
+// longer lifts the lateral estimate after a slip: that lift let the biped's sway ask a board on
+// wet grass (mu 0.4) for 0.44 of the normal force sideways, and it slid out (issue #14). Off by
 // default: measured over seeds and layouts it moves failures between terrains (docs/terrain.md).
 //
 // A line foot that rolls onto a slope (heel strike, then the sole pitches down about the heel)
@@ -102,7 +101,6 @@ struct FrictionEstimatorConfig {
 double SoleSlipSpeed(const Vec3& v_WF, const Vec3& w_W, const Mat3& R_WF, double toe_length,
                      double heel_length);
 
-
 /// The friction coefficients the MPC plans with (see the file comment).
 class FrictionEstimator {
  public:
@@ -111,8 +109,8 @@ class FrictionEstimator {
   void Reset();
   /// One tick of dt seconds: each foot's contact, sole slip speed (SoleSlipSpeed) [m/s] and
   /// torque-implied normal force [N], the estimated ground plane's slope (tangents along the
-  /// heading, across it and in all, ground_plane.h) and each sole's (SoleSlopes; a stance sole
-  /// lies on the ground, the plane lags at the top and foot of a ramp).
+  /// heading, across it and in all, ground_plane.h) and each sole's (SoleSlopes; used only
+  /// with config.sole_slopes).
   void Update(double dt, const std::array<bool, kNumLegs>& contact,
               const std::array<double, kNumLegs>& slip_speed,
               const std::array<double, kNumLegs>& normal_force_N, SoleSlope plane = {},
